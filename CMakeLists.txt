@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(trajan VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the caller asks otherwise: the benchmarks and the 1,000-case property tests want optimised code.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TRAJAN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TRAJAN_BUILD_BENCH "Build the Google Benchmark executable" ON)
+option(TRAJAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (a false positive, GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(TRAJAN_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(lib/trajan)
+add_subdirectory(apps/trajan)
+
+if(TRAJAN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(apps/bench)
+endif()
+
+if(TRAJAN_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <functional>
+
+namespace trajan::cli {
+
+// DESIGN.md, "CLI": 0 success, 2 bad input, 3 a solver did not converge, 1 anything else.
+enum ExitCode : int { kSuccess = 0, kFailure = 1, kBadInput = 2, kNotConverged = 3 };
+
+// Runs a subcommand, turning the project's exceptions into their exit codes and messages on stderr.
+int run_reporting_errors(const std::function<int()>& command);
+
+}  // namespace trajan::cli

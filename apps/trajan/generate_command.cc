@@ -1,0 +1,194 @@
+#include "generate_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "exit_codes.h"
+#include "trajan/core/error.h"
+#include "trajan/core/trajectory_summary.h"
+#include "trajan/io/atomic_file.h"
+#include "trajan/io/problem_yaml.h"
+#include "trajan/io/summary_csv.h"
+#include "trajan/io/trajectory_csv.h"
+#include "trajan/profiles/profile_registry.h"
+
+namespace trajan::cli {
+namespace {
+
+struct GenerateOptions {
+  std::string problem;
+  std::string profile;  // empty: the problem's own
+  std::string output;   // trajectory CSV; empty: none
+  std::string summary;  // summary CSV; empty: none
+  double rate = 0.0;    // [Hz]; 0: the problem's sample_rate
+  std::vector<double> velocity, acceleration, jerk;  // limit overrides in the problem's units
+  bool list_profiles = false;
+};
+
+// One number for every joint, or one per joint, in the problem's units.
+Eigen::VectorXd override_limit(const std::vector<double>& values, int joints, double scale, const char* flag) {
+  if (values.size() != 1 && static_cast<int>(values.size()) != joints) {
+    std::ostringstream m;
+    m << "--" << flag << " has " << values.size() << " values; give one, or one per joint (" << joints << ")";
+    throw InvalidInput(m.str());
+  }
+  Eigen::VectorXd v(joints);
+  for (int i = 0; i < joints; ++i) v[i] = scale * values[values.size() == 1 ? 0 : i];
+  return v;
+}
+
+void list_profiles() {
+  for (const ProfileInfo& p : joint_profiles()) std::cout << std::left << std::setw(22) << p.name << p.description << "\n";
+  std::cout << std::left << std::setw(22) << "se3-cubic"
+            << "pose problems (poses:): position cubic spline, orientation SO(3) cubic R_k exp(r(t))\n";
+  std::cout << std::left << std::setw(22) << "se3-quintic"
+            << "pose problems (poses:): position quintic spline, orientation SO(3) cubic\n";
+}
+
+std::string percent(double ratio) {
+  std::ostringstream s;
+  if (std::isinf(ratio)) return "inf";
+  s << std::fixed << std::setprecision(1) << 100.0 * ratio << "%";
+  return s.str();
+}
+
+std::string quantity(double x) {
+  if (std::isinf(x)) return "inf";
+  std::ostringstream s;
+  s << std::setprecision(6) << x;
+  return s.str();
+}
+
+void print_joint_summary(const Problem& p, const TrajectorySummary& s, std::size_t samples) {
+  const double scale = p.units == "deg" ? 180.0 / M_PI : 1.0;
+  std::cout << "problem " << (p.name.empty() ? "(unnamed)" : p.name) << ", profile " << p.profile << ", "
+            << p.num_joints() << " joints, " << p.waypoints.size() << " waypoints\n";
+  std::cout << "duration " << std::setprecision(9) << s.duration << " s, " << samples << " samples at "
+            << p.sample_rate << " Hz\n";
+  std::cout << "peaks in " << p.units << "/s, " << p.units << "/s^2, " << p.units
+            << "/s^3 and as % of the limit (jerk inf: the acceleration steps)\n";
+  std::cout << std::left << std::setw(7) << "joint" << std::right << std::setw(12) << "|v|" << std::setw(9) << "v%"
+            << std::setw(12) << "|a|" << std::setw(9) << "a%" << std::setw(12) << "|j|" << std::setw(9) << "j%"
+            << "\n";
+  for (int i = 0; i < p.num_joints(); ++i) {
+    std::cout << std::left << std::setw(7) << i + 1 << std::right << std::setw(12)
+              << quantity(scale * s.peak_velocity[i]) << std::setw(9) << percent(s.ratio_velocity[i]) << std::setw(12)
+              << quantity(scale * s.peak_acceleration[i]) << std::setw(9) << percent(s.ratio_acceleration[i])
+              << std::setw(12) << quantity(scale * s.peak_jerk[i]) << std::setw(9) << percent(s.ratio_jerk[i])
+              << "\n";
+  }
+  if (s.max_violation > 1e-9) {
+    std::cout << "LIMITS EXCEEDED: worst by " << percent(s.max_violation) << "\n";
+  } else {
+    std::cout << "within every limit\n";
+  }
+}
+
+int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
+  const double scale = problem.units == "deg" ? M_PI / 180.0 : 1.0;
+  const int joints = problem.num_joints();
+  if (!o.velocity.empty()) problem.limits.velocity = override_limit(o.velocity, joints, scale, "velocity-limit");
+  if (!o.acceleration.empty()) {
+    problem.limits.acceleration = override_limit(o.acceleration, joints, scale, "acceleration-limit");
+  }
+  if (!o.jerk.empty()) problem.limits.jerk = override_limit(o.jerk, joints, scale, "jerk-limit");
+  if (!o.profile.empty()) problem.profile = o.profile;
+  if (o.rate > 0.0) problem.sample_rate = o.rate;
+
+  const PiecewisePolynomial trajectory = generate(problem);
+  const TrajectorySummary summary =
+      summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
+  const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
+  std::vector<double> jerk_integral = trajectory.integral_of_squared(3);
+  for (int i = 0; i < joints; ++i) {
+    if (std::isinf(summary.peak_jerk[i])) jerk_integral[i] = INFINITY;
+  }
+  if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{problem.profile, summary, jerk_integral}}));
+  outputs.commit();
+  print_joint_summary(problem, summary, static_cast<std::size_t>(samples.t.size()));
+  return kSuccess;
+}
+
+int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
+  if (!o.profile.empty()) problem.profile = o.profile;
+  if (o.rate > 0.0) problem.sample_rate = o.rate;
+  if (problem.profile != "se3-cubic" && problem.profile != "se3-quintic") {
+    throw InvalidInput(o.problem + ": profile '" + problem.profile +
+                       "' is not a pose profile; a problem with poses takes se3-cubic or se3-quintic");
+  }
+  if (!o.velocity.empty() || !o.acceleration.empty() || !o.jerk.empty()) {
+    throw InvalidInput("joint limit overrides do not apply to a pose problem (" + o.problem + ")");
+  }
+  const Se3Trajectory trajectory = Se3Trajectory::through_poses(
+      problem.times, problem.positions, problem.rotations,
+      problem.profile == "se3-cubic" ? PositionInterpolation::kCubic : PositionInterpolation::kQuintic);
+  const PoseSamples samples = trajectory.sample(problem.sample_rate);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
+  const TrajectorySummary summary = summarise(trajectory.position, JointLimits::unlimited(3), zero, zero);
+  if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
+  if (!o.summary.empty()) {
+    outputs.add(o.summary,
+                io::summary_csv({{problem.profile, summary, trajectory.position.integral_of_squared(3)}}));
+  }
+  outputs.commit();
+  double omega = 0.0, alpha = 0.0;
+  for (int n = 0; n < samples.t.size(); ++n) {
+    omega = std::max(omega, samples.body_velocity.row(n).norm());
+    alpha = std::max(alpha, samples.body_acceleration.row(n).norm());
+  }
+  std::cout << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << ", profile " << problem.profile
+            << ", " << problem.times.size() << " poses\n"
+            << "duration " << std::setprecision(9) << summary.duration << " s, " << samples.t.size()
+            << " samples at " << problem.sample_rate << " Hz\n"
+            << std::setprecision(6) << "peak |v| per axis x, y, z [m/s]: " << summary.peak_velocity.transpose()
+            << "\npeak |a| per axis x, y, z [m/s^2]: " << summary.peak_acceleration.transpose()
+            << "\npeak |omega| " << omega << " rad/s, peak |alpha| " << alpha << " rad/s^2 (over the samples)\n";
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<GenerateOptions>();
+  CLI::App* cmd = app.add_subcommand("generate", "Generate a trajectory from a problem file with an analytic profile");
+  cmd->add_option("problem", options->problem, "Problem YAML (DESIGN.md: waypoints, limits, profile)");
+  cmd->add_option("--profile", options->profile, "Profile, overriding the problem's (see --list-profiles)");
+  cmd->add_option("-o,--output", options->output, "Trajectory CSV to write (t, q, qd, qdd, qddd); none by default");
+  cmd->add_option("-s,--summary", options->summary, "Summary CSV to write (one report row); none by default");
+  cmd->add_option("--rate", options->rate, "Sample rate in Hz, overriding the problem's sample_rate (default 1000)")
+      ->check(CLI::Range(1e-6, 1e6));
+  cmd->add_option("--velocity-limit", options->velocity, "Velocity limit(s), one or one per joint, problem units")
+      ->delimiter(',');
+  cmd->add_option("--acceleration-limit", options->acceleration, "Acceleration limit(s), problem units")
+      ->delimiter(',');
+  cmd->add_option("--jerk-limit", options->jerk, "Jerk limit(s), problem units")->delimiter(',');
+  cmd->add_flag("--list-profiles", options->list_profiles, "List the profiles and exit");
+  cmd->callback([options, &exit_code] {
+    exit_code = run_reporting_errors([&] {
+      if (options->list_profiles) {
+        list_profiles();
+        return static_cast<int>(kSuccess);
+      }
+      if (options->problem.empty()) throw InvalidInput("generate needs a problem file (trajan generate --help)");
+      io::AtomicOutputs outputs;
+      const io::ProblemFile file = io::load_problem(options->problem);
+      if (const auto* joint = std::get_if<Problem>(&file)) {
+        try {
+          return generate_joint(*joint, *options, outputs);
+        } catch (const InvalidInput& e) {
+          const std::string what = e.what();
+          // Messages from the generators name the quantity; prefix the file they came from.
+          if (what.rfind(options->problem, 0) == 0) throw;
+          throw InvalidInput(options->problem + ": " + what);
+        }
+      }
+      return generate_poses(std::get<io::PoseProblem>(file), *options, outputs);
+    });
+  });
+}
+
+}  // namespace trajan::cli

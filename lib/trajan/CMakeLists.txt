@@ -1,0 +1,40 @@
+# One library per layer, so that the dependency direction of DESIGN.md is enforced by the linker:
+# core <- profiles, lie <- io.
+add_library(trajan_core
+  core/polynomial.cc
+  core/piecewise_polynomial.cc
+  core/segment_builder.cc
+  core/joint_limits.cc
+  core/trajectory_summary.cc)
+target_include_directories(trajan_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(trajan_core PUBLIC Eigen3::Eigen)
+
+add_library(trajan_profiles
+  profiles/problem.cc
+  profiles/bang_bang.cc
+  profiles/trapezoid.cc
+  profiles/lfpb.cc
+  profiles/lfpb_via_points.cc
+  profiles/double_s.cc
+  profiles/cubic.cc
+  profiles/quintic.cc
+  profiles/hermite_spline.cc
+  profiles/cubic_spline.cc
+  profiles/quintic_spline.cc
+  profiles/synchronise.cc
+  profiles/time_allocation.cc
+  profiles/profile_registry.cc)
+target_link_libraries(trajan_profiles PUBLIC trajan_core)
+
+add_library(trajan_lie
+  lie/so3.cc
+  lie/so3_trajectory.cc
+  lie/se3_trajectory.cc)
+target_link_libraries(trajan_lie PUBLIC trajan_profiles)
+
+add_library(trajan_io
+  io/atomic_file.cc
+  io/problem_yaml.cc
+  io/trajectory_csv.cc
+  io/summary_csv.cc)
+target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie PRIVATE yaml-cpp)

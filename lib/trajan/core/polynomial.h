@@ -1,0 +1,26 @@
+#pragma once
+
+// Scalar polynomials in ascending coefficient order, p(x) = c[0] + c[1] x + ... + c[d] x^d.
+// The few operations the piecewise polynomial and the generators need, kept free of allocation where it matters.
+
+#include <span>
+#include <vector>
+
+namespace trajan::polynomial {
+
+// d^order p / dx^order at x, by Horner's rule on the differentiated coefficients.
+double evaluate(std::span<const double> c, double x, int order = 0);
+
+// Coefficients of d^order p / dx^order (empty when order exceeds the degree).
+std::vector<double> derivative(std::span<const double> c, int order = 1);
+
+// Coefficients of q(y) = p(y + shift): the same polynomial re-expanded about a new origin (Taylor shift).
+std::vector<double> shifted(std::span<const double> c, double shift);
+
+// Every real root of p in [lo, hi], ascending, each to machine precision. Isolates the roots between the real roots
+// of p' (where p is monotone) and bisects each sign change, so it works for any degree and clustered roots. A root
+// of even multiplicity (no sign change) is reported only where p evaluates to exactly zero; for extremum search this
+// is harmless, since p' keeps its sign there. The zero polynomial has no isolated roots: none are returned.
+std::vector<double> real_roots(std::span<const double> c, double lo, double hi);
+
+}  // namespace trajan::polynomial

@@ -1,0 +1,53 @@
+#include "trajan/core/trajectory_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace trajan {
+namespace {
+
+Eigen::VectorXd to_vector(const std::vector<PeakValue>& peaks) {
+  Eigen::VectorXd v(static_cast<int>(peaks.size()));
+  for (std::size_t i = 0; i < peaks.size(); ++i) v[static_cast<int>(i)] = peaks[i].value;
+  return v;
+}
+
+Eigen::VectorXd ratio(const Eigen::VectorXd& peak, const Eigen::VectorXd& limit) {
+  Eigen::VectorXd r(peak.size());
+  for (int i = 0; i < peak.size(); ++i) r[i] = std::isinf(limit[i]) ? 0.0 : peak[i] / limit[i];
+  return r;
+}
+
+}  // namespace
+
+TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLimits& limits,
+                            const Eigen::VectorXd& start_acceleration, const Eigen::VectorXd& goal_acceleration) {
+  TrajectorySummary s;
+  s.duration = trajectory.duration();
+  s.peak_velocity = to_vector(trajectory.peak_abs(1));
+  s.peak_acceleration = to_vector(trajectory.peak_abs(2));
+  s.peak_jerk = to_vector(trajectory.peak_abs(3));
+
+  const std::vector<double> interior_steps = trajectory.max_jump(2);
+  const Eigen::VectorXd first = trajectory.derivative_on_segment(0, trajectory.start_time(), 2);
+  const Eigen::VectorXd last = trajectory.derivative_on_segment(trajectory.num_segments() - 1,
+                                                                trajectory.end_time(), 2);
+  for (int i = 0; i < trajectory.num_joints(); ++i) {
+    const double step = std::max({interior_steps[i], std::abs(first[i] - start_acceleration[i]),
+                                  std::abs(last[i] - goal_acceleration[i])});
+    if (step > kContinuityTolerance * std::max(1.0, s.peak_acceleration[i])) {
+      s.peak_jerk[i] = std::numeric_limits<double>::infinity();
+    }
+  }
+
+  s.ratio_velocity = ratio(s.peak_velocity, limits.velocity);
+  s.ratio_acceleration = ratio(s.peak_acceleration, limits.acceleration);
+  s.ratio_jerk = ratio(s.peak_jerk, limits.jerk);
+  const double worst = std::max({s.ratio_velocity.maxCoeff(), s.ratio_acceleration.maxCoeff(),
+                                 s.ratio_jerk.maxCoeff()});
+  s.max_violation = std::max(0.0, worst - 1.0);
+  return s;
+}
+
+}  // namespace trajan

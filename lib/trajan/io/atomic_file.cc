@@ -1,0 +1,71 @@
+#include "trajan/io/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+namespace trajan::io {
+namespace {
+
+[[noreturn]] void fail(const std::string& what, const std::filesystem::path& path, int error) {
+  throw OutputError("cannot " + what + " " + path.string() + ": " + std::strerror(error));
+}
+
+// Writes content to a new temporary file in path's directory and returns the temporary's name.
+std::filesystem::path write_temporary(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
+  std::string name = (directory / ("." + path.filename().string() + ".XXXXXX")).string();
+  const int fd = mkstemp(name.data());
+  if (fd < 0) fail("create a temporary file for", path, errno);
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      ::unlink(name.c_str());
+      fail("write", path, error);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  // mkstemp creates 0600; outputs are ordinary files (0644 less the umask).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(name.c_str());
+    fail("write", path, error);
+  }
+  return name;
+}
+
+}  // namespace
+
+void AtomicOutputs::add(std::filesystem::path path, std::string content) {
+  files_.emplace_back(std::move(path), std::move(content));
+}
+
+void AtomicOutputs::commit() {
+  std::vector<std::filesystem::path> temporaries;
+  try {
+    for (const auto& [path, content] : files_) temporaries.push_back(write_temporary(path, content));
+  } catch (...) {
+    for (const auto& t : temporaries) ::unlink(t.c_str());
+    throw;
+  }
+  for (std::size_t k = 0; k < files_.size(); ++k) {
+    if (std::rename(temporaries[k].c_str(), files_[k].first.c_str()) != 0) {
+      const int error = errno;
+      for (std::size_t j = k; j < temporaries.size(); ++j) ::unlink(temporaries[j].c_str());
+      fail("rename a temporary file onto", files_[k].first, error);
+    }
+  }
+  files_.clear();
+}
+
+}  // namespace trajan::io

@@ -1,0 +1,32 @@
+#pragma once
+
+// Output files are written whole or not at all (DESIGN.md, "CLI"): each goes to a temporary file in its own
+// directory, and only when every one of a command's outputs is complete are they renamed into place.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace trajan::io {
+
+// A file system failure (cannot create, write or rename); its message names the path and the system's reason.
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+class AtomicOutputs {
+ public:
+  // Queues `content` for `path`. Nothing is written yet.
+  void add(std::filesystem::path path, std::string content);
+  // Writes every queued file to a temporary beside its target, then renames them all into place. On any failure
+  // the temporaries are removed and OutputError is thrown; files renamed before the failure stay (rename is the
+  // last step, so this can only happen for a later target on another file system).
+  void commit();
+
+ private:
+  std::vector<std::pair<std::filesystem::path, std::string>> files_;
+};
+
+}  // namespace trajan::io

@@ -1,0 +1,252 @@
+#include "trajan/io/problem_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "trajan/core/error.h"
+
+namespace trajan::io {
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+// Reads fields of a YAML document and words every complaint as "source:line:col: field: message".
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
+    std::ostringstream m;
+    m << source_;
+    if (node.IsDefined() && node.Mark().line >= 0) m << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
+    m << ": " << field << ": " << message;
+    throw InvalidInput(m.str());
+  }
+
+  void only_known_fields(const YAML::Node& map, const std::string& field, const std::set<std::string>& known) const {
+    if (!map.IsMap()) fail(map, field, "must be a mapping");
+    for (const auto& entry : map) {
+      const std::string key = entry.first.as<std::string>();
+      if (!known.count(key)) {
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        fail(entry.first, field.empty() ? key : field + "." + key, "unknown field (known: " + list + ")");
+      }
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "must be a number");
+    double value;
+    if (!YAML::convert<double>::decode(node, value)) fail(node, field, "'" + node.Scalar() + "' is not a number");
+    return value;
+  }
+
+  double finite(const YAML::Node& node, const std::string& field) const {
+    const double value = number(node, field);
+    if (!std::isfinite(value)) fail(node, field, node.Scalar() + " must be finite");
+    return value;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "must be a string");
+    return node.Scalar();
+  }
+
+  // A list of finite numbers of the given length (any length when `size` < 0).
+  Eigen::VectorXd vector(const YAML::Node& node, const std::string& field, int size) const {
+    if (!node.IsSequence()) fail(node, field, "must be a list of numbers");
+    if (size >= 0 && static_cast<int>(node.size()) != size) {
+      std::ostringstream m;
+      m << "has " << node.size() << " entries; expected " << size;
+      fail(node, field, m.str());
+    }
+    Eigen::VectorXd v(static_cast<int>(node.size()));
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      std::ostringstream name;
+      name << field << "[" << i << "]";
+      if (size >= 0) name << " (joint " << i + 1 << ")";
+      v[static_cast<int>(i)] = finite(node[i], name.str());
+    }
+    return v;
+  }
+
+  // Per-joint limits: a list of positive numbers (.inf allowed: no limit), or one number for every joint.
+  Eigen::VectorXd limit(const YAML::Node& node, const std::string& field, int joints) const {
+    Eigen::VectorXd v(joints);
+    if (node.IsScalar()) {
+      v.setConstant(number(node, field));
+    } else if (node.IsSequence() && static_cast<int>(node.size()) == joints) {
+      for (int i = 0; i < joints; ++i) v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
+    } else {
+      std::ostringstream m;
+      m << "must be one number or a list of " << joints << " (one per joint)";
+      if (node.IsSequence()) m << "; it has " << node.size();
+      fail(node, field, m.str());
+    }
+    for (int i = 0; i < joints; ++i) {
+      if (!(v[i] > 0.0)) {
+        std::ostringstream m;
+        m << (node.IsScalar() ? field : field + "[" + std::to_string(i) + "]") << " (joint " << i + 1 << ")";
+        std::ostringstream value;
+        value << v[i] << ": must be positive";
+        fail(node.IsScalar() ? node : node[i], m.str(), value.str());
+      }
+    }
+    return v;
+  }
+
+ private:
+  std::string source_;
+};
+
+double sample_rate(const Reader& r, const YAML::Node& root) {
+  if (!root["sample_rate"]) return 1000.0;
+  const double rate = r.number(root["sample_rate"], "sample_rate");
+  // An upper bound keeps a typo (1e30 Hz) from allocating the machine away: 1 MHz is past any servo loop.
+  if (!(rate > 0.0) || !(rate <= 1e6)) {
+    std::ostringstream m;
+    m << rate << " Hz must lie in (0, 1e6]";
+    r.fail(root["sample_rate"], "sample_rate", m.str());
+  }
+  return rate;
+}
+
+Problem parse_joint_problem(const Reader& r, const YAML::Node& root) {
+  r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
+                                 "blend_acceleration"});
+  Problem p;
+  if (root["name"]) p.name = r.text(root["name"], "name");
+  double scale = 1.0;
+  if (root["units"]) {
+    const std::string units = r.text(root["units"], "units");
+    p.units = units;
+    if (units == "deg") {
+      scale = kDegree;
+    } else if (units != "rad") {
+      r.fail(root["units"], "units", "'" + units + "' is not rad or deg");
+    }
+  }
+  const YAML::Node waypoints = root["waypoints"];
+  if (!waypoints.IsSequence() || waypoints.size() < 2) {
+    r.fail(waypoints.IsDefined() ? waypoints : root, "waypoints", "must be a list of at least two waypoints");
+  }
+  int joints = -1;
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    const YAML::Node w = waypoints[k];
+    const std::string field = "waypoints[" + std::to_string(k) + "]";
+    r.only_known_fields(w, field, {"q", "qd", "qdd", "t"});
+    if (!w["q"]) r.fail(w, field + ".q", "is missing");
+    if (joints < 0) {
+      joints = static_cast<int>(r.vector(w["q"], field + ".q", -1).size());
+      if (joints == 0) r.fail(w["q"], field + ".q", "is empty: a problem needs at least one joint");
+    }
+    Waypoint waypoint;
+    waypoint.q = scale * r.vector(w["q"], field + ".q", joints);
+    if (w["qd"]) waypoint.qd = scale * r.vector(w["qd"], field + ".qd", joints);
+    if (w["qdd"]) waypoint.qdd = scale * r.vector(w["qdd"], field + ".qdd", joints);
+    if (w["t"]) waypoint.t = r.finite(w["t"], field + ".t");
+    p.waypoints.push_back(std::move(waypoint));
+  }
+  p.limits = JointLimits::unlimited(joints);
+  if (root["limits"]) {
+    const YAML::Node limits = root["limits"];
+    r.only_known_fields(limits, "limits", {"velocity", "acceleration", "jerk"});
+    if (limits["velocity"]) p.limits.velocity = scale * r.limit(limits["velocity"], "limits.velocity", joints);
+    if (limits["acceleration"]) {
+      p.limits.acceleration = scale * r.limit(limits["acceleration"], "limits.acceleration", joints);
+    }
+    if (limits["jerk"]) p.limits.jerk = scale * r.limit(limits["jerk"], "limits.jerk", joints);
+  }
+  if (root["blend_acceleration"]) {
+    p.blend_acceleration = scale * r.limit(root["blend_acceleration"], "blend_acceleration", joints);
+  }
+  if (root["profile"]) p.profile = r.text(root["profile"], "profile");
+  p.sample_rate = sample_rate(r, root);
+  return p;
+}
+
+PoseProblem parse_pose_problem(const Reader& r, const YAML::Node& root) {
+  r.only_known_fields(root, "", {"name", "poses", "profile", "sample_rate"});
+  PoseProblem p;
+  if (root["name"]) p.name = r.text(root["name"], "name");
+  const YAML::Node poses = root["poses"];
+  if (!poses.IsSequence() || poses.size() < 2) r.fail(poses, "poses", "must be a list of at least two poses");
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const YAML::Node pose = poses[k];
+    const std::string field = "poses[" + std::to_string(k) + "]";
+    r.only_known_fields(pose, field, {"t", "position", "quaternion"});
+    for (const char* required : {"t", "position", "quaternion"}) {
+      if (!pose[required]) r.fail(pose, field + "." + required, "is missing");
+    }
+    p.times.push_back(r.finite(pose["t"], field + ".t"));
+    if (k > 0 && !(p.times[k] > p.times[k - 1])) {
+      std::ostringstream m;
+      m << p.times[k] << " must be later than the previous pose's " << p.times[k - 1];
+      r.fail(pose["t"], field + ".t", m.str());
+    }
+    const Eigen::VectorXd xyz = r.vector(pose["position"], field + ".position", -1);
+    if (xyz.size() != 3) r.fail(pose["position"], field + ".position", "must have 3 entries (x, y, z)");
+    p.positions.emplace_back(xyz);
+    const Eigen::VectorXd wxyz = r.vector(pose["quaternion"], field + ".quaternion", -1);
+    if (wxyz.size() != 4 || std::abs(wxyz.norm() - 1.0) > 1e-6) {
+      std::ostringstream m;
+      m << "must be a unit quaternion [w, x, y, z]; its norm is " << wxyz.norm();
+      r.fail(pose["quaternion"], field + ".quaternion", m.str());
+    }
+    p.rotations.push_back(Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix());
+  }
+  if (root["profile"]) {
+    p.profile = r.text(root["profile"], "profile");
+    if (p.profile != "se3-cubic" && p.profile != "se3-quintic") {
+      r.fail(root["profile"], "profile", "'" + p.profile + "' is not a pose profile (se3-cubic, se3-quintic)");
+    }
+  }
+  p.sample_rate = sample_rate(r, root);
+  return p;
+}
+
+}  // namespace
+
+ProblemFile parse_problem(const std::string& text, const std::string& source) {
+  const Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream m;
+    m << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": not valid YAML: " << e.msg;
+    throw InvalidInput(m.str());
+  }
+  if (!root.IsMap()) r.fail(root, "problem", "must be a YAML mapping with waypoints (or poses)");
+  try {
+    if (root["poses"]) return parse_pose_problem(r, root);
+    Problem p = parse_joint_problem(r, root);
+    try {
+      p.validate();
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(source + ": " + e.what());
+    }
+    return p;
+  } catch (const YAML::Exception& e) {  // e.g. a key that is not a scalar
+    std::ostringstream m;
+    m << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << e.msg;
+    throw InvalidInput(m.str());
+  }
+}
+
+ProblemFile load_problem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput(path + ": cannot open the problem file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_problem(text.str(), path);
+}
+
+}  // namespace trajan::io

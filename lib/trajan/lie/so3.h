@@ -1,0 +1,25 @@
+#pragma once
+
+// The rotation group SO(3) in exponential coordinates: r = omega theta (unit axis omega, angle theta), R = exp(r^).
+// Every function is exact to rounding for all angles: series replace the closed forms near theta = 0, and log
+// reads the axis from the symmetric part of R near theta = pi, where the skew part vanishes.
+
+#include <Eigen/Core>
+
+namespace trajan::so3 {
+
+Eigen::Matrix3d hat(const Eigen::Vector3d& r);  // r^ with r^ x = r cross x
+Eigen::Vector3d vee(const Eigen::Matrix3d& m);  // inverse of hat (the skew part of m)
+Eigen::Matrix3d exp(const Eigen::Vector3d& r);  // Rodrigues' formula
+// The rotation vector of R with angle in [0, pi] (at exactly pi either of the two opposite axes).
+Eigen::Vector3d log(const Eigen::Matrix3d& R);
+
+// The notes' A(r) = I + (cos|r| - 1)/|r|^2 r^ + (|r| - sin|r|)/|r|^3 r^2: the right Jacobian of exp, so that for
+// R(t) = R0 exp(r(t)) the body angular velocity is omega = (R^T Rdot)^v = A(r) rdot (erratum 6).
+Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& r);
+// A(r)^-1 = I + r^/2 + (1/|r|^2 - (1 + cos|r|) / (2 |r| sin|r|)) r^2, defined for |r| < 2 pi.
+Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& r);
+// d/dt A(r(t)) given r and rdot, so that the body angular acceleration is A(r) rddot + dA/dt rdot.
+Eigen::Matrix3d right_jacobian_derivative(const Eigen::Vector3d& r, const Eigen::Vector3d& rdot);
+
+}  // namespace trajan::so3

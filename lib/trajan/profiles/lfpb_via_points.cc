@@ -1,0 +1,113 @@
+#include "trajan/profiles/lfpb_via_points.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/core/segment_builder.h"
+
+namespace trajan {
+namespace {
+
+double sign(double x) { return (x > 0.0) - (x < 0.0); }
+
+[[noreturn]] void throw_too_low(const char* where, double blend_acceleration, double needed) {
+  std::ostringstream m;
+  m << "LFPB blend acceleration " << blend_acceleration << " is too low for the " << where << ": it needs at least "
+    << needed;
+  throw InvalidInput(m.str());
+}
+
+}  // namespace
+
+LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
+                                       double blend_acceleration) {
+  const std::size_t n = q.size() - 1;
+  if (q.size() < 3 || times.size() != q.size()) {
+    throw InvalidInput("LFPB through via points needs at least one via point and one time per waypoint");
+  }
+  if (!(blend_acceleration > 0.0)) {
+    std::ostringstream m;
+    m << "LFPB blend acceleration " << blend_acceleration << " must be positive";
+    throw InvalidInput(m.str());
+  }
+  const double ab = blend_acceleration;
+  LfpbViaPointsPlan plan;
+  plan.blend_acceleration.assign(n + 1, 0.0);
+  plan.blend_duration.assign(n + 1, 0.0);
+  plan.linear_velocity.assign(n, 0.0);
+  plan.linear_duration.assign(n, 0.0);
+  std::vector<double> d(n);  // t_d of each segment
+  for (std::size_t k = 0; k < n; ++k) d[k] = times[k + 1] - times[k];
+
+  // First segment (5.1.6).
+  {
+    const double h = q[1] - q[0];
+    const double a = sign(h) * ab;
+    plan.blend_acceleration[0] = a;
+    if (h != 0.0) {
+      const double radicand = d[0] * d[0] - 2.0 * h / a;
+      if (radicand < 0.0) throw_too_low("first segment (5.1.6)", ab, 2.0 * std::abs(h) / (d[0] * d[0]));
+      plan.blend_duration[0] = d[0] - std::sqrt(radicand);
+      plan.linear_velocity[0] = h / (d[0] - plan.blend_duration[0] / 2.0);
+    }
+  }
+  // Last segment (5.1.7).
+  {
+    const double h = q[n] - q[n - 1];
+    const double a = sign(-h) * ab;
+    plan.blend_acceleration[n] = a;
+    if (h != 0.0) {
+      const double radicand = d[n - 1] * d[n - 1] + 2.0 * h / a;
+      if (radicand < 0.0) throw_too_low("last segment (5.1.7)", ab, 2.0 * std::abs(h) / (d[n - 1] * d[n - 1]));
+      plan.blend_duration[n] = d[n - 1] - std::sqrt(radicand);
+      plan.linear_velocity[n - 1] = h / (d[n - 1] - plan.blend_duration[n] / 2.0);
+    }
+  }
+  // Interior segments and the blends at the via points (5.1.5).
+  for (std::size_t k = 1; k + 1 < n; ++k) plan.linear_velocity[k] = (q[k + 1] - q[k]) / d[k];
+  for (std::size_t k = 1; k < n; ++k) {
+    const double change = plan.linear_velocity[k] - plan.linear_velocity[k - 1];
+    plan.blend_acceleration[k] = sign(change) * ab;
+    plan.blend_duration[k] = std::abs(change) / ab;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double before = (k == 0) ? plan.blend_duration[0] : plan.blend_duration[k] / 2.0;
+    const double after = (k + 1 == n) ? plan.blend_duration[n] : plan.blend_duration[k + 1] / 2.0;
+    plan.linear_duration[k] = d[k] - before - after;
+    if (plan.linear_duration[k] < -1e-12 * d[k]) {
+      std::ostringstream m;
+      m << "LFPB blends overlap on segment " << k << " (waypoints " << k << " to " << k + 1
+        << "): linear duration " << plan.linear_duration[k] << " s; raise the blend acceleration " << ab
+        << " or the segment's duration";
+      throw InvalidInput(m.str());
+    }
+    plan.linear_duration[k] = std::max(0.0, plan.linear_duration[k]);
+  }
+  return plan;
+}
+
+PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
+                                    double blend_acceleration) {
+  const LfpbViaPointsPlan plan = plan_lfpb_via_points(times, q, blend_acceleration);
+  const std::size_t n = q.size() - 1;
+  // Line k passes through (t_{k+1}, q_{k+1}), except the last, which passes through (t_{n-1}, q_{n-1}).
+  auto line = [&](std::size_t k, double t) {
+    const std::size_t anchor = (k + 1 < n) ? k + 1 : n - 1;
+    return q[anchor] + plan.linear_velocity[k] * (t - times[anchor]);
+  };
+  SegmentBuilder b(times[0]);
+  b.add(plan.blend_duration[0], {q[0], 0.0, plan.blend_acceleration[0] / 2.0});
+  for (std::size_t k = 0; k < n; ++k) {
+    const double v = plan.linear_velocity[k];
+    b.add(plan.linear_duration[k], {line(k, b.end_time()), v});
+    const bool last = (k + 1 == n);
+    const double blend = last ? plan.blend_duration[n] : plan.blend_duration[k + 1];
+    // Start the blend where the line ends: at t_{k+1} - t_b/2 (or t_n - t_bn), whatever rounding left of it.
+    const double blend_start = last ? times[n] - blend : times[k + 1] - blend / 2.0;
+    b.add(blend, {line(k, blend_start), v, plan.blend_acceleration[last ? n : k + 1] / 2.0});
+  }
+  return b.build();
+}
+
+}  // namespace trajan

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <vector>
+
+#include "trajan/core/piecewise_polynomial.h"
+
+namespace trajan {
+
+// The notes' LFPB through via points (5.1.5)-(5.1.7), one joint. Waypoints q_0 .. q_n at times t_0 .. t_n (n >= 2;
+// n = 1 is plain LFPB). The trajectory starts and ends at rest on q_0 and q_n exactly; the straight lines pass
+// through every via point at its time, and the parabolic blend centred there cuts the corner, missing q_k by
+// |qdd_k| t_bk^2 / 8.
+struct LfpbViaPointsPlan {
+  std::vector<double> blend_acceleration;  // qdd_k at waypoint k (signed), n + 1 entries
+  std::vector<double> blend_duration;      // t_bk, n + 1 entries (start and goal blends lie inside their segment)
+  std::vector<double> linear_velocity;     // qd_{k,k+1}, n entries
+  std::vector<double> linear_duration;     // t_{k,k+1}, n entries
+};
+
+// Throws InvalidInput when the blend acceleration is too low: the first or last blend cannot reach its line
+// (negative square root in (5.1.6)/(5.1.7)) or neighbouring blends overlap (a negative linear duration).
+LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
+                                       double blend_acceleration);
+PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
+                                    double blend_acceleration);
+
+}  // namespace trajan

@@ -1,0 +1,47 @@
+#pragma once
+
+// The joint-space problem every generator reads (DESIGN.md, "Problem YAML"), in SI units: the YAML reader converts
+// degrees to radians before anything else sees the numbers.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trajan/core/joint_limits.h"
+
+namespace trajan {
+
+struct Waypoint {
+  Eigen::VectorXd q;                   // [rad | m]
+  std::optional<Eigen::VectorXd> qd;   // start/goal default 0; via points free unless given
+  std::optional<Eigen::VectorXd> qdd;  // start/goal default 0; via points free unless given
+  std::optional<double> t;             // [s] absolute time; the first waypoint's defaults to 0
+};
+
+struct Problem {
+  std::string name;
+  std::string units = "rad";  // what the file was written in (rad | deg); every number here is already SI
+  JointLimits limits;
+  std::vector<Waypoint> waypoints;  // first = start, last = goal, others = via points
+  std::string profile = "double-s";
+  double sample_rate = 1000.0;                        // [Hz]
+  std::optional<Eigen::VectorXd> blend_acceleration;  // LFPB's |qdd_b| per joint; default: the acceleration limit
+
+  int num_joints() const { return waypoints.empty() ? 0 : static_cast<int>(waypoints.front().q.size()); }
+  // True when every waypoint after the first has a time (false when none has; mixed input is rejected on load).
+  bool has_times() const { return waypoints.size() > 1 && waypoints.back().t.has_value(); }
+  Eigen::VectorXd start_velocity() const;
+  Eigen::VectorXd goal_velocity() const;
+  Eigen::VectorXd start_acceleration() const;
+  Eigen::VectorXd goal_acceleration() const;
+  // Waypoint times t_0 .. t_n (requires has_times(); t_0 defaults to 0).
+  std::vector<double> times() const;
+  // Waypoint positions as rows of a (waypoints x joints) matrix.
+  Eigen::MatrixXd positions() const;
+  // Throws InvalidInput naming the waypoint, field, joint and value on any inconsistency: lengths, NaN, times not
+  // increasing, mixed timed and untimed waypoints, non-positive limits.
+  void validate() const;
+};
+
+}  // namespace trajan

@@ -1,0 +1,289 @@
+#include "trajan/profiles/profile_registry.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "trajan/core/error.h"
+#include "trajan/profiles/bang_bang.h"
+#include "trajan/profiles/cubic_spline.h"
+#include "trajan/profiles/double_s.h"
+#include "trajan/profiles/lfpb.h"
+#include "trajan/profiles/lfpb_via_points.h"
+#include "trajan/profiles/quintic_spline.h"
+#include "trajan/profiles/synchronise.h"
+#include "trajan/profiles/time_allocation.h"
+#include "trajan/profiles/trapezoid.h"
+
+namespace trajan {
+namespace {
+
+// What a profile can honour of the problem: a profile that decides a quantity itself must not silently drop one
+// the user gave.
+enum class Field { kQd, kQdd };
+const char* field_name(Field f) { return f == Field::kQd ? "qd" : "qdd"; }
+const std::optional<Eigen::VectorXd>& field_of(const Waypoint& w, Field f) { return f == Field::kQd ? w.qd : w.qdd; }
+
+void reject_given_at_via_points(const Problem& p, Field f, const std::string& profile) {
+  for (std::size_t k = 1; k + 1 < p.waypoints.size(); ++k) {
+    if (field_of(p.waypoints[k], f)) {
+      std::ostringstream m;
+      m << "waypoints[" << k << "]." << field_name(f) << " is given, but profile " << profile
+        << " chooses via-point " << field_name(f) << " itself";
+      throw InvalidInput(m.str());
+    }
+  }
+}
+
+void reject_nonzero_at_ends(const Problem& p, Field f, const std::string& profile) {
+  for (std::size_t k : {std::size_t{0}, p.waypoints.size() - 1}) {
+    const auto& value = field_of(p.waypoints[k], f);
+    if (value && !value->isZero()) {
+      std::ostringstream m;
+      m << "waypoints[" << k << "]." << field_name(f) << " is nonzero, but profile " << profile
+        << " starts and ends at rest" << (f == Field::kQd ? "" : " with zero acceleration");
+      throw InvalidInput(m.str());
+    }
+  }
+}
+
+// Everything a rest-to-rest, stop-at-every-waypoint profile needs: nothing given beyond positions and times.
+void require_rest_at_every_waypoint(const Problem& p, const std::string& profile) {
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
+    for (Field f : {Field::kQd, Field::kQdd}) {
+      const auto& value = field_of(p.waypoints[k], f);
+      if (value && !value->isZero()) {
+        std::ostringstream m;
+        m << "waypoints[" << k << "]." << field_name(f) << " is nonzero, but profile " << profile
+          << " stops at every waypoint";
+        throw InvalidInput(m.str());
+      }
+    }
+  }
+}
+
+std::optional<std::vector<double>> times_if_given(const Problem& p) {
+  return p.has_times() ? std::optional(p.times()) : std::nullopt;
+}
+
+PiecewisePolynomial generate_bang_bang(const Problem& p) {
+  require_rest_at_every_waypoint(p, "bang-bang");
+  return stop_at_every_waypoint(
+      p.positions(), [&](int i, double a, double b) { return bang_bang(a, b, p.limits.acceleration[i]); },
+      times_if_given(p));
+}
+
+PiecewisePolynomial generate_trapezoid(const Problem& p) {
+  require_rest_at_every_waypoint(p, "trapezoid");
+  return stop_at_every_waypoint(
+      p.positions(),
+      [&](int i, double a, double b) { return trapezoid(a, b, p.limits.velocity[i], p.limits.acceleration[i]); },
+      times_if_given(p));
+}
+
+PiecewisePolynomial generate_double_s(const Problem& p) {
+  const auto plan = [&](int i, double a, double b, double v0, double v1) {
+    return double_s(plan_double_s({.q0 = a, .q1 = b, .v0 = v0, .v1 = v1, .vmax = p.limits.velocity[i],
+                                   .amax = p.limits.acceleration[i], .jmax = p.limits.jerk[i]}));
+  };
+  reject_nonzero_at_ends(p, Field::kQdd, "double-s");
+  // State to state (nonzero boundary velocities) is the book's algorithm for a single joint and a single move; time
+  // scaling would change the velocities, so joints cannot be synchronised that way.
+  const bool moving_ends = !p.start_velocity().isZero() || !p.goal_velocity().isZero();
+  if (moving_ends && p.waypoints.size() == 2 && p.num_joints() == 1 && !p.has_times()) {
+    return plan(0, p.waypoints[0].q[0], p.waypoints[1].q[0], p.start_velocity()[0], p.goal_velocity()[0]);
+  }
+  if (moving_ends) {
+    throw InvalidInput(
+        "double-s with nonzero start or goal velocity is supported for one joint, one move and no times; for "
+        "several joints or via points use rest-to-rest boundaries (or the optimiser)");
+  }
+  require_rest_at_every_waypoint(p, "double-s");
+  return stop_at_every_waypoint(
+      p.positions(), [&](int i, double a, double b) { return plan(i, a, b, 0.0, 0.0); }, times_if_given(p));
+}
+
+Eigen::VectorXd blend_accelerations(const Problem& p) {
+  if (p.blend_acceleration) return *p.blend_acceleration;
+  for (int i = 0; i < p.num_joints(); ++i) {
+    if (std::isinf(p.limits.acceleration[i])) {
+      std::ostringstream m;
+      m << "profile lfpb needs blend_acceleration or a finite acceleration limit for joint " << i + 1;
+      throw InvalidInput(m.str());
+    }
+  }
+  return p.limits.acceleration;
+}
+
+PiecewisePolynomial generate_lfpb(const Problem& p) {
+  if (!p.has_times()) throw InvalidInput("profile lfpb needs a time t on every waypoint (the travel durations)");
+  require_rest_at_every_waypoint(p, "lfpb");
+  const std::vector<double> t = p.times();
+  const Eigen::MatrixXd q = p.positions();
+  const Eigen::VectorXd ab = blend_accelerations(p);
+  std::vector<PiecewisePolynomial> joints;
+  for (int i = 0; i < p.num_joints(); ++i) {
+    try {
+      if (q.rows() == 2) {
+        joints.push_back(lfpb(q(0, i), q(1, i), t[1] - t[0], ab[i]).shifted_to(t[0]));
+      } else {
+        const Eigen::VectorXd column = q.col(i);
+        joints.push_back(lfpb_via_points(t, std::vector<double>(column.begin(), column.end()), ab[i]));
+      }
+    } catch (const InvalidInput& e) {
+      std::ostringstream m;
+      m << "joint " << i + 1 << ": " << e.what();
+      throw InvalidInput(m.str());
+    }
+  }
+  return PiecewisePolynomial::stack(joints);
+}
+
+// Splines: at the given times, or at allocated times and then scaled to the tightest limit when the ends are at rest
+// (scaling would change nonzero boundary velocities and accelerations, so those keep the allocated times).
+PiecewisePolynomial timed_spline(const Problem& p,
+                                 const std::function<PiecewisePolynomial(const std::vector<double>&)>& spline) {
+  if (p.has_times()) return spline(p.times());
+  const PiecewisePolynomial allocated = spline(allocate_times(p.positions(), p.limits));
+  const bool at_rest = p.start_velocity().isZero() && p.goal_velocity().isZero() &&
+                       p.start_acceleration().isZero() && p.goal_acceleration().isZero();
+  return at_rest ? fit_to_limits(allocated, p.limits) : allocated;
+}
+
+PiecewisePolynomial generate_cubic(const Problem& p, SplineEnds ends, const std::string& name) {
+  reject_given_at_via_points(p, Field::kQd, name);
+  reject_given_at_via_points(p, Field::kQdd, name);
+  reject_nonzero_at_ends(p, Field::kQdd, name);
+  if (ends != SplineEnds::kClamped) {
+    for (std::size_t k : {std::size_t{0}, p.waypoints.size() - 1}) {
+      if (p.waypoints[k].qd) {
+        std::ostringstream m;
+        m << "waypoints[" << k << "].qd is given, but profile " << name << " chooses the end velocities itself";
+        throw InvalidInput(m.str());
+      }
+    }
+  }
+  return timed_spline(p, [&](const std::vector<double>& t) {
+    return cubic_spline_continuous_acceleration(t, p.positions(), ends, p.start_velocity(), p.goal_velocity());
+  });
+}
+
+PiecewisePolynomial generate_cubic_heuristic(const Problem& p) {
+  reject_given_at_via_points(p, Field::kQd, "cubic-heuristic");
+  reject_given_at_via_points(p, Field::kQdd, "cubic-heuristic");
+  reject_nonzero_at_ends(p, Field::kQdd, "cubic-heuristic");
+  return timed_spline(p, [&](const std::vector<double>& t) {
+    return cubic_spline_heuristic(t, p.positions(), p.start_velocity(), p.goal_velocity());
+  });
+}
+
+PiecewisePolynomial generate_cubic_given_velocities(const Problem& p) {
+  reject_given_at_via_points(p, Field::kQdd, "cubic-via-velocities");
+  reject_nonzero_at_ends(p, Field::kQdd, "cubic-via-velocities");
+  Eigen::MatrixXd v(static_cast<int>(p.waypoints.size()), p.num_joints());
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
+    const Waypoint& w = p.waypoints[k];
+    const bool end = (k == 0 || k + 1 == p.waypoints.size());
+    if (!w.qd && !end) {
+      std::ostringstream m;
+      m << "waypoints[" << k << "].qd is missing: profile cubic-via-velocities needs a velocity at every via point";
+      throw InvalidInput(m.str());
+    }
+    v.row(static_cast<int>(k)) = w.qd ? Eigen::RowVectorXd(w.qd->transpose()) : Eigen::RowVectorXd::Zero(p.num_joints());
+  }
+  return timed_spline(p, [&](const std::vector<double>& t) {
+    return cubic_spline_given_velocities(t, p.positions(), v);
+  });
+}
+
+PiecewisePolynomial generate_quintic(const Problem& p) {
+  reject_given_at_via_points(p, Field::kQd, "quintic");
+  reject_given_at_via_points(p, Field::kQdd, "quintic");
+  return timed_spline(p, [&](const std::vector<double>& t) {
+    return quintic_spline(t, p.positions(), SplineEnds::kClamped, p.start_velocity(), p.start_acceleration(),
+                          p.goal_velocity(), p.goal_acceleration());
+  });
+}
+
+}  // namespace
+
+const std::vector<ProfileInfo>& joint_profiles() {
+  static const std::vector<ProfileInfo> profiles = {
+      {"bang-bang", "minimum time under the acceleration limit only, stopping at every waypoint", generate_bang_bang},
+      {"trapezoid", "minimum-time LFPB (trapezoidal velocity) under velocity and acceleration limits, stopping at "
+                    "every waypoint", generate_trapezoid},
+      {"lfpb", "linear with parabolic blends over the waypoint times, through via points (5.1.1)-(5.1.7); blend "
+               "acceleration from blend_acceleration or the acceleration limit", generate_lfpb, false},
+      {"double-s", "jerk-limited double-S (Biagiotti & Melchiorri 3.4), time-optimal rest to rest, stopping at "
+                   "every waypoint", generate_double_s},
+      {"cubic", "cubic spline with continuous acceleration (approach 3), clamped end velocities",
+       [](const Problem& p) { return generate_cubic(p, SplineEnds::kClamped, "cubic"); }},
+      {"cubic-natural", "cubic spline with continuous acceleration, zero acceleration at both ends",
+       [](const Problem& p) { return generate_cubic(p, SplineEnds::kNatural, "cubic-natural"); }, true, false},
+      {"cubic-periodic", "cubic spline with continuous acceleration, periodic (goal = start)",
+       [](const Problem& p) { return generate_cubic(p, SplineEnds::kPeriodic, "cubic-periodic"); }, true, false},
+      {"cubic-heuristic", "multipoint cubic with heuristic via velocities (approach 2)", generate_cubic_heuristic},
+      {"cubic-via-velocities", "multipoint cubic with the via velocities qd given (approach 1)",
+       generate_cubic_given_velocities},
+      {"quintic", "quintic (spline continuous to the 4th derivative through via points), clamped velocity and "
+                  "acceleration", generate_quintic},
+  };
+  return profiles;
+}
+
+const ProfileInfo& find_profile(const std::string& name) {
+  for (const ProfileInfo& p : joint_profiles()) {
+    if (p.name == name) return p;
+  }
+  std::ostringstream m;
+  m << "unknown profile '" << name << "'; known profiles:";
+  for (const ProfileInfo& p : joint_profiles()) m << " " << p.name;
+  throw InvalidInput(m.str());
+}
+
+namespace {
+
+[[noreturn]] void generator_bug(const std::string& profile, const std::string& what) {
+  throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
+}
+
+bool close_to(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return ((a - b).array().abs() <= 1e-9 * (1.0 + a.array().abs().max(b.array().abs()))).all();
+}
+
+void verify(const Problem& p, const ProfileInfo& info, const PiecewisePolynomial& traj) {
+  const auto at_end = [&](double t, int order) {
+    return traj.derivative_on_segment(t == traj.start_time() ? 0 : traj.num_segments() - 1, t, order);
+  };
+  if (!close_to(at_end(traj.start_time(), 0), p.waypoints.front().q)) generator_bug(info.name, "misses the start");
+  if (!close_to(at_end(traj.end_time(), 0), p.waypoints.back().q)) generator_bug(info.name, "misses the goal");
+  if (info.keeps_end_velocities && (!close_to(at_end(traj.start_time(), 1), p.start_velocity()) ||
+                                    !close_to(at_end(traj.end_time(), 1), p.goal_velocity()))) {
+    generator_bug(info.name, "misses a boundary velocity");
+  }
+  if (p.has_times() && !close_to(Eigen::Vector2d(traj.start_time(), traj.end_time()),
+                                 Eigen::Vector2d(p.times().front(), p.times().back()))) {
+    generator_bug(info.name, "does not keep the waypoint times");
+  }
+  if (!info.passes_via_points) return;
+  for (std::size_t k = 1; k + 1 < p.waypoints.size(); ++k) {
+    bool found = false;
+    for (int b = 0; b <= traj.num_segments() && !found; ++b) {
+      const double t = traj.breaks()[b];
+      found = close_to(traj.value(t), p.waypoints[k].q) && (!p.has_times() || close_to(Eigen::VectorXd::Constant(1, t), Eigen::VectorXd::Constant(1, p.times()[k])));
+    }
+    if (!found) generator_bug(info.name, "misses via point " + std::to_string(k));
+  }
+}
+
+}  // namespace
+
+PiecewisePolynomial generate(const Problem& problem) {
+  problem.validate();
+  const ProfileInfo& info = find_profile(problem.profile);
+  PiecewisePolynomial trajectory = info.generate(problem);
+  verify(problem, info, trajectory);
+  return trajectory;
+}
+
+}  // namespace trajan

@@ -1,0 +1,33 @@
+include(Catch)
+
+add_library(trajan_test_main OBJECT test_main.cc)
+target_link_libraries(trajan_test_main PUBLIC Catch2::Catch2)
+
+# One executable for the whole suite keeps the build short on two cores; CTest sees every test case by name.
+add_executable(trajan_tests
+  core/polynomial_test.cc
+  core/piecewise_polynomial_test.cc
+  core/trajectory_summary_test.cc
+  profiles/bang_bang_test.cc
+  profiles/trapezoid_test.cc
+  profiles/lfpb_test.cc
+  profiles/lfpb_via_points_test.cc
+  profiles/double_s_test.cc
+  profiles/cubic_test.cc
+  profiles/quintic_test.cc
+  profiles/cubic_spline_test.cc
+  profiles/quintic_spline_test.cc
+  profiles/synchronise_test.cc
+  profiles/profile_registry_test.cc
+  lie/so3_test.cc
+  lie/so3_trajectory_test.cc
+  lie/se3_trajectory_test.cc
+  io/problem_yaml_test.cc
+  io/trajectory_csv_test.cc)
+target_include_directories(trajan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trajan_tests PRIVATE trajan_test_main trajan_io Catch2::Catch2)
+target_compile_definitions(trajan_tests PRIVATE TRAJAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(trajan_tests)
+
+# The CLI is tested end to end: exit codes, messages and the files it writes (or does not write).
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR})

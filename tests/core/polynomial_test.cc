@@ -1,0 +1,67 @@
+#include "trajan/core/polynomial.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+namespace poly = trajan::polynomial;
+
+TEST_CASE("polynomial evaluates values and derivatives", "[polynomial]") {
+  const std::vector<double> c = {1.0, -2.0, 3.0, 4.0};  // 1 - 2x + 3x^2 + 4x^3
+  CHECK_THAT(poly::evaluate(c, 2.0), WithinRel(1.0 - 4.0 + 12.0 + 32.0, 1e-15));
+  CHECK_THAT(poly::evaluate(c, 2.0, 1), WithinRel(-2.0 + 12.0 + 48.0, 1e-15));
+  CHECK_THAT(poly::evaluate(c, 2.0, 2), WithinRel(6.0 + 48.0, 1e-15));
+  CHECK_THAT(poly::evaluate(c, 2.0, 3), WithinRel(24.0, 1e-15));
+  CHECK(poly::evaluate(c, 2.0, 4) == 0.0);
+  CHECK(poly::derivative(c, 2) == std::vector<double>{6.0, 24.0});
+}
+
+TEST_CASE("Taylor shift re-expands about a new origin", "[polynomial]") {
+  const std::vector<double> c = {0.5, 1.5, -2.0, 0.25, 3.0};
+  const std::vector<double> s = poly::shifted(c, 0.7);
+  for (double y : {-1.0, 0.0, 0.3, 2.0}) {
+    CHECK_THAT(poly::evaluate(s, y), WithinRel(poly::evaluate(c, y + 0.7), 1e-13));
+  }
+}
+
+TEST_CASE("real roots of products of known linear factors", "[polynomial]") {
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> root(-1.0, 2.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int degree = 1 + trial % 5;
+    std::vector<double> roots, c = {1.0};
+    for (int k = 0; k < degree; ++k) {
+      const double r = root(rng);
+      roots.push_back(r);
+      std::vector<double> next(c.size() + 1, 0.0);  // c * (x - r)
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        next[i + 1] += c[i];
+        next[i] -= r * c[i];
+      }
+      c = next;
+    }
+    std::sort(roots.begin(), roots.end());
+    const std::vector<double> found = poly::real_roots(c, -1.0, 2.0);
+    INFO("trial " << trial << ", degree " << degree);
+    // Roots closer than ~1e-5 are ill-conditioned; count only well separated sets.
+    bool separated = true;
+    for (std::size_t k = 1; k < roots.size(); ++k) separated = separated && roots[k] - roots[k - 1] > 1e-3;
+    if (!separated) continue;
+    REQUIRE(found.size() == roots.size());
+    for (std::size_t k = 0; k < roots.size(); ++k) CHECK_THAT(found[k], WithinAbs(roots[k], 1e-9));
+  }
+}
+
+TEST_CASE("real roots respect the interval and degenerate cases", "[polynomial]") {
+  CHECK(poly::real_roots(std::vector<double>{1.0, 0.0, 1.0}, -10, 10).empty());  // x^2 + 1
+  CHECK(poly::real_roots(std::vector<double>{0.0, 0.0}, 0, 1).empty());          // zero polynomial
+  CHECK(poly::real_roots(std::vector<double>{5.0}, 0, 1).empty());
+  const auto r = poly::real_roots(std::vector<double>{-1.0, 0.0, 1.0, 0.0}, 0.0, 1.0);  // x^2 - 1, trailing zero
+  REQUIRE(r.size() == 1);
+  CHECK(r[0] == 1.0);
+  const auto double_root = poly::real_roots(std::vector<double>{0.0, 0.0, 1.0}, -1.0, 1.0);  // x^2
+  REQUIRE(double_root.size() == 1);
+  CHECK(double_root[0] == 0.0);
+}

@@ -1,0 +1,2 @@
+#include "trajan/io/problem_yaml.h"
+#include <catch2/catch.hpp>
