@@ -48,8 +48,10 @@ void list_profiles() {
             << "pose problems (poses:): position quintic spline, orientation SO(3) cubic\n";
 }
 
-std::string percent(double ratio) {
+// The peak as a percentage of its limit; "-" where there is no limit.
+std::string percent(double ratio, double limit = 1.0) {
   std::ostringstream s;
+  if (std::isinf(limit)) return "-";
   if (std::isinf(ratio)) return "inf";
   s << std::fixed << std::setprecision(1) << 100.0 * ratio << "%";
   return s.str();
@@ -75,9 +77,9 @@ void print_joint_summary(const Problem& p, const TrajectorySummary& s, std::size
             << "\n";
   for (int i = 0; i < p.num_joints(); ++i) {
     std::cout << std::left << std::setw(7) << i + 1 << std::right << std::setw(12)
-              << quantity(scale * s.peak_velocity[i]) << std::setw(9) << percent(s.ratio_velocity[i]) << std::setw(12)
-              << quantity(scale * s.peak_acceleration[i]) << std::setw(9) << percent(s.ratio_acceleration[i])
-              << std::setw(12) << quantity(scale * s.peak_jerk[i]) << std::setw(9) << percent(s.ratio_jerk[i])
+              << quantity(scale * s.peak_velocity[i]) << std::setw(9) << percent(s.ratio_velocity[i], p.limits.velocity[i]) << std::setw(12)
+              << quantity(scale * s.peak_acceleration[i]) << std::setw(9) << percent(s.ratio_acceleration[i], p.limits.acceleration[i])
+              << std::setw(12) << quantity(scale * s.peak_jerk[i]) << std::setw(9) << percent(s.ratio_jerk[i], p.limits.jerk[i])
               << "\n";
   }
   if (s.max_violation > 1e-9) {
@@ -102,12 +104,8 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   const TrajectorySummary summary =
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
-  std::vector<double> jerk_integral = trajectory.integral_of_squared(3);
-  for (int i = 0; i < joints; ++i) {
-    if (std::isinf(summary.peak_jerk[i])) jerk_integral[i] = INFINITY;
-  }
   if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
-  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{problem.profile, summary, jerk_integral}}));
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{problem.profile, summary}}));
   outputs.commit();
   print_joint_summary(problem, summary, static_cast<std::size_t>(samples.t.size()));
   return kSuccess;
@@ -131,8 +129,7 @@ int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::Atomic
   const TrajectorySummary summary = summarise(trajectory.position, JointLimits::unlimited(3), zero, zero);
   if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
   if (!o.summary.empty()) {
-    outputs.add(o.summary,
-                io::summary_csv({{problem.profile, summary, trajectory.position.integral_of_squared(3)}}));
+    outputs.add(o.summary, io::summary_csv({{problem.profile, summary}}));
   }
   outputs.commit();
   double omega = 0.0, alpha = 0.0;

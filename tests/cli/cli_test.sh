@@ -1,2 +1,109 @@
 #!/usr/bin/env bash
-exit 0
+# End-to-end tests of the trajan CLI: exit codes (0 ok, 2 bad input, 1 other), messages naming file, field, index
+# and value, and outputs written whole or not at all. Usage: cli_test.sh TRAJAN SOURCE_DIR
+set -uo pipefail
+trajan=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+# expect CODE "MESSAGE FRAGMENT" -- ARGS...: runs trajan, checks the exit code and that stderr contains the fragment.
+expect() {
+  local code=$1 fragment=$2
+  shift 3
+  local out err rc
+  out=$("$trajan" "$@" 2>"$work/stderr")
+  rc=$?
+  err=$(cat "$work/stderr")
+  if [[ $rc -ne $code ]] || [[ -n $fragment && $err != *"$fragment"* && $out != *"$fragment"* ]]; then
+    echo "FAIL: trajan $* -> exit $rc (want $code); stderr: $err"
+    failed=$((failed + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+# check NAME CONDITION...: a plain assertion.
+check() {
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else echo "FAIL: $name"; failed=$((failed + 1)); fi
+}
+
+problem() { printf '%s\n' "$2" >"$work/$1"; echo "$work/$1"; }
+
+good=$(problem good.yaml 'name: good
+limits: {velocity: [1, 2], acceleration: [2, 2], jerk: [10, 10]}
+waypoints:
+  - q: [0, 0]
+  - q: [1, -1]')
+
+# Success: both outputs written, whole, and no temporary left behind.
+expect 0 "within every limit" -- generate "$good" --output "$work/t.csv" --summary "$work/s.csv"
+check "trajectory header" grep -qx 't,q1,q2,qd1,qd2,qdd1,qdd2,qddd1,qddd2' <(head -1 "$work/t.csv")
+check "summary header" grep -q '^profile,duration,peak_v1,peak_a1,peak_j1,ratio_v1,ratio_a1,ratio_j1,' "$work/s.csv"
+check "summary row" grep -q '^double-s,' "$work/s.csv"
+check "no temporaries" test -z "$(ls -A "$work" | grep '^\.')"
+check "last sample is the goal" awk -F, 'END { exit !(($2 - 1)^2 < 1e-24 && ($3 + 1)^2 < 1e-24) }' "$work/t.csv"
+
+# Degrees in, radians out (DESIGN.md: CSV in SI).
+deg=$(problem deg.yaml 'units: deg
+limits: {velocity: 90, acceleration: 180, jerk: 1800}
+waypoints: [{q: [0]}, {q: [180]}]')
+expect 0 "" -- generate "$deg" --output "$work/deg.csv"
+check "degrees written as radians" awk -F, 'END { exit !($2 > 3.14159265 && $2 < 3.14159266) }' "$work/deg.csv"
+
+expect 0 "double-s" -- generate --list-profiles
+expect 0 "--rate" -- generate --help
+expect 0 "" -- --version
+expect 0 "" -- generate "$source_dir/problems/default.yaml"
+expect 0 "" -- generate "$source_dir/problems/notes_lfpb_via_points.yaml"
+expect 0 "" -- generate "$source_dir/problems/so3_cubic_notes.yaml" --output "$work/pose.csv"
+check "pose CSV header" grep -qx 't,x,y,z,qw,qx,qy,qz,wx,wy,wz,ax,ay,az' <(head -1 "$work/pose.csv")
+
+# Overrides from the command line.
+expect 0 "" -- generate "$good" --velocity-limit 0.5 --summary "$work/o.csv"
+check "velocity override applied" awk -F, 'NR == 2 { exit !($3 <= 0.5 + 1e-12 && $3 > 0.49) }' "$work/o.csv"
+expect 2 "--jerk-limit has 3 values; give one, or one per joint (2)" -- generate "$good" --jerk-limit 1,2,3
+expect 2 "jerk limit -1 of joint 1 must be positive" -- generate "$good" --jerk-limit -1
+
+# Bad input: exit 2, a message naming file, field, index and value, and nothing written.
+bad() {  # bad NAME "YAML" "FRAGMENT"
+  local file
+  file=$(problem "$1" "$2")
+  rm -f "$work/never.csv"
+  expect 2 "$3" -- generate "$file" --output "$work/never.csv" --summary "$work/never.csv"
+  check "$1 wrote nothing" test ! -e "$work/never.csv"
+}
+bad malformed.yaml 'waypoints: [q: [0]' 'malformed.yaml:'
+bad negative.yaml 'limits: {velocity: [1, -2]}
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]' 'limits.velocity[1] (joint 2): -2: must be positive'
+bad nan.yaml 'waypoints: [{q: [0, .nan]}, {q: [1, 1]}]' 'waypoints[0].q[1] (joint 2): .nan must be finite'
+bad length.yaml 'waypoints: [{q: [0, 0]}, {q: [1, 1, 1]}]' 'waypoints[1].q: has 3 entries; expected 2'
+bad unknown.yaml 'limts: {}
+waypoints: [{q: [0]}, {q: [1]}]' 'limts: unknown field'
+bad profile.yaml 'profile: zigzag
+limits: {velocity: 1, acceleration: 1, jerk: 1}
+waypoints: [{q: [0]}, {q: [1]}]' "unknown profile 'zigzag'"
+bad times.yaml 'profile: cubic
+waypoints: [{q: [0], t: 0}, {q: [1], t: 2}, {q: [2], t: 1}]' 'waypoints[2].t = 1 must be later than waypoints[1].t = 2'
+bad lfpb.yaml 'profile: lfpb
+limits: {acceleration: 0.1}
+waypoints: [{q: [0], t: 0}, {q: [10], t: 1}]' 'below 4|h|/td^2'
+bad rate.yaml 'sample_rate: 1e30
+waypoints: [{q: [0]}, {q: [1]}]' 'sample_rate: 1e+30 Hz must lie in (0, 1e6]'
+bad one.yaml 'waypoints: [{q: [0]}]' 'waypoints: must be a list of at least two waypoints'
+bad doubles.yaml 'limits: {velocity: 1, acceleration: 1, jerk: 1}
+waypoints: [{q: [0], qd: [5]}, {q: [1]}]' 'initial velocity 5 exceeds the velocity limit 1'
+expect 2 "cannot open the problem file" -- generate "$work/missing.yaml"
+expect 2 "" -- generate "$good" --no-such-flag
+expect 2 "" -- generate "$good" --rate 0
+
+# An output that cannot be written: exit 1, and the other output is not left behind either.
+expect 1 "cannot create a temporary file" -- generate "$good" --summary "$work/s2.csv" --output "$work/no/such/dir/t.csv"
+check "no partial outputs" test ! -e "$work/s2.csv"
+
+echo "cli: $passed passed, $failed failed"
+[[ $failed -eq 0 ]]

@@ -29,6 +29,8 @@ TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLi
   s.peak_acceleration = to_vector(trajectory.peak_abs(2));
   s.peak_jerk = to_vector(trajectory.peak_abs(3));
 
+  const std::vector<double> squared_jerk = trajectory.integral_of_squared(3);
+  s.jerk_integral = Eigen::Map<const Eigen::VectorXd>(squared_jerk.data(), trajectory.num_joints());
   const std::vector<double> interior_steps = trajectory.max_jump(2);
   const Eigen::VectorXd first = trajectory.derivative_on_segment(0, trajectory.start_time(), 2);
   const Eigen::VectorXd last = trajectory.derivative_on_segment(trajectory.num_segments() - 1,
@@ -38,6 +40,7 @@ TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLi
                                   std::abs(last[i] - goal_acceleration[i])});
     if (step > kContinuityTolerance * std::max(1.0, s.peak_acceleration[i])) {
       s.peak_jerk[i] = std::numeric_limits<double>::infinity();
+      s.jerk_integral[i] = std::numeric_limits<double>::infinity();
     }
   }
 

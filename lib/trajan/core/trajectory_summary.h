@@ -19,6 +19,8 @@ struct TrajectorySummary {
   // acceleration), because there the jerk is an impulse (the notes' constraint 4).
   Eigen::VectorXd peak_jerk;
   Eigen::VectorXd ratio_velocity, ratio_acceleration, ratio_jerk;  // peak / limit (0 for an infinite limit)
+  // Per joint, the integral of qddd^2 over the trajectory (+infinity where the acceleration steps).
+  Eigen::VectorXd jerk_integral;
   // max over joints and quantities of (peak / limit - 1), or 0 when every limit holds: 0.05 = 5 % over a limit.
   double max_violation = 0.0;
 };

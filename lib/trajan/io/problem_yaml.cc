@@ -59,8 +59,9 @@ class Reader {
     return node.Scalar();
   }
 
-  // A list of finite numbers of the given length (any length when `size` < 0).
-  Eigen::VectorXd vector(const YAML::Node& node, const std::string& field, int size) const {
+  // A list of finite numbers of the given length (any length when `size` < 0); entries of per-joint lists are named
+  // with their joint in messages.
+  Eigen::VectorXd vector(const YAML::Node& node, const std::string& field, int size, bool per_joint = true) const {
     if (!node.IsSequence()) fail(node, field, "must be a list of numbers");
     if (size >= 0 && static_cast<int>(node.size()) != size) {
       std::ostringstream m;
@@ -71,7 +72,7 @@ class Reader {
     for (std::size_t i = 0; i < node.size(); ++i) {
       std::ostringstream name;
       name << field << "[" << i << "]";
-      if (size >= 0) name << " (joint " << i + 1 << ")";
+      if (per_joint) name << " (joint " << i + 1 << ")";
       v[static_cast<int>(i)] = finite(node[i], name.str());
     }
     return v;
@@ -191,10 +192,10 @@ PoseProblem parse_pose_problem(const Reader& r, const YAML::Node& root) {
       m << p.times[k] << " must be later than the previous pose's " << p.times[k - 1];
       r.fail(pose["t"], field + ".t", m.str());
     }
-    const Eigen::VectorXd xyz = r.vector(pose["position"], field + ".position", -1);
+    const Eigen::VectorXd xyz = r.vector(pose["position"], field + ".position", -1, false);
     if (xyz.size() != 3) r.fail(pose["position"], field + ".position", "must have 3 entries (x, y, z)");
     p.positions.emplace_back(xyz);
-    const Eigen::VectorXd wxyz = r.vector(pose["quaternion"], field + ".quaternion", -1);
+    const Eigen::VectorXd wxyz = r.vector(pose["quaternion"], field + ".quaternion", -1, false);
     if (wxyz.size() != 4 || std::abs(wxyz.norm() - 1.0) > 1e-6) {
       std::ostringstream m;
       m << "must be a unit quaternion [w, x, y, z]; its norm is " << wxyz.norm();

@@ -25,7 +25,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
       }
     }
     out += "," + format_number(s.max_violation);
-    for (int i = 0; i < joints; ++i) out += "," + format_number(row.jerk_integral[i]);
+    for (int i = 0; i < joints; ++i) out += "," + format_number(s.jerk_integral[i]);
     out += '\n';
   }
   return out;

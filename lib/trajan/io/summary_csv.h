@@ -14,7 +14,6 @@ namespace trajan::io {
 struct SummaryRow {
   std::string profile;
   TrajectorySummary summary;
-  std::vector<double> jerk_integral;  // per joint, integral of qddd^2 dt (+inf with an acceleration step)
 };
 
 std::string summary_csv(const std::vector<SummaryRow>& rows);
