@@ -25,11 +25,11 @@ TEST_CASE("the notes' cubic on SO(3): a and b of the worked example", "[so3-traj
   CHECK((traj.body_velocity(1.0) - Eigen::Vector3d(0.2, 0.2, 0.5)).norm() < 1e-14);
 }
 
-TEST_CASE("SO(3) cubic through several orientations on 200 random cases", "[so3-trajectory][random]") {
+TEST_CASE("SO(3) cubic through several orientations on 1,000 random cases", "[so3-trajectory][random]") {
   std::mt19937 rng(1301);
   std::normal_distribution<double> n(0.0, 1.0);
   std::uniform_real_distribution<double> d(0.3, 2.0);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 1000; ++trial) {
     const int knots = 2 + trial % 5;
     std::vector<double> t{0.0};
     std::vector<Eigen::Matrix3d> R;

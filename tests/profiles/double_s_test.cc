@@ -80,6 +80,18 @@ TEST_CASE("double-S reproduces the book's examples", "[double-s]") {
   }
 }
 
+TEST_CASE("double-S: the acceleration-only branch (Td < 0) mirrors Ex 3.12", "[double-s]") {
+  // Ex 3.12 run backwards in time: from rest to v1 = 7.5 over 10, so only an acceleration phase fits (B&M (3.27)).
+  const DoubleSInput in{.q0 = 0, .q1 = 10, .v0 = 0, .v1 = 7.5, .vmax = 10, .amax = 10, .jmax = 30};
+  const DoubleSProfile p = plan_double_s(in);
+  CHECK(p.Td == 0.0);
+  CHECK(p.Tj2 == 0.0);
+  CHECK_THAT(p.Ta, WithinAbs(2.6667, 1e-4));
+  CHECK_THAT(p.Tj1, WithinAbs(0.0973, 1e-4));
+  CHECK_THAT(p.alima, WithinAbs(2.9190, 1e-4));
+  check_profile(in, 1e-12);
+}
+
 TEST_CASE("double-S deceleration phase equals the corrected formulas of erratum 3", "[double-s]") {
   const DoubleSProfile p = plan_double_s({.q0 = 0, .q1 = 10, .v0 = 1, .v1 = 0, .vmax = 5, .amax = 10, .jmax = 30});
   const PiecewisePolynomial traj = double_s(p);
@@ -178,4 +190,5 @@ TEST_CASE("double-S with boundary velocities on 1,000 random feasible cases", "[
     check_profile(in, 1e-10);
   }
   CHECK(no_acceleration_phase > 0);
+  CHECK(no_deceleration_phase > 0);
 }

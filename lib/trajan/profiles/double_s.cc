@@ -1,5 +1,6 @@
 #include "trajan/profiles/double_s.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -160,6 +161,40 @@ PiecewisePolynomial double_s(const DoubleSProfile& p) {
     a += j * T;
   }
   return b.build();
+}
+
+}  // namespace trajan
+
+namespace trajan {
+
+SynchronisedDoubleS plan_synchronised_double_s(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                               const JointLimits& limits) {
+  SynchronisedDoubleS plan;
+  plan.joints.resize(static_cast<std::size_t>(q0.size()));
+  for (int i = 0; i < q0.size(); ++i) {
+    if (q0[i] == q1[i]) continue;
+    try {
+      plan.joints[i] = plan_double_s({.q0 = q0[i], .q1 = q1[i], .vmax = limits.velocity[i],
+                                      .amax = limits.acceleration[i], .jmax = limits.jerk[i]});
+    } catch (const InvalidInput& e) {
+      std::ostringstream m;
+      m << "joint " << i + 1 << ": " << e.what();
+      throw InvalidInput(m.str());
+    }
+    plan.duration = std::max(plan.duration, plan.joints[i]->duration());
+  }
+  if (plan.duration == 0.0) throw InvalidInput("a synchronised move needs at least one joint that moves");
+  return plan;
+}
+
+PiecewisePolynomial synchronised_double_s(const SynchronisedDoubleS& plan, const Eigen::VectorXd& q0) {
+  std::vector<PiecewisePolynomial> joints;
+  for (std::size_t i = 0; i < plan.joints.size(); ++i) {
+    const auto& profile = plan.joints[i];
+    joints.push_back(profile ? double_s(*profile).time_scaled(plan.duration / profile->duration())
+                             : PiecewisePolynomial::constant(q0.segment(static_cast<int>(i), 1), 0.0, plan.duration));
+  }
+  return PiecewisePolynomial::stack(joints);
 }
 
 }  // namespace trajan

@@ -1,5 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "trajan/core/joint_limits.h"
 #include "trajan/core/piecewise_polynomial.h"
 
 namespace trajan {
@@ -35,5 +40,17 @@ DoubleSProfile plan_double_s(const DoubleSInput& input);
 
 // The profile as a cubic piecewise polynomial starting at t = 0 (phases of zero length are omitted).
 PiecewisePolynomial double_s(const DoubleSProfile& profile);
+
+// A time-synchronised rest-to-rest move of several joints, as a plan: each joint's own time-optimal profile, and the
+// common duration (the slowest joint's). Joint i runs its profile time-scaled by duration / joints[i].duration()
+// (synchronise.h explains why that keeps every limit); joints that do not move have no profile (std::nullopt).
+struct SynchronisedDoubleS {
+  std::vector<std::optional<DoubleSProfile>> joints;
+  double duration = 0.0;  // [s]
+};
+SynchronisedDoubleS plan_synchronised_double_s(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                               const JointLimits& limits);
+// The plan as one piecewise polynomial starting at t = 0.
+PiecewisePolynomial synchronised_double_s(const SynchronisedDoubleS& plan, const Eigen::VectorXd& q0);
 
 }  // namespace trajan
