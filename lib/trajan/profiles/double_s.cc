@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "trajan/core/error.h"
 #include "trajan/core/joint_limits.h"
@@ -37,6 +39,16 @@ void check_input(const DoubleSInput& in) {
       throw InvalidInput(m.str());
     }
   }
+}
+
+// Jerk time and whole duration of a phase changing the velocity by dv >= 0 from and to zero acceleration, as fast
+// as amax and jmax allow (3.19): a triangle in acceleration unless amax is reached.
+std::pair<double, double> velocity_change(double dv, double amax, double jmax) {
+  if (dv * jmax < amax * amax) {
+    const double tj = std::sqrt(dv / jmax);
+    return {tj, 2.0 * tj};
+  }
+  return {amax / jmax, amax / jmax + dv / amax};
 }
 
 // Rest to rest with vmax out of reach: the closed forms of B&M §3.4.1 with v0 = v1 = 0, time-optimal.
@@ -106,20 +118,8 @@ DoubleSProfile plan_double_s(const DoubleSInput& in) {
 
   // Case 1, vmax reached (3.19)-(3.20): acceleration and deceleration phases from v0 and v1 up to vmax.
   Phases p{};
-  if ((vmax - v0) * jmax < amax * amax) {
-    p.Tj1 = std::sqrt((vmax - v0) / jmax);
-    p.Ta = 2.0 * p.Tj1;
-  } else {
-    p.Tj1 = amax / jmax;
-    p.Ta = p.Tj1 + (vmax - v0) / amax;
-  }
-  if ((vmax - v1) * jmax < amax * amax) {
-    p.Tj2 = std::sqrt((vmax - v1) / jmax);
-    p.Td = 2.0 * p.Tj2;
-  } else {
-    p.Tj2 = amax / jmax;
-    p.Td = p.Tj2 + (vmax - v1) / amax;
-  }
+  std::tie(p.Tj1, p.Ta) = velocity_change(vmax - v0, amax, jmax);
+  std::tie(p.Tj2, p.Td) = velocity_change(vmax - v1, amax, jmax);
   p.Tv = h / vmax - p.Ta / 2.0 * (1.0 + v0 / vmax) - p.Td / 2.0 * (1.0 + v1 / vmax);  // (3.25)
   if (p.Tv <= 0.0) {
     // Case 2, vmax not reached.
