@@ -27,6 +27,8 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 add_subdirectory(lib/trajan)
 add_subdirectory(apps/trajan)

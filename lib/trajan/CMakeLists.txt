@@ -32,9 +32,39 @@ add_library(trajan_lie
   lie/se3_trajectory.cc)
 target_link_libraries(trajan_lie PUBLIC trajan_profiles)
 
+add_library(trajan_robot
+  robot/robot_model.cc
+  robot/kinematics.cc)
+target_link_libraries(trajan_robot PUBLIC trajan_core)
+
+add_library(trajan_dynamics
+  dynamics/inertial_parameters.cc
+  dynamics/inverse_dynamics.cc
+  dynamics/mass_matrix.cc
+  dynamics/regressor.cc
+  dynamics/workspace.cc)
+target_link_libraries(trajan_dynamics PUBLIC trajan_robot)
+
+add_library(trajan_control
+  control/controller.cc
+  control/pd.cc
+  control/computed_torque.cc
+  control/augmented_pd.cc
+  control/workspace_pd.cc
+  control/adaptive_computed_torque.cc)
+target_link_libraries(trajan_control PUBLIC trajan_dynamics)
+
+add_library(trajan_simulate simulate/simulator.cc)
+target_link_libraries(trajan_simulate PUBLIC trajan_control
+  PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+
 add_library(trajan_io
   io/atomic_file.cc
   io/problem_yaml.cc
   io/trajectory_csv.cc
-  io/summary_csv.cc)
-target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie PRIVATE yaml-cpp)
+  io/summary_csv.cc
+  io/robot_yaml.cc
+  io/robot_urdf.cc)
+target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
+target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -1,0 +1,33 @@
+#include "trajan/control/controllers.h"
+#include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/mass_matrix.h"
+
+namespace trajan::control {
+namespace {
+
+class AugmentedPd : public Controller {
+ public:
+  AugmentedPd(Robot model, Eigen::VectorXd kp, Eigen::VectorXd kv)
+      : model_(std::move(model)), kp_(std::move(kp)), kv_(std::move(kv)) {}
+  std::string name() const override { return "augmented-pd"; }
+  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const DesiredState& d,
+                         const Eigen::VectorXd&) const override {
+    // M(q) qdd_d + C(q, qd) qd_d + N(q): the closed loop is M edd + C edot + Kv edot + Kp e = 0 (Proposition 4).
+    const Eigen::VectorXd feedforward = mass_matrix(model_, q) * d.qdd + coriolis_matrix(model_, q, qd) * d.qd +
+                                        gravity_torques(model_, q) + friction_torques(model_, qd);
+    return feedforward + kv_.cwiseProduct(d.qd - qd) + kp_.cwiseProduct(d.q - q);
+  }
+
+ private:
+  Robot model_;
+  Eigen::VectorXd kp_, kv_;
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> make_augmented_pd(const Robot& model, const Eigen::VectorXd& kp,
+                                              const Eigen::VectorXd& kv) {
+  return std::make_unique<AugmentedPd>(model, kp, kv);
+}
+
+}  // namespace trajan::control

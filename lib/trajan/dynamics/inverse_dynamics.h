@@ -1,0 +1,31 @@
+#pragma once
+
+// Rigid-body dynamics of the chain, M(q) qdd + C(q, qd) qd + N(q) (+ friction) = tau (the notes' manipulator
+// equation), by the recursive Newton-Euler algorithm (Luh, Walker & Paul 1980; spatial form of Featherstone 2008,
+// ch. 5) in link coordinates.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "trajan/dynamics/inertial_parameters.h"
+#include "trajan/robot/robot_model.h"
+
+namespace trajan {
+
+// tau = M qdd + C qd + N + viscous qd + coulomb sign(qd) + armature qdd.
+Eigen::VectorXd inverse_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& qdd);
+
+// The rigid-body part only (no friction, no armature), with the given inertial parameters and gravity: the
+// dynamics is linear in the parameters, which the regressor uses.
+Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<InertialParameters>& parameters,
+                                   const Eigen::Vector3d& gravity, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
+
+// Gravity torques N(q).
+Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q);
+
+// Joint friction viscous qd + coulomb sign(qd) (sign(0) = 0).
+Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd);
+
+}  // namespace trajan

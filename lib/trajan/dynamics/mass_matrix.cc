@@ -1,0 +1,85 @@
+#include "trajan/dynamics/mass_matrix.h"
+
+#include <ceres/jet.h>
+
+#include <Eigen/Cholesky>
+
+#include "trajan/dynamics/composite_rigid_body.h"
+#include "trajan/dynamics/inverse_dynamics.h"
+
+namespace trajan {
+
+namespace {
+
+struct ChainParameters {
+  std::vector<InertialParameters> inertial;
+  Eigen::VectorXd armature;
+};
+
+ChainParameters chain_parameters(const Robot& robot) {
+  ChainParameters p{{}, Eigen::VectorXd(robot.num_joints())};
+  for (int i = 0; i < robot.num_joints(); ++i) {
+    p.inertial.push_back(inertial_parameters(robot.links[i]));
+    p.armature[i] = robot.links[i].armature;
+  }
+  return p;
+}
+
+}  // namespace
+
+Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& q) {
+  const ChainParameters p = chain_parameters(robot);
+  return detail::composite_rigid_body<double>(robot, p.inertial, p.armature, q);
+}
+
+Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& pi, const Eigen::VectorXd& q) {
+  ChainParameters p{{}, Eigen::VectorXd(robot.num_joints())};
+  for (int i = 0; i < robot.num_joints(); ++i) {
+    const Eigen::VectorXd x = pi.segment<kParametersPerLink>(kParametersPerLink * i);
+    InertialParameters link;
+    link.mass = x[0];
+    link.first_moment = x.segment<3>(1);
+    link.inertia << x[4], x[5], x[6], x[5], x[7], x[8], x[6], x[8], x[9];
+    p.inertial.push_back(link);
+    p.armature[i] = x[12];
+  }
+  return detail::composite_rigid_body<double>(robot, p.inertial, p.armature, q);
+}
+
+std::vector<Eigen::MatrixXd> mass_matrix_derivatives(const Robot& robot, const Eigen::VectorXd& q) {
+  const int n = robot.num_joints();
+  using Jet = ceres::Jet<double, 1>;
+  std::vector<Eigen::MatrixXd> dM;
+  const ChainParameters p = chain_parameters(robot);
+  for (int k = 0; k < n; ++k) {
+    VecX<Jet> qj(n);
+    for (int i = 0; i < n; ++i) qj[i] = Jet(q[i], Eigen::Matrix<double, 1, 1>(i == k ? 1.0 : 0.0));
+    const auto Mj = detail::composite_rigid_body<Jet>(robot, p.inertial, p.armature, qj);
+    Eigen::MatrixXd d(n, n);
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) d(r, c) = Mj(r, c).v[0];
+    }
+    dM.push_back(std::move(d));
+  }
+  return dM;
+}
+
+Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const int n = robot.num_joints();
+  const std::vector<Eigen::MatrixXd> dM = mass_matrix_derivatives(robot, q);
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) C(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[k];
+    }
+  }
+  return C;
+}
+
+Eigen::VectorXd forward_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& tau) {
+  const Eigen::VectorXd bias = inverse_dynamics(robot, q, qd, Eigen::VectorXd::Zero(robot.num_joints()));
+  return mass_matrix(robot, q).llt().solve(tau - bias);
+}
+
+}  // namespace trajan

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "trajan/robot/robot_model.h"
+
+namespace trajan {
+
+// M(q), symmetric positive definite, including the armature on the diagonal (composite rigid body algorithm).
+Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& q);
+
+// M(q) with the dynamic parameters pi of parameter_vector (13 per link) in place of the robot's own.
+Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& pi, const Eigen::VectorXd& q);
+
+// dM/dq_k for k = 0..n-1, exact (forward-mode differentiation of the same algorithm).
+std::vector<Eigen::MatrixXd> mass_matrix_derivatives(const Robot& robot, const Eigen::VectorXd& q);
+
+// A Coriolis matrix from the Christoffel symbols of M, C_ij = sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k / 2,
+// the choice for which Mdot - 2C is skew-symmetric (the notes' Proposition 3 proof relies on it).
+Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+
+// qdd = M^-1 (tau - C qd - N - friction): the forward dynamics, by Cholesky of M.
+Eigen::VectorXd forward_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& tau);
+
+}  // namespace trajan

@@ -1,0 +1,19 @@
+#pragma once
+
+// Robot files: the robot YAML of DESIGN.md (standard or modified DH) and URDF (through urdfdom), into one model.
+
+#include <string>
+
+#include "trajan/robot/robot_model.h"
+
+namespace trajan::io {
+
+// By extension: .urdf is URDF, anything else robot YAML. Throws InvalidInput naming the file, the joint and the
+// rule broken (negative mass, inertia not positive semidefinite, unknown joint type, malformed XML, a chain that
+// branches, ...).
+Robot load_robot(const std::string& path);
+
+Robot parse_robot_yaml(const std::string& text, const std::string& source);
+Robot parse_robot_urdf(const std::string& xml, const std::string& source);
+
+}  // namespace trajan::io

@@ -1,0 +1,268 @@
+#include "trajan/simulate/simulator.h"
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/dynamics/mass_matrix.h"
+
+namespace trajan {
+namespace {
+
+// What the right-hand side needs; CVODES passes it back as user data.
+struct Context {
+  const Robot* plant;
+  const Controller* controller;
+  const PiecewisePolynomial* desired;
+  bool saturate;
+  std::optional<Eigen::VectorXd> held_torque;  // zero-order hold: the torque of the current control period
+  std::string error;                           // an exception caught inside the right-hand side
+};
+
+struct Evaluation {
+  Eigen::VectorXd tau, qdd, state_rate;
+};
+
+Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
+  const int n = c.plant->num_joints();
+  const Eigen::VectorXd q = y.head(n), qd = y.segment(n, n), s = y.tail(y.size() - 2 * n);
+  const DesiredState d = desired_state(*c.desired, t);
+  Evaluation e;
+  e.tau = c.held_torque ? *c.held_torque : c.controller->torque(q, qd, d, s);
+  if (c.saturate && !c.held_torque) {
+    for (int i = 0; i < n; ++i) {
+      const double limit = c.plant->links[i].torque_limit;
+      e.tau[i] = std::clamp(e.tau[i], -limit, limit);
+    }
+  }
+  e.qdd = forward_dynamics(*c.plant, q, qd, e.tau);
+  e.state_rate = c.controller->state_derivative(q, qd, e.qdd, d, s);
+  return e;
+}
+
+int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  Context& c = *static_cast<Context*>(user_data);
+  const int n = c.plant->num_joints();
+  const long size = N_VGetLength_Serial(y);
+  const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer_Serial(y), size);
+  Eigen::Map<Eigen::VectorXd> rate(N_VGetArrayPointer_Serial(ydot), size);
+  try {
+    const Evaluation e = evaluate(c, t, state);
+    rate.head(n) = state.segment(n, n);
+    rate.segment(n, n) = e.qdd;
+    if (size > 2 * n) rate.tail(size - 2 * n) = e.state_rate;
+  } catch (const std::exception& ex) {
+    c.error = ex.what();
+    return -1;  // unrecoverable: CVODES stops with CV_RHSFUNC_FAIL
+  }
+  return rate.allFinite() ? 0 : 1;  // a non-finite rate is recoverable: CVODES retries with a smaller step
+}
+
+// RAII for the SUNDIALS objects of one run.
+struct Solver {
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver linear = nullptr;
+  SUNNonlinearSolver nonlinear = nullptr;
+  void* cvode = nullptr;
+  ~Solver() {
+    if (cvode) CVodeFree(&cvode);
+    if (nonlinear) SUNNonlinSolFree(nonlinear);
+    if (linear) SUNLinSolFree(linear);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (context) SUNContext_Free(&context);
+  }
+};
+
+}  // namespace
+
+void SimulationOptions::validate(int num_joints) const {
+  auto positive = [](const char* name, double x) {
+    if (!(x > 0.0) || !std::isfinite(x)) {
+      std::ostringstream m;
+      m << "simulate." << name << " = " << x << " must be positive and finite";
+      throw InvalidInput(m.str());
+    }
+  };
+  positive("rtol", relative_tolerance);
+  positive("atol", absolute_tolerance);
+  positive("max_wall_time", max_wall_time);
+  if (!(control_rate >= 0.0) || !std::isfinite(control_rate) || control_rate > 1e6) {
+    throw InvalidInput("simulate.control_rate = " + std::to_string(control_rate) + " Hz must lie in [0, 1e6] (0: continuous)");
+  }
+  if (max_steps < 1) throw InvalidInput("simulate.max_steps must be at least 1");
+  for (const auto* v : {&initial_q, &initial_qd}) {
+    if (*v && ((*v)->size() != num_joints || !(*v)->allFinite())) {
+      throw InvalidInput("simulate initial state must have " + std::to_string(num_joints) + " finite entries");
+    }
+  }
+}
+
+std::string SimulationSummary::brief_report() const {
+  std::ostringstream m;
+  m << "simulation " << to_string(termination) << " at t = " << final_time << " s: " << steps << " steps, "
+    << rhs_evaluations << " right-hand sides, " << wall_time << " s wall";
+  if (!message.empty()) m << "; " << message;
+  return m.str();
+}
+
+DesiredState desired_state(const PiecewisePolynomial& desired, double t) {
+  if (t >= desired.end_time()) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(desired.num_joints());
+    return {desired.derivative_on_segment(desired.num_segments() - 1, desired.end_time(), 0), zero, zero};
+  }
+  const double s = std::max(t, desired.start_time());
+  return {desired.derivative(s, 0), desired.derivative(s, 1), desired.derivative(s, 2)};
+}
+
+SimulationResult simulate(const Robot& plant, const Controller& controller, const PiecewisePolynomial& desired,
+                          const std::vector<double>& log_times, const SimulationOptions& options) {
+  const int n = plant.num_joints();
+  if (desired.num_joints() != n) {
+    throw InvalidInput("the trajectory has " + std::to_string(desired.num_joints()) + " joints; the robot has " +
+                       std::to_string(n));
+  }
+  if (log_times.empty() || !std::is_sorted(log_times.begin(), log_times.end())) {
+    throw InvalidInput("simulation output times must be given in increasing order");
+  }
+  options.validate(n);
+  const auto started = std::chrono::steady_clock::now();
+  const double t0 = log_times.front();
+  const DesiredState start = desired_state(desired, t0);
+  const Eigen::VectorXd s0 = controller.initial_states();
+  Eigen::VectorXd y0(2 * n + s0.size());
+  y0 << options.initial_q.value_or(start.q), options.initial_qd.value_or(start.qd), s0;
+
+  Context context{&plant, &controller, &desired, options.saturate_torque, std::nullopt, {}};
+  SimulationResult result;
+  SimulationSummary& summary = result.summary;
+  Solver solver;
+  const auto fail = [&](const char* what, int flag) {
+    summary.termination = Termination::kFailure;
+    std::ostringstream m;
+    m << what << " returned " << CVodeGetReturnFlagName(flag);
+    if (!context.error.empty()) m << " (" << context.error << ")";
+    summary.message = m.str();
+  };
+  SUNContext_Create(nullptr, &solver.context);
+  solver.y = N_VNew_Serial(y0.size(), solver.context);
+  std::copy(y0.data(), y0.data() + y0.size(), N_VGetArrayPointer_Serial(solver.y));
+  const bool bdf = options.method == SimulationOptions::Method::kBdf;
+  solver.cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, solver.context);
+  int flag = CVodeInit(solver.cvode, right_hand_side, t0, solver.y);
+  if (flag == CV_SUCCESS) flag = CVodeSetUserData(solver.cvode, &context);
+  if (flag == CV_SUCCESS) flag = CVodeSStolerances(solver.cvode, options.relative_tolerance, options.absolute_tolerance);
+  if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(solver.cvode, options.max_steps);
+  if (flag == CV_SUCCESS && bdf) {
+    solver.A = SUNDenseMatrix(y0.size(), y0.size(), solver.context);
+    solver.linear = SUNLinSol_Dense(solver.y, solver.A, solver.context);
+    flag = CVodeSetLinearSolver(solver.cvode, solver.linear, solver.A);
+  } else if (flag == CV_SUCCESS) {
+    solver.nonlinear = SUNNonlinSol_FixedPoint(solver.y, 0, solver.context);
+    flag = CVodeSetNonlinearSolver(solver.cvode, solver.nonlinear);
+  }
+  if (flag != CV_SUCCESS) {
+    fail("CVODES set-up", flag);
+    return result;
+  }
+
+  const double period = options.control_rate > 0.0 ? 1.0 / options.control_rate : 0.0;
+  const Eigen::Map<const Eigen::VectorXd> y(N_VGetArrayPointer_Serial(solver.y), y0.size());
+  auto record = [&](double t) {
+    const Evaluation e = evaluate(context, t, y);
+    SimulationLog& log = result.log;
+    log.t.push_back(t);
+    log.q.push_back(y.head(n));
+    log.qd.push_back(y.segment(n, n));
+    log.qdd.push_back(e.qdd);
+    log.tau.push_back(e.tau);
+    log.q_desired.push_back(desired_state(desired, t).q);
+    log.controller_states.push_back(y.tail(y.size() - 2 * n));
+  };
+  // Holds the torque computed from the state at the start of a control period (saturated like a continuous one).
+  auto hold = [&](double t) {
+    context.held_torque.reset();
+    context.held_torque = evaluate(context, t, y).tau;
+  };
+
+  double t = t0;
+  double next_control = t0;
+  std::size_t k = 0;
+  summary.final_time = t0;
+  try {
+    if (period > 0.0) hold(t0);
+    record(t0);
+    for (k = 1; k < log_times.size(); ++k) {
+      while (t < log_times[k]) {
+        double target = log_times[k];
+        if (period > 0.0) {
+          if (t >= next_control) next_control += period;
+          target = std::min(target, next_control);
+          CVodeSetStopTime(solver.cvode, target);
+        }
+        flag = CVode(solver.cvode, target, solver.y, &t, CV_NORMAL);
+        if (flag < 0) break;
+        t = target;  // CV_TSTOP_RETURN or CV_SUCCESS: the solution is at target
+        if (period > 0.0 && t >= next_control) {
+          hold(t);
+          flag = CVodeReInit(solver.cvode, t, solver.y);  // the torque steps: restart the multistep history
+          if (flag < 0) break;
+        }
+      }
+      if (flag < 0) break;
+      record(log_times[k]);
+      summary.final_time = log_times[k];
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (elapsed > options.max_wall_time) {
+        summary.termination = Termination::kNoConvergence;
+        summary.message = "stopped at the wall-time bound of " + std::to_string(options.max_wall_time) + " s";
+        break;
+      }
+    }
+    if (flag < 0) {
+      fail("CVode", flag);
+      summary.final_time = t;
+      summary.message += " at t = " + std::to_string(t) + " s";
+    }
+  } catch (const std::exception& e) {  // the controller or dynamics failed while recording
+    summary.termination = Termination::kFailure;
+    summary.message = std::string("at t = ") + std::to_string(t) + " s: " + e.what();
+  }
+  CVodeGetNumSteps(solver.cvode, &summary.steps);
+  CVodeGetNumRhsEvals(solver.cvode, &summary.rhs_evaluations);
+  summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  const SimulationLog& log = result.log;
+  summary.rms_error = summary.max_error = summary.max_torque = Eigen::VectorXd::Zero(n);
+  for (std::size_t r = 0; r < log.t.size(); ++r) {
+    const Eigen::VectorXd e = (log.q_desired[r] - log.q[r]).cwiseAbs();
+    summary.rms_error += e.cwiseAbs2();
+    summary.max_error = summary.max_error.cwiseMax(e);
+    summary.max_torque = summary.max_torque.cwiseMax(log.tau[r].cwiseAbs());
+    if (r > 0) {
+      const double before = log.tau[r - 1].cwiseProduct(log.qd[r - 1]).cwiseAbs().sum();
+      const double after = log.tau[r].cwiseProduct(log.qd[r]).cwiseAbs().sum();
+      summary.energy += 0.5 * (before + after) * (log.t[r] - log.t[r - 1]);
+    }
+  }
+  if (!log.t.empty()) summary.rms_error = (summary.rms_error / static_cast<double>(log.t.size())).cwiseSqrt();
+  summary.max_torque_ratio = Eigen::VectorXd(n);
+  for (int i = 0; i < n; ++i) {
+    const double limit = plant.links[i].torque_limit;
+    summary.max_torque_ratio[i] = std::isinf(limit) ? 0.0 : summary.max_torque[i] / limit;
+  }
+  return result;
+}
+
+}  // namespace trajan
