@@ -1,5 +1,7 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 
+#include <cmath>
+
 #include "trajan/robot/kinematics.h"
 
 namespace trajan {
@@ -67,11 +69,16 @@ std::vector<InertialParameters> robot_parameters(const Robot& robot) {
 
 }  // namespace
 
+double coulomb_shape(const Robot& robot, double qd) {
+  if (robot.coulomb_smoothing > 0.0) return std::tanh(qd / robot.coulomb_smoothing);
+  return static_cast<double>((qd > 0.0) - (qd < 0.0));
+}
+
 Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd) {
   Eigen::VectorXd tau(robot.num_joints());
   for (int i = 0; i < robot.num_joints(); ++i) {
     const Link& l = robot.links[i];
-    tau[i] = l.viscous * qd[i] + l.coulomb * static_cast<double>((qd[i] > 0.0) - (qd[i] < 0.0));
+    tau[i] = l.viscous * qd[i] + l.coulomb * coulomb_shape(robot, qd[i]);
   }
   return tau;
 }

@@ -12,7 +12,7 @@
 
 namespace trajan {
 
-// tau = M qdd + C qd + N + viscous qd + coulomb sign(qd) + armature qdd.
+// tau = M qdd + C qd + N + viscous qd + coulomb coulomb_shape(qd) + armature qdd.
 Eigen::VectorXd inverse_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                  const Eigen::VectorXd& qdd);
 
@@ -25,7 +25,9 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
 // Gravity torques N(q).
 Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q);
 
-// Joint friction viscous qd + coulomb sign(qd) (sign(0) = 0).
+// Joint friction viscous qd + coulomb coulomb_shape(qd).
 Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd);
+// tanh(qd / robot.coulomb_smoothing), or sign(qd) when the smoothing is 0 (sign(0) = 0).
+double coulomb_shape(const Robot& robot, double qd);
 
 }  // namespace trajan

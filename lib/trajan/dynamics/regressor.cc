@@ -24,7 +24,7 @@ Eigen::MatrixXd regressor(const Robot& robot, const Eigen::VectorXd& q, const Ei
     }
     unit[link] = InertialParameters{};
     Y(link, kParametersPerLink * link + 10) = qd[link];
-    Y(link, kParametersPerLink * link + 11) = static_cast<double>((qd[link] > 0.0) - (qd[link] < 0.0));
+    Y(link, kParametersPerLink * link + 11) = coulomb_shape(robot, qd[link]);
     Y(link, kParametersPerLink * link + 12) = qdd[link];
   }
   return Y;

@@ -136,10 +136,11 @@ Robot parse_robot_yaml(const std::string& text, const std::string& source) {
 namespace {
 
 Robot parse_robot(const RobotReader& r, const YAML::Node& root, const std::string& source) {
-  r.known(root, "robot", {"name", "gravity", "convention", "joints", "tool"});
+  r.known(root, "robot", {"name", "gravity", "convention", "joints", "tool", "coulomb_smoothing"});
   Robot robot;
   if (root["name"]) robot.name = root["name"].as<std::string>();
   if (root["gravity"]) robot.gravity = r.vector(root["gravity"], "gravity", 3);
+  robot.coulomb_smoothing = r.number(root["coulomb_smoothing"], "coulomb_smoothing", robot.coulomb_smoothing);
   const std::string convention = root["convention"] ? root["convention"].as<std::string>() : "standard";
   if (convention != "standard" && convention != "modified") {
     r.fail(root["convention"], "convention", "'" + convention + "' is not standard or modified");

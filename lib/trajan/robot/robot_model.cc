@@ -52,6 +52,9 @@ void Robot::validate(const std::string& source) const {
   };
   if (links.empty()) throw InvalidInput(source + ": a robot needs at least one joint");
   if (!gravity.allFinite()) throw InvalidInput(source + ": gravity must be finite");
+  if (!(coulomb_smoothing >= 0.0) || !std::isfinite(coulomb_smoothing)) {
+    throw InvalidInput(source + ": coulomb_smoothing must be zero or positive");
+  }
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Link& l = links[i];
     std::ostringstream value;

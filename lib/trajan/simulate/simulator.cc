@@ -26,7 +26,12 @@ struct Context {
   bool saturate;
   std::optional<Eigen::VectorXd> held_torque;  // zero-order hold: the torque of the current control period
   std::string error;                           // an exception caught inside the right-hand side
+  std::string cvodes_message;                  // CVODES's own last error text (instead of printing to stderr)
 };
+
+void keep_cvodes_message(int, const char*, const char*, char* message, void* user_data) {
+  static_cast<Context*>(user_data)->cvodes_message = message;
+}
 
 struct Evaluation {
   Eigen::VectorXd tau, qdd, state_rate;
@@ -144,7 +149,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   Eigen::VectorXd y0(2 * n + s0.size());
   y0 << options.initial_q.value_or(start.q), options.initial_qd.value_or(start.qd), s0;
 
-  Context context{&plant, &controller, &desired, options.saturate_torque, std::nullopt, {}};
+  Context context{&plant, &controller, &desired, options.saturate_torque, std::nullopt, {}, {}};
   SimulationResult result;
   SimulationSummary& summary = result.summary;
   Solver solver;
@@ -153,6 +158,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     std::ostringstream m;
     m << what << " returned " << CVodeGetReturnFlagName(flag);
     if (!context.error.empty()) m << " (" << context.error << ")";
+    if (!context.cvodes_message.empty()) m << ": " << context.cvodes_message;
     summary.message = m.str();
   };
   SUNContext_Create(nullptr, &solver.context);
@@ -162,6 +168,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   solver.cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, solver.context);
   int flag = CVodeInit(solver.cvode, right_hand_side, t0, solver.y);
   if (flag == CV_SUCCESS) flag = CVodeSetUserData(solver.cvode, &context);
+  if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(solver.cvode, keep_cvodes_message, &context);
   if (flag == CV_SUCCESS) flag = CVodeSStolerances(solver.cvode, options.relative_tolerance, options.absolute_tolerance);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(solver.cvode, options.max_steps);
   if (flag == CV_SUCCESS && bdf) {
@@ -197,25 +204,25 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   };
 
   double t = t0;
-  double next_control = t0;
-  std::size_t k = 0;
+  long next_control = 1;  // index of the next control instant t0 + k / rate (computed, never accumulated)
+  const double same_instant = 1e-9 * period;  // a log time this close to a control instant is that instant
   summary.final_time = t0;
   try {
     if (period > 0.0) hold(t0);
     record(t0);
-    for (k = 1; k < log_times.size(); ++k) {
+    for (std::size_t k = 1; k < log_times.size(); ++k) {
       while (t < log_times[k]) {
         double target = log_times[k];
-        if (period > 0.0) {
-          if (t >= next_control) next_control += period;
-          target = std::min(target, next_control);
-          CVodeSetStopTime(solver.cvode, target);
-        }
+        const double control = t0 + static_cast<double>(next_control) * period;
+        const bool control_now = period > 0.0 && control <= target + same_instant;
+        if (control_now && control < target - same_instant) target = control;
+        if (period > 0.0) CVodeSetStopTime(solver.cvode, target);
         flag = CVode(solver.cvode, target, solver.y, &t, CV_NORMAL);
         if (flag < 0) break;
         t = target;  // CV_TSTOP_RETURN or CV_SUCCESS: the solution is at target
-        if (period > 0.0 && t >= next_control) {
+        if (control_now) {
           hold(t);
+          ++next_control;
           flag = CVodeReInit(solver.cvode, t, solver.y);  // the torque steps: restart the multistep history
           if (flag < 0) break;
         }

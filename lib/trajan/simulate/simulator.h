@@ -22,7 +22,7 @@ struct SimulationOptions {
   double absolute_tolerance = 1e-10;  // ... absolute part [rad, rad/s]
   double control_rate = 0.0;          // [Hz] 0: continuous control; > 0: torque held over each period (ZOH)
   bool saturate_torque = true;        // clamp |tau_i| to the plant's torque limit
-  long max_steps = 1000000;           // CVODES steps over the whole run
+  long max_steps = 100000;            // CVODES steps between two consecutive output times
   double max_wall_time = 600.0;       // [s]
   std::optional<Eigen::VectorXd> initial_q, initial_qd;  // default: the desired trajectory's first state
   // Throws InvalidInput naming the option and the rule.
