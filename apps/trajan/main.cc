@@ -4,6 +4,7 @@
 
 #include "exit_codes.h"
 #include "generate_command.h"
+#include "simulate_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"trajan: trajectories for robot manipulators, generated, checked against joint limits and written "
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = trajan::cli::kSuccess;
   trajan::cli::add_generate_command(app, exit_code);
+  trajan::cli::add_simulate_command(app, exit_code);
+  trajan::cli::add_torques_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

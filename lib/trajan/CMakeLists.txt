@@ -65,6 +65,8 @@ add_library(trajan_io
   io/trajectory_csv.cc
   io/summary_csv.cc
   io/robot_yaml.cc
-  io/robot_urdf.cc)
+  io/robot_urdf.cc
+  io/simulation_setup.cc
+  io/log_csv.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})

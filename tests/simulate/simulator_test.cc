@@ -200,3 +200,18 @@ TEST_CASE("torques saturate at the plant's limits", "[simulate]") {
   CHECK(s.summary.max_torque.maxCoeff() <= 5.0);
   CHECK(s.summary.max_torque_ratio.maxCoeff() == 1.0);
 }
+
+TEST_CASE("Adams (non-stiff) integration agrees with BDF", "[simulate]") {
+  const Robot r = rigid(load_shipped_robot("twolink.yaml"));
+  const PiecewisePolynomial desired = quintic_move(Eigen::Vector2d(0, 0), Eigen::Vector2d(1.0, -0.5), 2.0);
+  const auto ct = make_controller(gains("computed-torque", 2, 100.0, 20.0), r);
+  SimulationOptions adams;
+  adams.method = SimulationOptions::Method::kAdams;
+  adams.initial_q = Eigen::Vector2d(0.05, 0.0);
+  SimulationOptions bdf = adams;
+  bdf.method = SimulationOptions::Method::kBdf;
+  const std::vector<double> t = grid(0.0, 2.0, 0.05);
+  const SimulationResult a = simulate(r, *ct, desired, t, adams), b = simulate(r, *ct, desired, t, bdf);
+  REQUIRE(a.summary.termination == Termination::kSuccess);
+  for (std::size_t k = 0; k < t.size(); ++k) CHECK((a.log.q[k] - b.log.q[k]).norm() < 1e-6);
+}

@@ -1,14 +1,19 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 
+#include <array>
 #include <cmath>
 
 #include "trajan/robot/kinematics.h"
 
 namespace trajan {
 
-Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<InertialParameters>& parameters,
-                                   const Eigen::Vector3d& gravity, const Eigen::VectorXd& q,
-                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+namespace {
+
+// Newton-Euler with the inertial parameters of link i given by parameter(i): the robot's own, or the regressor's
+// unit parameters.
+template <typename Parameters>
+Eigen::VectorXd newton_euler(const Robot& robot, const Parameters& parameter, const Eigen::Vector3d& gravity,
+                             const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   const int n = robot.num_joints();
   // Spatial motion vectors as (angular, linear) pairs at each link's origin, in its own coordinates.
   struct State {
@@ -17,7 +22,11 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
     Eigen::Vector3d s_w, s_v;  // motion subspace
     Eigen::Vector3d n, f;      // force on link i from link i-1 (moment about the origin, force)
   };
-  std::vector<State> links(n);
+  // Fixed storage for the usual chain lengths: this runs in every right-hand side of a simulation.
+  constexpr int kInline = 12;
+  std::array<State, kInline> inline_links;
+  std::vector<State> heap_links(n > kInline ? n : 0);
+  State* links = n > kInline ? heap_links.data() : inline_links.data();
   Eigen::Vector3d w = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
   // The base accelerates upwards at -g: gravity for every link at no cost (Luh, Walker & Paul's trick).
   Eigen::Vector3d dw = Eigen::Vector3d::Zero(), dv = -gravity;
@@ -40,7 +49,7 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
     dw = dw_in + s.s_w * qdd[i] + w.cross(jw);
     dv = dv_in + s.s_v * qdd[i] + w.cross(jv) + v.cross(jw);
     // f = I A + V x* (I V), with I from (m, h, I_o): I [w; v] = [I_o w + h x v; m v - h x w].
-    const InertialParameters& P = parameters[i];
+    const InertialParameters P = parameter(i);
     const Eigen::Vector3d Iw = P.inertia * w + P.first_moment.cross(v);
     const Eigen::Vector3d Iv = P.mass * v - P.first_moment.cross(w);
     s.n = P.inertia * dw + P.first_moment.cross(dv) + w.cross(Iw) + v.cross(Iv);
@@ -59,40 +68,44 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
   return tau;
 }
 
-namespace {
-
-std::vector<InertialParameters> robot_parameters(const Robot& robot) {
-  std::vector<InertialParameters> p;
-  for (const Link& l : robot.links) p.push_back(inertial_parameters(l));
-  return p;
-}
-
 }  // namespace
 
+Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<InertialParameters>& parameters,
+                                   const Eigen::Vector3d& gravity, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+  return newton_euler(robot, [&](int i) -> const InertialParameters& { return parameters[i]; }, gravity, q, qd, qdd);
+}
+
 double coulomb_shape(const Robot& robot, double qd) {
-  if (robot.coulomb_smoothing > 0.0) return std::tanh(qd / robot.coulomb_smoothing);
+  // The algebraic sigmoid qd / sqrt(qd^2 + eps^2): as smooth as tanh(qd / eps), with the same slope at rest, and
+  // several times cheaper (it runs in every right-hand side of a simulation).
+  const double eps = robot.coulomb_smoothing;
+  if (eps > 0.0) return qd / std::sqrt(qd * qd + eps * eps);
   return static_cast<double>((qd > 0.0) - (qd < 0.0));
+}
+
+double joint_friction(const Robot& robot, int joint, double qd) {
+  const Link& l = robot.links[joint];
+  return l.viscous * qd + l.coulomb * coulomb_shape(robot, qd);
 }
 
 Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd) {
   Eigen::VectorXd tau(robot.num_joints());
-  for (int i = 0; i < robot.num_joints(); ++i) {
-    const Link& l = robot.links[i];
-    tau[i] = l.viscous * qd[i] + l.coulomb * coulomb_shape(robot, qd[i]);
-  }
+  for (int i = 0; i < robot.num_joints(); ++i) tau[i] = joint_friction(robot, i, qd[i]);
   return tau;
 }
 
 Eigen::VectorXd inverse_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                  const Eigen::VectorXd& qdd) {
-  Eigen::VectorXd tau = rigid_body_torques(robot, robot_parameters(robot), robot.gravity, q, qd, qdd);
-  for (int i = 0; i < robot.num_joints(); ++i) tau[i] += robot.links[i].armature * qdd[i];
-  return tau + friction_torques(robot, qd);
+  const auto own = [&](int i) { return inertial_parameters(robot.links[i]); };
+  Eigen::VectorXd tau = newton_euler(robot, own, robot.gravity, q, qd, qdd);
+  for (int i = 0; i < robot.num_joints(); ++i) tau[i] += robot.links[i].armature * qdd[i] + joint_friction(robot, i, qd[i]);
+  return tau;
 }
 
 Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.num_joints());
-  return rigid_body_torques(robot, robot_parameters(robot), robot.gravity, q, zero, zero);
+  return newton_euler(robot, [&](int i) { return inertial_parameters(robot.links[i]); }, robot.gravity, q, zero, zero);
 }
 
 }  // namespace trajan

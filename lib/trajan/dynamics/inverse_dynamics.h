@@ -27,7 +27,9 @@ Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q);
 
 // Joint friction viscous qd + coulomb coulomb_shape(qd).
 Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd);
-// tanh(qd / robot.coulomb_smoothing), or sign(qd) when the smoothing is 0 (sign(0) = 0).
+// qd / sqrt(qd^2 + eps^2) with eps = robot.coulomb_smoothing, or sign(qd) when eps is 0 (sign(0) = 0).
 double coulomb_shape(const Robot& robot, double qd);
+// Friction torque of one joint: viscous qd + coulomb coulomb_shape(qd).
+double joint_friction(const Robot& robot, int joint, double qd);
 
 }  // namespace trajan

@@ -120,8 +120,9 @@ double sample_rate(const Reader& r, const YAML::Node& root) {
 }
 
 Problem parse_joint_problem(const Reader& r, const YAML::Node& root) {
+  // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
-                                 "blend_acceleration"});
+                                 "blend_acceleration", "robot", "simulate"});
   Problem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
   double scale = 1.0;

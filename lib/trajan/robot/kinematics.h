@@ -32,19 +32,34 @@ template <typename S>
 Frame<S> link_transform(const Link& link, const S& q) {
   using std::cos;
   using std::sin;
-  Frame<S> motion;
   const S x = q + S(link.offset);
+  const Frame<S> before{link.before.linear().cast<S>(), link.before.translation().cast<S>()};
+  const Frame<S> after{link.after.linear().cast<S>(), link.after.translation().cast<S>()};
+  if (link.type == JointType::kRevolute && link.axis == Eigen::Vector3d::UnitZ()) {
+    // The common case (every DH joint, most URDF ones): Rz(x) applied to rows, then the fixed parts only where they
+    // are not the identity (standard DH has no `before` rotation, modified DH and URDF no `after` rotation).
+    const S c = cos(x), s = sin(x);
+    Frame<S> m;  // Rz(x) * after
+    m.R.row(0) = c * after.R.row(0) - s * after.R.row(1);
+    m.R.row(1) = s * after.R.row(0) + c * after.R.row(1);
+    m.R.row(2) = after.R.row(2);
+    m.p << c * after.p.x() - s * after.p.y(), s * after.p.x() + c * after.p.y(), after.p.z();
+    if (link.before.linear().isIdentity(0.0)) {
+      m.p += before.p;
+      return m;
+    }
+    return before * m;
+  }
+  Frame<S> motion;
   const Vec3<S> a = link.axis.cast<S>();
   if (link.type == JointType::kRevolute) {
-    // Rodrigues: R = I + sin(x) a^ + (1 - cos(x)) a^2 for the unit axis a.
+    // Rodrigues for the unit axis a: R = cos(x) I + sin(x) a^ + (1 - cos(x)) a a^T.
     Mat3<S> h;
     h << S(0), -a.z(), a.y(), a.z(), S(0), -a.x(), -a.y(), a.x(), S(0);
-    motion.R = Mat3<S>::Identity() + sin(x) * h + (S(1) - cos(x)) * (h * h);
+    motion.R = cos(x) * Mat3<S>::Identity() + sin(x) * h + (S(1) - cos(x)) * (a * a.transpose());
   } else {
     motion.p = a * x;
   }
-  const Frame<S> before{link.before.linear().cast<S>(), link.before.translation().cast<S>()};
-  const Frame<S> after{link.after.linear().cast<S>(), link.after.translation().cast<S>()};
   return before * motion * after;
 }
 

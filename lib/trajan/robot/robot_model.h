@@ -27,7 +27,7 @@ struct Link {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();        // [m] centre of mass, link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    // [kg m^2] about the COM, link frame axes
   double viscous = 0.0;    // [N m s/rad] joint-side viscous friction
-  double coulomb = 0.0;    // [N m] joint-side Coulomb friction, tau_f = coulomb tanh(qd / coulomb_smoothing)
+  double coulomb = 0.0;    // [N m] joint-side Coulomb friction, coulomb qd / sqrt(qd^2 + coulomb_smoothing^2)
   double armature = 0.0;   // [kg m^2] rotor inertia reflected to the joint (Jm G^2)
 
   // Joint limits (infinite when not given).
@@ -40,8 +40,8 @@ struct Robot {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // [m/s^2] in the base frame
   std::vector<Link> links;
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // tool frame in the last link's frame
-  // [rad/s | m/s] Coulomb friction is coulomb tanh(qd / coulomb_smoothing): a discontinuous sign(qd) makes a
-  // simulation chatter at rest and stall; 0 gives the exact sign.
+  // [rad/s | m/s] Coulomb friction is smoothed over this velocity (qd / sqrt(qd^2 + eps^2) in place of sign(qd)):
+  // a discontinuous sign makes a simulation chatter at rest and stall; 0 gives the exact sign.
   double coulomb_smoothing = 1e-3;
 
   int num_joints() const { return static_cast<int>(links.size()); }

@@ -223,6 +223,11 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
         if (control_now) {
           hold(t);
           ++next_control;
+          long steps = 0, rhs = 0;  // CVodeReInit zeroes the counters: bank them first
+          CVodeGetNumSteps(solver.cvode, &steps);
+          CVodeGetNumRhsEvals(solver.cvode, &rhs);
+          summary.steps += steps;
+          summary.rhs_evaluations += rhs;
           flag = CVodeReInit(solver.cvode, t, solver.y);  // the torque steps: restart the multistep history
           if (flag < 0) break;
         }
@@ -246,8 +251,11 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     summary.termination = Termination::kFailure;
     summary.message = std::string("at t = ") + std::to_string(t) + " s: " + e.what();
   }
-  CVodeGetNumSteps(solver.cvode, &summary.steps);
-  CVodeGetNumRhsEvals(solver.cvode, &summary.rhs_evaluations);
+  long steps = 0, rhs = 0;
+  CVodeGetNumSteps(solver.cvode, &steps);
+  CVodeGetNumRhsEvals(solver.cvode, &rhs);
+  summary.steps += steps;
+  summary.rhs_evaluations += rhs;
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   const SimulationLog& log = result.log;

@@ -1,0 +1,102 @@
+// Dynamics speed. Targets (issue 4): PUMA 560 inverse dynamics <= 0.5 us per call, mass matrix <= 1 us (orocos KDL
+// takes about 1.4 us and 1.8 us on this machine); a 10 s computed-torque simulation >= 100 times faster than real
+// time.
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/mass_matrix.h"
+#include "trajan/io/robot_file.h"
+#include "trajan/profiles/quintic.h"
+#include "trajan/simulate/simulator.h"
+
+namespace {
+
+using namespace trajan;
+
+const Robot& puma() {
+  static const Robot robot = io::load_robot(std::string(TRAJAN_SOURCE_DIR) + "/data/robots/puma560.yaml");
+  return robot;
+}
+
+struct States {
+  std::vector<Eigen::VectorXd> q, qd, qdd;
+};
+
+States random_states() {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  States s;
+  for (int k = 0; k < 256; ++k) {
+    Eigen::VectorXd a(6), b(6), c(6);
+    for (int i = 0; i < 6; ++i) a[i] = u(rng), b[i] = u(rng), c[i] = u(rng);
+    s.q.push_back(a);
+    s.qd.push_back(b);
+    s.qdd.push_back(c);
+  }
+  return s;
+}
+
+void BM_Puma560_InverseDynamics(benchmark::State& state) {
+  const States s = random_states();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    benchmark::DoNotOptimize(inverse_dynamics(puma(), s.q[i], s.qd[i], s.qdd[i]));
+  }
+}
+BENCHMARK(BM_Puma560_InverseDynamics);
+
+void BM_Puma560_MassMatrix(benchmark::State& state) {
+  const States s = random_states();
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(mass_matrix(puma(), s.q[k++ & 255]));
+}
+BENCHMARK(BM_Puma560_MassMatrix);
+
+void BM_Puma560_CoriolisMatrix(benchmark::State& state) {
+  const States s = random_states();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    benchmark::DoNotOptimize(coriolis_matrix(puma(), s.q[i], s.qd[i]));
+  }
+}
+BENCHMARK(BM_Puma560_CoriolisMatrix);
+
+void BM_Puma560_ForwardDynamics(benchmark::State& state) {
+  const States s = random_states();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    benchmark::DoNotOptimize(forward_dynamics(puma(), s.q[i], s.qd[i], s.qdd[i]));
+  }
+}
+BENCHMARK(BM_Puma560_ForwardDynamics);
+
+// 10 s of computed-torque tracking (continuous control, or a 1 kHz zero-order hold), logged at 100 Hz.
+void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd from(6), to(6);
+  from << 0, 0.8, -3.1, 0, 0.8, 0;
+  to << 1.5, 0.5, -2.5, 0.5, -0.5, 3.0;
+  const PiecewisePolynomial desired = quintic(from, to, zero, zero, zero, zero, 10.0);
+  ControllerSettings settings;
+  settings.kp = Eigen::VectorXd::Constant(6, 400.0);
+  settings.kv = Eigen::VectorXd::Constant(6, 40.0);
+  const auto controller = make_controller(settings, puma());
+  SimulationOptions options;
+  options.control_rate = static_cast<double>(state.range(0));
+  std::vector<double> t;
+  for (int k = 0; k <= 1000; ++k) t.push_back(0.01 * k);
+  for (auto _ : state) {
+    const SimulationResult r = simulate(puma(), *controller, desired, t, options);
+    if (r.summary.termination != Termination::kSuccess) state.SkipWithError(r.summary.message.c_str());
+    state.counters["real_time_factor"] = 10.0 / r.summary.wall_time;
+  }
+}
+BENCHMARK(BM_Puma560_ComputedTorque_10s)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond)->ArgName("control_hz");
+
+}  // namespace
