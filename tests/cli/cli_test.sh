@@ -105,5 +105,51 @@ expect 2 "" -- generate "$good" --rate 0
 expect 1 "cannot create a temporary file" -- generate "$good" --summary "$work/s2.csv" --output "$work/no/such/dir/t.csv"
 check "no partial outputs" test ! -e "$work/s2.csv"
 
+# simulate and torques: a full run, then the error paths.
+cp "$source_dir/data/robots/twolink.yaml" "$work/twolink.yaml"
+sim=$(problem sim.yaml 'robot: twolink.yaml
+limits: {velocity: 2, acceleration: 5, jerk: 50}
+waypoints: [{q: [0, 0]}, {q: [1, -0.5]}]
+sample_rate: 200
+simulate: {controller: computed-torque, kp: 100, kv: 20}')
+expect 0 "" -- generate "$sim" --output "$work/sim_traj.csv"
+expect 0 "within every torque limit" -- torques "$work/sim_traj.csv" --robot "$work/twolink.yaml" --output "$work/tau.csv"
+check "torque header" grep -qx 't,tau1,tau2' <(head -1 "$work/tau.csv")
+check "one torque row per sample" test "$(wc -l <"$work/tau.csv")" -eq "$(wc -l <"$work/sim_traj.csv")"
+expect 0 "simulation success" -- simulate "$sim" --trajectory "$work/sim_traj.csv" --log "$work/log.csv" --summary "$work/simsum.csv"
+check "log header" grep -q '^t,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2,qdes1,qdes2,e1,e2$' <(head -1 "$work/log.csv")
+check "log rows" test "$(wc -l <"$work/log.csv")" -eq "$(wc -l <"$work/sim_traj.csv")"
+check "simulation summary" grep -q '^computed-torque,success,' "$work/simsum.csv"
+expect 0 "controller pd" -- simulate "$sim" --trajectory "$work/sim_traj.csv" --controller pd --rate 50
+expect 2 "unknown controller 'pid'" -- simulate "$sim" --trajectory "$work/sim_traj.csv" --controller pid
+cp "$source_dir/data/robots/puma560.yaml" "$work/puma.yaml"
+expect 2 "has 2 joints (q1..q2); robot puma560 has 6" -- torques "$work/sim_traj.csv" --robot "$work/puma.yaml"
+expect 2 "has 2 joints (q1..q2); robot puma560 has 6" -- simulate "$sim" --robot "$work/puma.yaml" --trajectory "$work/sim_traj.csv"
+printf 'joints:
+  - {mass: -2}
+' >"$work/negative.yaml"
+expect 2 "negative.yaml: joints[0] (link 1): mass -2 must be zero or positive" -- torques "$work/sim_traj.csv" --robot "$work/negative.yaml"
+printf 'joints:
+  - {type: ball}
+' >"$work/ball.yaml"
+expect 2 "'ball' is not revolute or prismatic" -- torques "$work/sim_traj.csv" --robot "$work/ball.yaml"
+printf '<robot name="x"><link name="a">' >"$work/broken.urdf"
+expect 2 "broken.urdf: not a valid URDF" -- torques "$work/sim_traj.csv" --robot "$work/broken.urdf"
+printf 't,q1,qd1,qdd1\n0,0,0,0\n0,1,0,0\n' >"$work/backwards.csv"
+expect 2 "backwards.csv:3: column 't': 0 must be finite and later" -- torques "$work/backwards.csv" --robot "$work/twolink.yaml"
+nogains=$(problem nogains.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {controller: pd, kp: [1, 2, 3]}')
+expect 2 "simulate.kp: must be one number or a list of 2" -- simulate "$nogains" --trajectory "$work/sim_traj.csv"
+norobot=$(problem norobot.yaml 'waypoints: [{q: [0, 0]}, {q: [1, 1]}]')
+expect 2 "robot: is missing" -- simulate "$norobot" --trajectory "$work/sim_traj.csv"
+# A CVODES failure: exit 3 naming CVODES's status; the log up to the failure is still written.
+stiff=$(problem stiff.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {controller: computed-torque, rtol: 1e-15, atol: 1e-300, max_wall_time: 30}')
+rm -f "$work/fail_log.csv"
+expect 3 "CV_" -- simulate "$stiff" --trajectory "$work/sim_traj.csv" --log "$work/fail_log.csv"
+check "failure log kept" test -s "$work/fail_log.csv"
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]
