@@ -29,6 +29,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(Ceres REQUIRED)
 
 add_subdirectory(lib/trajan)
 add_subdirectory(apps/trajan)

@@ -59,6 +59,12 @@ target_link_libraries(trajan_simulate PUBLIC trajan_control
   PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 
+add_library(trajan_identify
+  identify/base_parameters.cc
+  identify/derivative_estimation.cc
+  identify/identifier.cc)
+target_link_libraries(trajan_identify PUBLIC trajan_dynamics PRIVATE Ceres::ceres)
+
 add_library(trajan_io
   io/atomic_file.cc
   io/problem_yaml.cc
@@ -68,5 +74,5 @@ add_library(trajan_io
   io/robot_urdf.cc
   io/simulation_setup.cc
   io/log_csv.cc)
-target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
+target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})

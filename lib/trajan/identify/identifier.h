@@ -1,0 +1,66 @@
+#pragma once
+
+// Dynamic parameter identification, tau = Y(q, qd, qdd) pi (the notes' Property 2), with Ceres:
+//  1. least squares on the base parameters beta (Y pi = Y_B beta), each joint's residuals weighted by its torque
+//     noise sigma_j, estimated from the residuals of a first, unweighted fit (with a robust loss, from their median
+//     absolute deviation); optionally a robust loss (Huber, Cauchy) for outliers; standard deviations from Ceres's
+//     covariance;
+//  2. a physically consistent full parameter set: every link's pseudo-inertia J = [Sigma h; h^T m] positive definite
+//     by the log-Cholesky parametrisation J = U U^T (Rucker & Wensing 2022), friction and armature non-negative as
+//     squares, the nominal robot as a weak prior. It fits either the torques directly (physically_consistent mode)
+//     or the base parameters of step 1 (to write a robot file that reproduces them).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trajan/core/termination.h"
+#include "trajan/identify/base_parameters.h"
+#include "trajan/robot/robot_model.h"
+
+namespace trajan {
+
+struct IdentificationData {
+  Eigen::MatrixXd q, qd, qdd, tau;  // rows: samples, columns: joints
+};
+
+struct IdentificationOptions {
+  enum class Loss { kNone, kHuber, kCauchy };
+  Loss loss = Loss::kNone;
+  double loss_scale = 2.0;             // where the robust loss bends, in units of the joint's noise sigma (> 0)
+  bool physically_consistent = false;  // estimate the full consistent set from the torques (else base LS)
+  double prior_weight = 1e-6;          // weight of |pi - pi_nominal|^2 against the data term (>= 0)
+  int max_iterations = 200;            // Ceres iterations per solve
+  void validate() const;
+};
+
+struct IdentificationSummary {
+  Termination termination = Termination::kFailure;
+  std::string message;                // Ceres's own report of the last solve
+  int iterations = 0;
+  double wall_time = 0.0;             // [s]
+  double condition_number = 0.0;      // of the noise-weighted base regressor
+  Eigen::VectorXd noise_sigma;        // per joint, estimated torque noise
+  Eigen::VectorXd residual_rms;       // per joint, of the final fit (unweighted)
+};
+
+struct IdentificationResult {
+  BaseParameters base;
+  Eigen::VectorXd beta, beta_std;  // base parameter estimates and standard deviations
+  Eigen::VectorXd pi;              // a physically consistent full set (parameter_vector order)
+  Robot identified;                // the nominal robot with pi
+  IdentificationSummary summary;
+};
+
+// Throws InvalidInput for data of the wrong shape or non-finite values (with the row and column).
+IdentificationResult identify(const Robot& nominal, const IdentificationData& data, const IdentificationOptions& options);
+
+// Predicted torques of the base model for each sample (rows).
+Eigen::MatrixXd predicted_torques(const Robot& robot, const BaseParameters& base, const Eigen::VectorXd& beta,
+                                  const IdentificationData& data);
+
+// Is every link's pseudo-inertia positive definite (with tolerance relative to its size)?
+bool physically_consistent(const Eigen::VectorXd& pi, int num_joints);
+
+}  // namespace trajan

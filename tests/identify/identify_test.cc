@@ -1,0 +1,169 @@
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "support/robots.h"
+#include "trajan/dynamics/inertial_parameters.h"
+#include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/regressor.h"
+#include "trajan/identify/derivative_estimation.h"
+#include "trajan/identify/identifier.h"
+
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+using namespace trajan;
+using namespace trajan::test;
+
+namespace {
+
+// The two-link arm with friction, rotor inertia and links of some thickness (inertia about the COM inside the
+// triangle inequality, so the true pseudo-inertias are strictly positive definite), so that every kind of parameter
+// is there to find.
+Robot true_robot() {
+  Robot r = load_shipped_robot("twolink.yaml");
+  r.links[0].viscous = 0.8, r.links[0].coulomb = 0.5, r.links[0].armature = 0.05;
+  r.links[1].viscous = 0.3, r.links[1].coulomb = 0.2, r.links[1].armature = 0.02;
+  for (Link& l : r.links) l.inertia = Eigen::Vector3d(0.02, 0.03, 0.04).asDiagonal();
+  return r;
+}
+
+// What the user believes: masses 20 % high, no friction.
+Robot nominal_robot() {
+  Robot r = true_robot();
+  for (Link& l : r.links) l.mass *= 1.2, l.viscous = l.coulomb = l.armature = 0.0;
+  return r;
+}
+
+// A log of an exciting motion (sums of sines, a few per joint), at `rate` Hz for `duration` s.
+IdentificationData exciting_log(const Robot& r, double rate, double duration, double phase, std::vector<double>* t = nullptr) {
+  const int samples = static_cast<int>(duration * rate) + 1;
+  IdentificationData d{Eigen::MatrixXd(samples, 2), Eigen::MatrixXd(samples, 2), Eigen::MatrixXd(samples, 2),
+                       Eigen::MatrixXd(samples, 2)};
+  const double w[3] = {2.0 * M_PI * 0.2, 2.0 * M_PI * 0.5, 2.0 * M_PI * 1.1};
+  for (int s = 0; s < samples; ++s) {
+    const double time = s / rate;
+    if (t) t->push_back(time);
+    for (int i = 0; i < 2; ++i) {
+      double q = 0.0, qd = 0.0, qdd = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const double a = 0.8 / (k + 1 + i), x = w[k] * time + phase * (k + 1) + i;
+        q += a * std::sin(x), qd += a * w[k] * std::cos(x), qdd -= a * w[k] * w[k] * std::sin(x);
+      }
+      d.q(s, i) = q, d.qd(s, i) = qd, d.qdd(s, i) = qdd;
+    }
+    d.tau.row(s) = inverse_dynamics(r, d.q.row(s).transpose(), d.qd.row(s).transpose(), d.qdd.row(s).transpose()).transpose();
+  }
+  return d;
+}
+
+double relative_rms(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& measured) {
+  return std::sqrt((predicted - measured).squaredNorm() / measured.squaredNorm());
+}
+
+}  // namespace
+
+TEST_CASE("base parameters: Y pi = Y_B beta at random states", "[identify]") {
+  const Robot r = load_shipped_robot("puma560.yaml");
+  const BaseParameters b = base_parameters(r);
+  INFO(b.size() << " base parameters of the PUMA 560");
+  CHECK(b.size() < kParametersPerLink * 6);
+  std::mt19937 rng(1901);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = random_vector(rng, 6, 2.0), qd = random_vector(rng, 6, 1.0), qdd = random_vector(rng, 6, 3.0);
+    const Eigen::MatrixXd Y = regressor(r, q, qd, qdd);
+    const Eigen::VectorXd pi = parameter_vector(r);
+    CHECK((b.regressor(Y) * b.of(pi) - Y * pi).norm() < 1e-10 * std::max(1.0, (Y * pi).norm()));
+  }
+}
+
+TEST_CASE("noise-free log with velocities and accelerations: base parameters to 1e-6", "[identify]") {
+  const IdentificationData log = exciting_log(true_robot(), 200.0, 10.0, 0.0);
+  const IdentificationResult result = identify(nominal_robot(), log, {});
+  INFO(result.summary.message);
+  REQUIRE(result.summary.termination == Termination::kSuccess);
+  const Eigen::VectorXd truth = result.base.of(parameter_vector(true_robot()));
+  for (int k = 0; k < result.base.size(); ++k) {
+    INFO(result.base.names[k]);
+    CHECK_THAT(result.beta[k], WithinAbs(truth[k], 1e-6 * std::max(1.0, std::abs(truth[k]))));
+  }
+}
+
+TEST_CASE("positions only: estimated derivatives predict a second trajectory within 1 % RMS", "[identify]") {
+  std::vector<double> t;
+  IdentificationData log = exciting_log(true_robot(), 500.0, 20.0, 0.0, &t);
+  const EstimatedStates e = estimate_derivatives(t, log.q, log.tau, FilterOptions{});
+  const IdentificationResult result = identify(nominal_robot(), {e.q, e.qd, e.qdd, e.tau}, {});
+  REQUIRE(result.summary.termination == Termination::kSuccess);
+  const IdentificationData second = exciting_log(true_robot(), 100.0, 10.0, 1.3);
+  const double error = relative_rms(predicted_torques(nominal_robot(), result.base, result.beta, second), second.tau);
+  INFO("relative RMS " << error);
+  CHECK(error < 0.01);
+}
+
+TEST_CASE("noisy torques: estimates within 3 standard deviations, residual RMS at the noise level", "[identify]") {
+  IdentificationData log = exciting_log(true_robot(), 200.0, 30.0, 0.0);
+  std::mt19937 rng(2001);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  for (int s = 0; s < log.tau.rows(); ++s) {
+    for (int j = 0; j < 2; ++j) log.tau(s, j) += noise(rng);
+  }
+  const IdentificationResult result = identify(nominal_robot(), log, {});
+  const Eigen::VectorXd truth = result.base.of(parameter_vector(true_robot()));
+  for (int k = 0; k < result.base.size(); ++k) {
+    INFO(result.base.names[k] << ": " << result.beta[k] << " +- " << result.beta_std[k] << ", truth " << truth[k]);
+    CHECK(std::abs(result.beta[k] - truth[k]) < 3.0 * result.beta_std[k]);
+  }
+  for (int j = 0; j < 2; ++j) CHECK_THAT(result.summary.residual_rms[j], WithinRel(0.05, 0.1));
+}
+
+TEST_CASE("outliers: the robust loss beats plain least squares", "[identify]") {
+  IdentificationData log = exciting_log(true_robot(), 200.0, 20.0, 0.0);
+  std::mt19937 rng(2101);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int s = 0; s < log.tau.rows(); ++s) {
+    for (int j = 0; j < 2; ++j) log.tau(s, j) += noise(rng) + (u(rng) < 0.03 ? 20.0 : 0.0);  // 3 % corrupted
+  }
+  const Eigen::VectorXd truth = base_parameters(nominal_robot()).of(parameter_vector(true_robot()));
+  IdentificationOptions huber;
+  huber.loss = IdentificationOptions::Loss::kHuber;
+  const double plain = (identify(nominal_robot(), log, {}).beta - truth).norm();
+  const double robust = (identify(nominal_robot(), log, huber).beta - truth).norm();
+  INFO("parameter error: least squares " << plain << ", Huber " << robust);
+  CHECK(robust < 0.2 * plain);
+}
+
+TEST_CASE("physically consistent mode: positive definite pseudo-inertias, the same torques", "[identify]") {
+  const IdentificationData log = exciting_log(true_robot(), 200.0, 10.0, 0.0);
+  IdentificationOptions consistent;
+  consistent.physically_consistent = true;
+  const IdentificationResult a = identify(nominal_robot(), log, consistent);
+  INFO(a.summary.message);
+  REQUIRE(a.summary.termination == Termination::kSuccess);
+  CHECK(physically_consistent(a.pi, 2));
+  const IdentificationData second = exciting_log(true_robot(), 100.0, 5.0, 0.7);
+  Eigen::MatrixXd predicted(second.q.rows(), 2);
+  for (int s = 0; s < second.q.rows(); ++s) {
+    predicted.row(s) = inverse_dynamics(a.identified, second.q.row(s).transpose(), second.qd.row(s).transpose(),
+                                        second.qdd.row(s).transpose()).transpose();
+  }
+  CHECK(relative_rms(predicted, second.tau) < 1e-4);
+  // The least-squares mode's robot file is consistent too, and reproduces its base parameters.
+  const IdentificationResult b = identify(nominal_robot(), log, {});
+  CHECK(physically_consistent(b.pi, 2));
+  CHECK((b.base.of(b.pi) - b.beta).norm() < 1e-6 * b.beta.norm());
+}
+
+TEST_CASE("Butterworth sections have unit DC gain and -3 dB at the cut-off", "[identify]") {
+  const auto sections = butterworth_sections(4, 10.0, 500.0);
+  auto gain = [&](double f) {
+    const std::complex<double> z = std::exp(std::complex<double>(0.0, 2.0 * M_PI * f / 500.0));
+    std::complex<double> h = 1.0;
+    for (const auto& s : sections) h *= (s[0] + s[1] / z + s[2] / (z * z)) / (1.0 + s[3] / z + s[4] / (z * z));
+    return std::abs(h);
+  };
+  // The bilinear Butterworth: |H|^2 = 1 / (1 + (tan(pi f / fs) / tan(pi fc / fs))^(2N)).
+  for (double f : {0.0, 2.0, 10.0, 25.0, 50.0, 120.0}) {
+    const double ratio = std::tan(M_PI * f / 500.0) / std::tan(M_PI * 10.0 / 500.0);
+    CHECK_THAT(gain(f), WithinAbs(1.0 / std::sqrt(1.0 + std::pow(ratio, 8)), 1e-9));
+  }
+}
