@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(NLopt REQUIRED)
 
 add_subdirectory(lib/trajan)
 add_subdirectory(apps/trajan)

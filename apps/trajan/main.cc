@@ -4,6 +4,7 @@
 
 #include "exit_codes.h"
 #include "generate_command.h"
+#include "identify_command.h"
 #include "simulate_command.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   trajan::cli::add_generate_command(app, exit_code);
   trajan::cli::add_simulate_command(app, exit_code);
   trajan::cli::add_torques_command(app, exit_code);
+  trajan::cli::add_identify_command(app, exit_code);
+  trajan::cli::add_excite_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

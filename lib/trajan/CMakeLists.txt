@@ -62,8 +62,9 @@ target_link_libraries(trajan_simulate PUBLIC trajan_control
 add_library(trajan_identify
   identify/base_parameters.cc
   identify/derivative_estimation.cc
-  identify/identifier.cc)
-target_link_libraries(trajan_identify PUBLIC trajan_dynamics PRIVATE Ceres::ceres)
+  identify/identifier.cc
+  identify/excitation.cc)
+target_link_libraries(trajan_identify PUBLIC trajan_dynamics PRIVATE Ceres::ceres NLopt::nlopt)
 
 add_library(trajan_io
   io/atomic_file.cc
@@ -72,6 +73,7 @@ add_library(trajan_io
   io/summary_csv.cc
   io/robot_yaml.cc
   io/robot_urdf.cc
+  io/robot_yaml_writer.cc
   io/simulation_setup.cc
   io/log_csv.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})

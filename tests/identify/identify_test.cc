@@ -6,7 +6,9 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/dynamics/regressor.h"
 #include "trajan/identify/derivative_estimation.h"
+#include "trajan/identify/excitation.h"
 #include "trajan/identify/identifier.h"
+#include "trajan/io/robot_file.h"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -166,4 +168,42 @@ TEST_CASE("Butterworth sections have unit DC gain and -3 dB at the cut-off", "[i
     const double ratio = std::tan(M_PI * f / 500.0) / std::tan(M_PI * 10.0 / 500.0);
     CHECK_THAT(gain(f), WithinAbs(1.0 / std::sqrt(1.0 + std::pow(ratio, 8)), 1e-9));
   }
+}
+
+TEST_CASE("the identified robot file round-trips and reproduces the predicted torques", "[identify]") {
+  const IdentificationData log = exciting_log(true_robot(), 200.0, 10.0, 0.0);
+  const IdentificationResult r = identify(nominal_robot(), log, {});
+  const Robot back = io::parse_robot_yaml(io::robot_yaml(r.identified), "identified.yaml");
+  CHECK((parameter_vector(back) - r.pi).norm() < 1e-12 * r.pi.norm());
+  const IdentificationData second = exciting_log(true_robot(), 50.0, 5.0, 0.4);
+  const Eigen::MatrixXd predicted = predicted_torques(nominal_robot(), r.base, r.beta, second);
+  for (int s = 0; s < second.q.rows(); ++s) {
+    const Eigen::VectorXd tau = inverse_dynamics(back, second.q.row(s).transpose(), second.qd.row(s).transpose(),
+                                                 second.qdd.row(s).transpose());
+    CHECK((tau - predicted.row(s).transpose()).norm() < 1e-5 * std::max(1.0, tau.norm()));
+  }
+}
+
+TEST_CASE("excitation: starts at rest, stays within the limits, improves the condition number", "[identify]") {
+  Robot r = true_robot();
+  for (Link& l : r.links) l.position_min = -2, l.position_max = 2, l.velocity_limit = 2, l.acceleration_limit = 8;
+  ExcitationOptions o;
+  o.max_evaluations = 400;
+  const ExcitationResult e = design_excitation(r, o);
+  INFO(e.message << ": condition " << e.initial_condition_number << " -> " << e.condition_number);
+  CHECK(e.termination != Termination::kFailure);
+  CHECK(e.condition_number < e.initial_condition_number);
+  CHECK(e.max_limit_ratio <= 1.0 + 1e-6);
+  Eigen::VectorXd q, qd, qdd, qddd;
+  e.excitation.evaluate(0.0, q, qd, qdd, qddd);
+  CHECK((q - e.excitation.q0).norm() < 1e-12);
+  CHECK(qd.norm() < 1e-12);
+  CHECK(qdd.norm() < 1e-12);
+  // Jerk is the derivative of acceleration (finite differences).
+  Eigen::VectorXd q1, qd1, qdd1, qddd1, q2, qd2, qdd2, qddd2;
+  e.excitation.evaluate(1.3 + 1e-6, q1, qd1, qdd1, qddd1);
+  e.excitation.evaluate(1.3 - 1e-6, q2, qd2, qdd2, qddd2);
+  e.excitation.evaluate(1.3, q, qd, qdd, qddd);
+  CHECK(((qdd1 - qdd2) / 2e-6 - qddd).norm() < 1e-5 * std::max(1.0, qddd.norm()));
+  CHECK(((q1 - q2) / 2e-6 - qd).norm() < 1e-6 * std::max(1.0, qd.norm()));
 }

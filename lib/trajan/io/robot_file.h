@@ -14,6 +14,10 @@ namespace trajan::io {
 Robot load_robot(const std::string& path);
 
 Robot parse_robot_yaml(const std::string& text, const std::string& source);
+
+// The robot as robot YAML (every number written so that it reads back exactly). Throws InvalidInput for a robot
+// that did not come from DH parameters (a URDF robot): its kinematics has no robot-YAML form.
+std::string robot_yaml(const Robot& robot);
 Robot parse_robot_urdf(const std::string& xml, const std::string& source);
 
 }  // namespace trajan::io

@@ -19,6 +19,7 @@ Eigen::Isometry3d rotation(double angle, const Eigen::Vector3d& axis) {
 }  // namespace
 
 void set_standard_dh(Link& link, double d, double a, double alpha, double theta) {
+  link.dh = DhParameters{false, d, a, alpha, theta};
   // F_i = F_{i-1} Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i): the joint moves theta (revolute) or d (prismatic).
   link.axis = Eigen::Vector3d::UnitZ();
   if (link.type == JointType::kRevolute) {
@@ -31,6 +32,7 @@ void set_standard_dh(Link& link, double d, double a, double alpha, double theta)
 }
 
 void set_modified_dh(Link& link, double d, double a, double alpha, double theta) {
+  link.dh = DhParameters{true, d, a, alpha, theta};
   // F_i = F_{i-1} Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i) (Craig).
   link.axis = Eigen::Vector3d::UnitZ();
   link.before = rotation(alpha, Eigen::Vector3d::UnitX()) * translation(a, 0, 0);

@@ -8,12 +8,19 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace trajan {
 
 enum class JointType { kRevolute, kPrismatic };
+
+// The DH parameters a link was built from (kept so that a robot can be written back as robot YAML).
+struct DhParameters {
+  bool modified = false;  // Craig's convention
+  double d = 0.0, a = 0.0, alpha = 0.0, theta = 0.0;
+};
 
 struct Link {
   std::string name;
@@ -22,6 +29,7 @@ struct Link {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the joint frame
   Eigen::Isometry3d after = Eigen::Isometry3d::Identity();
   double offset = 0.0;  // [rad | m] joint coordinate = q + offset
+  std::optional<DhParameters> dh;  // set when the link came from DH parameters
 
   double mass = 0.0;                                    // [kg]
   Eigen::Vector3d com = Eigen::Vector3d::Zero();        // [m] centre of mass, link frame

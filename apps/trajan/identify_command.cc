@@ -1,0 +1,202 @@
+#include "identify_command.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "exit_codes.h"
+#include "trajan/core/error.h"
+#include "trajan/identify/derivative_estimation.h"
+#include "trajan/identify/excitation.h"
+#include "trajan/identify/identifier.h"
+#include "trajan/io/atomic_file.h"
+#include "trajan/io/log_csv.h"
+#include "trajan/io/robot_file.h"
+
+namespace trajan::cli {
+namespace {
+
+struct IdentifyOptions {
+  std::string robot, log, validate, output, report, predicted, loss = "none";
+  double loss_scale = 2.0, cutoff = 0.0, prior = 1e-6;
+  int order = 4, decimate = 1;
+  bool consistent = false;
+};
+
+io::CsvTable read_table(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput(path + ": cannot open the log");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return io::parse_csv(text.str(), path);
+}
+
+// The log's t, q, tau (and qd, qdd when both are logged; otherwise estimated by filtering).
+IdentificationData read_log(const std::string& path, const Robot& robot, const FilterOptions& filter, bool* estimated) {
+  const io::CsvTable table = read_table(path);
+  const bool has_derivatives = table.columns.count("qd1") && table.columns.count("qdd1");
+  const io::JointSamples s = io::read_joint_samples(table, has_derivatives, has_derivatives);
+  const int n = static_cast<int>(s.q.cols());
+  if (n != robot.num_joints()) {
+    throw InvalidInput(path + ": has " + std::to_string(n) + " joints (q1..q" + std::to_string(n) + "); robot " +
+                       robot.name + " has " + std::to_string(robot.num_joints()));
+  }
+  Eigen::MatrixXd tau(s.t.size(), n);
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "tau" + std::to_string(i + 1);
+    if (!table.columns.count(name)) throw InvalidInput(path + ": no column '" + name + "' (the log needs tau1..tau" + std::to_string(n) + ")");
+    const std::vector<double>& c = table.column(name);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      if (!std::isfinite(c[k])) {
+        throw InvalidInput(path + ":" + std::to_string(k + 2) + ": column '" + name + "' is not finite");
+      }
+      tau(static_cast<int>(k), i) = c[k];
+    }
+  }
+  *estimated = !has_derivatives;
+  if (has_derivatives) return {s.q, s.qd, s.qdd, tau};
+  const EstimatedStates e = estimate_derivatives(s.t, s.q, tau, filter);
+  return {e.q, e.qd, e.qdd, e.tau};
+}
+
+// Relative standard deviation in %; "-" for an estimate at zero, where it is meaningless.
+std::string relative_std(double estimate, double std) {
+  if (std::abs(estimate) < 1e-9 * std::max(1.0, std)) return "-";
+  std::ostringstream s;
+  s << std::setprecision(3) << 100.0 * std / std::abs(estimate) << "%";
+  return s.str();
+}
+
+int run_identify(const IdentifyOptions& o) {
+  const Robot nominal = io::load_robot(o.robot);
+  FilterOptions filter;
+  filter.order = o.order, filter.cutoff_hz = o.cutoff, filter.decimate = o.decimate;
+  IdentificationOptions options;
+  if (o.loss == "huber") {
+    options.loss = IdentificationOptions::Loss::kHuber;
+  } else if (o.loss == "cauchy") {
+    options.loss = IdentificationOptions::Loss::kCauchy;
+  } else if (o.loss != "none") {
+    throw InvalidInput("--loss '" + o.loss + "': known losses are none, huber, cauchy");
+  }
+  options.loss_scale = o.loss_scale;
+  options.physically_consistent = o.consistent;
+  options.prior_weight = o.prior;
+  bool estimated = false;
+  const IdentificationData data = read_log(o.log, nominal, filter, &estimated);
+  const IdentificationResult r = identify(nominal, data, options);
+  const IdentificationSummary& s = r.summary;
+  const int n = nominal.num_joints();
+
+  io::AtomicOutputs outputs;
+  if (!o.report.empty()) {
+    std::string csv = "parameter,estimate,std,rel_std_percent\n";
+    for (int k = 0; k < r.base.size(); ++k) {
+      const double rel = r.beta[k] != 0.0 ? 100.0 * r.beta_std[k] / std::abs(r.beta[k]) : INFINITY;
+      csv += "\"" + r.base.names[k] + "\"," + io::format_number(r.beta[k]) + "," + io::format_number(r.beta_std[k]) + "," +
+             io::format_number(rel) + "\n";
+    }
+    outputs.add(o.report, csv);
+  }
+  if (!o.output.empty()) outputs.add(o.output, io::robot_yaml(r.identified));
+  Eigen::VectorXd validation_rms;
+  if (!o.validate.empty()) {
+    bool validation_estimated = false;
+    const IdentificationData v = read_log(o.validate, nominal, filter, &validation_estimated);
+    const Eigen::MatrixXd predicted = predicted_torques(nominal, r.base, r.beta, v);
+    validation_rms = ((predicted - v.tau).colwise().squaredNorm() / static_cast<double>(v.tau.rows())).cwiseSqrt().transpose();
+    if (!o.predicted.empty()) {
+      std::string csv = "sample";
+      for (int i = 1; i <= n; ++i) csv += ",tau" + std::to_string(i);
+      for (int i = 1; i <= n; ++i) csv += ",tau_predicted" + std::to_string(i);
+      csv += "\n";
+      for (int k = 0; k < v.tau.rows(); ++k) {
+        csv += std::to_string(k);
+        for (int i = 0; i < n; ++i) csv += "," + io::format_number(v.tau(k, i));
+        for (int i = 0; i < n; ++i) csv += "," + io::format_number(predicted(k, i));
+        csv += "\n";
+      }
+      outputs.add(o.predicted, csv);
+    }
+  } else if (!o.predicted.empty()) {
+    throw InvalidInput("--predicted needs --validate (the log whose torques are predicted)");
+  }
+  outputs.commit();
+
+  std::cout << "robot " << nominal.name << ", " << data.q.rows() << " samples"
+            << (estimated ? " (velocities and accelerations estimated by zero-phase filtering)" : "") << "\n";
+  std::cout << r.base.size() << " base parameters; condition number of the weighted regressor "
+            << std::setprecision(4) << s.condition_number << "\n";
+  std::cout << std::left << std::setw(48) << "base parameter" << std::right << std::setw(14) << "estimate"
+            << std::setw(14) << "std" << std::setw(12) << "rel std" << "\n";
+  for (int k = 0; k < r.base.size(); ++k) {
+    std::cout << std::left << std::setw(48) << r.base.names[k].substr(0, 47) << std::right << std::setprecision(6)
+              << std::setw(14) << r.beta[k] << std::setw(14) << r.beta_std[k] << std::setw(12)
+              << relative_std(r.beta[k], r.beta_std[k]) << "\n";
+  }
+  for (int i = 0; i < n; ++i) {
+    std::cout << "joint " << i + 1 << ": noise sigma " << s.noise_sigma[i] << ", residual RMS " << s.residual_rms[i];
+    if (validation_rms.size()) std::cout << ", validation RMS " << validation_rms[i];
+    std::cout << "\n";
+  }
+  std::cout << to_string(s.termination) << ": " << s.message << " (" << s.wall_time << " s)\n";
+  return s.termination == Termination::kSuccess ? kSuccess : kNotConverged;
+}
+
+}  // namespace
+
+void add_identify_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<IdentifyOptions>();
+  CLI::App* cmd = app.add_subcommand("identify", "Identify the dynamic parameters from a log (Ceres)");
+  cmd->add_option("--robot", o->robot, "Nominal robot file (YAML or .urdf)")->required();
+  cmd->add_option("--log", o->log, "Log CSV: t, q1..qn, tau1..taun (qd, qdd optional)")->required();
+  cmd->add_option("--validate", o->validate, "A second log to predict");
+  cmd->add_option("-o,--output", o->output, "Identified robot YAML to write (physically consistent)");
+  cmd->add_option("--report", o->report, "Report CSV: base parameter, estimate, std, relative std %");
+  cmd->add_option("--predicted", o->predicted, "With --validate: measured and predicted torques CSV");
+  cmd->add_option("--loss", o->loss, "Robust loss: none (default), huber, cauchy");
+  cmd->add_option("--loss-scale", o->loss_scale, "Where the robust loss bends, in noise sigmas (default 2)");
+  cmd->add_flag("--consistent", o->consistent, "Fit a physically consistent full parameter set to the torques");
+  cmd->add_option("--prior", o->prior, "Weight of the nominal robot as a prior (default 1e-6)");
+  cmd->add_option("--cutoff", o->cutoff, "Low-pass cut-off in Hz for estimated derivatives (default min(10, rate/5))");
+  cmd->add_option("--order", o->order, "Butterworth order (default 4)");
+  cmd->add_option("--decimate", o->decimate, "Keep every k-th sample after filtering (default 1)");
+  cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run_identify(*o); }); });
+}
+
+void add_excite_command(CLI::App& app, int& exit_code) {
+  auto robot = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto options = std::make_shared<ExcitationOptions>();
+  auto rate = std::make_shared<double>(100.0);
+  auto periods = std::make_shared<int>(1);
+  CLI::App* cmd = app.add_subcommand("excite", "Design an exciting trajectory for identification (Fourier series, NLopt)");
+  cmd->add_option("--robot", *robot, "Robot file with velocity and acceleration limits")->required();
+  cmd->add_option("-o,--output", *output, "Trajectory CSV to write")->required();
+  cmd->add_option("--harmonics", options->harmonics, "Harmonics per joint (default 5, at least 3)");
+  cmd->add_option("--period", options->period, "Period in s (default 10)");
+  cmd->add_option("--rate", *rate, "Sample rate of the CSV in Hz (default 100)")->check(CLI::Range(1e-3, 1e6));
+  cmd->add_option("--periods", *periods, "Periods written (default 1)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--max-evaluations", options->max_evaluations, "NLopt evaluations, at most (default 3000)");
+  cmd->callback([=, &exit_code] {
+    exit_code = run_reporting_errors([&] {
+      const Robot r = io::load_robot(*robot);
+      const ExcitationResult e = design_excitation(r, *options);
+      if (e.termination == Termination::kFailure) {
+        std::cerr << "trajan: excitation design failed: " << e.message << "\n";
+        return static_cast<int>(kNotConverged);
+      }
+      io::AtomicOutputs outputs;
+      outputs.add(*output, io::trajectory_csv(e.excitation.sample(*rate, *periods)));
+      outputs.commit();
+      std::cout << "excitation for " << r.name << ": condition number " << e.initial_condition_number << " -> "
+                << e.condition_number << " in " << e.evaluations << " evaluations (" << e.message << ")\n"
+                << "largest limit ratio " << e.max_limit_ratio << " (position, velocity, acceleration)\n";
+      return static_cast<int>(kSuccess);
+    });
+  });
+}
+
+}  // namespace trajan::cli
