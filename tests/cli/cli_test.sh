@@ -151,5 +151,39 @@ rm -f "$work/fail_log.csv"
 expect 3 "CV_" -- simulate "$stiff" --trajectory "$work/sim_traj.csv" --log "$work/fail_log.csv"
 check "failure log kept" test -s "$work/fail_log.csv"
 
+# identify and excite: a full run on a simulated log, then the error paths.
+cat >"$work/true.yaml" <<'YAML'
+name: twolink-true
+gravity: [0, -9.81, 0]
+joints:
+  - {a: 1, mass: 1.1, com: [-0.45, 0, 0], inertia: [0.02, 0.03, 0.04, 0, 0, 0], friction: {viscous: 0.8, coulomb: 0.5}, armature: 0.05,
+     limits: {position: [-2, 2], velocity: 2, acceleration: 8}}
+  - {a: 1, mass: 0.9, com: [-0.55, 0, 0], inertia: [0.02, 0.03, 0.04, 0, 0, 0], friction: {viscous: 0.3, coulomb: 0.2}, armature: 0.02,
+     limits: {position: [-2, 2], velocity: 2, acceleration: 8}}
+YAML
+sed 's/twolink-true/twolink-nominal/; s/mass: 1.1/mass: 1.3/; s/mass: 0.9/mass: 1.2/' "$work/true.yaml" >"$work/nominal.yaml"
+truesim=$(problem truesim.yaml 'robot: true.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {controller: computed-torque, kp: 400, kv: 40}')
+expect 0 "condition number" -- excite --robot "$work/nominal.yaml" --output "$work/excite.csv" --rate 100 --max-evaluations 300
+check "excitation header" grep -qx 't,q1,q2,qd1,qd2,qdd1,qdd2,qddd1,qddd2' <(head -1 "$work/excite.csv")
+expect 0 "simulation success" -- simulate "$truesim" --trajectory "$work/excite.csv" --log "$work/ident_log.csv"
+expect 0 "base parameters" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --validate "$work/ident_log.csv" --output "$work/identified.yaml" --report "$work/report.csv" --predicted "$work/pred.csv"
+check "report header" grep -qx 'parameter,estimate,std,rel_std_percent' <(head -1 "$work/report.csv")
+check "predicted header" grep -qx 'sample,tau1,tau2,tau_predicted1,tau_predicted2' <(head -1 "$work/pred.csv")
+expect 0 "within every torque limit" -- torques "$work/excite.csv" --robot "$work/identified.yaml"
+expect 0 "base parameters" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --consistent --loss huber
+# Positions and torques only: derivatives estimated.
+cut -d, -f1-3,8-9 "$work/ident_log.csv" >"$work/positions_only.csv"
+expect 0 "estimated by zero-phase filtering" -- identify --robot "$work/nominal.yaml" --log "$work/positions_only.csv"
+printf 't,q1,q2,tau1\n0,0,0,0\n1,0,0,0\n' >"$work/short.csv"
+expect 2 "no column 'tau2'" -- identify --robot "$work/nominal.yaml" --log "$work/short.csv"
+printf 't,q1,q2,qd1,qd2,qdd1,qdd2,tau1,tau2\n0,0,0,0,0,0,0,0,0\n1,0,nan,0,0,0,0,0,0\n' >"$work/nan.csv"
+expect 2 "column 'q2' is nan: must be finite" -- identify --robot "$work/nominal.yaml" --log "$work/nan.csv"
+expect 2 "has 2 joints (q1..q2); robot puma560 has 6" -- identify --robot "$work/puma.yaml" --log "$work/ident_log.csv"
+expect 2 "--loss 'l1': known losses are none, huber, cauchy" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --loss l1
+expect 2 "needs velocity and acceleration limits" -- excite --robot "$work/twolink.yaml" --output "$work/never.csv"
+check "excite wrote nothing" test ! -e "$work/never.csv"
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

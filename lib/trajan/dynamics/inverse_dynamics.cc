@@ -3,67 +3,34 @@
 #include <array>
 #include <cmath>
 
-#include "trajan/robot/kinematics.h"
+#include "trajan/dynamics/link_motion.h"
 
 namespace trajan {
 
 namespace {
 
-// Newton-Euler with the inertial parameters of link i given by parameter(i): the robot's own, or the regressor's
-// unit parameters.
+// Fixed storage for the usual chain lengths: Newton-Euler runs in every right-hand side of a simulation.
+constexpr int kInline = 12;
+
+// Newton-Euler with the inertial parameters of link i given by parameter(i): the robot's own, or another set.
 template <typename Parameters>
 Eigen::VectorXd newton_euler(const Robot& robot, const Parameters& parameter, const Eigen::Vector3d& gravity,
                              const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   const int n = robot.num_joints();
-  // Spatial motion vectors as (angular, linear) pairs at each link's origin, in its own coordinates.
-  struct State {
-    Eigen::Matrix3d R;  // link i in link i-1
-    Eigen::Vector3d p;
-    Eigen::Vector3d s_w, s_v;  // motion subspace
-    Eigen::Vector3d n, f;      // force on link i from link i-1 (moment about the origin, force)
-  };
-  // Fixed storage for the usual chain lengths: this runs in every right-hand side of a simulation.
-  constexpr int kInline = 12;
-  std::array<State, kInline> inline_links;
-  std::vector<State> heap_links(n > kInline ? n : 0);
-  State* links = n > kInline ? heap_links.data() : inline_links.data();
-  Eigen::Vector3d w = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
-  // The base accelerates upwards at -g: gravity for every link at no cost (Luh, Walker & Paul's trick).
-  Eigen::Vector3d dw = Eigen::Vector3d::Zero(), dv = -gravity;
-  for (int i = 0; i < n; ++i) {
-    State& s = links[i];
-    const Frame<double> T = link_transform(robot.links[i], q[i]);
-    s.R = T.R;
-    s.p = T.p;
-    const MotionSubspace S = motion_subspace(robot.links[i]);
-    s.s_w = S.angular;
-    s.s_v = S.linear;
-    const Eigen::Matrix3d Rt = s.R.transpose();
-    // X: transfer to this link's origin and coordinates; then add the joint's own motion.
-    const Eigen::Vector3d w_in = Rt * w, v_in = Rt * (v + w.cross(s.p));
-    const Eigen::Vector3d dw_in = Rt * dw, dv_in = Rt * (dv + dw.cross(s.p));
-    const Eigen::Vector3d jw = s.s_w * qd[i], jv = s.s_v * qd[i];
-    w = w_in + jw;
-    v = v_in + jv;
-    // A_i = X A_{i-1} + S qdd + V_i x (S qd), spatial (not classical) acceleration.
-    dw = dw_in + s.s_w * qdd[i] + w.cross(jw);
-    dv = dv_in + s.s_v * qdd[i] + w.cross(jv) + v.cross(jw);
-    // f = I A + V x* (I V), with I from (m, h, I_o): I [w; v] = [I_o w + h x v; m v - h x w].
-    const InertialParameters P = parameter(i);
-    const Eigen::Vector3d Iw = P.inertia * w + P.first_moment.cross(v);
-    const Eigen::Vector3d Iv = P.mass * v - P.first_moment.cross(w);
-    s.n = P.inertia * dw + P.first_moment.cross(dv) + w.cross(Iw) + v.cross(Iv);
-    s.f = P.mass * dv - P.first_moment.cross(dw) + w.cross(Iv);
-  }
+  std::array<detail::LinkMotion, kInline> inline_links;
+  std::vector<detail::LinkMotion> heap_links(n > kInline ? n : 0);
+  detail::LinkMotion* links = n > kInline ? heap_links.data() : inline_links.data();
+  detail::link_motions(robot, q, qd, qdd, gravity, links);
   Eigen::VectorXd tau(n);
+  Eigen::Vector3d n_child = Eigen::Vector3d::Zero(), f_child = Eigen::Vector3d::Zero();  // from link i+1, in i
   for (int i = n - 1; i >= 0; --i) {
-    State& s = links[i];
-    tau[i] = s.s_w.dot(s.n) + s.s_v.dot(s.f);
-    if (i > 0) {
-      const Eigen::Vector3d f = s.R * s.f;
-      links[i - 1].n += s.R * s.n + s.p.cross(f);
-      links[i - 1].f += f;
-    }
+    Eigen::Vector3d moment, force;
+    detail::body_wrench(parameter(i), links[i], moment, force);
+    moment += n_child;
+    force += f_child;
+    tau[i] = links[i].s_w.dot(moment) + links[i].s_v.dot(force);
+    detail::to_parent(links[i], moment, force);
+    n_child = moment, f_child = force;
   }
   return tau;
 }

@@ -3,6 +3,7 @@
 #include "trajan/core/error.h"
 #include "trajan/dynamics/inertial_parameters.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/link_motion.h"
 
 namespace trajan {
 
@@ -10,19 +11,24 @@ Eigen::MatrixXd regressor(const Robot& robot, const Eigen::VectorXd& q, const Ei
                           const Eigen::VectorXd& qdd) {
   const int n = robot.num_joints();
   Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(n, kParametersPerLink * n);
-  std::vector<InertialParameters> unit(n);
+  // One forward pass; then each unit parameter's wrench on its link, carried down the chain to every joint it
+  // loads (the Newton-Euler backward pass, one column at a time): O(n^2) instead of 10 n Newton-Euler calls.
+  std::vector<detail::LinkMotion> links(n);
+  detail::link_motions(robot, q, qd, qdd, robot.gravity, links.data());
+  static const int rows[6] = {0, 0, 0, 1, 1, 2}, cols[6] = {0, 1, 2, 1, 2, 2};  // Ixx, Ixy, Ixz, Iyy, Iyz, Izz
   for (int link = 0; link < n; ++link) {
     for (int k = 0; k < 10; ++k) {
-      InertialParameters& p = unit[link];
-      p = InertialParameters{};
+      InertialParameters p;
       if (k == 0) p.mass = 1.0;
       if (k >= 1 && k <= 3) p.first_moment[k - 1] = 1.0;
-      // Symmetric inertia entries: Ixx, Ixy, Ixz, Iyy, Iyz, Izz.
-      static const int rows[6] = {0, 0, 0, 1, 1, 2}, cols[6] = {0, 1, 2, 1, 2, 2};
       if (k >= 4) p.inertia(rows[k - 4], cols[k - 4]) = p.inertia(cols[k - 4], rows[k - 4]) = 1.0;
-      Y.col(kParametersPerLink * link + k) = rigid_body_torques(robot, unit, robot.gravity, q, qd, qdd);
+      Eigen::Vector3d moment, force;
+      detail::body_wrench(p, links[link], moment, force);
+      for (int i = link; i >= 0; --i) {
+        Y(i, kParametersPerLink * link + k) = links[i].s_w.dot(moment) + links[i].s_v.dot(force);
+        if (i > 0) detail::to_parent(links[i], moment, force);
+      }
     }
-    unit[link] = InertialParameters{};
     Y(link, kParametersPerLink * link + 10) = qd[link];
     Y(link, kParametersPerLink * link + 11) = coulomb_shape(robot, qd[link]);
     Y(link, kParametersPerLink * link + 12) = qdd[link];

@@ -51,7 +51,7 @@ ceres::LossFunction* make_loss(const IdentificationOptions& o) {
 }
 
 struct LeastSquares {
-  Eigen::VectorXd beta, std;
+  Eigen::VectorXd beta;
   ceres::Solver::Summary summary;
 };
 
@@ -60,7 +60,7 @@ LeastSquares base_least_squares(const Eigen::Matrix<double, Eigen::Dynamic, Eige
                                 const Eigen::VectorXd& tau, const Eigen::VectorXd& weights, int n,
                                 const IdentificationOptions& o, const Eigen::VectorXd& start, bool robust) {
   const int r = static_cast<int>(YB.cols());
-  LeastSquares ls{start, Eigen::VectorXd::Zero(r), {}};
+  LeastSquares ls{start, {}};
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
@@ -76,16 +76,19 @@ LeastSquares base_least_squares(const Eigen::Matrix<double, Eigen::Dynamic, Eige
   options.parameter_tolerance = 1e-14;
   options.gradient_tolerance = 1e-16;
   ceres::Solve(options, &problem, &ls.summary);
-  ceres::Covariance::Options covariance_options;
-  covariance_options.algorithm_type = ceres::DENSE_SVD;
-  ceres::Covariance covariance(covariance_options);
-  std::vector<std::pair<const double*, const double*>> blocks{{ls.beta.data(), ls.beta.data()}};
-  if (covariance.Compute(blocks, &problem)) {
-    Eigen::MatrixXd C(r, r);
-    covariance.GetCovarianceBlock(ls.beta.data(), ls.beta.data(), C.data());
-    ls.std = C.diagonal().cwiseMax(0.0).cwiseSqrt();
-  }
   return ls;
+}
+
+// The derivative of the robust loss at a residual of r noise sigmas (1 without one): the weight each torque
+// keeps in the Gauss-Newton covariance of the M-estimator (Huber 1981).
+double loss_weight(const IdentificationOptions& o, double r) {
+  const double d = o.loss_scale;
+  switch (o.loss) {
+    case IdentificationOptions::Loss::kHuber: return std::abs(r) <= d ? 1.0 : d / std::abs(r);
+    case IdentificationOptions::Loss::kCauchy: return 1.0 / (1.0 + (r / d) * (r / d));
+    case IdentificationOptions::Loss::kNone: return 1.0;
+  }
+  return 1.0;
 }
 
 // ---- Physically consistent parameters (log-Cholesky) ------------------------------------------------------------
@@ -268,8 +271,11 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
 
   // Pass 1: unweighted, for the noise of each joint; pass 2: weighted by 1 / sigma_j.
   const bool robust = o.loss != IdentificationOptions::Loss::kNone;
-  LeastSquares first = base_least_squares(YB, tau, Eigen::VectorXd::Ones(n), n, o, base.of(parameter_vector(nominal)), robust);
-  const Eigen::VectorXd residual = tau - YB * first.beta;
+  // Pass 1 without a robust loss is plain linear least squares: solved directly, by QR.
+  const Eigen::VectorXd first_beta =
+      robust ? base_least_squares(YB, tau, Eigen::VectorXd::Ones(n), n, o, base.of(parameter_vector(nominal)), true).beta
+             : Eigen::VectorXd(YB.colPivHouseholderQr().solve(tau));
+  const Eigen::VectorXd residual = tau - YB * first_beta;
   Eigen::VectorXd sigma(n);
   for (int j = 0; j < n; ++j) {
     std::vector<double> e;
@@ -286,24 +292,39 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
     // Exact data (simulated, noise-free) leaves only rounding: keep the weights finite and the joints comparable.
     sigma[j] = std::max(sigma[j], 1e-9 * std::max(1.0, data.tau.col(j).cwiseAbs().maxCoeff()));
   }
-  const LeastSquares second = base_least_squares(YB, tau, sigma.cwiseInverse(), n, o, first.beta, robust);
+  const LeastSquares second = base_least_squares(YB, tau, sigma.cwiseInverse(), n, o, first_beta, robust);
   result.beta = second.beta;
-  result.beta_std = second.std;
   IdentificationSummary& summary = result.summary;
   summary.noise_sigma = sigma;
-  summary.iterations = static_cast<int>(first.summary.iterations.size() + second.summary.iterations.size());
+  summary.iterations = static_cast<int>(second.summary.iterations.size());
   summary.termination = termination_of(second.summary);
   summary.message = "Ceres " + second.summary.BriefReport();
 
-  // Condition number of the weighted base regressor (the numbers the estimate depends on).
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(r, r);
+  // The covariance (J^T J)^-1 of the weighted problem at the solution, each torque weighted by the robust loss's
+  // derivative there; computed on the r x r normal matrix (Ceres's dense covariance would decompose the whole
+  // Jacobian). A direction this log does not excite has no finite variance: its standard deviation is infinite.
+  const Eigen::VectorXd final_residual = tau - YB * result.beta;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(r, r), Gw = Eigen::MatrixXd::Zero(r, r);
   for (int row = 0; row < YB.rows(); ++row) {
-    const Eigen::VectorXd y = YB.row(row).transpose() / sigma[row % n];
+    const double s_j = sigma[row % n];
+    const Eigen::VectorXd y = YB.row(row).transpose() / s_j;
     G.selfadjointView<Eigen::Lower>().rankUpdate(y);
+    Gw.selfadjointView<Eigen::Lower>().rankUpdate(y, loss_weight(o, final_residual[row] / s_j));
   }
   G = G.selfadjointView<Eigen::Lower>();
+  Gw = Gw.selfadjointView<Eigen::Lower>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Gw);
   const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues();
   summary.condition_number = std::sqrt(eig.maxCoeff() / std::max(eig.minCoeff(), 1e-300));
+  if (eigen.eigenvalues().minCoeff() > 1e-12 * eigen.eigenvalues().maxCoeff()) {
+    const Eigen::MatrixXd V = eigen.eigenvectors();
+    const Eigen::MatrixXd covariance = V * eigen.eigenvalues().cwiseInverse().asDiagonal() * V.transpose();
+    result.beta_std = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  } else {
+    result.beta_std = Eigen::VectorXd::Constant(r, INFINITY);
+    summary.message += "; the log does not excite every base parameter (condition number " +
+                       std::to_string(summary.condition_number) + "): standard deviations are infinite";
+  }
 
   // A physically consistent full set: fitted to the torques, or to the base estimate.
   const Eigen::VectorXd pi_nominal = parameter_vector(nominal);
@@ -351,9 +372,9 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   } else if (termination_of(consistent) != Termination::kSuccess) {
     summary.message += "; consistent set: Ceres " + consistent.BriefReport();
   }
-  const Eigen::VectorXd final_residual = tau - YB * result.beta;
+  const Eigen::VectorXd fit_residual = tau - YB * result.beta;
   summary.residual_rms = Eigen::VectorXd::Zero(n);
-  for (int row = 0; row < final_residual.size(); ++row) summary.residual_rms[row % n] += final_residual[row] * final_residual[row];
+  for (int row = 0; row < fit_residual.size(); ++row) summary.residual_rms[row % n] += fit_residual[row] * fit_residual[row];
   summary.residual_rms = (summary.residual_rms / samples).cwiseSqrt();
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
