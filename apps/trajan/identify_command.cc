@@ -22,7 +22,7 @@ struct IdentifyOptions {
   std::string robot, log, validate, output, report, predicted, loss = "none";
   double loss_scale = 2.0, cutoff = 0.0, prior = 1e-6;
   int order = 4, decimate = 1;
-  bool consistent = false;
+  bool consistent = false, offset = false;
 };
 
 io::CsvTable read_table(const std::string& path) {
@@ -84,6 +84,7 @@ int run_identify(const IdentifyOptions& o) {
   options.loss_scale = o.loss_scale;
   options.physically_consistent = o.consistent;
   options.prior_weight = o.prior;
+  options.torque_offset = o.offset;
   bool estimated = false;
   const IdentificationData data = read_log(o.log, nominal, filter, &estimated);
   const IdentificationResult r = identify(nominal, data, options);
@@ -98,6 +99,9 @@ int run_identify(const IdentifyOptions& o) {
       csv += "\"" + r.base.names[k] + "\"," + io::format_number(r.beta[k]) + "," + io::format_number(r.beta_std[k]) + "," +
              io::format_number(rel) + "\n";
     }
+    for (int i = 0; o.offset && i < n; ++i) {
+      csv += "offset" + std::to_string(i + 1) + "," + io::format_number(r.offset[i]) + "," + io::format_number(r.offset_std[i]) + ",\n";
+    }
     outputs.add(o.report, csv);
   }
   if (!o.output.empty()) outputs.add(o.output, io::robot_yaml(r.identified));
@@ -105,7 +109,7 @@ int run_identify(const IdentifyOptions& o) {
   if (!o.validate.empty()) {
     bool validation_estimated = false;
     const IdentificationData v = read_log(o.validate, nominal, filter, &validation_estimated);
-    const Eigen::MatrixXd predicted = predicted_torques(nominal, r.base, r.beta, v);
+    const Eigen::MatrixXd predicted = predicted_torques(nominal, r.base, r.beta, v, r.offset);
     validation_rms = ((predicted - v.tau).colwise().squaredNorm() / static_cast<double>(v.tau.rows())).cwiseSqrt().transpose();
     if (!o.predicted.empty()) {
       std::string csv = "sample";
@@ -136,6 +140,10 @@ int run_identify(const IdentifyOptions& o) {
               << std::setw(14) << r.beta[k] << std::setw(14) << r.beta_std[k] << std::setw(12)
               << relative_std(r.beta[k], r.beta_std[k]) << "\n";
   }
+  for (int i = 0; o.offset && i < n; ++i) {
+    std::cout << std::left << std::setw(48) << "offset" + std::to_string(i + 1) << std::right << std::setw(14)
+              << r.offset[i] << std::setw(14) << r.offset_std[i] << "\n";
+  }
   for (int i = 0; i < n; ++i) {
     std::cout << "joint " << i + 1 << ": noise sigma " << s.noise_sigma[i] << ", residual RMS " << s.residual_rms[i];
     if (validation_rms.size()) std::cout << ", validation RMS " << validation_rms[i];
@@ -159,6 +167,7 @@ void add_identify_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--loss", o->loss, "Robust loss: none (default), huber, cauchy");
   cmd->add_option("--loss-scale", o->loss_scale, "Where the robust loss bends, in noise sigmas (default 2)");
   cmd->add_flag("--consistent", o->consistent, "Fit a physically consistent full parameter set to the torques");
+  cmd->add_flag("--offset", o->offset, "Estimate a constant torque offset per joint (not written to the robot file)");
   cmd->add_option("--prior", o->prior, "Weight of the nominal robot as a prior (default 1e-6)");
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cut-off in Hz for estimated derivatives (default min(10, rate/5))");
   cmd->add_option("--order", o->order, "Butterworth order (default 4)");

@@ -173,6 +173,7 @@ check "report header" grep -qx 'parameter,estimate,std,rel_std_percent' <(head -
 check "predicted header" grep -qx 'sample,tau1,tau2,tau_predicted1,tau_predicted2' <(head -1 "$work/pred.csv")
 expect 0 "within every torque limit" -- torques "$work/excite.csv" --robot "$work/identified.yaml"
 expect 0 "base parameters" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --consistent --loss huber
+expect 0 "offset2" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --offset
 # Positions and torques only: derivatives estimated.
 cut -d, -f1-3,8-9 "$work/ident_log.csv" >"$work/positions_only.csv"
 expect 0 "estimated by zero-phase filtering" -- identify --robot "$work/nominal.yaml" --log "$work/positions_only.csv"

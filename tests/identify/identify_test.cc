@@ -9,6 +9,8 @@
 #include "trajan/identify/excitation.h"
 #include "trajan/identify/identifier.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/profiles/hermite_spline.h"
+#include "trajan/simulate/simulator.h"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -206,4 +208,52 @@ TEST_CASE("excitation: starts at rest, stays within the limits, improves the con
   e.excitation.evaluate(1.3, q, qd, qdd, qddd);
   CHECK(((qdd1 - qdd2) / 2e-6 - qddd).norm() < 1e-5 * std::max(1.0, qddd.norm()));
   CHECK(((q1 - q2) / 2e-6 - qd).norm() < 1e-6 * std::max(1.0, qd.norm()));
+}
+
+TEST_CASE("torque offsets are estimated beside the parameters", "[identify]") {
+  IdentificationData log = exciting_log(true_robot(), 200.0, 10.0, 0.0);
+  log.tau.col(0).array() += 0.7;
+  log.tau.col(1).array() -= 0.3;
+  IdentificationOptions o;
+  o.torque_offset = true;
+  const IdentificationResult r = identify(nominal_robot(), log, o);
+  CHECK_THAT(r.offset[0], WithinAbs(0.7, 1e-6));
+  CHECK_THAT(r.offset[1], WithinAbs(-0.3, 1e-6));
+  const Eigen::VectorXd truth = r.base.of(parameter_vector(true_robot()));
+  CHECK((r.beta - truth).norm() < 1e-6 * truth.norm());
+}
+
+TEST_CASE("a noise-free log from the closed-loop simulator: base parameters to 1e-6", "[identify]") {
+  // The plant tracks an exciting motion under computed torque; the log's q, qd, qdd and tau are the simulator's.
+  const Robot plant = true_robot();
+  std::vector<double> t;
+  const IdentificationData reference = exciting_log(plant, 100.0, 10.0, 0.2, &t);
+  std::vector<Eigen::VectorXd> q, qd, qdd;
+  for (int s = 0; s < reference.q.rows(); ++s) {
+    q.emplace_back(reference.q.row(s).transpose());
+    qd.emplace_back(reference.qd.row(s).transpose());
+    qdd.emplace_back(reference.qdd.row(s).transpose());
+  }
+  const PiecewisePolynomial desired = hermite_segments(2, t, q, qd, qdd);
+  ControllerSettings settings;
+  settings.kp = Eigen::Vector2d(400, 400);
+  settings.kv = Eigen::Vector2d(40, 40);
+  SimulationOptions options;
+  options.relative_tolerance = 1e-10;
+  options.absolute_tolerance = 1e-12;
+  const SimulationResult sim = simulate(plant, *make_controller(settings, nominal_robot()), desired, t, options);
+  REQUIRE(sim.summary.termination == Termination::kSuccess);
+  IdentificationData log{Eigen::MatrixXd(t.size(), 2), Eigen::MatrixXd(t.size(), 2), Eigen::MatrixXd(t.size(), 2),
+                         Eigen::MatrixXd(t.size(), 2)};
+  for (std::size_t s = 0; s < t.size(); ++s) {
+    const int r = static_cast<int>(s);
+    log.q.row(r) = sim.log.q[s].transpose(), log.qd.row(r) = sim.log.qd[s].transpose();
+    log.qdd.row(r) = sim.log.qdd[s].transpose(), log.tau.row(r) = sim.log.tau[s].transpose();
+  }
+  const IdentificationResult result = identify(nominal_robot(), log, {});
+  const Eigen::VectorXd truth = result.base.of(parameter_vector(plant));
+  for (int k = 0; k < result.base.size(); ++k) {
+    INFO(result.base.names[k]);
+    CHECK_THAT(result.beta[k], WithinAbs(truth[k], 1e-6 * std::max(1.0, std::abs(truth[k]))));
+  }
 }

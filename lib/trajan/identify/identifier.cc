@@ -205,6 +205,13 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   return Eigen::Map<const Eigen::VectorXd>(pi.data(), static_cast<int>(pi.size()));
 }
 
+// Where the robust first pass starts: the nominal robot's base parameters, no offsets.
+Eigen::VectorXd start_point(const BaseParameters& base, const Robot& nominal, int fitted) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(fitted);
+  x.head(base.size()) = base.of(parameter_vector(nominal));
+  return x;
+}
+
 Termination termination_of(const ceres::Solver::Summary& s) {
   if (s.termination_type == ceres::CONVERGENCE || s.termination_type == ceres::USER_SUCCESS) return Termination::kSuccess;
   if (s.termination_type == ceres::NO_CONVERGENCE) return Termination::kNoConvergence;
@@ -232,11 +239,12 @@ bool physically_consistent(const Eigen::VectorXd& pi, int n) {
 }
 
 Eigen::MatrixXd predicted_torques(const Robot& robot, const BaseParameters& base, const Eigen::VectorXd& beta,
-                                  const IdentificationData& data) {
+                                  const IdentificationData& data, const Eigen::VectorXd& offset) {
   Eigen::MatrixXd tau(data.q.rows(), data.q.cols());
   for (int s = 0; s < data.q.rows(); ++s) {
     const Eigen::MatrixXd Y = regressor(robot, data.q.row(s).transpose(), data.qd.row(s).transpose(), data.qdd.row(s).transpose());
     tau.row(s) = (base.regressor(Y) * beta).transpose();
+    if (offset.size()) tau.row(s) += offset.transpose();
   }
   return tau;
 }
@@ -266,14 +274,20 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
     Y.middleRows(s * n, n) = regressor(nominal, data.q.row(s).transpose(), data.qd.row(s).transpose(), data.qdd.row(s).transpose());
     tau.segment(s * n, n) = data.tau.row(s).transpose();
   }
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> YB(samples * n, r);
+  // The fitted columns: the base regressor, then one unit column per joint for the torque offsets.
+  const int fitted = r + (o.torque_offset ? n : 0);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> YB =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(samples * n, fitted);
   for (int k = 0; k < r; ++k) YB.col(k) = Y.col(base.independent[k]);
+  for (int j = 0; o.torque_offset && j < n; ++j) {
+    for (int s = 0; s < samples; ++s) YB(s * n + j, r + j) = 1.0;
+  }
 
   // Pass 1: unweighted, for the noise of each joint; pass 2: weighted by 1 / sigma_j.
   const bool robust = o.loss != IdentificationOptions::Loss::kNone;
   // Pass 1 without a robust loss is plain linear least squares: solved directly, by QR.
   const Eigen::VectorXd first_beta =
-      robust ? base_least_squares(YB, tau, Eigen::VectorXd::Ones(n), n, o, base.of(parameter_vector(nominal)), true).beta
+      robust ? base_least_squares(YB, tau, Eigen::VectorXd::Ones(n), n, o, start_point(base, nominal, fitted), true).beta
              : Eigen::VectorXd(YB.colPivHouseholderQr().solve(tau));
   const Eigen::VectorXd residual = tau - YB * first_beta;
   Eigen::VectorXd sigma(n);
@@ -293,7 +307,8 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
     sigma[j] = std::max(sigma[j], 1e-9 * std::max(1.0, data.tau.col(j).cwiseAbs().maxCoeff()));
   }
   const LeastSquares second = base_least_squares(YB, tau, sigma.cwiseInverse(), n, o, first_beta, robust);
-  result.beta = second.beta;
+  result.beta = second.beta.head(r);
+  result.offset = o.torque_offset ? Eigen::VectorXd(second.beta.tail(n)) : Eigen::VectorXd::Zero(n);
   IdentificationSummary& summary = result.summary;
   summary.noise_sigma = sigma;
   summary.iterations = static_cast<int>(second.summary.iterations.size());
@@ -303,8 +318,8 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   // The covariance (J^T J)^-1 of the weighted problem at the solution, each torque weighted by the robust loss's
   // derivative there; computed on the r x r normal matrix (Ceres's dense covariance would decompose the whole
   // Jacobian). A direction this log does not excite has no finite variance: its standard deviation is infinite.
-  const Eigen::VectorXd final_residual = tau - YB * result.beta;
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(r, r), Gw = Eigen::MatrixXd::Zero(r, r);
+  const Eigen::VectorXd final_residual = tau - YB * second.beta;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(fitted, fitted), Gw = Eigen::MatrixXd::Zero(fitted, fitted);
   for (int row = 0; row < YB.rows(); ++row) {
     const double s_j = sigma[row % n];
     const Eigen::VectorXd y = YB.row(row).transpose() / s_j;
@@ -319,9 +334,12 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   if (eigen.eigenvalues().minCoeff() > 1e-12 * eigen.eigenvalues().maxCoeff()) {
     const Eigen::MatrixXd V = eigen.eigenvectors();
     const Eigen::MatrixXd covariance = V * eigen.eigenvalues().cwiseInverse().asDiagonal() * V.transpose();
-    result.beta_std = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    const Eigen::VectorXd std = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    result.beta_std = std.head(r);
+    result.offset_std = o.torque_offset ? Eigen::VectorXd(std.tail(n)) : Eigen::VectorXd::Zero(n);
   } else {
     result.beta_std = Eigen::VectorXd::Constant(r, INFINITY);
+    result.offset_std = Eigen::VectorXd::Constant(n, o.torque_offset ? INFINITY : 0.0);
     summary.message += "; the log does not excite every base parameter (condition number " +
                        std::to_string(summary.condition_number) + "): standard deviations are infinite";
   }
@@ -339,7 +357,7 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
       const double w = 1.0 / sigma[row % n];
       const Eigen::VectorXd y = Y.row(row).transpose() * w;
       H.selfadjointView<Eigen::Lower>().rankUpdate(y);
-      b += y * (w * tau[row]);
+      b += y * (w * (tau[row] - result.offset[row % n]));
     }
     H = H.selfadjointView<Eigen::Lower>();
     H.diagonal().array() += 1e-12 * H.trace() / p;  // unidentifiable directions are left to the prior
@@ -372,7 +390,10 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   } else if (termination_of(consistent) != Termination::kSuccess) {
     summary.message += "; consistent set: Ceres " + consistent.BriefReport();
   }
-  const Eigen::VectorXd fit_residual = tau - YB * result.beta;
+  Eigen::VectorXd fitted_beta(fitted);
+  fitted_beta.head(r) = result.beta;
+  if (o.torque_offset) fitted_beta.tail(n) = result.offset;
+  const Eigen::VectorXd fit_residual = tau - YB * fitted_beta;
   summary.residual_rms = Eigen::VectorXd::Zero(n);
   for (int row = 0; row < fit_residual.size(); ++row) summary.residual_rms[row % n] += fit_residual[row] * fit_residual[row];
   summary.residual_rms = (summary.residual_rms / samples).cwiseSqrt();

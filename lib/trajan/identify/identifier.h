@@ -31,6 +31,7 @@ struct IdentificationOptions {
   double loss_scale = 2.0;             // where the robust loss bends, in units of the joint's noise sigma (> 0)
   bool physically_consistent = false;  // estimate the full consistent set from the torques (else base LS)
   double prior_weight = 1e-6;          // weight of |pi - pi_nominal|^2 against the data term (>= 0)
+  bool torque_offset = false;          // estimate a constant torque offset per joint (sensor bias) beside pi
   int max_iterations = 200;            // Ceres iterations per solve
   void validate() const;
 };
@@ -48,6 +49,7 @@ struct IdentificationSummary {
 struct IdentificationResult {
   BaseParameters base;
   Eigen::VectorXd beta, beta_std;  // base parameter estimates and standard deviations
+  Eigen::VectorXd offset, offset_std;  // per joint torque offsets (zero unless torque_offset)
   Eigen::VectorXd pi;              // a physically consistent full set (parameter_vector order)
   Robot identified;                // the nominal robot with pi
   IdentificationSummary summary;
@@ -56,9 +58,9 @@ struct IdentificationResult {
 // Throws InvalidInput for data of the wrong shape or non-finite values (with the row and column).
 IdentificationResult identify(const Robot& nominal, const IdentificationData& data, const IdentificationOptions& options);
 
-// Predicted torques of the base model for each sample (rows).
+// Predicted torques of the base model (plus the offsets, when given) for each sample (rows).
 Eigen::MatrixXd predicted_torques(const Robot& robot, const BaseParameters& base, const Eigen::VectorXd& beta,
-                                  const IdentificationData& data);
+                                  const IdentificationData& data, const Eigen::VectorXd& offset = {});
 
 // Is every link's pseudo-inertia positive definite (with tolerance relative to its size)?
 bool physically_consistent(const Eigen::VectorXd& pi, int num_joints);
