@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "trajan/robot/robot_model.h"
@@ -38,7 +39,12 @@ Frame<S> link_transform(const Link& link, const S& q) {
   if (link.type == JointType::kRevolute && link.axis == Eigen::Vector3d::UnitZ()) {
     // The common case (every DH joint, most URDF ones): Rz(x) applied to rows, then the fixed parts only where they
     // are not the identity (standard DH has no `before` rotation, modified DH and URDF no `after` rotation).
-    const S c = cos(x), s = sin(x);
+    S c, s;
+    if constexpr (std::is_same_v<S, double>) {
+      ::sincos(x, &s, &c);  // one call for both: the trig is most of the cost of a Newton-Euler pass
+    } else {
+      c = cos(x), s = sin(x);
+    }
     Frame<S> m;  // Rz(x) * after
     m.R.row(0) = c * after.R.row(0) - s * after.R.row(1);
     m.R.row(1) = s * after.R.row(0) + c * after.R.row(1);
