@@ -54,6 +54,9 @@ int run_simulate(const SimulateOptions& o) {
   const PiecewisePolynomial desired = io::interpolate_samples(samples);
   std::vector<double> times = samples.t;
   if (o.rate > 0.0) {
+    if ((samples.t.back() - samples.t.front()) * o.rate > 1e7) {
+      throw InvalidInput("--rate " + std::to_string(o.rate) + " Hz over the trajectory gives more than 10 million log rows");
+    }
     times.clear();
     for (long k = 0; samples.t.front() + k / o.rate <= samples.t.back() + 1e-12; ++k) times.push_back(samples.t.front() + k / o.rate);
   }

@@ -52,6 +52,8 @@ TEST_CASE("piecewise polynomial rejects malformed input with a message", "[piece
   CHECK_THROWS_WITH(PiecewisePolynomial({0.0, NAN}, 1, 0, {1.0}), Contains("must be finite"));
   CHECK_THROWS_AS(example().time_scaled(0.0), InvalidInput);
   CHECK_THROWS_AS(example().sample(-1.0), InvalidInput);
+  CHECK_THROWS_WITH(example().sample(1e7), Contains("more than the 10000000 joint-samples trajan writes"));
+  CHECK_THROWS_WITH(example().time_scaled(1e12).sample(1e6), Contains("too many samples"));
 }
 
 TEST_CASE("peaks are exact: interior extremum and one-sided values at breaks", "[piecewise]") {

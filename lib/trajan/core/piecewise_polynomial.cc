@@ -12,6 +12,7 @@ namespace {
 
 // Breaks closer than this fraction of the trajectory's length are one break when joints are stacked.
 constexpr double kBreakMergeTolerance = 1e-12;
+constexpr long long kMaxJointSamples = 10'000'000;
 
 }  // namespace
 
@@ -121,9 +122,22 @@ TrajectorySamples PiecewisePolynomial::sample(double rate_hz) const {
   }
   const double period = 1.0 / rate_hz;
   // The grid t0 + k / rate, plus the end time itself unless the grid lands on it (to 1e-9 of a period).
-  const long long grid_points = static_cast<long long>(std::floor(duration() * rate_hz + 1e-9)) + 1;
+  const double grid = std::floor(duration() * rate_hz + 1e-9) + 1.0;
+  if (!(grid < 1e15)) {
+    std::ostringstream m;
+    m << "sampling " << duration() << " s at " << rate_hz << " Hz gives too many samples";
+    throw InvalidInput(m.str());
+  }
+  const long long grid_points = static_cast<long long>(grid);
   const bool add_end = (grid_points - 1) * period < duration() - 1e-9 * period;
   const long long count = grid_points + (add_end ? 1 : 0);
+  // Refuse before allocating: ten million joint-samples is ~1.3 GB of doubles and more as CSV text.
+  if (count * num_joints_ > kMaxJointSamples) {
+    std::ostringstream m;
+    m << "sampling " << duration() << " s at " << rate_hz << " Hz gives " << count << " samples of " << num_joints_
+      << " joints, more than the " << kMaxJointSamples << " joint-samples trajan writes; lower the rate";
+    throw InvalidInput(m.str());
+  }
 
   TrajectorySamples s;
   s.t.resize(count);
