@@ -10,104 +10,14 @@
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/io/yaml_reader.h"
 
 namespace trajan::io {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
 
-// Reads fields of a YAML document and words every complaint as "source:line:col: field: message".
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
-    std::ostringstream m;
-    m << source_;
-    if (node.IsDefined() && node.Mark().line >= 0) m << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
-    m << ": " << field << ": " << message;
-    throw InvalidInput(m.str());
-  }
-
-  void only_known_fields(const YAML::Node& map, const std::string& field, const std::set<std::string>& known) const {
-    if (!map.IsMap()) fail(map, field, "must be a mapping");
-    for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
-      if (!known.count(key)) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(entry.first, field.empty() ? key : field + "." + key, "unknown field (known: " + list + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "must be a number");
-    double value;
-    if (!YAML::convert<double>::decode(node, value)) fail(node, field, "'" + node.Scalar() + "' is not a number");
-    return value;
-  }
-
-  double finite(const YAML::Node& node, const std::string& field) const {
-    const double value = number(node, field);
-    if (!std::isfinite(value)) fail(node, field, node.Scalar() + " must be finite");
-    return value;
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "must be a string");
-    return node.Scalar();
-  }
-
-  // A list of finite numbers of the given length (any length when `size` < 0); entries of per-joint lists are named
-  // with their joint in messages.
-  Eigen::VectorXd vector(const YAML::Node& node, const std::string& field, int size, bool per_joint = true) const {
-    if (!node.IsSequence()) fail(node, field, "must be a list of numbers");
-    if (size >= 0 && static_cast<int>(node.size()) != size) {
-      std::ostringstream m;
-      m << "has " << node.size() << " entries; expected " << size;
-      fail(node, field, m.str());
-    }
-    Eigen::VectorXd v(static_cast<int>(node.size()));
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      std::ostringstream name;
-      name << field << "[" << i << "]";
-      if (per_joint) name << " (joint " << i + 1 << ")";
-      v[static_cast<int>(i)] = finite(node[i], name.str());
-    }
-    return v;
-  }
-
-  // Per-joint limits: a list of positive numbers (.inf allowed: no limit), or one number for every joint.
-  Eigen::VectorXd limit(const YAML::Node& node, const std::string& field, int joints) const {
-    Eigen::VectorXd v(joints);
-    if (node.IsScalar()) {
-      v.setConstant(number(node, field));
-    } else if (node.IsSequence() && static_cast<int>(node.size()) == joints) {
-      for (int i = 0; i < joints; ++i) v[i] = number(node[i], field + "[" + std::to_string(i) + "]");
-    } else {
-      std::ostringstream m;
-      m << "must be one number or a list of " << joints << " (one per joint)";
-      if (node.IsSequence()) m << "; it has " << node.size();
-      fail(node, field, m.str());
-    }
-    for (int i = 0; i < joints; ++i) {
-      if (!(v[i] > 0.0)) {
-        std::ostringstream m;
-        m << (node.IsScalar() ? field : field + "[" + std::to_string(i) + "]") << " (joint " << i + 1 << ")";
-        std::ostringstream value;
-        value << v[i] << ": must be positive";
-        fail(node.IsScalar() ? node : node[i], m.str(), value.str());
-      }
-    }
-    return v;
-  }
-
- private:
-  std::string source_;
-};
-
-double sample_rate(const Reader& r, const YAML::Node& root) {
+double sample_rate(const YamlReader& r, const YAML::Node& root) {
   if (!root["sample_rate"]) return 1000.0;
   const double rate = r.number(root["sample_rate"], "sample_rate");
   // An upper bound keeps a typo (1e30 Hz) from allocating the machine away: 1 MHz is past any servo loop.
@@ -119,7 +29,7 @@ double sample_rate(const Reader& r, const YAML::Node& root) {
   return rate;
 }
 
-Problem parse_joint_problem(const Reader& r, const YAML::Node& root) {
+Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
                                  "blend_acceleration", "robot", "simulate"});
@@ -174,7 +84,7 @@ Problem parse_joint_problem(const Reader& r, const YAML::Node& root) {
   return p;
 }
 
-PoseProblem parse_pose_problem(const Reader& r, const YAML::Node& root) {
+PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
   r.only_known_fields(root, "", {"name", "poses", "profile", "sample_rate"});
   PoseProblem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
@@ -217,7 +127,7 @@ PoseProblem parse_pose_problem(const Reader& r, const YAML::Node& root) {
 }  // namespace
 
 ProblemFile parse_problem(const std::string& text, const std::string& source) {
-  const Reader r(source);
+  const YamlReader r(source);
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -11,39 +11,10 @@
 #include "trajan/dynamics/inertial_parameters.h"
 #include "trajan/dynamics/regressor.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/io/yaml_reader.h"
 
 namespace trajan::io {
 namespace {
-
-[[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& field,
-                       const std::string& message) {
-  std::ostringstream m;
-  m << source;
-  if (node.IsDefined() && node.Mark().line >= 0) m << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
-  m << ": " << field << ": " << message;
-  throw InvalidInput(m.str());
-}
-
-double number(const std::string& source, const YAML::Node& node, const std::string& field) {
-  double value;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
-    fail(source, node, field, "must be a finite number");
-  }
-  return value;
-}
-
-Eigen::VectorXd numbers(const std::string& source, const YAML::Node& node, const std::string& field, int size) {
-  Eigen::VectorXd v(size);
-  if (node.IsScalar()) {
-    v.setConstant(number(source, node, field));
-    return v;
-  }
-  if (!node.IsSequence() || static_cast<int>(node.size()) != size) {
-    fail(source, node, field, "must be one number or a list of " + std::to_string(size));
-  }
-  for (int i = 0; i < size; ++i) v[i] = number(source, node[i], field + "[" + std::to_string(i) + "]");
-  return v;
-}
 
 std::string resolve(const std::string& problem_path, const std::string& relative) {
   const std::filesystem::path p(relative);
@@ -56,6 +27,7 @@ std::string resolve(const std::string& problem_path, const std::string& relative
 namespace {
 
 SimulationSetup parse_setup(const std::string& problem_path, const std::string& robot_override) {
+  const YamlReader r(problem_path);
   YAML::Node root;
   try {
     root = YAML::LoadFile(problem_path);
@@ -81,13 +53,13 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   s.controller.kv = Eigen::VectorXd::Constant(n, 20.0);
   const YAML::Node sim = root["simulate"];
   if (!sim) return s;
-  if (!sim.IsMap()) fail(problem_path, sim, "simulate", "must be a mapping");
+  if (!sim.IsMap()) r.fail(sim, "simulate", "must be a mapping");
   const std::set<std::string> known = {"controller", "kp", "kv", "task_axes", "adaptation_gain", "model_error", "model",
                                        "control_rate", "saturate", "method", "rtol", "atol", "initial_q",
                                        "initial_qd", "max_wall_time"};
   for (const auto& entry : sim) {
     if (!known.count(entry.first.as<std::string>())) {
-      fail(problem_path, entry.first, "simulate." + entry.first.as<std::string>(), "unknown field");
+      r.fail(entry.first, "simulate." + entry.first.as<std::string>(), "unknown field");
     }
   }
   if (sim["controller"]) s.controller.type = sim["controller"].as<std::string>();
@@ -96,41 +68,41 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
     for (std::size_t k = 0; k < sim["task_axes"].size(); ++k) {
       const std::string axis = sim["task_axes"][k].as<std::string>();
       if (axis != "x" && axis != "y" && axis != "z") {
-        fail(problem_path, sim["task_axes"][k], "simulate.task_axes[" + std::to_string(k) + "]", "'" + axis + "' is not x, y or z");
+        r.fail(sim["task_axes"][k], "simulate.task_axes[" + std::to_string(k) + "]", "'" + axis + "' is not x, y or z");
       }
       s.controller.task_axes.push_back(axis[0] - 'x');
     }
   }
   const bool workspace = s.controller.type.find("workspace") != std::string::npos;
   const int gains = workspace ? static_cast<int>(s.controller.task_axes.size()) : n;
-  s.controller.kp = sim["kp"] ? numbers(problem_path, sim["kp"], "simulate.kp", gains) : Eigen::VectorXd::Constant(gains, 100.0);
-  s.controller.kv = sim["kv"] ? numbers(problem_path, sim["kv"], "simulate.kv", gains) : Eigen::VectorXd::Constant(gains, 20.0);
-  if (sim["adaptation_gain"]) s.controller.adaptation_gain = number(problem_path, sim["adaptation_gain"], "simulate.adaptation_gain");
-  if (sim["model_error"] && sim["model"]) fail(problem_path, sim["model"], "simulate.model", "give model or model_error, not both");
+  s.controller.kp = sim["kp"] ? r.per_joint(sim["kp"], "simulate.kp", gains) : Eigen::VectorXd::Constant(gains, 100.0);
+  s.controller.kv = sim["kv"] ? r.per_joint(sim["kv"], "simulate.kv", gains) : Eigen::VectorXd::Constant(gains, 20.0);
+  if (sim["adaptation_gain"]) s.controller.adaptation_gain = r.finite(sim["adaptation_gain"], "simulate.adaptation_gain");
+  if (sim["model_error"] && sim["model"]) r.fail(sim["model"], "simulate.model", "give model or model_error, not both");
   if (sim["model"]) {
     s.model = load_robot(resolve(problem_path, sim["model"].as<std::string>()));
-    if (s.model.num_joints() != n) fail(problem_path, sim["model"], "simulate.model", "has a different number of joints");
+    if (s.model.num_joints() != n) r.fail(sim["model"], "simulate.model", "has a different number of joints");
   }
   if (sim["model_error"]) {
-    const double e = number(problem_path, sim["model_error"], "simulate.model_error");
-    if (!(e > -1.0)) fail(problem_path, sim["model_error"], "simulate.model_error", "must be greater than -1");
+    const double e = r.finite(sim["model_error"], "simulate.model_error");
+    if (!(e > -1.0)) r.fail(sim["model_error"], "simulate.model_error", "must be greater than -1");
     Eigen::VectorXd pi = parameter_vector(s.plant);
     for (int i = 0; i < n; ++i) pi.segment<10>(kParametersPerLink * i) *= 1.0 + e;
     s.model = with_parameters(s.plant, pi);
   }
   SimulationOptions& o = s.options;
-  if (sim["control_rate"]) o.control_rate = number(problem_path, sim["control_rate"], "simulate.control_rate");
+  if (sim["control_rate"]) o.control_rate = r.finite(sim["control_rate"], "simulate.control_rate");
   if (sim["saturate"]) o.saturate_torque = sim["saturate"].as<bool>();
   if (sim["method"]) {
     const std::string method = sim["method"].as<std::string>();
-    if (method != "bdf" && method != "adams") fail(problem_path, sim["method"], "simulate.method", "'" + method + "' is not bdf or adams");
+    if (method != "bdf" && method != "adams") r.fail(sim["method"], "simulate.method", "'" + method + "' is not bdf or adams");
     o.method = method == "bdf" ? SimulationOptions::Method::kBdf : SimulationOptions::Method::kAdams;
   }
-  if (sim["rtol"]) o.relative_tolerance = number(problem_path, sim["rtol"], "simulate.rtol");
-  if (sim["atol"]) o.absolute_tolerance = number(problem_path, sim["atol"], "simulate.atol");
-  if (sim["max_wall_time"]) o.max_wall_time = number(problem_path, sim["max_wall_time"], "simulate.max_wall_time");
-  if (sim["initial_q"]) o.initial_q = unit * numbers(problem_path, sim["initial_q"], "simulate.initial_q", n);
-  if (sim["initial_qd"]) o.initial_qd = unit * numbers(problem_path, sim["initial_qd"], "simulate.initial_qd", n);
+  if (sim["rtol"]) o.relative_tolerance = r.finite(sim["rtol"], "simulate.rtol");
+  if (sim["atol"]) o.absolute_tolerance = r.finite(sim["atol"], "simulate.atol");
+  if (sim["max_wall_time"]) o.max_wall_time = r.finite(sim["max_wall_time"], "simulate.max_wall_time");
+  if (sim["initial_q"]) o.initial_q = unit * r.per_joint(sim["initial_q"], "simulate.initial_q", n);
+  if (sim["initial_qd"]) o.initial_qd = unit * r.per_joint(sim["initial_qd"], "simulate.initial_qd", n);
   try {
     o.validate(n);
   } catch (const InvalidInput& e) {
