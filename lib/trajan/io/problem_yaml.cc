@@ -128,14 +128,7 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
 
 ProblemFile parse_problem(const std::string& text, const std::string& source) {
   const YamlReader r(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream m;
-    m << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": not valid YAML: " << e.msg;
-    throw InvalidInput(m.str());
-  }
+  const YAML::Node root = r.load(text);
   if (!root.IsMap()) r.fail(root, "problem", "must be a YAML mapping with waypoints (or poses)");
   try {
     if (root["poses"]) return parse_pose_problem(r, root);
@@ -147,9 +140,7 @@ ProblemFile parse_problem(const std::string& text, const std::string& source) {
     }
     return p;
   } catch (const YAML::Exception& e) {  // e.g. a key that is not a scalar
-    std::ostringstream m;
-    m << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << e.msg;
-    throw InvalidInput(m.str());
+    r.rethrow(e);
   }
 }
 

@@ -68,21 +68,12 @@ Robot parse_robot(const YamlReader& r, const YAML::Node& root, const std::string
 
 Robot parse_robot_yaml(const std::string& text, const std::string& source) {
   const YamlReader r(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream m;
-    m << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": not valid YAML: " << e.msg;
-    throw InvalidInput(m.str());
-  }
+  const YAML::Node root = r.load(text);
   if (!root.IsMap()) r.fail(root, "robot", "must be a YAML mapping with joints");
   try {
     return parse_robot(r, root, source);
   } catch (const YAML::Exception& e) {  // e.g. a mapping where a name was expected
-    std::ostringstream m;
-    m << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << e.msg;
-    throw InvalidInput(m.str());
+    r.rethrow(e);
   }
 }
 

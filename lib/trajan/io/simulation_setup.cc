@@ -117,9 +117,7 @@ SimulationSetup load_simulation_setup(const std::string& problem_path, const std
   try {
     return parse_setup(problem_path, robot_override);
   } catch (const YAML::Exception& e) {  // a value of the wrong kind (a list where a name was expected, ...)
-    std::ostringstream m;
-    m << problem_path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << e.msg;
-    throw InvalidInput(m.str());
+    YamlReader(problem_path).rethrow(e);
   }
 }
 

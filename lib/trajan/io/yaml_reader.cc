@@ -7,6 +7,22 @@
 
 namespace trajan::io {
 
+YAML::Node YamlReader::load(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream m;
+    m << source_ << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": not valid YAML: " << e.msg;
+    throw InvalidInput(m.str());
+  }
+}
+
+void YamlReader::rethrow(const YAML::Exception& e) const {
+  std::ostringstream m;
+  m << source_ << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << e.msg;
+  throw InvalidInput(m.str());
+}
+
 void YamlReader::fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
   std::ostringstream m;
   m << source_;

@@ -16,6 +16,10 @@ class YamlReader {
   explicit YamlReader(std::string source) : source_(std::move(source)) {}
   const std::string& source() const { return source_; }
 
+  // The document, or InvalidInput "source:line:col: not valid YAML: ...".
+  YAML::Node load(const std::string& text) const;
+  // yaml-cpp's own complaint about a value of the wrong kind, worded like the others.
+  [[noreturn]] void rethrow(const YAML::Exception& e) const;
   [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& message) const;
   // A mapping whose keys are all in `known`.
   void only_known_fields(const YAML::Node& map, const std::string& field, const std::set<std::string>& known) const;
