@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "trajan/core/error.h"
@@ -156,7 +157,9 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   const auto fail = [&](const char* what, int flag) {
     summary.termination = Termination::kFailure;
     std::ostringstream m;
-    m << what << " returned " << CVodeGetReturnFlagName(flag);
+    char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS: the caller frees it
+    m << what << " returned " << name;
+    std::free(name);
     if (!context.error.empty()) m << " (" << context.error << ")";
     if (!context.cvodes_message.empty()) m << ": " << context.cvodes_message;
     summary.message = m.str();
