@@ -25,17 +25,9 @@ struct IdentifyOptions {
   bool consistent = false, offset = false;
 };
 
-io::CsvTable read_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open the log");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return io::parse_csv(text.str(), path);
-}
-
 // The log's t, q, tau (and qd, qdd when both are logged; otherwise estimated by filtering).
 IdentificationData read_log(const std::string& path, const Robot& robot, const FilterOptions& filter, bool* estimated) {
-  const io::CsvTable table = read_table(path);
+  const io::CsvTable table = io::load_csv(path, "the log");
   const bool has_derivatives = table.columns.count("qd1") && table.columns.count("qdd1");
   const io::JointSamples s = io::read_joint_samples(table, has_derivatives, has_derivatives);
   const int n = static_cast<int>(s.q.cols());

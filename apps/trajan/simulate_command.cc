@@ -17,14 +17,6 @@
 namespace trajan::cli {
 namespace {
 
-io::CsvTable read_csv_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open the trajectory file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return io::parse_csv(text.str(), path);
-}
-
 void check_joints(const io::JointSamples& s, const Robot& robot, const std::string& trajectory) {
   if (s.q.cols() != robot.num_joints()) {
     std::ostringstream m;
@@ -49,7 +41,7 @@ struct SimulateOptions {
 int run_simulate(const SimulateOptions& o) {
   io::SimulationSetup setup = io::load_simulation_setup(o.problem, o.robot);
   if (!o.controller.empty()) setup.controller.type = o.controller;
-  const io::JointSamples samples = io::read_joint_samples(read_csv_file(o.trajectory), true, false);
+  const io::JointSamples samples = io::read_joint_samples(io::load_csv(o.trajectory, "the trajectory file"), true, false);
   check_joints(samples, setup.plant, o.trajectory);
   const PiecewisePolynomial desired = io::interpolate_samples(samples);
   std::vector<double> times = samples.t;
@@ -104,7 +96,7 @@ int run_simulate(const SimulateOptions& o) {
 
 int run_torques(const std::string& trajectory, const std::string& robot_path, const std::string& output) {
   const Robot robot = io::load_robot(robot_path);
-  const io::JointSamples s = io::read_joint_samples(read_csv_file(trajectory), true, true);
+  const io::JointSamples s = io::read_joint_samples(io::load_csv(trajectory, "the trajectory file"), true, true);
   check_joints(s, robot, trajectory);
   const int n = robot.num_joints();
   std::vector<Eigen::VectorXd> tau;

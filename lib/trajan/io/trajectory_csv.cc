@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "trajan/core/error.h"
@@ -115,6 +116,18 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
   }
   if (table.names.empty()) throw InvalidInput(source + ": empty CSV, no header");
   return table;
+}
+
+}  // namespace trajan::io
+
+namespace trajan::io {
+
+CsvTable load_csv(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput(path + ": cannot open " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_csv(text.str(), path);
 }
 
 }  // namespace trajan::io

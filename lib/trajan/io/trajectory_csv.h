@@ -30,6 +30,9 @@ struct CsvTable {
 // number.
 CsvTable parse_csv(const std::string& text, const std::string& source);
 
+// Reads and parses a CSV file; `what` names it in the message when it cannot be opened ("the log").
+CsvTable load_csv(const std::string& path, const std::string& what);
+
 // The shortest decimal text that reads back to exactly x ("inf" and "nan" for those).
 std::string format_number(double x);
 
