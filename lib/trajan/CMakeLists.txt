@@ -79,3 +79,17 @@ add_library(trajan_io
   io/log_csv.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
+
+# Ipopt has no CMake package on Debian 12: pkg-config (coinor-libipopt-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_library(trajan_optimise
+  optimise/jerk_limited_move.cc
+  optimise/waypoint_states.cc
+  optimise/min_time.cc
+  optimise/nlp.cc
+  optimise/ipopt_backend.cc
+  optimise/nlopt_backend.cc
+  optimise/smooth_transcription.cc
+  optimise/optimiser.cc)
+target_link_libraries(trajan_optimise PUBLIC trajan_profiles Ceres::ceres PRIVATE PkgConfig::IPOPT NLopt::nlopt)

@@ -29,10 +29,40 @@ double sample_rate(const YamlReader& r, const YAML::Node& root) {
   return rate;
 }
 
+// The `optimise:` section (issue 3); every field optional.
+OptimiseSpec parse_optimise(const YamlReader& r, const YAML::Node& node) {
+  r.only_known_fields(node, "optimise", {"objective", "duration", "weights", "seed", "solver"});
+  OptimiseSpec o;
+  if (node["objective"]) {
+    o.objective = r.text(node["objective"], "optimise.objective");
+    if (o.objective != "min-time" && o.objective != "min-jerk" && o.objective != "time-jerk") {
+      r.fail(node["objective"], "optimise.objective", "'" + o.objective + "' is not min-time, min-jerk or time-jerk");
+    }
+  }
+  if (node["duration"]) {
+    o.duration = r.finite(node["duration"], "optimise.duration");
+    if (!(*o.duration > 0.0)) r.fail(node["duration"], "optimise.duration", "must be positive");
+  }
+  if (const YAML::Node w = node["weights"]) {
+    r.only_known_fields(w, "optimise.weights", {"time", "jerk"});
+    o.weight_time = r.number_or(w["time"], "optimise.weights.time", o.weight_time);
+    o.weight_jerk = r.number_or(w["jerk"], "optimise.weights.jerk", o.weight_jerk);
+    if (!(o.weight_time >= 0.0) || !std::isfinite(o.weight_time)) {
+      r.fail(w["time"], "optimise.weights.time", "must be finite and non-negative");
+    }
+    if (!(o.weight_jerk >= 0.0) || !std::isfinite(o.weight_jerk)) {
+      r.fail(w["jerk"], "optimise.weights.jerk", "must be finite and non-negative");
+    }
+  }
+  if (node["seed"]) o.seed = r.text(node["seed"], "optimise.seed");
+  if (node["solver"]) o.solver = r.text(node["solver"], "optimise.solver");
+  return o;
+}
+
 Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
-                                 "blend_acceleration", "robot", "simulate"});
+                                 "blend_acceleration", "robot", "simulate", "optimise"});
   Problem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
   double scale = 1.0;
@@ -81,6 +111,7 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   }
   if (root["profile"]) p.profile = r.text(root["profile"], "profile");
   p.sample_rate = sample_rate(r, root);
+  if (root["optimise"]) p.optimise = parse_optimise(r, root["optimise"]);
   return p;
 }
 

@@ -19,6 +19,16 @@ struct Waypoint {
   std::optional<double> t;             // [s] absolute time; the first waypoint's defaults to 0
 };
 
+// The problem's `optimise:` section (issue 3): what `trajan optimise` minimises and how.
+struct OptimiseSpec {
+  std::string objective = "min-time";  // min-time | min-jerk | time-jerk
+  std::optional<double> duration;      // [s] total time; required by min-jerk, which shares it among the segments
+  double weight_time = 1.0;            // time-jerk: w_t T + w_j sum_i integral (qddd_i / jmax_i)^2 dt
+  double weight_jerk = 0.01;
+  std::string seed = "double-s";  // the analytic generator (profile name) whose trajectory starts the NLP
+  std::string solver = "ipopt";   // ipopt | nlopt | nlopt:slsqp | nlopt:mma | nlopt:ccsaq
+};
+
 struct Problem {
   std::string name;
   std::string units = "rad";  // what the file was written in (rad | deg); every number here is already SI
@@ -27,6 +37,7 @@ struct Problem {
   std::string profile = "double-s";
   double sample_rate = 1000.0;                        // [Hz]
   std::optional<Eigen::VectorXd> blend_acceleration;  // LFPB's |qdd_b| per joint; default: the acceleration limit
+  OptimiseSpec optimise;                              // read by `trajan optimise` only
 
   int num_joints() const { return waypoints.empty() ? 0 : static_cast<int>(waypoints.front().q.size()); }
   // True when every waypoint after the first has a time (false when none has; mixed input is rejected on load).

@@ -1,0 +1,520 @@
+#include "trajan/optimise/min_time.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/core/segment_builder.h"
+#include "trajan/optimise/jerk_limited_move.h"
+#include "trajan/optimise/second_order.h"
+
+namespace trajan::optimise {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+JointBounds bounds_of(const Problem& p, int joint) {
+  return {p.limits.velocity[joint], p.limits.acceleration[joint], p.limits.jerk[joint]};
+}
+
+// One part of a joint's move over a segment, in the phase durations: a pulse of acceleration of sign sigma from the
+// part's initial acceleration a_s back to zero (ramp u1 at sigma J, hold w1, ramp back), then a pulse of the other
+// sign from zero to zero (u2, w2). sigma = sign(a_s), so the acceleration is zero exactly between the pulses and at
+// the end: the velocity's extrema are at those instants, where the NLP bounds it, and |a| <= A is a bound on u.
+template <typename S>
+struct Part {
+  std::array<ConstantJerkPhase<S>, 6> phases;
+  S velocity_between;  // velocity after the first pulse [/s]
+  S velocity_end;      // [/s]
+  S displacement;      // [rad | m]
+  S duration;          // [s]
+};
+
+double pulse_sign(double a_start) { return a_start >= 0.0 ? 1.0 : -1.0; }
+
+template <typename S>
+Part<S> integrate_part(const S& v_start, double a_start, const S* pulses, double J) {
+  const double sigma = pulse_sign(a_start);
+  Part<S> part;
+  part.phases = {{{pulses[0], S(sigma * J)},
+                  {pulses[1], S(0.0)},
+                  {pulses[0] + std::abs(a_start) / J, S(-sigma * J)},
+                  {pulses[2], S(-sigma * J)},
+                  {pulses[3], S(0.0)},
+                  {pulses[2], S(sigma * J)}}};
+  S p(0.0), v = v_start, a(a_start), duration(0.0);
+  for (int m = 0; m < 6; ++m) {
+    const ConstantJerkPhase<S>& phase = part.phases[static_cast<std::size_t>(m)];
+    const S& t = phase.duration;
+    p += t * (v + t * (a / 2.0 + t * phase.jerk / 6.0));
+    v += t * (a + t * phase.jerk / 2.0);
+    a += t * phase.jerk;
+    duration += t;
+    if (m == 2) part.velocity_between = v;
+  }
+  part.velocity_end = v;
+  part.displacement = p;
+  part.duration = duration;
+  return part;
+}
+
+// The pulse durations (u1, w1, u2, w2) of the fastest velocity change `change`, which starts at acceleration a_s.
+std::array<double, 4> pulses_of(const VelocityChange<double>& change, double a_start, double J) {
+  const double s = change.phases[2].jerk > 0.0 ? -1.0 : 1.0;  // the last ramp runs at -s J
+  const double alpha = change.phases[2].duration * J, hold = change.phases[1].duration;
+  if (s == pulse_sign(a_start)) return {std::max(0.0, (alpha - std::abs(a_start)) / J), hold, 0.0, 0.0};
+  return {0.0, 0.0, alpha / J, hold};
+}
+
+constexpr int kPartVariables = 4;
+constexpr int kMoveVariables = 2 * kPartVariables + 1;  // start part, cruise time, end part
+constexpr int kMoveSlots = 3 + kMoveVariables;           // T_k, v_k, v_k+1, then the move's own variables
+constexpr double kRegularisation = 1e-4;  // relative to the longest seed segment: see MinTimeNlp::objective
+
+// The transcription: variables T_k, the via velocities, and per segment and joint the nine phase variables
+// (start part, cruise time, end part, the end part written for the mirrored move y(s) = -q(T - s), which starts at
+// (v_k+1, -a_k+1)). Constraints per segment and joint: three equalities (velocity continuity across the cruise,
+// displacement, duration = T_k) and three velocity bounds at the zero-acceleration instants.
+class MinTimeNlp final : public Nlp {
+ public:
+  MinTimeNlp(const Problem& problem, const WaypointStates& seed)
+      : p_(problem), n_(problem.num_joints()), segments_(static_cast<int>(problem.waypoints.size()) - 1) {
+    start_ = seed_point(seed);
+    regularisation_ = kRegularisation / std::max(1e-9, start_.head(segments_).maxCoeff());
+    std::map<std::pair<int, int>, int> hessian_index;
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<int, kMoveSlots> cols = columns(k, i);
+        for (int r = 0; r < kRowsPerMove; ++r) {
+          for (int c : cols) {
+            if (c >= 0) structure_.push_back({row(k, i) + r, c});
+          }
+        }
+        // Lower triangle of the move's 12 x 12 Hessian block; blocks overlap in T_k and the via velocities.
+        for (int a = 0; a < kMoveSlots; ++a) {
+          for (int b = 0; b <= a; ++b) {
+            const int ca = cols[static_cast<std::size_t>(a)], cb = cols[static_cast<std::size_t>(b)];
+            if (ca < 0 || cb < 0) continue;
+            const std::pair<int, int> entry{std::max(ca, cb), std::min(ca, cb)};
+            const auto [it, inserted] = hessian_index.emplace(entry, static_cast<int>(hessian_structure_.size()));
+            if (inserted) {
+              if (a == b && a >= 3) phase_diagonal_.push_back(static_cast<int>(hessian_structure_.size()));
+              hessian_structure_.push_back(entry);
+            }
+            hessian_scatter_.push_back({k * n_ + i, a, b, it->second});
+          }
+        }
+      }
+    }
+  }
+
+  std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_structure_; }
+
+  Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda) const override {
+    // The objective is linear: only the constraints contribute.
+    Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_structure_.size()));
+    std::vector<Eigen::Matrix<double, kMoveSlots, kMoveSlots>> blocks(static_cast<std::size_t>(segments_ * n_));
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<SecondOrder<kMoveSlots>, kRowsPerMove> rows = move_rows<SecondOrder<kMoveSlots>>(x, k, i);
+        Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(k * n_ + i)];
+        block.setZero();
+        for (int r = 0; r < kRowsPerMove; ++r) block += lambda[row(k, i) + r] * rows[static_cast<std::size_t>(r)].hessian;
+      }
+    }
+    for (const HessianScatter& h : hessian_scatter_) values[h.index] += blocks[static_cast<std::size_t>(h.move)](h.a, h.b);
+    for (const int e : phase_diagonal_) values[e] += 2.0 * regularisation_ * sigma;
+    return values;
+  }
+
+  int num_variables() const override { return move_index(segments_, 0); }
+  int num_constraints() const override { return segments_ * n_ * kRowsPerMove; }
+
+  void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
+    lo = Eigen::VectorXd::Zero(num_variables());
+    hi = Eigen::VectorXd::Constant(num_variables(), kInfinity);
+    const std::vector<double> times = p_.times();
+    for (int k = 0; k < segments_; ++k) {
+      if (p_.has_times()) lo[k] = hi[k] = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
+    }
+    for (int w = 1; w < segments_; ++w) {
+      const Waypoint& via = p_.waypoints[static_cast<std::size_t>(w)];
+      for (int i = 0; i < n_; ++i) {
+        const int v = velocity_index(w, i);
+        lo[v] = via.qd ? (*via.qd)[i] : -p_.limits.velocity[i];
+        hi[v] = via.qd ? (*via.qd)[i] : p_.limits.velocity[i];
+      }
+    }
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const double A = p_.limits.acceleration[i], J = p_.limits.jerk[i];
+        const int m = move_index(k, i);
+        // Pulse peaks |a_s| + J u1 <= A and J u2 <= A, for both parts.
+        for (int part = 0; part < 2; ++part) {
+          const int base = m + part * (kPartVariables + 1);
+          hi[base] = (A - std::abs(part_acceleration(k, i, part))) / J;
+          hi[base + 2] = A / J;
+        }
+      }
+    }
+  }
+
+  void constraint_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
+    lo = Eigen::VectorXd::Zero(num_constraints());
+    hi = Eigen::VectorXd::Zero(num_constraints());
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        for (int r = 3; r < kRowsPerMove; ++r) {
+          lo[row(k, i) + r] = -p_.limits.velocity[i];
+          hi[row(k, i) + r] = p_.limits.velocity[i];
+        }
+      }
+    }
+  }
+
+  Eigen::VectorXd initial_point() const override { return start_; }
+
+  // sum_k T_k + epsilon |phases|^2: the regularisation gives the joints that are not the slowest of their segment,
+  // whose phases are otherwise free along a whole family of feasible profiles, one profile (the one with the shortest
+  // ramps), which keeps the Newton steps well defined. It does not move the optimum of the critical joints, whose
+  // phases sit at bounds and active constraints (measured: the single-joint optimum agrees with the closed form to
+  // 1e-9 relative).
+  double objective(const Eigen::VectorXd& x) const override {
+    return x.head(segments_).sum() + regularisation_ * x.tail(num_phase_variables()).squaredNorm();
+  }
+  Eigen::VectorXd objective_gradient(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(num_variables());
+    g.head(segments_).setOnes();
+    g.tail(num_phase_variables()) = 2.0 * regularisation_ * x.tail(num_phase_variables());
+    return g;
+  }
+
+  Eigen::VectorXd constraints(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd g(num_constraints());
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<double, kRowsPerMove> rows = move_rows<double>(x, k, i);
+        for (int r = 0; r < kRowsPerMove; ++r) g[row(k, i) + r] = rows[static_cast<std::size_t>(r)];
+      }
+    }
+    return g;
+  }
+
+  std::vector<std::pair<int, int>> jacobian_structure() const override { return structure_; }
+
+  Eigen::VectorXd jacobian_values(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd values(static_cast<Eigen::Index>(structure_.size()));
+    int nz = 0;
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<ceres::Jet<double, kMoveSlots>, kRowsPerMove> rows =
+            move_rows<ceres::Jet<double, kMoveSlots>>(x, k, i);
+        const std::array<int, kMoveSlots> cols = columns(k, i);
+        for (int r = 0; r < kRowsPerMove; ++r) {
+          for (int s = 0; s < kMoveSlots; ++s) {
+            if (cols[static_cast<std::size_t>(s)] >= 0) values[nz++] = rows[static_cast<std::size_t>(r)].v[s];
+          }
+        }
+      }
+    }
+    return values;
+  }
+
+  // The trajectory of the variables: each segment starts exactly on its waypoint and state and runs its phases.
+  PiecewisePolynomial trajectory(const Eigen::VectorXd& x) const {
+    std::vector<PiecewisePolynomial> joints;
+    for (int i = 0; i < n_; ++i) {
+      SegmentBuilder builder(0.0);
+      double end = 0.0;
+      for (int k = 0; k < segments_; ++k) {
+        const std::array<double, kMoveSlots> s = slots<double>(x, k, i);
+        const Part<double> start = integrate_part(s[1], part_acceleration(k, i, 0), &s[3], p_.limits.jerk[i]);
+        const Part<double> finish = integrate_part(s[2], part_acceleration(k, i, 1), &s[8], p_.limits.jerk[i]);
+        std::vector<ConstantJerkPhase<double>> phases(start.phases.begin(), start.phases.end());
+        phases.push_back({s[7], 0.0});
+        phases.insert(phases.end(), finish.phases.rbegin(), finish.phases.rend());
+        double q = p_.waypoints[static_cast<std::size_t>(k)].q[i], v = s[1], a = part_acceleration(k, i, 0);
+        end += x[k];
+        for (const ConstantJerkPhase<double>& phase : phases) {
+          const double d = std::min(phase.duration, end - builder.end_time());
+          if (d <= 0.0) continue;
+          builder.add_constant_jerk(d, q, v, a, phase.jerk);
+          q += d * (v + d * (a / 2.0 + d * phase.jerk / 6.0));
+          v += d * (a + d * phase.jerk / 2.0);
+          a += d * phase.jerk;
+        }
+        // The phases sum to T_k within the solver's tolerance: pad a shortfall so every joint ends together.
+        if (builder.end_time() < end) builder.add(end - builder.end_time(), {q, v, a / 2.0});
+      }
+      joints.push_back(builder.build());
+    }
+    return PiecewisePolynomial::stack(joints);
+  }
+
+ private:
+  static constexpr int kRowsPerMove = 6;
+
+  int velocity_index(int waypoint, int joint) const { return segments_ + (waypoint - 1) * n_ + joint; }
+  int move_index(int k, int i) const { return segments_ + (segments_ - 1) * n_ + (k * n_ + i) * kMoveVariables; }
+  int row(int k, int i) const { return (k * n_ + i) * kRowsPerMove; }
+  int num_phase_variables() const { return segments_ * n_ * kMoveVariables; }
+
+  // The part's initial acceleration: the start's for the first segment, the goal's (mirrored: -a) for the end part
+  // of the last; zero at via points, which the transcription passes at zero acceleration.
+  double part_acceleration(int k, int i, int part) const {
+    if (part == 0) return k == 0 ? p_.start_acceleration()[i] : 0.0;
+    return k + 1 == segments_ ? -p_.goal_acceleration()[i] : 0.0;
+  }
+
+  std::array<int, kMoveSlots> columns(int k, int i) const {
+    std::array<int, kMoveSlots> cols;
+    cols[0] = k;
+    cols[1] = k > 0 ? velocity_index(k, i) : -1;
+    cols[2] = k + 1 < segments_ ? velocity_index(k + 1, i) : -1;
+    for (int m = 0; m < kMoveVariables; ++m) cols[static_cast<std::size_t>(3 + m)] = move_index(k, i) + m;
+    return cols;
+  }
+
+  // The slot values (T_k, v_k, v_k+1, move variables); as Jets, each slot is its own direction.
+  template <typename S>
+  std::array<S, kMoveSlots> slots(const Eigen::VectorXd& x, int k, int i) const {
+    const std::array<int, kMoveSlots> cols = columns(k, i);
+    std::array<S, kMoveSlots> s;
+    for (int m = 0; m < kMoveSlots; ++m) {
+      const int c = cols[static_cast<std::size_t>(m)];
+      double value;
+      if (c >= 0) {
+        value = x[c];
+      } else {
+        value = m == 1 ? p_.start_velocity()[i] : p_.goal_velocity()[i];
+      }
+      if constexpr (std::is_same_v<S, double>) {
+        s[static_cast<std::size_t>(m)] = value;
+      } else {
+        s[static_cast<std::size_t>(m)] = S(value, m);
+      }
+    }
+    return s;
+  }
+
+  template <typename S>
+  std::array<S, kRowsPerMove> move_rows(const Eigen::VectorXd& x, int k, int i) const {
+    const std::array<S, kMoveSlots> s = slots<S>(x, k, i);
+    const double J = p_.limits.jerk[i];
+    const Part<S> start = integrate_part(s[1], part_acceleration(k, i, 0), &s[3], J);
+    const Part<S> finish = integrate_part(s[2], part_acceleration(k, i, 1), &s[8], J);
+    const double h = p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p_.waypoints[static_cast<std::size_t>(k)].q[i];
+    const S& cruise_time = s[7];
+    return {start.velocity_end - finish.velocity_end,
+            start.displacement + start.velocity_end * cruise_time + finish.displacement - h,
+            start.duration + cruise_time + finish.duration - s[0],
+            start.velocity_between, start.velocity_end, finish.velocity_between};
+  }
+
+  // The seed's durations (raised to what its states need) and via velocities, with every joint's move the
+  // analytic one of jerk_limited_move.h: fastest for the segment's slowest joint, slowed for the others.
+  Eigen::VectorXd seed_point(const WaypointStates& seed) const {
+    WaypointStates states = seed;
+    states.acceleration.setZero();
+    states.acceleration.row(0) = p_.start_acceleration().transpose();
+    states.acceleration.row(segments_) = p_.goal_acceleration().transpose();
+    Eigen::VectorXd lo, hi;
+    variable_bounds(lo, hi);
+    for (int w = 1; w < segments_; ++w) {
+      for (int i = 0; i < n_; ++i) {
+        states.velocity(w, i) = std::clamp(states.velocity(w, i), lo[velocity_index(w, i)], hi[velocity_index(w, i)]);
+      }
+    }
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(num_variables());
+    for (int k = 0; k < segments_; ++k) {
+      double T = states.durations[static_cast<std::size_t>(k)];
+      if (!p_.has_times()) {
+        for (int i = 0; i < n_; ++i) T = std::max(T, minimum_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i)).duration());
+      }
+      x[k] = T;
+      for (int i = 0; i < n_; ++i) {
+        if (k > 0) x[velocity_index(k, i)] = states.velocity(k, i);
+        const std::optional<Move> move = fixed_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i), T);
+        if (!move) continue;  // the solver starts from an infeasible point for this joint
+        const double J = p_.limits.jerk[i], vc = move->cruise_velocity;
+        const MotionState<double> end_mirrored{to(states, k, i).velocity, -to(states, k, i).acceleration};
+        const std::array<double, 4> start = pulses_of(velocity_change(from(states, k, i).velocity, from(states, k, i).acceleration, vc, bounds_of(p_, i)), from(states, k, i).acceleration, J);
+        const std::array<double, 4> finish = pulses_of(velocity_change(end_mirrored.velocity, end_mirrored.acceleration, vc, bounds_of(p_, i)), end_mirrored.acceleration, J);
+        const int m = move_index(k, i);
+        for (int q = 0; q < 4; ++q) {
+          x[m + q] = start[static_cast<std::size_t>(q)];
+          x[m + 5 + q] = finish[static_cast<std::size_t>(q)];
+        }
+        x[m + 4] = move->cruise_time;
+      }
+    }
+    return x.cwiseMax(lo).cwiseMin(hi);
+  }
+
+  double step(int k, int i) const {
+    return p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p_.waypoints[static_cast<std::size_t>(k)].q[i];
+  }
+  static MotionState<double> from(const WaypointStates& s, int k, int i) { return {s.velocity(k, i), s.acceleration(k, i)}; }
+  static MotionState<double> to(const WaypointStates& s, int k, int i) { return {s.velocity(k + 1, i), s.acceleration(k + 1, i)}; }
+
+  const Problem& p_;
+  int n_, segments_;
+  Eigen::VectorXd start_;
+  double regularisation_ = 0.0;  // [1/s]
+  std::vector<std::pair<int, int>> structure_;
+  std::vector<int> phase_diagonal_;  // Hessian entries (p, p) of the phase variables
+  // Where entry (a, b) of move m's Hessian block goes among the deduplicated Hessian entries.
+  struct HessianScatter {
+    int move, a, b, index;
+  };
+  std::vector<std::pair<int, int>> hessian_structure_;
+  std::vector<HessianScatter> hessian_scatter_;
+};
+
+std::string joint_message(const char* what, int waypoint, int joint, double value) {
+  std::ostringstream m;
+  m << "waypoints[" << waypoint << "]." << what << "[" << joint << "] (joint " << joint + 1 << ") = " << value;
+  return m.str();
+}
+
+}  // namespace
+
+void check_jerk_limited_problem(const Problem& problem) {
+  problem.validate();
+  const int n = problem.num_joints();
+  for (int i = 0; i < n; ++i) {
+    const double limits[3] = {problem.limits.velocity[i], problem.limits.acceleration[i], problem.limits.jerk[i]};
+    const char* names[3] = {"velocity", "acceleration", "jerk"};
+    for (int q = 0; q < 3; ++q) {
+      if (!std::isfinite(limits[q])) {
+        std::ostringstream m;
+        m << "limits." << names[q] << "[" << i << "] (joint " << i + 1
+          << ") is not given: the minimum-time optimisation needs every velocity, acceleration and jerk limit";
+        throw InvalidInput(m.str());
+      }
+    }
+  }
+  for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
+    const Waypoint& w = problem.waypoints[k];
+    const int index = static_cast<int>(k);
+    const bool via = k > 0 && k + 1 < problem.waypoints.size();
+    for (int i = 0; i < n; ++i) {
+      if (via && w.qdd && (*w.qdd)[i] != 0.0) {
+        throw InvalidInput(joint_message("qdd", index, i, (*w.qdd)[i]) +
+                           ": the minimum-time transcription passes via points at zero acceleration; leave qdd out");
+      }
+      const double V = problem.limits.velocity[i], A = problem.limits.acceleration[i], J = problem.limits.jerk[i];
+      const double v = w.qd ? (*w.qd)[i] : 0.0, a = w.qdd ? (*w.qdd)[i] : 0.0;
+      if (std::abs(v) > V) {
+        throw InvalidInput(joint_message("qd", index, i, v) + " exceeds the velocity limit " + std::to_string(V));
+      }
+      if (std::abs(a) > A) {
+        throw InvalidInput(joint_message("qdd", index, i, a) + " exceeds the acceleration limit " +
+                           std::to_string(A));
+      }
+      // The velocity keeps moving in a's direction while the jerk brings a to zero, by a|a| / (2J) at least,
+      // after the waypoint (unless it is the goal) and, looking back, before it (unless it is the start).
+      for (const double ahead : {1.0, -1.0}) {
+        if ((ahead > 0.0 && k + 1 == problem.waypoints.size()) || (ahead < 0.0 && k == 0)) continue;
+        const double overshoot = v + ahead * a * std::abs(a) / (2.0 * J);
+        if (std::abs(overshoot) <= V * (1.0 + 1e-12)) continue;
+        std::ostringstream m;
+        m << joint_message("qdd", index, i, a) << " with qd = " << v << " forces a velocity of " << overshoot
+          << " (qd +- qdd |qdd| / (2 jmax)) beyond the velocity limit " << V;
+        throw InvalidInput(m.str());
+      }
+    }
+  }
+}
+
+std::unique_ptr<Nlp> min_time_nlp(const Problem& problem, const WaypointStates& seed) {
+  return std::make_unique<MinTimeNlp>(problem, seed);
+}
+
+PiecewisePolynomial min_time_trajectory(const Nlp& nlp, const Eigen::VectorXd& x) {
+  return dynamic_cast<const MinTimeNlp&>(nlp).trajectory(x);
+}
+
+WaypointStates stopping_states(const Problem& problem) {
+  const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
+  WaypointStates s{std::vector<double>(static_cast<std::size_t>(segments), 0.0),
+                   Eigen::MatrixXd::Zero(segments + 1, n), Eigen::MatrixXd::Zero(segments + 1, n)};
+  for (int w = 0; w <= segments; ++w) {
+    const Waypoint& wp = problem.waypoints[static_cast<std::size_t>(w)];
+    if (wp.qd) s.velocity.row(w) = wp.qd->transpose();
+    if (wp.qdd) s.acceleration.row(w) = wp.qdd->transpose();
+  }
+  const std::vector<double> times = problem.times();
+  for (int k = 0; k < segments; ++k) {
+    double& T = s.durations[static_cast<std::size_t>(k)];
+    if (problem.has_times()) {
+      T = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
+      continue;
+    }
+    for (int i = 0; i < n; ++i) {
+      const double h = problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] -
+                       problem.waypoints[static_cast<std::size_t>(k)].q[i];
+      const Move m = minimum_time_move(h, {s.velocity(k, i), s.acceleration(k, i)},
+                                       {s.velocity(k + 1, i), s.acceleration(k + 1, i)}, bounds_of(problem, i));
+      T = std::max(T, m.duration());
+    }
+  }
+  return s;
+}
+
+PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const WaypointStates& states) {
+  const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
+  std::vector<Move> moves(static_cast<std::size_t>(segments * n));
+  std::vector<double> durations = states.durations;
+  for (int k = 0; k < segments; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const double h = problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] -
+                       problem.waypoints[static_cast<std::size_t>(k)].q[i];
+      const Move fastest = minimum_time_move(h, {states.velocity(k, i), states.acceleration(k, i)},
+                                             {states.velocity(k + 1, i), states.acceleration(k + 1, i)},
+                                             bounds_of(problem, i));
+      durations[static_cast<std::size_t>(k)] = std::max(durations[static_cast<std::size_t>(k)], fastest.duration());
+    }
+  }
+  std::vector<PiecewisePolynomial> joints;
+  for (int i = 0; i < n; ++i) {
+    SegmentBuilder builder(0.0);
+    double start = 0.0;
+    for (int k = 0; k < segments; ++k) {
+      const double q0 = problem.waypoints[static_cast<std::size_t>(k)].q[i];
+      const double h = problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] - q0;
+      const double T = durations[static_cast<std::size_t>(k)];
+      const std::optional<Move> move =
+          fixed_time_move(h, {states.velocity(k, i), states.acceleration(k, i)},
+                          {states.velocity(k + 1, i), states.acceleration(k + 1, i)}, bounds_of(problem, i), T);
+      if (!move) {
+        std::ostringstream m;
+        m << "segment " << k << " (waypoints[" << k << "] to [" << k + 1 << "]), joint " << i + 1
+          << ": no jerk-limited move of " << h << " from qd = " << states.velocity(k, i) << " to qd = "
+          << states.velocity(k + 1, i) << " takes exactly " << T
+          << " s within the velocity limit (it would have to reverse past it)";
+        throw InvalidInput(m.str());
+      }
+      // Start each segment exactly on its waypoint and state; the phases carry it to the next.
+      double q = q0, v = states.velocity(k, i), a = states.acceleration(k, i), t = 0.0;
+      for (const ConstantJerkPhase<double>& phase : move->phases) {
+        const double d = std::min(phase.duration, T - t);
+        if (d > 0.0) builder.add_constant_jerk(d, q, v, a, phase.jerk);
+        q += d * (v + d * (a / 2.0 + d * phase.jerk / 6.0));
+        v += d * (a + d * phase.jerk / 2.0);
+        a += d * phase.jerk;
+        t += d;
+      }
+      start += T;
+      // Pad a rounding shortfall so that every joint's segment ends at the same time.
+      if (builder.end_time() < start) builder.add(start - builder.end_time(), {q, v, a / 2.0});
+    }
+    joints.push_back(builder.build());
+  }
+  return PiecewisePolynomial::stack(joints);
+}
+
+}  // namespace trajan::optimise

@@ -1,0 +1,75 @@
+#pragma once
+
+// A smooth nonlinear program, as the transcriptions state it and the backends (Ipopt, NLopt) solve it:
+//
+//   minimise f(x)  subject to  x_lo <= x <= x_hi,  g_lo <= g(x) <= g_hi
+//
+// with exact first derivatives: the gradient of f, and the Jacobian of g in a fixed sparse structure. Equality
+// constraints have g_lo = g_hi; a missing bound is +-infinity.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "trajan/core/termination.h"
+
+namespace trajan::optimise {
+
+class Nlp {
+ public:
+  virtual ~Nlp() = default;
+  virtual int num_variables() const = 0;
+  virtual int num_constraints() const = 0;
+  virtual void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual void constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual Eigen::VectorXd initial_point() const = 0;
+  virtual double objective(const Eigen::VectorXd& x) const = 0;
+  virtual Eigen::VectorXd objective_gradient(const Eigen::VectorXd& x) const = 0;
+  virtual Eigen::VectorXd constraints(const Eigen::VectorXd& x) const = 0;
+  // The (row, column) of every structural nonzero of dg/dx, and their values in the same order.
+  virtual std::vector<std::pair<int, int>> jacobian_structure() const = 0;
+  virtual Eigen::VectorXd jacobian_values(const Eigen::VectorXd& x) const = 0;
+  // The Hessian of the Lagrangian sigma f + sum_r lambda_r g_r, lower triangle (row >= column), when the
+  // transcription has it exactly; an empty structure makes Ipopt use L-BFGS instead.
+  virtual std::vector<std::pair<int, int>> hessian_structure() const { return {}; }
+  virtual Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma,
+                                         const Eigen::VectorXd& lambda) const {
+    (void)x, (void)sigma, (void)lambda;
+    return {};
+  }
+};
+
+// Per-iteration report: iteration, objective, max constraint violation. The CLI prints it on stderr.
+using IterationCallback = std::function<void(int iteration, double objective, double violation)>;
+
+struct NlpOptions {
+  std::string backend = "ipopt";        // ipopt | nlopt
+  std::string nlopt_algorithm = "slsqp";  // slsqp | mma | ccsaq (NLopt's gradient-based local solvers)
+  int max_iterations = 3000;
+  double max_seconds = 60.0;  // wall-clock bound [s]
+  double tolerance = 1e-10;   // relative objective tolerance (Ipopt: tol; NLopt: ftol_rel)
+  double constraint_tolerance = 1e-9;
+  IterationCallback on_iteration;  // may be empty
+};
+
+struct NlpResult {
+  Eigen::VectorXd x;
+  Termination termination = Termination::kFailure;
+  std::string status;  // the backend's own name for how it ended, e.g. "Solve_Succeeded", "NLOPT_XTOL_REACHED"
+  int iterations = 0;  // Ipopt iterations; NLopt objective evaluations
+  double seconds = 0.0;
+  double objective = 0.0;
+  double max_violation = 0.0;  // max over bounds and constraints of the distance outside them
+};
+
+// Solves with the backend named in options.backend; throws InvalidInput for an unknown backend or algorithm.
+NlpResult solve(const Nlp& nlp, const NlpOptions& options);
+NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options);
+NlpResult solve_with_nlopt(const Nlp& nlp, const NlpOptions& options);
+
+// max over variable bounds and constraints of how far x lies outside them.
+double max_violation(const Nlp& nlp, const Eigen::VectorXd& x);
+
+}  // namespace trajan::optimise

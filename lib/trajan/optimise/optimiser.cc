@@ -1,0 +1,200 @@
+#include "trajan/optimise/optimiser.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "trajan/core/error.h"
+#include "trajan/core/polynomial.h"
+#include "trajan/core/trajectory_summary.h"
+#include "trajan/optimise/min_time.h"
+#include "trajan/optimise/smooth_transcription.h"
+#include "trajan/profiles/profile_registry.h"
+
+namespace trajan::optimise {
+namespace {
+
+// Relative tolerance of the verification at exact extrema (issue 3).
+constexpr double kLimitTolerance = 1e-6;
+
+struct Seed {
+  PiecewisePolynomial trajectory;
+  WaypointStates states;
+  std::string profile;
+};
+
+Seed make_seed(const Problem& problem) {
+  Problem seed_problem = problem;
+  seed_problem.profile = problem.optimise.seed;
+  const ProfileInfo& info = find_profile(problem.optimise.seed);
+  if (!info.passes_via_points) {
+    throw InvalidInput("optimise.seed '" + info.name +
+                       "' does not pass through the via points; seed with a profile that does (e.g. double-s)");
+  }
+  try {
+    PiecewisePolynomial trajectory = generate(seed_problem);
+    WaypointStates states = states_along(trajectory, problem);
+    return {std::move(trajectory), std::move(states), info.name};
+  } catch (const InvalidInput& e) {
+    // The book's double-S cannot synchronise joints with nonzero boundary velocities; the jerk-limited moves of
+    // min_time.h, stopping at every via point, are the same seed there.
+    if (info.name != "double-s") throw;
+    WaypointStates states = stopping_states(problem);
+    check_jerk_limited_problem(problem);
+    return {jerk_limited_trajectory(problem, states), std::move(states), "double-s (jerk-limited moves)"};
+  }
+}
+
+// Where, in normalised time, joint i of segment k exceeds the limit on derivative `order` (exact extrema).
+std::vector<double> violations(const PiecewisePolynomial& t, int k, int joint, int order, double limit) {
+  std::vector<double> found;
+  const std::span<const double> c = t.coefficients(k, joint);
+  const double T = t.breaks()[static_cast<std::size_t>(k) + 1] - t.breaks()[static_cast<std::size_t>(k)];
+  const std::vector<double> d = polynomial::derivative(c, order + 1);
+  for (double tau : polynomial::real_roots(d, 0.0, T)) {
+    if (std::abs(polynomial::evaluate(c, tau, order)) > limit * (1.0 + 0.1 * kLimitTolerance)) found.push_back(tau / T);
+  }
+  return found;
+}
+
+// Verifies what the issue promises of every result: waypoints met at breaks in order, boundary states, limits at
+// exact extrema within kLimitTolerance. A failure is a bug here, not bad input.
+void verify(const PiecewisePolynomial& t, const Problem& problem) {
+  const WaypointStates along = states_along(t, problem);  // throws when a waypoint is missed
+  const int last = static_cast<int>(problem.waypoints.size()) - 1;
+  const double tol = 1e-7;
+  const auto close = [tol](const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& scale) {
+    for (int i = 0; i < a.size(); ++i) {
+      const double s = std::isfinite(scale[i]) ? scale[i] : 1.0;
+      if (std::abs(a[i] - b[i]) > tol * std::max(1.0, s)) return false;
+    }
+    return true;
+  };
+  const Eigen::VectorXd v_end = t.derivative_on_segment(t.num_segments() - 1, t.end_time(), 1);
+  const Eigen::VectorXd a_end = t.derivative_on_segment(t.num_segments() - 1, t.end_time(), 2);
+  if (!close(along.velocity.row(0).transpose(), problem.start_velocity(), problem.limits.velocity) ||
+      !close(along.acceleration.row(0).transpose(), problem.start_acceleration(), problem.limits.acceleration) ||
+      !close(v_end, problem.goal_velocity(), problem.limits.velocity) ||
+      !close(a_end, problem.goal_acceleration(), problem.limits.acceleration)) {
+    throw std::logic_error("the optimised trajectory misses a boundary velocity or acceleration");
+  }
+  (void)last;
+  const TrajectorySummary s =
+      summarise(t, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
+  if (s.max_violation > kLimitTolerance) {
+    std::ostringstream m;
+    m << "the optimised trajectory exceeds a limit by " << s.max_violation * 100 << " % at its exact extrema";
+    throw std::logic_error(m.str());
+  }
+}
+
+OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
+  check_jerk_limited_problem(problem);
+  Seed seed = make_seed(problem);
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0};
+  const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
+  r.solver = solve(*nlp, options);
+  r.trajectory = min_time_trajectory(*nlp, r.solver.x);
+  r.solver.objective = r.trajectory.duration();
+  return r;
+}
+
+OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& options) {
+  const OptimiseSpec& spec = problem.optimise;
+  SmoothObjective objective{std::nullopt, spec.weight_time, spec.weight_jerk};
+  if (spec.objective == "min-jerk") {
+    if (problem.has_times()) {
+      const double given = problem.times().back() - problem.times().front();
+      if (spec.duration && std::abs(*spec.duration - given) > 1e-9 * given) {
+        std::ostringstream m;
+        m << "optimise.duration = " << *spec.duration << " s contradicts the waypoint times, which span " << given
+          << " s; give one or the other";
+        throw InvalidInput(m.str());
+      }
+      objective.duration = given;
+    } else if (!spec.duration) {
+      throw InvalidInput("optimise.duration is missing: min-jerk needs the total time (the jerk falls as T^-5)");
+    } else {
+      objective.duration = spec.duration;
+    }
+  }
+  Seed seed = make_seed(problem);
+  const double seed_duration = seed.trajectory.duration();
+  WaypointStates start = seed.states;
+  if (objective.duration && !problem.has_times()) {
+    // Stretch the seed to the required duration: durations by lambda, velocities by 1/lambda, ...
+    const double lambda = *objective.duration / seed_duration;
+    for (double& T : start.durations) T *= lambda;
+    start.velocity /= lambda;
+    start.acceleration /= lambda * lambda;
+  }
+  const int segments = static_cast<int>(problem.waypoints.size()) - 1;
+  std::vector<std::vector<double>> checkpoints = uniform_checkpoints(segments);
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, 0.0, {}, 0};
+  {
+    const std::unique_ptr<Nlp> at_seed = smooth_nlp(problem, objective, checkpoints, seed.states);
+    r.seed_objective = at_seed->objective(pack_states(problem, seed.states));
+  }
+  constexpr int kMaxRefinements = 8;
+  for (;;) {
+    const std::unique_ptr<Nlp> nlp = smooth_nlp(problem, objective, checkpoints, start);
+    const int iterations_before = r.solver.iterations;
+    const double seconds_before = r.solver.seconds;
+    r.solver = solve(*nlp, options);
+    r.solver.iterations += iterations_before;
+    r.solver.seconds += seconds_before;
+    start = unpack_states(problem, r.solver.x);
+    r.trajectory = quintic_trajectory(problem, start);
+    if (r.solver.termination != Termination::kSuccess || r.refinements == kMaxRefinements) break;
+    // Exchange step: impose the limits also where the exact extrema exceed them.
+    bool added = false;
+    const Eigen::VectorXd* limits[3] = {&problem.limits.velocity, &problem.limits.acceleration,
+                                        &problem.limits.jerk};
+    for (int k = 0; k < segments; ++k) {
+      for (int i = 0; i < problem.num_joints(); ++i) {
+        for (int order = 1; order <= 3; ++order) {
+          const double limit = (*limits[order - 1])[i];
+          if (!std::isfinite(limit)) continue;
+          for (double s : violations(r.trajectory, k, i, order, limit)) {
+            checkpoints[static_cast<std::size_t>(k)].push_back(s);
+            added = true;
+          }
+        }
+      }
+    }
+    if (!added) break;
+    ++r.refinements;
+  }
+  return r;
+}
+
+}  // namespace
+
+NlpOptions solver_options(const std::string& solver) {
+  NlpOptions o;
+  if (solver == "ipopt") return o;
+  if (solver == "nlopt") {
+    o.backend = "nlopt";
+    return o;
+  }
+  if (solver.rfind("nlopt:", 0) == 0) {
+    o.backend = "nlopt";
+    o.nlopt_algorithm = solver.substr(6);
+    if (o.nlopt_algorithm == "slsqp" || o.nlopt_algorithm == "mma" || o.nlopt_algorithm == "ccsaq") return o;
+  }
+  throw InvalidInput("solver '" + solver + "' is not one of ipopt, nlopt, nlopt:slsqp, nlopt:mma, nlopt:ccsaq");
+}
+
+OptimisationResult optimise(const Problem& problem, const NlpOptions& options) {
+  problem.validate();
+  const std::string& objective = problem.optimise.objective;
+  if (objective != "min-time" && objective != "min-jerk" && objective != "time-jerk") {
+    throw InvalidInput("optimise.objective '" + objective + "' is not min-time, min-jerk or time-jerk");
+  }
+  OptimisationResult r =
+      objective == "min-time" ? optimise_min_time(problem, options) : optimise_smooth(problem, options);
+  if (r.solver.termination == Termination::kSuccess) verify(r.trajectory, problem);
+  return r;
+}
+
+}  // namespace trajan::optimise

@@ -1,0 +1,35 @@
+#pragma once
+
+// `trajan optimise` as a library call: seed, transcribe, solve, rebuild, verify (issue 3). Three objectives:
+//  - min-time: the seven-phase jerk-limited transcription of min_time.h (time-optimal structure exactly);
+//  - min-jerk: quintic segments through the waypoints, total time fixed, time allocation and via states free
+//    (smooth_transcription.h), minimising sum_i integral (qddd_i / jmax_i)^2 dt;
+//  - time-jerk: the same segments minimising w_t T + w_j sum_i integral (qddd_i / jmax_i)^2 dt (Gasparetto &
+//    Zanotto 2007), T free.
+
+#include <string>
+
+#include "trajan/core/piecewise_polynomial.h"
+#include "trajan/optimise/nlp.h"
+#include "trajan/profiles/problem.h"
+
+namespace trajan::optimise {
+
+struct OptimisationResult {
+  PiecewisePolynomial trajectory;  // the optimum (or the last iterate, when the solver did not succeed)
+  PiecewisePolynomial seed;        // the analytic trajectory that started the NLP
+  std::string seed_profile;        // its profile name
+  double seed_objective = 0.0;     // the objective at the seed (min-time: its duration)
+  NlpResult solver;                // termination, status, iterations, time, objective, violation
+  int refinements = 0;             // smooth objectives: re-solves after adding the points where a limit was exceeded
+};
+
+// The solver string "ipopt", "nlopt" or "nlopt:ALGORITHM" as options (throws InvalidInput for anything else).
+NlpOptions solver_options(const std::string& solver);
+
+// Throws InvalidInput for a problem the objective cannot take (naming field, waypoint, joint and value); a result
+// that fails verification (limits at exact extrema within 1e-6 relative, waypoints, boundary states) is a
+// std::logic_error. Solver non-convergence is not an exception: see result.solver.termination.
+OptimisationResult optimise(const Problem& problem, const NlpOptions& options);
+
+}  // namespace trajan::optimise

@@ -1,0 +1,267 @@
+#include "trajan/optimise/smooth_transcription.h"
+
+#include <ceres/jet.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace trajan::optimise {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr int kSlots = 5;  // T_k, v_k, a_k, v_k+1, a_k+1
+using Jet = ceres::Jet<double, kSlots>;
+
+// Quintic Hermite in local time tau in [0, T]: q(0) = q0, q'(0) = v0, q''(0) = a0, and the same at T.
+template <typename S>
+std::array<S, 6> quintic_hermite(double q0, double q1, const S& v0, const S& a0, const S& v1, const S& a1,
+                                 const S& T) {
+  const double h = q1 - q0;
+  const S T2 = T * T, T3 = T2 * T;
+  return {S(q0), v0, a0 / 2.0, (20.0 * h - (8.0 * v1 + 12.0 * v0) * T - (3.0 * a0 - a1) * T2) / (2.0 * T3),
+          (-30.0 * h + (14.0 * v1 + 16.0 * v0) * T + (3.0 * a0 - 2.0 * a1) * T2) / (2.0 * T3 * T),
+          (12.0 * h - 6.0 * (v1 + v0) * T + (a1 - a0) * T2) / (2.0 * T3 * T2)};
+}
+
+// d^order q / dtau^order at tau (order 1..3).
+template <typename S>
+S derivative(const std::array<S, 6>& c, const S& tau, int order) {
+  switch (order) {
+    case 1: return c[1] + tau * (2.0 * c[2] + tau * (3.0 * c[3] + tau * (4.0 * c[4] + tau * 5.0 * c[5])));
+    case 2: return 2.0 * c[2] + tau * (6.0 * c[3] + tau * (12.0 * c[4] + tau * 20.0 * c[5]));
+    default: return 6.0 * c[3] + tau * (24.0 * c[4] + tau * 60.0 * c[5]);
+  }
+}
+
+// integral_0^T (alpha + beta tau + gamma tau^2)^2 dtau with the jerk alpha + beta tau + gamma tau^2.
+template <typename S>
+S squared_jerk_integral(const std::array<S, 6>& c, const S& T) {
+  const S alpha = 6.0 * c[3], beta = 24.0 * c[4], gamma = 60.0 * c[5];
+  return T * (alpha * alpha +
+              T * (alpha * beta + T * ((beta * beta + 2.0 * alpha * gamma) / 3.0 +
+                                       T * (beta * gamma / 2.0 + T * gamma * gamma / 5.0))));
+}
+
+struct LimitRow {
+  int segment, joint, order;
+  double s;  // normalised time in the segment
+};
+
+class SmoothNlp final : public Nlp {
+ public:
+  SmoothNlp(const Problem& problem, const SmoothObjective& objective,
+            const std::vector<std::vector<double>>& checkpoints, const WaypointStates& start)
+      : p_(problem),
+        objective_(objective),
+        n_(problem.num_joints()),
+        segments_(static_cast<int>(problem.waypoints.size()) - 1),
+        start_(start),
+        boundary_{{problem.start_velocity(), problem.start_acceleration()},
+                  {problem.goal_velocity(), problem.goal_acceleration()}} {
+    for (int i = 0; i < n_; ++i) {
+      const double jmax = p_.limits.jerk[i];
+      jerk_weight_.push_back(std::isfinite(jmax) ? 1.0 / (jmax * jmax) : 1.0);
+    }
+    const Eigen::VectorXd* limits[3] = {&p_.limits.velocity, &p_.limits.acceleration, &p_.limits.jerk};
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        for (int order = 1; order <= 3; ++order) {
+          if (!std::isfinite((*limits[order - 1])[i])) continue;
+          for (double s : checkpoints[static_cast<std::size_t>(k)]) rows_.push_back({k, i, order, s});
+        }
+      }
+    }
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      for (int col : columns(rows_[r].segment, rows_[r].joint)) {
+        if (col >= 0) structure_.push_back({static_cast<int>(r), col});
+      }
+    }
+    if (has_duration_row()) {
+      for (int k = 0; k < segments_; ++k) structure_.push_back({static_cast<int>(rows_.size()), k});
+    }
+  }
+
+  int num_variables() const override { return num_state_variables(p_); }
+  int num_constraints() const override { return static_cast<int>(rows_.size()) + (has_duration_row() ? 1 : 0); }
+
+  void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
+    lo.resize(num_variables());
+    hi.resize(num_variables());
+    const std::vector<double> times = p_.times();
+    for (int k = 0; k < segments_; ++k) {
+      if (p_.has_times()) {
+        lo[k] = hi[k] = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
+      } else {
+        lo[k] = 1e-6;  // [s] a quintic needs a positive duration
+        hi[k] = kInfinity;
+      }
+    }
+    for (int w = 1; w < segments_; ++w) {
+      const Waypoint& via = p_.waypoints[static_cast<std::size_t>(w)];
+      for (int i = 0; i < n_; ++i) {
+        const int v = via_state_index(segments_, n_, w, i);
+        lo[v] = via.qd ? (*via.qd)[i] : -p_.limits.velocity[i];
+        hi[v] = via.qd ? (*via.qd)[i] : p_.limits.velocity[i];
+        lo[v + 1] = via.qdd ? (*via.qdd)[i] : -p_.limits.acceleration[i];
+        hi[v + 1] = via.qdd ? (*via.qdd)[i] : p_.limits.acceleration[i];
+      }
+    }
+  }
+
+  void constraint_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
+    lo.resize(num_constraints());
+    hi.resize(num_constraints());
+    const Eigen::VectorXd* limits[3] = {&p_.limits.velocity, &p_.limits.acceleration, &p_.limits.jerk};
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const double limit = (*limits[rows_[r].order - 1])[rows_[r].joint];
+      lo[static_cast<Eigen::Index>(r)] = -limit;
+      hi[static_cast<Eigen::Index>(r)] = limit;
+    }
+    if (has_duration_row()) lo[num_constraints() - 1] = hi[num_constraints() - 1] = *objective_.duration;
+  }
+
+  Eigen::VectorXd initial_point() const override {
+    Eigen::VectorXd x = pack_states(p_, start_), lo, hi;
+    variable_bounds(lo, hi);
+    return x.cwiseMax(lo).cwiseMin(hi);
+  }
+
+  double objective(const Eigen::VectorXd& x) const override {
+    double jerk = 0.0;
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<double, 6> c = coefficients<double>(x, k, i);
+        jerk += jerk_weight_[static_cast<std::size_t>(i)] * squared_jerk_integral(c, x[k]);
+      }
+    }
+    return time_weight() * x.head(segments_).sum() + jerk_weight() * jerk;
+  }
+
+  Eigen::VectorXd objective_gradient(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(num_variables());
+    g.head(segments_).setConstant(time_weight());
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<Jet, 6> c = coefficients<Jet>(x, k, i);
+        const Jet cost = squared_jerk_integral(c, slot(x[k], 0));
+        const std::array<int, kSlots> cols = columns(k, i);
+        for (int s = 0; s < kSlots; ++s) {
+          if (cols[s] >= 0) g[cols[s]] += jerk_weight() * jerk_weight_[static_cast<std::size_t>(i)] * cost.v[s];
+        }
+      }
+    }
+    return g;
+  }
+
+  Eigen::VectorXd constraints(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd g(num_constraints());
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const LimitRow& row = rows_[r];
+      const std::array<double, 6> c = coefficients<double>(x, row.segment, row.joint);
+      g[static_cast<Eigen::Index>(r)] = derivative(c, row.s * x[row.segment], row.order);
+    }
+    if (has_duration_row()) g[num_constraints() - 1] = x.head(segments_).sum();
+    return g;
+  }
+
+  std::vector<std::pair<int, int>> jacobian_structure() const override { return structure_; }
+
+  Eigen::VectorXd jacobian_values(const Eigen::VectorXd& x) const override {
+    Eigen::VectorXd values(static_cast<Eigen::Index>(structure_.size()));
+    int nz = 0;
+    for (const LimitRow& row : rows_) {
+      const std::array<Jet, 6> c = coefficients<Jet>(x, row.segment, row.joint);
+      const Jet d = derivative(c, row.s * slot(x[row.segment], 0), row.order);
+      const std::array<int, kSlots> cols = columns(row.segment, row.joint);
+      for (int s = 0; s < kSlots; ++s) {
+        if (cols[s] >= 0) values[nz++] = d.v[s];
+      }
+    }
+    if (has_duration_row()) {
+      for (int k = 0; k < segments_; ++k) values[nz++] = 1.0;
+    }
+    return values;
+  }
+
+ private:
+  bool has_duration_row() const { return objective_.duration.has_value() && !p_.has_times(); }
+  double time_weight() const { return objective_.duration ? 0.0 : objective_.weight_time; }
+  double jerk_weight() const { return objective_.duration ? 1.0 : objective_.weight_jerk; }
+
+  // The variable index of each slot of segment k, joint i (-1: a constant, the start's or goal's state).
+  std::array<int, kSlots> columns(int k, int i) const {
+    std::array<int, kSlots> cols{k, -1, -1, -1, -1};
+    if (k > 0) cols[1] = via_state_index(segments_, n_, k, i), cols[2] = cols[1] + 1;
+    if (k + 1 < segments_) cols[3] = via_state_index(segments_, n_, k + 1, i), cols[4] = cols[3] + 1;
+    return cols;
+  }
+
+  static Jet slot(double value, int s) {
+    Jet j(value);
+    j.v[s] = 1.0;
+    return j;
+  }
+
+  template <typename S>
+  std::array<S, 6> coefficients(const Eigen::VectorXd& x, int k, int i) const {
+    const std::array<int, kSlots> cols = columns(k, i);
+    const auto value = [&](int s) -> S {
+      double v;
+      if (cols[s] >= 0) {
+        v = x[cols[s]];
+      } else {
+        v = boundary_[s < 3 ? 0 : 1][(s - 1) % 2][i];
+      }
+      if constexpr (std::is_same_v<S, double>) {
+        return v;
+      } else {
+        return slot(v, s);
+      }
+    };
+    return quintic_hermite<S>(p_.waypoints[static_cast<std::size_t>(k)].q[i],
+                              p_.waypoints[static_cast<std::size_t>(k) + 1].q[i], value(1), value(2), value(3),
+                              value(4), value(0));
+  }
+
+  const Problem& p_;
+  SmoothObjective objective_;
+  int n_, segments_;
+  WaypointStates start_;
+  Eigen::VectorXd boundary_[2][2];  // {start, goal} x {velocity, acceleration}
+  std::vector<double> jerk_weight_;
+  std::vector<LimitRow> rows_;
+  std::vector<std::pair<int, int>> structure_;
+};
+
+}  // namespace
+
+std::unique_ptr<Nlp> smooth_nlp(const Problem& problem, const SmoothObjective& objective,
+                                const std::vector<std::vector<double>>& checkpoints, const WaypointStates& start) {
+  return std::make_unique<SmoothNlp>(problem, objective, checkpoints, start);
+}
+
+std::vector<std::vector<double>> uniform_checkpoints(int segments) {
+  std::vector<double> s;
+  for (int m = 0; m <= 8; ++m) s.push_back(m / 8.0);
+  return std::vector<std::vector<double>>(static_cast<std::size_t>(segments), s);
+}
+
+PiecewisePolynomial quintic_trajectory(const Problem& problem, const WaypointStates& states) {
+  const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
+  std::vector<double> breaks{0.0}, coefficients;
+  for (int k = 0; k < segments; ++k) {
+    const double T = states.durations[static_cast<std::size_t>(k)];
+    breaks.push_back(breaks.back() + T);
+    for (int i = 0; i < n; ++i) {
+      const std::array<double, 6> c = quintic_hermite<double>(
+          problem.waypoints[static_cast<std::size_t>(k)].q[i], problem.waypoints[static_cast<std::size_t>(k) + 1].q[i],
+          states.velocity(k, i), states.acceleration(k, i), states.velocity(k + 1, i), states.acceleration(k + 1, i),
+          T);
+      coefficients.insert(coefficients.end(), c.begin(), c.end());
+    }
+  }
+  return PiecewisePolynomial(std::move(breaks), n, 5, std::move(coefficients));
+}
+
+}  // namespace trajan::optimise

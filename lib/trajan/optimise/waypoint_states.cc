@@ -1,0 +1,69 @@
+#include "trajan/optimise/waypoint_states.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace trajan::optimise {
+
+int num_state_variables(const Problem& problem) {
+  const int segments = static_cast<int>(problem.waypoints.size()) - 1;
+  return segments + 2 * problem.num_joints() * (segments - 1);
+}
+
+Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states) {
+  const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
+  Eigen::VectorXd x(num_state_variables(problem));
+  for (int k = 0; k < segments; ++k) x[k] = states.durations[static_cast<std::size_t>(k)];
+  for (int w = 1; w < segments; ++w) {
+    for (int i = 0; i < n; ++i) {
+      x[via_state_index(segments, n, w, i)] = states.velocity(w, i);
+      x[via_state_index(segments, n, w, i) + 1] = states.acceleration(w, i);
+    }
+  }
+  return x;
+}
+
+WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x) {
+  const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
+  WaypointStates s{std::vector<double>(x.data(), x.data() + segments), Eigen::MatrixXd(segments + 1, n),
+                   Eigen::MatrixXd(segments + 1, n)};
+  s.velocity.row(0) = problem.start_velocity().transpose();
+  s.acceleration.row(0) = problem.start_acceleration().transpose();
+  s.velocity.row(segments) = problem.goal_velocity().transpose();
+  s.acceleration.row(segments) = problem.goal_acceleration().transpose();
+  for (int w = 1; w < segments; ++w) {
+    for (int i = 0; i < n; ++i) {
+      s.velocity(w, i) = x[via_state_index(segments, n, w, i)];
+      s.acceleration(w, i) = x[via_state_index(segments, n, w, i) + 1];
+    }
+  }
+  return s;
+}
+
+WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem) {
+  const int n = problem.num_joints();
+  const int waypoints = static_cast<int>(problem.waypoints.size());
+  WaypointStates s{{}, Eigen::MatrixXd(waypoints, n), Eigen::MatrixXd(waypoints, n)};
+  const std::vector<double>& breaks = seed.breaks();
+  std::size_t b = 0;
+  double previous = seed.start_time();
+  for (int k = 0; k < waypoints; ++k) {
+    const Eigen::VectorXd& q = problem.waypoints[static_cast<std::size_t>(k)].q;
+    const double tolerance = 1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff());
+    while (b < breaks.size() && (seed.value(breaks[b]) - q).cwiseAbs().maxCoeff() > tolerance) ++b;
+    if (b == breaks.size()) {
+      throw std::logic_error("the seed does not pass waypoints[" + std::to_string(k) + "] at a break");
+    }
+    const double t = breaks[b];
+    if (k > 0) s.durations.push_back(t - previous);
+    previous = t;
+    // One-sided values from the segment that starts here (the last one at the end).
+    const int segment = std::min(static_cast<int>(b), seed.num_segments() - 1);
+    s.velocity.row(k) = seed.derivative_on_segment(segment, t, 1).transpose();
+    s.acceleration.row(k) = seed.derivative_on_segment(segment, t, 2).transpose();
+    if (k + 1 < waypoints) ++b;
+  }
+  return s;
+}
+
+}  // namespace trajan::optimise

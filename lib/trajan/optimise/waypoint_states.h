@@ -1,0 +1,35 @@
+#pragma once
+
+// The shared vocabulary of the via-point transcriptions: the trajectory is fixed at the waypoints' positions and
+// described by the segment durations T_k and the velocity and acceleration at every waypoint (the start's and
+// goal's given, the via points' free unless the problem gives them).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "trajan/core/piecewise_polynomial.h"
+#include "trajan/profiles/problem.h"
+
+namespace trajan::optimise {
+
+struct WaypointStates {
+  std::vector<double> durations;  // T_k of segment k (waypoint k to k + 1) [s]
+  Eigen::MatrixXd velocity;       // (waypoints x joints) [/s]
+  Eigen::MatrixXd acceleration;   // (waypoints x joints) [/s^2]
+};
+
+// The NLP variables of the via-point transcriptions: T_0 .. T_{K-1}, then for every via point w = 1 .. K-1 and
+// joint i the pair (v, a) at index via_state_index(K, n, w, i) and the one after it.
+inline int via_state_index(int segments, int joints, int waypoint, int joint) {
+  return segments + ((waypoint - 1) * joints + joint) * 2;
+}
+int num_state_variables(const Problem& problem);
+Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states);
+// The variables as states; the start's and goal's come from the problem (default rest).
+WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x);
+
+// The times, velocities and accelerations of `seed` where it passes the problem's waypoints, which it must reach at
+// breaks in order (every generator with passes_via_points does). Throws std::logic_error when it does not.
+WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem);
+
+}  // namespace trajan::optimise
