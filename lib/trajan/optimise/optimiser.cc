@@ -52,7 +52,7 @@ std::vector<double> violations(const PiecewisePolynomial& t, int k, int joint, i
   const double T = t.breaks()[static_cast<std::size_t>(k) + 1] - t.breaks()[static_cast<std::size_t>(k)];
   const std::vector<double> d = polynomial::derivative(c, order + 1);
   for (double tau : polynomial::real_roots(d, 0.0, T)) {
-    if (std::abs(polynomial::evaluate(c, tau, order)) > limit * (1.0 + 0.1 * kLimitTolerance)) found.push_back(tau / T);
+    if (std::abs(polynomial::evaluate(c, tau, order)) > limit * (1.0 + 0.5 * kLimitTolerance)) found.push_back(tau / T);
   }
   return found;
 }
@@ -99,6 +99,18 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   return r;
 }
 
+// w_t T + w_j sum_i integral (qddd_i / jmax_i)^2 of any trajectory (min-jerk: w_t = 0, w_j = 1), as the smooth
+// transcription defines it.
+double smooth_objective_value(const PiecewisePolynomial& t, const Problem& problem, const SmoothObjective& o) {
+  const std::vector<double> jerk = t.integral_of_squared(3);
+  double cost = 0.0;
+  for (int i = 0; i < problem.num_joints(); ++i) {
+    const double jmax = problem.limits.jerk[i];
+    cost += jerk[static_cast<std::size_t>(i)] / (std::isfinite(jmax) ? jmax * jmax : 1.0);
+  }
+  return o.duration ? cost : o.weight_time * t.duration() + o.weight_jerk * cost;
+}
+
 OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& options) {
   const OptimiseSpec& spec = problem.optimise;
   SmoothObjective objective{std::nullopt, spec.weight_time, spec.weight_jerk};
@@ -130,11 +142,11 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
   }
   const int segments = static_cast<int>(problem.waypoints.size()) - 1;
   std::vector<std::vector<double>> checkpoints = uniform_checkpoints(segments);
-  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, 0.0, {}, 0};
-  {
-    const std::unique_ptr<Nlp> at_seed = smooth_nlp(problem, objective, checkpoints, seed.states);
-    r.seed_objective = at_seed->objective(pack_states(problem, seed.states));
-  }
+  // The seed's own objective, on the seed trajectory (stretched to the duration for min-jerk).
+  const PiecewisePolynomial seed_at_duration =
+      objective.duration ? seed.trajectory.time_scaled(*objective.duration / seed_duration) : seed.trajectory;
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile,
+                       smooth_objective_value(seed_at_duration, problem, objective), {}, 0};
   constexpr int kMaxRefinements = 8;
   for (;;) {
     const std::unique_ptr<Nlp> nlp = smooth_nlp(problem, objective, checkpoints, start);

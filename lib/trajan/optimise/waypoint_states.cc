@@ -50,6 +50,8 @@ WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& prob
   for (int k = 0; k < waypoints; ++k) {
     const Eigen::VectorXd& q = problem.waypoints[static_cast<std::size_t>(k)].q;
     const double tolerance = 1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff());
+    // The goal is reached at the end (a trajectory may creep onto it within the tolerance before).
+    if (k + 1 == waypoints) b = breaks.size() - 1;
     while (b < breaks.size() && (seed.value(breaks[b]) - q).cwiseAbs().maxCoeff() > tolerance) ++b;
     if (b == breaks.size()) {
       throw std::logic_error("the seed does not pass waypoints[" + std::to_string(k) + "] at a break");

@@ -29,7 +29,9 @@ Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states
 WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x);
 
 // The times, velocities and accelerations of `seed` where it passes the problem's waypoints, which it must reach at
-// breaks in order (every generator with passes_via_points does). Throws std::logic_error when it does not.
+// breaks in order (every generator with passes_via_points does): each via point at the first break after the previous
+// one where all joints are within 1e-9 (relative) of it, the goal at the end. Throws std::logic_error when the
+// seed misses one.
 WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem);
 
 }  // namespace trajan::optimise

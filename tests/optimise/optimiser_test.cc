@@ -1,0 +1,247 @@
+#include "trajan/optimise/optimiser.h"
+
+#include <catch2/catch.hpp>
+#include <random>
+#include <sstream>
+
+#include "support/trajectory_checks.h"
+#include "trajan/core/error.h"
+#include "trajan/core/trajectory_summary.h"
+#include "trajan/optimise/waypoint_states.h"
+#include "trajan/profiles/double_s.h"
+
+namespace trajan::optimise {
+namespace {
+
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+Problem make_problem(const std::vector<Eigen::VectorXd>& q, double vmax, double amax, double jmax) {
+  Problem p;
+  const int n = static_cast<int>(q.front().size());
+  p.limits.velocity = Eigen::VectorXd::Constant(n, vmax);
+  p.limits.acceleration = Eigen::VectorXd::Constant(n, amax);
+  p.limits.jerk = Eigen::VectorXd::Constant(n, jmax);
+  for (const Eigen::VectorXd& qk : q) p.waypoints.push_back({qk, std::nullopt, std::nullopt, std::nullopt});
+  return p;
+}
+
+// A seeded random via-point problem: joints x (vias + 2) waypoints in [-2, 2], per-joint limits varied.
+Problem random_problem(int joints, int vias, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), scale(0.7, 1.3);
+  std::vector<Eigen::VectorXd> q;
+  for (int k = 0; k < vias + 2; ++k) q.push_back(Eigen::VectorXd::NullaryExpr(joints, [&] { return u(rng); }));
+  Problem p = make_problem(q, 2.0, 4.0, 20.0);
+  for (int i = 0; i < joints; ++i) {
+    p.limits.velocity[i] *= scale(rng);
+    p.limits.acceleration[i] *= scale(rng);
+    p.limits.jerk[i] *= scale(rng);
+  }
+  return p;
+}
+
+std::string describe(const Problem& p) {
+  std::ostringstream m;
+  for (const Waypoint& w : p.waypoints) m << "[" << w.q.transpose() << "] ";
+  m << "v " << p.limits.velocity.transpose() << " a " << p.limits.acceleration.transpose() << " j "
+    << p.limits.jerk.transpose();
+  return m.str();
+}
+
+// Empty when t meets what every optimised trajectory promises: limits at exact extrema within 1e-6 relative,
+// waypoints at breaks in order, boundary states.
+std::string check_promises(const PiecewisePolynomial& t, const Problem& p) {
+  const TrajectorySummary s = summarise(t, p.limits, p.start_acceleration(), p.goal_acceleration());
+  if (s.max_violation > 1e-6) return "limit exceeded by " + std::to_string(s.max_violation);
+  try {
+    (void)states_along(t, p);
+  } catch (const std::logic_error& e) {
+    return e.what();
+  }
+  std::string m = test::check_state(t, t.start_time(), 1, p.start_velocity(), 1e-7, "start velocity");
+  if (m.empty()) m = test::check_state(t, t.end_time(), 1, p.goal_velocity(), 1e-7, "goal velocity");
+  if (m.empty()) m = test::check_state(t, t.start_time(), 2, p.start_acceleration(), 1e-7, "start acceleration");
+  if (m.empty()) m = test::check_state(t, t.end_time(), 2, p.goal_acceleration(), 1e-7, "goal acceleration");
+  return m;
+}
+
+TEST_CASE("min-time, one joint rest to rest: the closed-form double-S duration within 1e-6", "[optimise]") {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.2, 5.0);
+  for (int n = 0; n < 20; ++n) {
+    const double h = (n % 2 ? -1.0 : 1.0) * u(rng), V = u(rng), A = u(rng), J = u(rng);
+    const Problem p = make_problem({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, h)}, V, A, J);
+    const OptimisationResult r = optimise(p, solver_options("ipopt"));
+    INFO("h = " << h << " V = " << V << " A = " << A << " J = " << J << ": " << r.solver.status);
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK_THAT(r.trajectory.duration(), WithinRel(plan_double_s({0.0, h, 0.0, 0.0, V, A, J}).duration(), 1e-6));
+    CHECK(check_promises(r.trajectory, p).empty());
+  }
+}
+
+TEST_CASE("min-time, Biagiotti Ex 3.11 and 3.12: seeded by the book's double-S, the time optimum within 1e-4 s",
+          "[optimise]") {
+  struct Case {
+    double v0, book, optimum;
+  };
+  for (const Case c : {Case{7.0, 1.9384, 1.7804}, Case{7.5, 2.6667, 1.7542}}) {
+    for (const char* solver : {"ipopt", "nlopt"}) {
+      Problem p = make_problem({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 10.0)}, 10.0, 10.0, 30.0);
+      p.waypoints.front().qd = Eigen::VectorXd::Constant(1, c.v0);
+      const OptimisationResult r = optimise(p, solver_options(solver));
+      INFO("v0 = " << c.v0 << " " << solver << ": " << r.solver.status);
+      REQUIRE(r.solver.termination == Termination::kSuccess);
+      CHECK_THAT(r.seed_objective, WithinAbs(c.book, 1e-4));
+      CHECK_THAT(r.trajectory.duration(), WithinAbs(c.optimum, 1e-4));
+      CHECK(check_promises(r.trajectory, p).empty());
+      // No overshoot of q1 (the optimum quoted is the one without).
+      CHECK(r.trajectory.peak_abs(0)[0].value <= 10.0 + 1e-9);
+    }
+  }
+}
+
+TEST_CASE("min-time through via points: no longer than the seed, every promise kept, Ipopt and NLopt agree within "
+          "1e-3", "[optimise]") {
+  struct Size {
+    int joints, vias;
+  };
+  unsigned seed = 100;
+  for (const Size size : {Size{2, 2}, Size{3, 3}, Size{4, 2}, Size{6, 1}, Size{2, 5}}) {
+    const Problem p = random_problem(size.joints, size.vias, seed++);
+    INFO(size.joints << " joints, " << size.vias << " vias: " << describe(p));
+    const OptimisationResult ipopt = optimise(p, solver_options("ipopt"));
+    const OptimisationResult nlopt = optimise(p, solver_options("nlopt"));
+    INFO("ipopt " << ipopt.solver.status << " " << ipopt.trajectory.duration() << ", nlopt " << nlopt.solver.status
+                  << " " << nlopt.trajectory.duration() << ", seed " << ipopt.seed_objective);
+    REQUIRE(ipopt.solver.termination == Termination::kSuccess);
+    REQUIRE(nlopt.solver.termination == Termination::kSuccess);
+    CHECK(ipopt.trajectory.duration() <= ipopt.seed_objective * (1 + 1e-9));
+    CHECK(ipopt.trajectory.duration() < 0.97 * ipopt.seed_objective);  // passing the vias without stopping pays
+    CHECK(check_promises(ipopt.trajectory, p).empty());
+    CHECK(check_promises(nlopt.trajectory, p).empty());
+    CHECK_THAT(nlopt.trajectory.duration(), WithinRel(ipopt.trajectory.duration(), 1e-3));
+  }
+}
+
+TEST_CASE("min-time with waypoint times keeps them; given via velocities are met", "[optimise]") {
+  Problem p = random_problem(2, 2, 7);
+  p.waypoints[1].qd = Eigen::Vector2d(0.5, -0.25);
+  const OptimisationResult free = optimise(p, solver_options("ipopt"));
+  REQUIRE(free.solver.termination == Termination::kSuccess);
+  CHECK(check_promises(free.trajectory, p).empty());
+  // Times 10 % longer than the free optimum's, per segment.
+  const WaypointStates along = states_along(free.trajectory, p);
+  double t = 0.0;
+  p.waypoints[0].t = 0.0;
+  for (std::size_t k = 1; k < p.waypoints.size(); ++k) p.waypoints[k].t = t += 1.1 * along.durations[k - 1];
+  const OptimisationResult timed = optimise(p, solver_options("ipopt"));
+  REQUIRE(timed.solver.termination == Termination::kSuccess);
+  CHECK_THAT(timed.trajectory.duration(), WithinRel(*p.waypoints.back().t, 1e-12));
+  for (const Waypoint& w : p.waypoints) {
+    CHECK(test::check_state(timed.trajectory, *w.t, 0, w.q, 1e-9, "waypoint at its time").empty());
+  }
+  CHECK(test::check_state(timed.trajectory, *p.waypoints[1].t, 1, *p.waypoints[1].qd, 1e-9, "via velocity").empty());
+  CHECK(check_promises(timed.trajectory, p).empty());
+}
+
+TEST_CASE("min-jerk rest to rest without active limits: the 10-15-6 quintic, integral of j^2 = 720 h^2 / T^5",
+          "[optimise]") {
+  for (const char* solver : {"ipopt", "nlopt"}) {
+    const double h = 1.3, T = 2.0;
+    Problem p = make_problem({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, h)}, 100.0, 100.0, 100.0);
+    p.optimise.objective = "min-jerk";
+    p.optimise.duration = T;
+    const OptimisationResult r = optimise(p, solver_options(solver));
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK_THAT(r.trajectory.duration(), WithinRel(T, 1e-12));
+    CHECK_THAT(r.trajectory.integral_of_squared(3)[0], WithinRel(720.0 * h * h / std::pow(T, 5), 1e-6));
+    CHECK_THAT(r.trajectory.value(T / 2)[0], WithinAbs(h / 2, 1e-9));
+  }
+}
+
+TEST_CASE("min-jerk through via points: total time kept, limits held, C4 where no limit is active", "[optimise]") {
+  Problem p = random_problem(3, 3, 21);
+  p.limits.velocity.setConstant(100.0);
+  p.limits.acceleration.setConstant(100.0);
+  p.limits.jerk.setConstant(1000.0);
+  p.optimise.objective = "min-jerk";
+  p.optimise.duration = 6.0;
+  const OptimisationResult ipopt = optimise(p, solver_options("ipopt"));
+  const OptimisationResult nlopt = optimise(p, solver_options("nlopt"));
+  REQUIRE(ipopt.solver.termination == Termination::kSuccess);
+  REQUIRE(nlopt.solver.termination == Termination::kSuccess);
+  CHECK_THAT(ipopt.trajectory.duration(), WithinRel(6.0, 1e-9));
+  CHECK(check_promises(ipopt.trajectory, p).empty());
+  CHECK(ipopt.solver.objective <= ipopt.seed_objective);
+  CHECK_THAT(nlopt.solver.objective, WithinRel(ipopt.solver.objective, 1e-3));
+  // Unconstrained optimality in the via states and times makes jerk and snap continuous (the quintic spline).
+  CHECK(test::check_continuity(ipopt.trajectory, 4, 1e-4).empty());
+}
+
+TEST_CASE("time-jerk: a larger jerk weight gives a longer, smoother trajectory", "[optimise]") {
+  Problem p = random_problem(2, 2, 5);
+  p.optimise.objective = "time-jerk";
+  double previous_duration = 0.0, previous_jerk = std::numeric_limits<double>::infinity();
+  for (double w : {0.001, 0.01, 0.1, 1.0}) {
+    p.optimise.weight_jerk = w;
+    const OptimisationResult r = optimise(p, solver_options("ipopt"));
+    INFO("w_j = " << w << ": " << r.solver.status);
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK(check_promises(r.trajectory, p).empty());
+    const std::vector<double> jerk = r.trajectory.integral_of_squared(3);
+    const double cost = jerk[0] / std::pow(p.limits.jerk[0], 2) + jerk[1] / std::pow(p.limits.jerk[1], 2);
+    CHECK(r.trajectory.duration() >= previous_duration);
+    CHECK(cost <= previous_jerk * (1 + 1e-9));
+    previous_duration = r.trajectory.duration();
+    previous_jerk = cost;
+  }
+}
+
+TEST_CASE("optimise: inconsistent problems are refused with the field, waypoint, joint and value named",
+          "[optimise]") {
+  const auto message = [](Problem p) {
+    try {
+      (void)optimise(p, solver_options("ipopt"));
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  using Catch::Matchers::Contains;
+  Problem p = random_problem(2, 1, 1);
+  Problem zero = p;
+  zero.limits.jerk[1] = 0.0;
+  CHECK_THAT(message(zero), Contains("jerk") && Contains("joint 2"));
+  Problem fast = p;
+  fast.waypoints[1].qd = Eigen::Vector2d(0.0, 10.0);
+  CHECK_THAT(message(fast), Contains("waypoints[1].qd[1]") && Contains("velocity limit"));
+  Problem unlimited = p;
+  unlimited.limits.velocity[0] = std::numeric_limits<double>::infinity();
+  CHECK_THAT(message(unlimited), Contains("limits.velocity[0]"));
+  Problem accelerating = p;
+  accelerating.waypoints[1].qdd = Eigen::Vector2d(1.0, 0.0);
+  CHECK_THAT(message(accelerating), Contains("waypoints[1].qdd[0]") && Contains("zero acceleration"));
+  Problem no_duration = p;
+  no_duration.optimise.objective = "min-jerk";
+  CHECK_THAT(message(no_duration), Contains("optimise.duration"));
+  Problem lengths = p;
+  lengths.waypoints[2].q = Eigen::VectorXd::Zero(3);
+  CHECK_THAT(message(lengths), Contains("waypoints[2].q"));
+  CHECK_THROWS_AS(solver_options("snopt"), InvalidInput);
+  CHECK_THROWS_AS(solver_options("nlopt:lbfgs"), InvalidInput);
+}
+
+TEST_CASE("optimise: an infeasible min-jerk duration ends with the solver's own status, not an exception",
+          "[optimise]") {
+  Problem p = random_problem(2, 1, 9);
+  p.optimise.objective = "min-jerk";
+  p.optimise.duration = 0.05;  // far below what the limits allow
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  CHECK(r.solver.termination != Termination::kSuccess);
+  CHECK_FALSE(r.solver.status.empty());
+  CHECK(r.solver.status != "Solve_Succeeded");
+}
+
+}  // namespace
+}  // namespace trajan::optimise
