@@ -1,5 +1,5 @@
 # The default demo: a 6-joint arm through two via points under per-joint speed, acceleration and jerk ratings,
-# time-synchronised double-S (jerk-limited) stopping at each via point.
+# time-synchronised double-S (jerk-limited) stopping at each via point (`trajan generate`).
 name: default-6dof-pick-and-place
 units: deg
 limits:
@@ -13,3 +13,8 @@ waypoints:
   - q: [120, -45, 90, 0, 45, 90]
 profile: double-s
 sample_rate: 1000
+# `trajan optimise` (issue 3): minimum time through the via points without stopping, seeded by the double-S above.
+optimise:
+  objective: min-time
+  seed: double-s
+  solver: ipopt

@@ -5,6 +5,7 @@
 #include "exit_codes.h"
 #include "generate_command.h"
 #include "identify_command.h"
+#include "optimise_command.h"
 #include "simulate_command.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = trajan::cli::kSuccess;
   trajan::cli::add_generate_command(app, exit_code);
+  trajan::cli::add_optimise_command(app, exit_code);
   trajan::cli::add_simulate_command(app, exit_code);
   trajan::cli::add_torques_command(app, exit_code);
   trajan::cli::add_identify_command(app, exit_code);

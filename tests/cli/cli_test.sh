@@ -186,5 +186,48 @@ expect 2 "--loss 'l1': known losses are none, huber, cauchy" -- identify --robot
 expect 2 "needs velocity and acceleration limits" -- excite --robot "$work/twolink.yaml" --output "$work/never.csv"
 check "excite wrote nothing" test ! -e "$work/never.csv"
 
+# optimise (issue 3): the seed's row and the optimum's, progress on stderr unless --quiet, exit 3 on solver failure
+# with nothing written, exit 2 on inconsistent problems.
+via=$(problem via.yaml 'name: via
+limits: {velocity: [1, 2], acceleration: [2, 3], jerk: [10, 20]}
+waypoints:
+  - q: [0, 0]
+  - q: [1, -1]
+  - q: [0.5, 1]
+optimise: {objective: min-time}')
+expect 0 "Solve_Succeeded" -- optimise "$via" --output "$work/opt.csv" --summary "$work/opt_s.csv"
+check "optimise summary rows" test "$(cut -d, -f1 "$work/opt_s.csv" | tr '\n' ' ')" = "profile double-s min-time "
+check "optimum shorter than seed" awk -F, 'NR == 2 { seed = $2 } NR == 3 { exit !($2 < seed) }' "$work/opt_s.csv"
+check "optimised trajectory ends on the goal" awk -F, 'END { exit !(($2 - 0.5)^2 < 1e-16 && ($3 - 1)^2 < 1e-16) }' "$work/opt.csv"
+"$trajan" optimise "$via" 2>"$work/progress" >/dev/null
+check "progress lines on stderr" grep -q '^iteration    1  objective' "$work/progress"
+"$trajan" optimise "$via" --quiet 2>"$work/progress" >/dev/null
+check "--quiet silences progress" test ! -s "$work/progress"
+expect 0 "NLOPT_" -- optimize "$via" --solver nlopt:slsqp --quiet
+expect 0 "within every limit" -- optimise "$via" --objective min-jerk --duration 6 --quiet
+expect 0 "w_jerk" -- optimise "$via" --objective time-jerk --sweep 0.01,0.1,1 --summary "$work/sweep.csv" --quiet
+check "sweep rows" test "$(wc -l <"$work/sweep.csv")" -eq 4
+expect 2 "optimise.duration is missing" -- optimise "$via" --objective min-jerk
+expect 2 "--sweep varies the jerk weight" -- optimise "$via" --sweep 0.1
+expect 2 "solver 'snopt' is not one of" -- optimise "$via" --solver snopt
+expect 2 "solver 'nlopt:bobyqa' is not one of" -- optimise "$via" --solver nlopt:bobyqa
+zero=$(problem zero.yaml 'limits: {velocity: [1, 0], acceleration: [2, 3], jerk: [10, 20]}
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]')
+expect 2 "limits.velocity[1] (joint 2): 0: must be positive" -- optimise "$zero"
+fastvia=$(problem fastvia.yaml 'limits: {velocity: [1, 2], acceleration: [2, 3], jerk: [10, 20]}
+waypoints: [{q: [0, 0]}, {q: [1, 1], qd: [0, 2.5]}, {q: [0, 0]}]')
+expect 2 "waypoints[1].qd[1] (joint 2) = 2.5 exceeds the velocity limit" -- optimise "$fastvia" --output "$work/never.csv"
+check "bad input wrote nothing" test ! -e "$work/never.csv"
+order=$(problem order.yaml 'limits: {velocity: 1, acceleration: 2, jerk: 10}
+waypoints: [{q: [0], t: 0}, {q: [1], t: 2}, {q: [0], t: 1}]')
+expect 2 "waypoints[2]" -- optimise "$order"
+nolimit=$(problem nolimit.yaml 'limits: {velocity: 1, acceleration: 2}
+waypoints: [{q: [0]}, {q: [1]}]')
+expect 2 "limits.jerk[0] (joint 1) is not given" -- optimise "$nolimit"
+expect 3 "nothing written" -- optimise "$via" --objective min-jerk --duration 0.05 --output "$work/never.csv" --summary "$work/never_s.csv" --quiet
+check "solver failure wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/never_s.csv"
+expect 0 "Solve_Succeeded" -- optimise "$source_dir/problems/default.yaml" --quiet
+expect 0 "1.7542" -- optimise "$source_dir/problems/biagiotti_ex_3_12.yaml" --quiet
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

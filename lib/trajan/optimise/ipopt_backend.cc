@@ -6,6 +6,8 @@
 #include <coin/IpTNLP.hpp>
 #include <chrono>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "trajan/optimise/nlp.h"
 
@@ -158,18 +160,21 @@ Termination termination_of(Ipopt::ApplicationReturnStatus s) {
 NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetStringValue("sb", "yes");  // no banner
-  app->Options()->SetStringValue("linear_solver", "mumps");
-  if (nlp.hessian_structure().empty()) app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetNumericValue("max_cpu_time", options.max_seconds);
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-7);
-  // Bounds are exact (velocity limits): no relaxation, and the seed, feasible, is kept close to where it is.
-  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
-  app->Options()->SetStringValue("honor_original_bounds", "yes");
+  Ipopt::OptionsList& o = *app->Options();
+  bool accepted = o.SetIntegerValue("print_level", 0) && o.SetStringValue("sb", "yes") &&  // no banner
+                  o.SetStringValue("linear_solver", "mumps") &&
+                  // MUMPS's default workspace (10 x its estimate) is allocated at every factorisation; Ipopt
+                  // enlarges it on demand.
+                  o.SetIntegerValue("mumps_mem_percent", 10) && o.SetIntegerValue("max_iter", options.max_iterations) &&
+                  o.SetNumericValue("max_cpu_time", options.max_seconds) &&
+                  o.SetNumericValue("tol", options.tolerance) &&
+                  o.SetNumericValue("constr_viol_tol", options.constraint_tolerance) &&
+                  o.SetNumericValue("acceptable_tol", 1e-7) &&
+                  // Bounds are exact (phase durations >= 0, velocity limits): no relaxation.
+                  o.SetNumericValue("bound_relax_factor", 0.0) && o.SetStringValue("honor_original_bounds", "yes");
+  if (nlp.hessian_structure().empty()) accepted = accepted && o.SetStringValue("hessian_approximation", "limited-memory");
+  // An option Ipopt refuses (a typo, a type mismatch) is a bug here: fail loudly rather than run with defaults.
+  if (!accepted) throw std::logic_error("Ipopt refused one of trajan's options");
   NlpResult result;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.status = "Ipopt_Initialize_Failed";

@@ -72,7 +72,7 @@ std::array<double, 4> pulses_of(const VelocityChange<double>& change, double a_s
 constexpr int kPartVariables = 4;
 constexpr int kMoveVariables = 2 * kPartVariables + 1;  // start part, cruise time, end part
 constexpr int kMoveSlots = 3 + kMoveVariables;           // T_k, v_k, v_k+1, then the move's own variables
-constexpr double kRegularisation = 1e-4;  // relative to the longest seed segment: see MinTimeNlp::objective
+constexpr double kRegularisation = 1e-3;  // relative to the longest seed segment: see MinTimeNlp::objective
 
 // The transcription: variables T_k, the via velocities, and per segment and joint the nine phase variables
 // (start part, cruise time, end part, the end part written for the mirrored move y(s) = -q(T - s), which starts at
@@ -114,15 +114,12 @@ class MinTimeNlp final : public Nlp {
   std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_structure_; }
 
   Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda) const override {
-    // The objective is linear: only the constraints contribute.
+    // The objective's Hessian is the regularisation's diagonal; the constraints add each move's block.
     Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_structure_.size()));
     std::vector<Eigen::Matrix<double, kMoveSlots, kMoveSlots>> blocks(static_cast<std::size_t>(segments_ * n_));
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
-        const std::array<SecondOrder<kMoveSlots>, kRowsPerMove> rows = move_rows<SecondOrder<kMoveSlots>>(x, k, i);
-        Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(k * n_ + i)];
-        block.setZero();
-        for (int r = 0; r < kRowsPerMove; ++r) block += lambda[row(k, i) + r] * rows[static_cast<std::size_t>(r)].hessian;
+        blocks[static_cast<std::size_t>(k * n_ + i)] = move_hessian(x, k, i, lambda.segment(row(k, i), kRowsPerMove));
       }
     }
     for (const HessianScatter& h : hessian_scatter_) values[h.index] += blocks[static_cast<std::size_t>(h.move)](h.a, h.b);
@@ -312,6 +309,41 @@ class MinTimeNlp final : public Nlp {
             start.displacement + start.velocity_end * cruise_time + finish.displacement - h,
             start.duration + cruise_time + finish.duration - s[0],
             start.velocity_between, start.velocity_end, finish.velocity_between};
+  }
+
+  // sum_r lambda_r d2(row r) of one move. Each part depends on five slots only (its start velocity and four
+  // pulse durations), and the durations enter the duration row linearly, so the block is assembled from two 5 x 5
+  // part Hessians and the cross term of start.velocity_end * cruise_time in the displacement row.
+  Eigen::Matrix<double, kMoveSlots, kMoveSlots> move_hessian(const Eigen::VectorXd& x, int k, int i,
+                                                             const Eigen::VectorXd& lambda) const {
+    using Local = SecondOrder<5>;
+    const std::array<double, kMoveSlots> s = slots<double>(x, k, i);
+    const double J = p_.limits.jerk[i];
+    const auto part = [&](int velocity_slot, int first_pulse_slot, int which) {
+      const Local v(s[static_cast<std::size_t>(velocity_slot)], 0);
+      Local pulses[4];
+      for (int q = 0; q < 4; ++q) pulses[q] = Local(s[static_cast<std::size_t>(first_pulse_slot + q)], 1 + q);
+      return integrate_part(v, part_acceleration(k, i, which), pulses, J);
+    };
+    const Part<Local> start = part(1, 3, 0), finish = part(2, 8, 1);
+    const double cruise_time = s[7];
+    const Eigen::Matrix<double, 5, 5> h_start =
+        lambda[0] * start.velocity_end.hessian + lambda[1] * (start.displacement.hessian + cruise_time * start.velocity_end.hessian) +
+        lambda[3] * start.velocity_between.hessian + lambda[4] * start.velocity_end.hessian;
+    const Eigen::Matrix<double, 5, 5> h_finish = -lambda[0] * finish.velocity_end.hessian +
+                                                 lambda[1] * finish.displacement.hessian +
+                                                 lambda[5] * finish.velocity_between.hessian;
+    constexpr int kStart[5] = {1, 3, 4, 5, 6}, kFinish[5] = {2, 8, 9, 10, 11};
+    Eigen::Matrix<double, kMoveSlots, kMoveSlots> block = Eigen::Matrix<double, kMoveSlots, kMoveSlots>::Zero();
+    for (int a = 0; a < 5; ++a) {
+      for (int b = 0; b < 5; ++b) {
+        block(kStart[a], kStart[b]) += h_start(a, b);
+        block(kFinish[a], kFinish[b]) += h_finish(a, b);
+      }
+      block(kStart[a], 7) += lambda[1] * start.velocity_end.gradient[a];
+      block(7, kStart[a]) += lambda[1] * start.velocity_end.gradient[a];
+    }
+    return block;
   }
 
   // The seed's durations (raised to what its states need) and via velocities, with every joint's move the

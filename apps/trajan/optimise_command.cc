@@ -1,0 +1,184 @@
+#include "optimise_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "exit_codes.h"
+#include "joint_report.h"
+#include "trajan/core/error.h"
+#include "trajan/core/trajectory_summary.h"
+#include "trajan/io/atomic_file.h"
+#include "trajan/io/problem_yaml.h"
+#include "trajan/io/summary_csv.h"
+#include "trajan/io/trajectory_csv.h"
+#include "trajan/optimise/optimiser.h"
+
+namespace trajan::cli {
+namespace {
+
+struct OptimiseOptions {
+  std::string problem;
+  std::string objective, solver, seed;  // empty: the problem's optimise section (or its defaults)
+  double duration = 0.0;                // [s]; 0: the problem's
+  std::vector<double> weights;          // --weights time,jerk
+  std::vector<double> sweep;            // time-jerk: jerk weights to sweep
+  std::string output, summary;
+  double rate = 0.0;
+  bool quiet = false;
+};
+
+// "objective 4.9072 (seed 5.6073, 12.49 % lower)" in the objective's own unit.
+std::string improvement(const optimise::OptimisationResult& r, const std::string& objective) {
+  std::ostringstream s;
+  const char* unit = objective == "min-time" ? " s" : "";
+  s << std::setprecision(9) << r.solver.objective << unit << " (seed " << r.seed_profile << ": " << r.seed_objective
+    << unit;
+  if (r.seed_objective > 0.0) {
+    s << ", " << std::setprecision(4) << 100.0 * (r.seed_objective - r.solver.objective) / r.seed_objective
+      << " % lower";
+  }
+  s << ")";
+  return s.str();
+}
+
+void print_solver_summary(const Problem& p, const optimise::OptimisationResult& r) {
+  std::cout << "optimise " << p.optimise.objective << " with " << p.optimise.solver << ": " << r.solver.status << " ("
+            << to_string(r.solver.termination) << "), " << r.solver.iterations << " iterations, " << std::setprecision(4)
+            << 1e3 * r.solver.seconds << " ms";
+  if (r.refinements > 0) std::cout << ", " << r.refinements << " limit refinements";
+  std::cout << "\nobjective " << improvement(r, p.optimise.objective) << ", max constraint violation "
+            << std::setprecision(3) << r.solver.max_violation << "\n";
+}
+
+optimise::NlpOptions nlp_options(const Problem& p, bool quiet) {
+  optimise::NlpOptions o = optimise::solver_options(p.optimise.solver);
+  if (!quiet) {
+    o.on_iteration = [](int iteration, double objective, double violation) {
+      std::fprintf(stderr, "iteration %4d  objective %.10g  violation %.3g\n", iteration, objective, violation);
+    };
+  }
+  return o;
+}
+
+int report_failure(const Problem& p, const optimise::OptimisationResult& r) {
+  std::cerr << "trajan optimise: " << p.optimise.solver << " ended with " << r.solver.status << " ("
+            << to_string(r.solver.termination) << ") after " << r.solver.iterations << " iterations, objective "
+            << r.solver.objective << ", constraint violation " << r.solver.max_violation
+            << "; nothing written\n";
+  return kNotConverged;
+}
+
+int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
+  if (problem.optimise.objective != "time-jerk") {
+    throw InvalidInput("--sweep varies the jerk weight of the time-jerk objective; the objective is " +
+                       problem.optimise.objective);
+  }
+  if (!o.output.empty()) {
+    throw InvalidInput("--output takes one trajectory; a --sweep writes its rows to --summary");
+  }
+  std::vector<io::SummaryRow> rows;
+  std::cout << std::setw(12) << "w_jerk" << std::setw(14) << "duration [s]" << std::setw(16) << "jerk cost"
+            << std::setw(18) << "status\n";
+  for (double w : o.sweep) {
+    if (!(w >= 0.0) || !std::isfinite(w)) {
+      std::ostringstream m;
+      m << "--sweep weight " << w << " must be finite and non-negative";
+      throw InvalidInput(m.str());
+    }
+    problem.optimise.weight_jerk = w;
+    const optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
+    if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+    const TrajectorySummary s =
+        summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
+    double jerk_cost = 0.0;
+    for (int i = 0; i < problem.num_joints(); ++i) {
+      const double jmax = problem.limits.jerk[i];
+      jerk_cost += s.jerk_integral[i] / (std::isfinite(jmax) ? jmax * jmax : 1.0);
+    }
+    std::ostringstream name;
+    name << "time-jerk w_jerk=" << w;
+    rows.push_back({name.str(), s});
+    std::cout << std::setw(12) << w << std::setw(14) << std::setprecision(7) << s.duration << std::setw(16)
+              << jerk_cost << std::setw(18) << r.solver.status << "\n";
+  }
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv(rows));
+  outputs.commit();
+  return kSuccess;
+}
+
+int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
+  OptimiseSpec& spec = problem.optimise;
+  if (!o.objective.empty()) spec.objective = o.objective;
+  if (!o.solver.empty()) spec.solver = o.solver;
+  if (!o.seed.empty()) spec.seed = o.seed;
+  if (o.duration > 0.0) spec.duration = o.duration;
+  if (!o.weights.empty()) {
+    if (o.weights.size() != 2) throw InvalidInput("--weights takes two numbers: time,jerk");
+    spec.weight_time = o.weights[0];
+    spec.weight_jerk = o.weights[1];
+  }
+  if (o.rate > 0.0) problem.sample_rate = o.rate;
+  if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
+
+  const optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
+  if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+  const TrajectorySummary summary =
+      summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
+  const TrajectorySummary seed =
+      summarise(r.seed, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
+  const TrajectorySamples samples = r.trajectory.sample(problem.sample_rate);
+  if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
+  if (!o.summary.empty()) {
+    outputs.add(o.summary, io::summary_csv({{r.seed_profile, seed}, {spec.objective, summary}}));
+  }
+  outputs.commit();
+  print_solver_summary(problem, r);
+  Problem shown = problem;
+  shown.profile = spec.objective;
+  print_joint_summary(shown, summary, static_cast<std::size_t>(samples.t.size()));
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_optimise_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<OptimiseOptions>();
+  CLI::App* cmd = app.add_subcommand("optimise", "Optimise a trajectory through the problem's waypoints (min-time, "
+                                                 "min-jerk, time-jerk) under its limits, with Ipopt or NLopt");
+  cmd->alias("optimize");
+  cmd->add_option("problem", options->problem, "Problem YAML (DESIGN.md; README: the optimise section)")->required();
+  cmd->add_option("--objective", options->objective, "min-time | min-jerk | time-jerk (default: the problem's)")
+      ->check(CLI::IsMember({"min-time", "min-jerk", "time-jerk"}));
+  cmd->add_option("--solver", options->solver, "ipopt | nlopt | nlopt:slsqp | nlopt:mma | nlopt:ccsaq");
+  cmd->add_option("--seed", options->seed, "Analytic profile that seeds the NLP (default double-s)");
+  cmd->add_option("--duration", options->duration, "Total time [s] for min-jerk")->check(CLI::PositiveNumber);
+  cmd->add_option("--weights", options->weights, "time-jerk weights w_t,w_j")->delimiter(',');
+  cmd->add_option("--sweep", options->sweep, "time-jerk: solve once per jerk weight, e.g. 0.001,0.01,0.1")
+      ->delimiter(',');
+  cmd->add_option("-o,--output", options->output, "Trajectory CSV to write; none by default");
+  cmd->add_option("-s,--summary", options->summary, "Summary CSV: the seed's row and the optimum's");
+  cmd->add_option("--rate", options->rate, "Sample rate in Hz of the trajectory CSV")->check(CLI::Range(1e-6, 1e6));
+  cmd->add_flag("-q,--quiet", options->quiet, "No per-iteration progress on stderr");
+  cmd->callback([options, &exit_code] {
+    exit_code = run_reporting_errors([&] {
+      io::AtomicOutputs outputs;
+      const io::ProblemFile file = io::load_problem(options->problem);
+      const auto* problem = std::get_if<Problem>(&file);
+      if (problem == nullptr) {
+        throw InvalidInput(options->problem + ": optimise takes a joint-space problem (waypoints), not poses");
+      }
+      try {
+        return run(*problem, *options, outputs);
+      } catch (const InvalidInput& e) {
+        const std::string what = e.what();
+        if (what.rfind(options->problem, 0) == 0) throw;
+        throw InvalidInput(options->problem + ": " + what);
+      }
+    });
+  });
+}
+
+}  // namespace trajan::cli
