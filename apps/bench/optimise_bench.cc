@@ -1,0 +1,50 @@
+// Optimisation speed. Target (issue 3): minimum time for 6 joints through 10 via points with Ipopt in under 100 ms;
+// iterations and time for 2, 5, 10 and 20 via points with Ipopt; NLopt's SLSQP works on dense matrices (its time
+// grows with the cube of ~60 variables per via point): 1 and 2 via points only.
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "trajan/optimise/optimiser.h"
+
+namespace {
+
+using namespace trajan;
+
+// A seeded 6-joint problem: waypoints uniform in [-2, 2] rad, limits of a mid-size arm.
+Problem six_joints(int vias) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  Problem p;
+  p.limits.velocity = Eigen::VectorXd::Constant(6, 2.0);
+  p.limits.acceleration = Eigen::VectorXd::Constant(6, 4.0);
+  p.limits.jerk = Eigen::VectorXd::Constant(6, 20.0);
+  for (int k = 0; k < vias + 2; ++k) {
+    p.waypoints.push_back({Eigen::VectorXd::NullaryExpr(6, [&] { return u(rng); }), std::nullopt, std::nullopt,
+                           std::nullopt});
+  }
+  return p;
+}
+
+void run(benchmark::State& state, const char* solver) {
+  const Problem p = six_joints(static_cast<int>(state.range(0)));
+  const optimise::NlpOptions options = optimise::solver_options(solver);
+  optimise::OptimisationResult r = optimise::optimise(p, options);
+  for (auto _ : state) {
+    r = optimise::optimise(p, options);
+    benchmark::DoNotOptimize(r.solver.objective);
+  }
+  if (r.solver.termination != Termination::kSuccess) state.SkipWithError(r.solver.status.c_str());
+  state.counters["iterations"] = r.solver.iterations;
+  state.counters["duration_s"] = r.trajectory.duration();
+  state.counters["seed_s"] = r.seed_objective;
+}
+
+void BM_MinTime_6Joints_Ipopt(benchmark::State& state) { run(state, "ipopt"); }
+BENCHMARK(BM_MinTime_6Joints_Ipopt)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+
+void BM_MinTime_6Joints_Nlopt(benchmark::State& state) { run(state, "nlopt"); }
+BENCHMARK(BM_MinTime_6Joints_Nlopt)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
