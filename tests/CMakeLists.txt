@@ -30,7 +30,8 @@ add_executable(trajan_tests
   simulate/simulator_test.cc
   identify/identify_test.cc
   optimise/jerk_limited_move_test.cc
-  optimise/optimiser_test.cc)
+  optimise/optimiser_test.cc
+  optimise/transcription_test.cc)
 target_include_directories(trajan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajan_tests PRIVATE trajan_test_main trajan_io trajan_optimise Catch2::Catch2)
 target_compile_definitions(trajan_tests PRIVATE TRAJAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

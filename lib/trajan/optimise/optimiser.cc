@@ -141,7 +141,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
     start.acceleration /= lambda * lambda;
   }
   const int segments = static_cast<int>(problem.waypoints.size()) - 1;
-  std::vector<std::vector<double>> checkpoints = uniform_checkpoints(segments);
+  Checkpoints checkpoints = uniform_checkpoints(segments);
   // The seed's own objective, on the seed trajectory (stretched to the duration for min-jerk).
   const PiecewisePolynomial seed_at_duration =
       objective.duration ? seed.trajectory.time_scaled(*objective.duration / seed_duration) : seed.trajectory;
@@ -158,7 +158,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
     start = unpack_states(problem, r.solver.x);
     r.trajectory = quintic_trajectory(problem, start);
     if (r.solver.termination != Termination::kSuccess || r.refinements == kMaxRefinements) break;
-    // Exchange step: impose the limits also where the exact extrema exceed them.
+    // Exchange step: impose the limits also at the exact extrema that exceed them, tracked from now on.
     bool added = false;
     const Eigen::VectorXd* limits[3] = {&problem.limits.velocity, &problem.limits.acceleration,
                                         &problem.limits.jerk};
@@ -168,7 +168,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
           const double limit = (*limits[order - 1])[i];
           if (!std::isfinite(limit)) continue;
           for (double s : violations(r.trajectory, k, i, order, limit)) {
-            checkpoints[static_cast<std::size_t>(k)].push_back(s);
+            checkpoints.tracked.push_back({k, i, order, s});
             added = true;
           }
         }

@@ -2,7 +2,7 @@
 
 // Forward-mode automatic differentiation to second order: a value with its gradient and Hessian in N variables.
 // ceres::Jet gives first derivatives; the Lagrangian Hessian that Ipopt's Newton steps need is the second
-// derivative of the transcriptions' polynomials, which only need +, -, * and scaling by constants.
+// derivative of the transcriptions' polynomials and rational functions, which only need +, -, *, / and constants.
 
 #include <Eigen/Core>
 
@@ -54,6 +54,14 @@ SecondOrder<N> operator-(SecondOrder<N> a, double c) {
   return a;
 }
 template <int N>
+SecondOrder<N> operator+(double c, const SecondOrder<N>& a) {
+  return a + c;
+}
+template <int N>
+SecondOrder<N> operator-(double c, const SecondOrder<N>& a) {
+  return (-a) + c;
+}
+template <int N>
 SecondOrder<N> operator*(SecondOrder<N> a, double c) {
   a.value *= c;
   a.gradient *= c;
@@ -77,6 +85,21 @@ SecondOrder<N> operator*(const SecondOrder<N>& a, const SecondOrder<N>& b) {
   r.hessian = a.hessian * b.value + b.hessian * a.value + a.gradient * b.gradient.transpose() +
               b.gradient * a.gradient.transpose();
   return r;
+}
+
+// 1/b: (1/b)' = -b' / b^2, (1/b)'' = 2 b' b'^T / b^3 - b'' / b^2.
+template <int N>
+SecondOrder<N> reciprocal(const SecondOrder<N>& b) {
+  SecondOrder<N> r;
+  const double inv = 1.0 / b.value;
+  r.value = inv;
+  r.gradient = -b.gradient * (inv * inv);
+  r.hessian = 2.0 * inv * inv * inv * (b.gradient * b.gradient.transpose()) - b.hessian * (inv * inv);
+  return r;
+}
+template <int N>
+SecondOrder<N> operator/(const SecondOrder<N>& a, const SecondOrder<N>& b) {
+  return a * reciprocal(b);
 }
 
 }  // namespace trajan::optimise

@@ -1,6 +1,11 @@
 #include "trajan/optimise/smooth_transcription.h"
 
+#include "trajan/core/polynomial.h"
+#include "trajan/optimise/second_order.h"
+
 #include <ceres/jet.h>
+
+#include <map>
 
 #include <array>
 #include <cmath>
@@ -12,6 +17,7 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kSlots = 5;  // T_k, v_k, a_k, v_k+1, a_k+1
 using Jet = ceres::Jet<double, kSlots>;
+using Second = SecondOrder<kSlots>;
 
 // Quintic Hermite in local time tau in [0, T]: q(0) = q0, q'(0) = v0, q''(0) = a0, and the same at T.
 template <typename S>
@@ -45,20 +51,33 @@ S squared_jerk_integral(const std::array<S, 6>& c, const S& T) {
 
 struct LimitRow {
   int segment, joint, order;
-  double s;  // normalised time in the segment
+  double s;       // normalised time in the segment (for a tracked extremum: where to look for it)
+  bool tracked;   // at the interior extremum nearest s instead of at s
 };
+
+// The local time of the interior extremum of derivative `order` nearest s T (a root of derivative order + 1 in
+// (0, T)); none when the quantity is monotone there (its maximum is then at an end, where fixed points hold it).
+std::optional<double> extremum_time(const std::array<double, 6>& c, double T, int order, double s) {
+  const std::vector<double> next = polynomial::derivative(c, order + 1);
+  std::optional<double> best;
+  for (double tau : polynomial::real_roots(next, 0.0, T)) {
+    if (!best || std::abs(tau - s * T) < std::abs(*best - s * T)) best = tau;
+  }
+  return best;
+}
 
 class SmoothNlp final : public Nlp {
  public:
   SmoothNlp(const Problem& problem, const SmoothObjective& objective,
-            const std::vector<std::vector<double>>& checkpoints, const WaypointStates& start)
+            const Checkpoints& checkpoints, const WaypointStates& start)
       : p_(problem),
         objective_(objective),
         n_(problem.num_joints()),
         segments_(static_cast<int>(problem.waypoints.size()) - 1),
         start_(start),
         boundary_{{problem.start_velocity(), problem.start_acceleration()},
-                  {problem.goal_velocity(), problem.goal_acceleration()}} {
+                  {problem.goal_velocity(), problem.goal_acceleration()}},
+        rows_of_block_(static_cast<std::size_t>(segments_ * n_)) {
     for (int i = 0; i < n_; ++i) {
       const double jmax = p_.limits.jerk[i];
       jerk_weight_.push_back(std::isfinite(jmax) ? 1.0 / (jmax * jmax) : 1.0);
@@ -68,9 +87,12 @@ class SmoothNlp final : public Nlp {
       for (int i = 0; i < n_; ++i) {
         for (int order = 1; order <= 3; ++order) {
           if (!std::isfinite((*limits[order - 1])[i])) continue;
-          for (double s : checkpoints[static_cast<std::size_t>(k)]) rows_.push_back({k, i, order, s});
+          for (double s : checkpoints.fixed[static_cast<std::size_t>(k)]) rows_.push_back({k, i, order, s, false});
         }
       }
+    }
+    for (const TrackedExtremum& e : checkpoints.tracked) {
+      if (std::isfinite((*limits[e.order - 1])[e.joint])) rows_.push_back({e.segment, e.joint, e.order, e.s, true});
     }
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       for (int col : columns(rows_[r].segment, rows_[r].joint)) {
@@ -80,6 +102,60 @@ class SmoothNlp final : public Nlp {
     if (has_duration_row()) {
       for (int k = 0; k < segments_; ++k) structure_.push_back({static_cast<int>(rows_.size()), k});
     }
+    // Lower triangle of each (segment, joint) 5 x 5 block; blocks share T_k and the via states.
+    std::map<std::pair<int, int>, int> index;
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::array<int, kSlots> cols = columns(k, i);
+        for (int a = 0; a < kSlots; ++a) {
+          for (int b = 0; b <= a; ++b) {
+            if (cols[a] < 0 || cols[b] < 0) continue;
+            const std::pair<int, int> entry{std::max(cols[a], cols[b]), std::min(cols[a], cols[b])};
+            const auto [it, inserted] = index.emplace(entry, static_cast<int>(hessian_structure_.size()));
+            if (inserted) hessian_structure_.push_back(entry);
+            hessian_scatter_.push_back({k * n_ + i, a, b, it->second});
+          }
+        }
+      }
+    }
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      rows_of_block_[static_cast<std::size_t>(rows_[r].segment * n_ + rows_[r].joint)].push_back(static_cast<int>(r));
+    }
+  }
+
+  std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_structure_; }
+
+  Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda) const override {
+    Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_structure_.size()));
+    std::vector<Eigen::Matrix<double, kSlots, kSlots>> blocks(static_cast<std::size_t>(segments_ * n_));
+    for (int k = 0; k < segments_; ++k) {
+      for (int i = 0; i < n_; ++i) {
+        const std::size_t b = static_cast<std::size_t>(k * n_ + i);
+        const std::array<Second, 6> c = coefficients<Second>(x, k, i);
+        const Second T(x[k], 0);
+        blocks[b] = sigma * jerk_weight() * jerk_weight_[static_cast<std::size_t>(i)] * squared_jerk_integral(c, T).hessian;
+        for (const int r : rows_of_block_[b]) {
+          const LimitRow& row = rows_[static_cast<std::size_t>(r)];
+          const std::optional<double> extremum = tracked_time(row, x);
+          if (!extremum) {
+            blocks[b] += lambda[r] * derivative(c, T * row.s, row.order).hessian;
+            continue;
+          }
+          // tau* as a sixth variable; its stationarity eliminated by the Schur complement.
+          using Tracked = SecondOrder<kSlots + 1>;
+          const std::array<Tracked, 6> ct = coefficients<Tracked>(x, k, i);
+          const Tracked tau(*extremum, kSlots);
+          const Eigen::Matrix<double, kSlots + 1, kSlots + 1> h = derivative(ct, tau, row.order).hessian;
+          Eigen::Matrix<double, kSlots, kSlots> schur = h.topLeftCorner<kSlots, kSlots>();
+          if (h(kSlots, kSlots) != 0.0) {
+            schur -= h.topRightCorner<kSlots, 1>() * h.bottomLeftCorner<1, kSlots>() / h(kSlots, kSlots);
+          }
+          blocks[b] += lambda[r] * schur;
+        }
+      }
+    }
+    for (const HessianScatter& h : hessian_scatter_) values[h.index] += blocks[static_cast<std::size_t>(h.block)](h.a, h.b);
+    return values;
   }
 
   int num_variables() const override { return num_state_variables(p_); }
@@ -159,7 +235,7 @@ class SmoothNlp final : public Nlp {
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       const LimitRow& row = rows_[r];
       const std::array<double, 6> c = coefficients<double>(x, row.segment, row.joint);
-      g[static_cast<Eigen::Index>(r)] = derivative(c, row.s * x[row.segment], row.order);
+      g[static_cast<Eigen::Index>(r)] = derivative(c, tracked_time(row, x).value_or(row.s * x[row.segment]), row.order);
     }
     if (has_duration_row()) g[num_constraints() - 1] = x.head(segments_).sum();
     return g;
@@ -172,7 +248,10 @@ class SmoothNlp final : public Nlp {
     int nz = 0;
     for (const LimitRow& row : rows_) {
       const std::array<Jet, 6> c = coefficients<Jet>(x, row.segment, row.joint);
-      const Jet d = derivative(c, row.s * slot(x[row.segment], 0), row.order);
+      // At a tracked extremum the derivative is the partial one at fixed tau* (envelope theorem).
+      const std::optional<double> extremum = tracked_time(row, x);
+      const Jet tau = extremum ? Jet(*extremum) : slot(x[row.segment], 0) * row.s;
+      const Jet d = derivative(c, tau, row.order);
       const std::array<int, kSlots> cols = columns(row.segment, row.joint);
       for (int s = 0; s < kSlots; ++s) {
         if (cols[s] >= 0) values[nz++] = d.v[s];
@@ -185,6 +264,13 @@ class SmoothNlp final : public Nlp {
   }
 
  private:
+  // Where a tracked row's extremum lies now; none for a fixed row, or when the quantity has no interior extremum
+  // (the row then holds at s like a fixed one).
+  std::optional<double> tracked_time(const LimitRow& row, const Eigen::VectorXd& x) const {
+    if (!row.tracked) return std::nullopt;
+    return extremum_time(coefficients<double>(x, row.segment, row.joint), x[row.segment], row.order, row.s);
+  }
+
   bool has_duration_row() const { return objective_.duration.has_value() && !p_.has_times(); }
   double time_weight() const { return objective_.duration ? 0.0 : objective_.weight_time; }
   double jerk_weight() const { return objective_.duration ? 1.0 : objective_.weight_jerk; }
@@ -216,7 +302,7 @@ class SmoothNlp final : public Nlp {
       if constexpr (std::is_same_v<S, double>) {
         return v;
       } else {
-        return slot(v, s);
+        return S(v, s);
       }
     };
     return quintic_hermite<S>(p_.waypoints[static_cast<std::size_t>(k)].q[i],
@@ -232,19 +318,26 @@ class SmoothNlp final : public Nlp {
   std::vector<double> jerk_weight_;
   std::vector<LimitRow> rows_;
   std::vector<std::pair<int, int>> structure_;
+  // The exact Hessian: entry (a, b) of block (segment, joint) goes to hessian_structure_[index].
+  struct HessianScatter {
+    int block, a, b, index;
+  };
+  std::vector<std::pair<int, int>> hessian_structure_;
+  std::vector<HessianScatter> hessian_scatter_;
+  std::vector<std::vector<int>> rows_of_block_;  // the limit rows of each (segment, joint)
 };
 
 }  // namespace
 
 std::unique_ptr<Nlp> smooth_nlp(const Problem& problem, const SmoothObjective& objective,
-                                const std::vector<std::vector<double>>& checkpoints, const WaypointStates& start) {
+                                const Checkpoints& checkpoints, const WaypointStates& start) {
   return std::make_unique<SmoothNlp>(problem, objective, checkpoints, start);
 }
 
-std::vector<std::vector<double>> uniform_checkpoints(int segments) {
+Checkpoints uniform_checkpoints(int segments) {
   std::vector<double> s;
   for (int m = 0; m <= 8; ++m) s.push_back(m / 8.0);
-  return std::vector<std::vector<double>>(static_cast<std::size_t>(segments), s);
+  return {std::vector<std::vector<double>>(static_cast<std::size_t>(segments), s), {}};
 }
 
 PiecewisePolynomial quintic_trajectory(const Problem& problem, const WaypointStates& states) {

@@ -9,10 +9,13 @@
 //   min-jerk:  minimise sum_i (1 / jmax_i^2) sum_k integral_0^T_k qddd_ik^2   s.t. sum_k T_k = duration
 //   time-jerk: minimise w_t sum_k T_k + w_j sum_i (1 / jmax_i^2) sum_k integral_0^T_k qddd_ik^2
 //
-// both subject to |v|, |a|, |j| <= the limits at given points of every segment (normalised times s in [0, 1]). The
-// caller (optimiser.cc) checks the exact extrema of the result and adds the points where a limit is exceeded, until
-// none is: the limits then hold on the continuous trajectory. The integral is exact (closed form); derivatives are
-// exact (ceres::Jet).
+// both subject to |v|, |a|, |j| <= the limits at fixed points of every segment (normalised times s in [0, 1]) and at
+// tracked extrema: where the caller (optimiser.cc) found a limit exceeded between the points, a constraint on the
+// exact interior extremum of that quantity, whose location tau*(x) is recomputed at every evaluation (a root of the
+// next derivative). Its gradient is the partial derivative at fixed tau* (envelope theorem), its Hessian the Schur
+// complement H_xx - H_xt H_tx / H_tt with tau as an extra variable; so the limits hold on the continuous trajectory
+// after one or two rounds. The integral is exact (closed form); derivatives exact (ceres::Jet and second-order
+// forward mode).
 
 #include <memory>
 #include <optional>
@@ -31,12 +34,22 @@ struct SmoothObjective {
   double weight_jerk = 1.0;
 };
 
-// checkpoints[k]: normalised times in segment k where the limits are imposed.
-std::unique_ptr<Nlp> smooth_nlp(const Problem& problem, const SmoothObjective& objective,
-                                const std::vector<std::vector<double>>& checkpoints, const WaypointStates& start);
+// An interior extremum of derivative `order` (1..3) of one joint in one segment, found near normalised time s.
+struct TrackedExtremum {
+  int segment = 0, joint = 0, order = 1;
+  double s = 0.5;
+};
 
-// The default checkpoints: s = 0, 1/8, ..., 1 in every segment.
-std::vector<std::vector<double>> uniform_checkpoints(int segments);
+struct Checkpoints {
+  std::vector<std::vector<double>> fixed;  // fixed[k]: normalised times in segment k
+  std::vector<TrackedExtremum> tracked;
+};
+
+std::unique_ptr<Nlp> smooth_nlp(const Problem& problem, const SmoothObjective& objective,
+                                const Checkpoints& checkpoints, const WaypointStates& start);
+
+// The default checkpoints: s = 0, 1/8, ..., 1 in every segment, nothing tracked.
+Checkpoints uniform_checkpoints(int segments);
 
 // The quintic trajectory with these states.
 PiecewisePolynomial quintic_trajectory(const Problem& problem, const WaypointStates& states);
