@@ -76,7 +76,10 @@ add_library(trajan_io
   io/robot_urdf.cc
   io/robot_yaml_writer.cc
   io/simulation_setup.cc
-  io/log_csv.cc)
+  io/log_csv.cc
+  io/comparison_report.cc
+  io/plots.cc
+  io/child_process.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
 

@@ -29,6 +29,9 @@ TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLi
   s.peak_acceleration = to_vector(trajectory.peak_abs(2));
   s.peak_jerk = to_vector(trajectory.peak_abs(3));
 
+  const std::vector<double> squared_acceleration = trajectory.integral_of_squared(2);
+  s.rms_acceleration = (Eigen::Map<const Eigen::VectorXd>(squared_acceleration.data(), trajectory.num_joints()) /
+                        s.duration).cwiseSqrt();
   const std::vector<double> squared_jerk = trajectory.integral_of_squared(3);
   s.jerk_integral = Eigen::Map<const Eigen::VectorXd>(squared_jerk.data(), trajectory.num_joints());
   const std::vector<double> interior_steps = trajectory.max_jump(2);

@@ -21,6 +21,8 @@ struct TrajectorySummary {
   Eigen::VectorXd ratio_velocity, ratio_acceleration, ratio_jerk;  // peak / limit (0 for an infinite limit)
   // Per joint, the integral of qddd^2 over the trajectory (+infinity where the acceleration steps).
   Eigen::VectorXd jerk_integral;
+  // Per joint, sqrt(integral of qdd^2 dt / duration), exact.
+  Eigen::VectorXd rms_acceleration;
   // max over joints and quantities of (peak / limit - 1), or 0 when every limit holds: 0.05 = 5 % over a limit.
   double max_violation = 0.0;
 };

@@ -26,11 +26,9 @@ std::string resolve(const std::string& problem_path, const std::string& relative
 
 namespace {
 
-SimulationSetup parse_setup(const std::string& problem_path, const std::string& robot_override) {
-  const YamlReader r(problem_path);
-  YAML::Node root;
+YAML::Node load_root(const std::string& problem_path) {
   try {
-    root = YAML::LoadFile(problem_path);
+    return YAML::LoadFile(problem_path);
   } catch (const YAML::BadFile&) {
     throw InvalidInput(problem_path + ": cannot open the problem file");
   } catch (const YAML::Exception& e) {
@@ -38,6 +36,11 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
     m << problem_path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": not valid YAML: " << e.msg;
     throw InvalidInput(m.str());
   }
+}
+
+SimulationSetup parse_setup(const std::string& problem_path, const std::string& robot_override) {
+  const YamlReader r(problem_path);
+  const YAML::Node root = load_root(problem_path);
   SimulationSetup s;
   if (!robot_override.empty()) {
     s.plant = load_robot(robot_override);
@@ -53,6 +56,7 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   s.controller.kv = Eigen::VectorXd::Constant(n, 20.0);
   const YAML::Node sim = root["simulate"];
   if (!sim) return s;
+  s.has_simulate_section = true;
   if (!sim.IsMap()) r.fail(sim, "simulate", "must be a mapping");
   const std::set<std::string> known = {"controller", "kp", "kv", "task_axes", "adaptation_gain", "model_error", "model",
                                        "control_rate", "saturate", "method", "rtol", "atol", "initial_q",
@@ -119,6 +123,11 @@ SimulationSetup load_simulation_setup(const std::string& problem_path, const std
   } catch (const YAML::Exception& e) {  // a value of the wrong kind (a list where a name was expected, ...)
     YamlReader(problem_path).rethrow(e);
   }
+}
+
+bool problem_names_robot(const std::string& problem_path) {
+  const YAML::Node root = load_root(problem_path);
+  return root.IsMap() && root["robot"].IsDefined();
 }
 
 }  // namespace trajan::io

@@ -32,7 +32,11 @@ struct SimulationSetup {
   Robot model;  // what the controller believes
   ControllerSettings controller;
   SimulationOptions options;
+  bool has_simulate_section = false;  // the problem has a simulate: section (compare then simulates by default)
 };
+
+// Whether the problem file names a robot (robot:). Throws InvalidInput when the file cannot be read as YAML.
+bool problem_names_robot(const std::string& problem_path);
 
 // Reads the robot and simulate sections of a problem file (the robot may also come from `robot_override`).
 // Throws InvalidInput naming the file, field and value.

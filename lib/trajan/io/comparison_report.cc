@@ -1,0 +1,141 @@
+#include "trajan/io/comparison_report.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "trajan/io/trajectory_csv.h"
+
+namespace trajan::io {
+namespace {
+
+// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string html_escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// The table as header names and rows of cells (empty cells where a row has no figures).
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+Table table_of(const std::vector<ComparisonRow>& rows, const JointLimits& limits, bool with_torque,
+               bool with_tracking) {
+  const int n = limits.num_joints();
+  Table t;
+  t.header = {"profile", "status", "duration"};
+  const auto per_joint = [&](std::initializer_list<const char*> names) {
+    for (int i = 1; i <= n; ++i) {
+      for (const char* name : names) t.header.push_back(name + std::to_string(i));
+    }
+  };
+  per_joint({"peak_v", "peak_a", "peak_j", "ratio_v", "ratio_a", "ratio_j"});
+  t.header.push_back("max_violation");
+  per_joint({"jerk_integral", "jerk_normalised", "rms_a"});
+  if (with_torque) per_joint({"peak_tau", "ratio_tau"});
+  if (with_tracking) {
+    per_joint({"rms_error", "max_error"});
+    t.header.push_back("energy");
+  }
+  t.header.push_back("note");
+  for (const ComparisonRow& row : rows) {
+    std::vector<std::string> cells{row.profile, row.status};
+    const std::size_t figures = t.header.size() - 3;  // between status and note
+    if (!row.summary) {
+      cells.resize(cells.size() + figures);
+    } else {
+      const TrajectorySummary& s = *row.summary;
+      cells.push_back(format_number(s.duration));
+      for (int i = 0; i < n; ++i) {
+        for (double x : {s.peak_velocity[i], s.peak_acceleration[i], s.peak_jerk[i], s.ratio_velocity[i],
+                         s.ratio_acceleration[i], s.ratio_jerk[i]}) {
+          cells.push_back(format_number(x));
+        }
+      }
+      cells.push_back(format_number(s.max_violation));
+      for (int i = 0; i < n; ++i) {
+        const double jmax = limits.jerk[i];
+        cells.push_back(format_number(s.jerk_integral[i]));
+        cells.push_back(std::isfinite(jmax) ? format_number(s.jerk_integral[i] / (jmax * jmax)) : "");
+        cells.push_back(format_number(s.rms_acceleration[i]));
+      }
+      for (int i = 0; with_torque && i < n; ++i) {
+        cells.push_back(row.torque ? format_number(row.torque->peak[i]) : "");
+        cells.push_back(row.torque ? format_number(row.torque->ratio[i]) : "");
+      }
+      if (with_tracking) {
+        for (int i = 0; i < n; ++i) {
+          cells.push_back(row.tracking ? format_number(row.tracking->rms_error[i]) : "");
+          cells.push_back(row.tracking ? format_number(row.tracking->max_error[i]) : "");
+        }
+        cells.push_back(row.tracking ? format_number(row.tracking->energy) : "");
+      }
+    }
+    cells.push_back(row.note);
+    t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string comparison_csv(const std::vector<ComparisonRow>& rows, const JointLimits& limits, bool with_torque,
+                           bool with_tracking) {
+  const Table t = table_of(rows, limits, with_torque, with_tracking);
+  std::string out;
+  const auto line = [&out](const std::vector<std::string>& cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) out += (c ? "," : "") + csv_field(cells[c]);
+    out += "\n";
+  };
+  line(t.header);
+  for (const std::vector<std::string>& r : t.rows) line(r);
+  return out;
+}
+
+std::string comparison_html(const std::string& title, const std::vector<ComparisonRow>& rows, const JointLimits& limits,
+                            bool with_torque, bool with_tracking, const std::vector<std::string>& plots) {
+  const Table t = table_of(rows, limits, with_torque, with_tracking);
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escaped(title)
+    << "</title>\n<style>\nbody { font-family: sans-serif; margin: 1em; }\n"
+       "table { border-collapse: collapse; font-size: 80%; }\n"
+       "td, th { border: 1px solid #ccc; padding: 2px 6px; text-align: right; white-space: nowrap; }\n"
+       "td:first-child, th:first-child, td:last-child { text-align: left; }\n"
+       ".scroll { overflow-x: auto; }\nimg { max-width: 100%; }\n</style>\n</head>\n<body>\n<h1>"
+    << html_escaped(title) << "</h1>\n<p>Peaks at exact extrema; ratios are peak / limit; the full table is "
+    << "<a href=\"report.csv\">report.csv</a>.</p>\n<div class=\"scroll\">\n<table>\n<tr>";
+  for (const std::string& name : t.header) h << "<th>" << html_escaped(name) << "</th>";
+  h << "</tr>\n";
+  for (const std::vector<std::string>& r : t.rows) {
+    h << "<tr>";
+    for (const std::string& cell : r) h << "<td>" << html_escaped(cell) << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</table>\n</div>\n";
+  if (plots.empty()) h << "<p>No plots (gnuplot was not found or failed; see the command's messages).</p>\n";
+  for (const std::string& plot : plots) {
+    h << "<h2>" << html_escaped(plot.substr(0, plot.rfind('.'))) << "</h2>\n<img src=\"" << html_escaped(plot)
+      << "\" alt=\"" << html_escaped(plot) << "\">\n";
+  }
+  h << "</body>\n</html>\n";
+  return h.str();
+}
+
+}  // namespace trajan::io

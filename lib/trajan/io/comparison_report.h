@@ -1,0 +1,47 @@
+#pragma once
+
+// The `trajan compare` report (issue 6): one row per profile with the report columns of DESIGN.md and, where a robot
+// and a controller are given, torque and tracking figures; as CSV, and as one self-contained HTML page with the
+// plots.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trajan/core/joint_limits.h"
+#include "trajan/core/trajectory_summary.h"
+
+namespace trajan::io {
+
+struct TorqueFigures {
+  Eigen::VectorXd peak;   // per joint, max |tau| over the samples [N m | N]
+  Eigen::VectorXd ratio;  // peak / torque limit (0 without a limit)
+};
+
+struct TrackingFigures {
+  Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| [rad | m]
+  double energy = 0.0;                   // [J] integral of sum |tau qd| dt
+};
+
+struct ComparisonRow {
+  std::string profile;
+  std::string status;  // ok | skipped (the problem does not suit the profile) | failed (a solver did not converge)
+  std::string note;    // the reason, or the solver's status
+  std::optional<TrajectorySummary> summary;  // status ok only
+  std::optional<TorqueFigures> torque;
+  std::optional<TrackingFigures> tracking;
+};
+
+// Columns: profile,status,duration, per joint peak_v,peak_a,peak_j,ratio_v,ratio_a,ratio_j, max_violation, per
+// joint jerk_integral, jerk_normalised (integral of (qddd / jmax)^2), rms_a; with torque per joint peak_tau,
+// ratio_tau; with tracking per joint rms_error, max_error, then energy; last the note. Rows that are not ok leave
+// the figures empty.
+std::string comparison_csv(const std::vector<ComparisonRow>& rows, const JointLimits& limits, bool with_torque,
+                           bool with_tracking);
+
+// index.html: the title, the report table, and each plot (SVG files, by name, relative to the page).
+std::string comparison_html(const std::string& title, const std::vector<ComparisonRow>& rows, const JointLimits& limits,
+                            bool with_torque, bool with_tracking, const std::vector<std::string>& plots);
+
+}  // namespace trajan::io
