@@ -25,6 +25,7 @@ add_executable(trajan_tests
   io/problem_yaml_test.cc
   io/trajectory_csv_test.cc
   io/robot_file_test.cc
+  io/batch_and_report_test.cc
   robot/kinematics_test.cc
   dynamics/dynamics_test.cc
   simulate/simulator_test.cc

@@ -80,6 +80,9 @@ int run(const CompareOptions& o) {
   if (problem_ptr == nullptr) throw InvalidInput(o.problem + ": compare takes a joint-space problem, not poses");
   const Problem& problem = *problem_ptr;
   problem.validate();
+  for (const std::string& name : o.profiles) {
+    if (!is_objective(name)) (void)find_profile(name);  // a typing slip is an error, not a skipped row
+  }
 
   std::optional<io::SimulationSetup> setup;
   if (!o.robot.empty() || !o.controller.empty() || io::problem_names_robot(o.problem)) {
@@ -185,7 +188,9 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                                                  "simulate: section, if any)");
   cmd->add_option("--out", o->out, "Output directory (created if missing)")->required();
   cmd->add_flag("!--no-plots", o->plots, "Skip the gnuplot plots");
-  cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run(*o); }); });
+  cmd->callback([o, &exit_code] {
+    exit_code = run_reporting_errors([&] { return naming_file(o->problem, [&] { return run(*o); }); });
+  });
 }
 
 }  // namespace trajan::cli

@@ -23,4 +23,14 @@ int run_reporting_errors(const std::function<int()>& command) {
   }
 }
 
+int naming_file(const std::string& path, const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw InvalidInput(path + ": " + what);
+  }
+}
+
 }  // namespace trajan::cli

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 namespace trajan::cli {
 
@@ -9,5 +10,9 @@ enum ExitCode : int { kSuccess = 0, kFailure = 1, kBadInput = 2, kNotConverged =
 
 // Runs a subcommand, turning the project's exceptions into their exit codes and messages on stderr.
 int run_reporting_errors(const std::function<int()>& command);
+
+// Runs `command`; an InvalidInput whose message does not start with `path` gets it as a prefix (the generators and
+// optimisers name the quantity, waypoint and joint, not the file they came from).
+int naming_file(const std::string& path, const std::function<int()>& command);
 
 }  // namespace trajan::cli

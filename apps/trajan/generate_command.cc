@@ -134,14 +134,7 @@ void add_generate_command(CLI::App& app, int& exit_code) {
       io::AtomicOutputs outputs;
       const io::ProblemFile file = io::load_problem(options->problem);
       if (const auto* joint = std::get_if<Problem>(&file)) {
-        try {
-          return generate_joint(*joint, *options, outputs);
-        } catch (const InvalidInput& e) {
-          const std::string what = e.what();
-          // Messages from the generators name the quantity; prefix the file they came from.
-          if (what.rfind(options->problem, 0) == 0) throw;
-          throw InvalidInput(options->problem + ": " + what);
-        }
+        return naming_file(options->problem, [&] { return generate_joint(*joint, *options, outputs); });
       }
       return generate_poses(std::get<io::PoseProblem>(file), *options, outputs);
     });

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "batch_command.h"
 #include "compare_command.h"
 #include "exit_codes.h"
 #include "generate_command.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   trajan::cli::add_generate_command(app, exit_code);
   trajan::cli::add_optimise_command(app, exit_code);
   trajan::cli::add_compare_command(app, exit_code);
+  trajan::cli::add_batch_command(app, exit_code);
   trajan::cli::add_simulate_command(app, exit_code);
   trajan::cli::add_torques_command(app, exit_code);
   trajan::cli::add_identify_command(app, exit_code);

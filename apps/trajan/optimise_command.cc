@@ -170,13 +170,7 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
       if (problem == nullptr) {
         throw InvalidInput(options->problem + ": optimise takes a joint-space problem (waypoints), not poses");
       }
-      try {
-        return run(*problem, *options, outputs);
-      } catch (const InvalidInput& e) {
-        const std::string what = e.what();
-        if (what.rfind(options->problem, 0) == 0) throw;
-        throw InvalidInput(options->problem + ": " + what);
-      }
+      return naming_file(options->problem, [&] { return run(*problem, *options, outputs); });
     });
   });
 }

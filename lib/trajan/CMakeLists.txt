@@ -79,7 +79,8 @@ add_library(trajan_io
   io/log_csv.cc
   io/comparison_report.cc
   io/plots.cc
-  io/child_process.cc)
+  io/child_process.cc
+  io/manifest.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
 

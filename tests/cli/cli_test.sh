@@ -229,5 +229,53 @@ check "solver failure wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/
 expect 0 "Solve_Succeeded" -- optimise "$source_dir/problems/default.yaml" --quiet
 expect 0 "1.7542" -- optimise "$source_dir/problems/biagiotti_ex_3_12.yaml" --quiet
 
+# compare (issue 6): every promised file, report values recomputed from the written trajectories, index.html
+# referencing only files that exist, skipped profiles with their reason.
+expect 0 "report:" -- compare "$via" --profiles double-s,quintic,lfpb,min-time,min-jerk --out "$work/cmp"
+for f in report.csv index.html double-s.csv quintic.csv min-time.csv; do
+  check "compare wrote $f" test -s "$work/cmp/$f"
+done
+check "lfpb skipped with its reason" grep -q '^lfpb,skipped,.*needs a time' "$work/cmp/report.csv"
+check "min-jerk skipped with its reason" grep -q '^min-jerk,skipped,.*optimise.duration is missing' "$work/cmp/report.csv"
+# Duration and peak |qd1| of each profile from its CSV (samples at 1 kHz: the exact peak is within 1e-4 of them).
+for p in double-s quintic min-time; do
+  check "report duration of $p equals its CSV's" awk -F, -v p="$p" '
+    FNR == 1 { next } FILENAME ~ /report/ { if ($1 == p) { d = $3; v = $4 } next }
+    { last = $1; if ($4 > m) m = $4; if (-$4 > m) m = -$4 }
+    END { exit !((last - d)^2 < 1e-18 && m <= v + 1e-12 && m > v * (1 - 1e-4)) }' "$work/cmp/report.csv" "$work/cmp/$p.csv"
+done
+check "index.html references only files that exist" bash -c '
+  cd "$1" && for f in $(grep -o "\(src\|href\)=\"[^\"]*\"" index.html | sed "s/.*=\"\(.*\)\"/\1/"); do test -e "$f" || exit 1; done' _ "$work/cmp"
+if command -v gnuplot >/dev/null; then
+  for f in position velocity acceleration jerk; do check "plot $f.svg and .png" test -s "$work/cmp/$f.svg" -a -s "$work/cmp/$f.png"; done
+  check "index.html shows the plots" grep -q '<img src="velocity.svg"' "$work/cmp/index.html"
+else
+  echo "cli: gnuplot not installed, plot checks skipped"
+fi
+expect 0 "max |error|" -- compare "$source_dir/problems/puma560_simulate.yaml" --profiles double-s,quintic --out "$work/cmp_robot" --no-plots
+check "compare with a robot and controller: torque and tracking columns" grep -q 'peak_tau1,.*rms_error1,.*energy' "$work/cmp_robot/report.csv"
+check "compare writes the simulation logs" test -s "$work/cmp_robot/double-s-log.csv"
+expect 2 "unknown profile 'nope'" -- compare "$via" --profiles double-s,nope --out "$work/cmp_bad"
+check "an unknown profile writes no report" test ! -e "$work/cmp_bad/report.csv"
+
+# batch (issue 6): the same rows whatever --jobs, shards that add up to the whole, an error row that does not stop
+# the others.
+printf '%s\n' "$via" "$via optimise --objective min-time" "$work/missing.yaml" "$good generate --profile quintic" \
+  "# a comment" "" "$zero" >"$work/manifest.txt"
+expect 1 "5 problems (2 failed)" -- batch "$work/manifest.txt" --out "$work/b1"
+expect 1 "" -- batch "$work/manifest.txt" --out "$work/b2" --jobs 2
+check "batch rows do not depend on --jobs" cmp -s "$work/b1/summary.csv" "$work/b2/summary.csv"
+check "batch error row names the problem's error" grep -q '^2,.*missing.yaml,generate,error,2,.*cannot open the problem file' "$work/b1/summary.csv"
+check "batch runs the rest after an error" grep -q '^3,.*good.yaml,generate,ok,0,quintic,' "$work/b1/summary.csv"
+for i in 0 1; do "$trajan" batch "$work/manifest.txt" --out "$work/b3" --shard "$i/2" >/dev/null 2>&1; done
+check "the shards' union equals the whole" cmp -s <(sort "$work/b1/summary.csv") <(cat "$work/b3"/summary-*-of-2.csv | sort)
+check "only shard 0 writes the header" test "$(grep -c '^index,' "$work/b3/summary-1-of-2.csv")" -eq 0
+expect 2 "--shard '3/2' must be I/N" -- batch "$work/manifest.txt" --out "$work/b4" --shard 3/2
+printf '%s compare\n' "$via" >"$work/bad_manifest.txt"
+expect 2 "bad_manifest.txt:1: subcommand 'compare' cannot run in a batch" -- batch "$work/bad_manifest.txt" --out "$work/b5"
+printf '%s generate --output x.csv\n' "$via" >"$work/bad_manifest2.txt"
+expect 2 "option '--output' is set by the batch itself" -- batch "$work/bad_manifest2.txt" --out "$work/b6"
+expect 0 "2 problems (0 failed)" -- batch "$source_dir/problems/biagiotti_ex_3_*.yaml" --out "$work/b7" --jobs 2
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

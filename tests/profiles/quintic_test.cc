@@ -11,7 +11,7 @@ using namespace trajan::test;
 
 TEST_CASE("rest-to-rest quintic is 10-15-6 with the reference peaks and jerk integral", "[quintic]") {
   const double h = 3.0, T = 2.0;
-  const auto c = quintic_coefficients(0.0, h, 0, 0, 0, 0, T);
+  const auto c = quintic_coefficients<double>(0.0, h, 0, 0, 0, 0, T);
   CHECK_THAT(c[3], WithinRel(10.0 * h / std::pow(T, 3), 1e-15));
   CHECK_THAT(c[4], WithinRel(-15.0 * h / std::pow(T, 4), 1e-15));
   CHECK_THAT(c[5], WithinRel(6.0 * h / std::pow(T, 5), 1e-15));

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 
 #include "trajan/core/error.h"
 #include "trajan/core/segment_builder.h"
+#include "trajan/optimise/block_hessian.h"
 #include "trajan/optimise/jerk_limited_move.h"
 #include "trajan/optimise/second_order.h"
 
@@ -84,7 +84,6 @@ class MinTimeNlp final : public Nlp {
       : p_(problem), n_(problem.num_joints()), segments_(static_cast<int>(problem.waypoints.size()) - 1) {
     start_ = seed_point(seed);
     regularisation_ = kRegularisation / std::max(1e-9, start_.head(segments_).maxCoeff());
-    std::map<std::pair<int, int>, int> hessian_index;
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
         const std::array<int, kMoveSlots> cols = columns(k, i);
@@ -93,38 +92,24 @@ class MinTimeNlp final : public Nlp {
             if (c >= 0) structure_.push_back({row(k, i) + r, c});
           }
         }
-        // Lower triangle of the move's 12 x 12 Hessian block; blocks overlap in T_k and the via velocities.
-        for (int a = 0; a < kMoveSlots; ++a) {
-          for (int b = 0; b <= a; ++b) {
-            const int ca = cols[static_cast<std::size_t>(a)], cb = cols[static_cast<std::size_t>(b)];
-            if (ca < 0 || cb < 0) continue;
-            const std::pair<int, int> entry{std::max(ca, cb), std::min(ca, cb)};
-            const auto [it, inserted] = hessian_index.emplace(entry, static_cast<int>(hessian_structure_.size()));
-            if (inserted) {
-              if (a == b && a >= 3) phase_diagonal_.push_back(static_cast<int>(hessian_structure_.size()));
-              hessian_structure_.push_back(entry);
-            }
-            hessian_scatter_.push_back({k * n_ + i, a, b, it->second});
-          }
-        }
+        hessian_.add_block(cols);  // the move's 12 x 12 block; blocks overlap in T_k and the via velocities
       }
     }
   }
 
-  std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_structure_; }
+  std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_.structure(); }
 
   Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda) const override {
-    // The objective's Hessian is the regularisation's diagonal; the constraints add each move's block.
-    Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_structure_.size()));
     std::vector<Eigen::Matrix<double, kMoveSlots, kMoveSlots>> blocks(static_cast<std::size_t>(segments_ * n_));
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
-        blocks[static_cast<std::size_t>(k * n_ + i)] = move_hessian(x, k, i, lambda.segment(row(k, i), kRowsPerMove));
+        Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(k * n_ + i)];
+        block = move_hessian(x, k, i, lambda.segment(row(k, i), kRowsPerMove));
+        // The objective's regularisation: each phase variable belongs to one move.
+        for (int a = 3; a < kMoveSlots; ++a) block(a, a) += 2.0 * regularisation_ * sigma;
       }
     }
-    for (const HessianScatter& h : hessian_scatter_) values[h.index] += blocks[static_cast<std::size_t>(h.move)](h.a, h.b);
-    for (const int e : phase_diagonal_) values[e] += 2.0 * regularisation_ * sigma;
-    return values;
+    return hessian_.values(blocks);
   }
 
   int num_variables() const override { return move_index(segments_, 0); }
@@ -397,13 +382,7 @@ class MinTimeNlp final : public Nlp {
   Eigen::VectorXd start_;
   double regularisation_ = 0.0;  // [1/s]
   std::vector<std::pair<int, int>> structure_;
-  std::vector<int> phase_diagonal_;  // Hessian entries (p, p) of the phase variables
-  // Where entry (a, b) of move m's Hessian block goes among the deduplicated Hessian entries.
-  struct HessianScatter {
-    int move, a, b, index;
-  };
-  std::vector<std::pair<int, int>> hessian_structure_;
-  std::vector<HessianScatter> hessian_scatter_;
+  BlockHessian<kMoveSlots> hessian_;  // one block per move, in (k, i) order
 };
 
 std::string joint_message(const char* what, int waypoint, int joint, double value) {

@@ -1,11 +1,12 @@
 #include "trajan/optimise/smooth_transcription.h"
 
 #include "trajan/core/polynomial.h"
+#include "trajan/optimise/block_hessian.h"
 #include "trajan/optimise/second_order.h"
+#include "trajan/profiles/quintic.h"
 
 #include <ceres/jet.h>
 
-#include <map>
 
 #include <array>
 #include <cmath>
@@ -18,17 +19,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kSlots = 5;  // T_k, v_k, a_k, v_k+1, a_k+1
 using Jet = ceres::Jet<double, kSlots>;
 using Second = SecondOrder<kSlots>;
-
-// Quintic Hermite in local time tau in [0, T]: q(0) = q0, q'(0) = v0, q''(0) = a0, and the same at T.
-template <typename S>
-std::array<S, 6> quintic_hermite(double q0, double q1, const S& v0, const S& a0, const S& v1, const S& a1,
-                                 const S& T) {
-  const double h = q1 - q0;
-  const S T2 = T * T, T3 = T2 * T;
-  return {S(q0), v0, a0 / 2.0, (20.0 * h - (8.0 * v1 + 12.0 * v0) * T - (3.0 * a0 - a1) * T2) / (2.0 * T3),
-          (-30.0 * h + (14.0 * v1 + 16.0 * v0) * T + (3.0 * a0 - 2.0 * a1) * T2) / (2.0 * T3 * T),
-          (12.0 * h - 6.0 * (v1 + v0) * T + (a1 - a0) * T2) / (2.0 * T3 * T2)};
-}
 
 // d^order q / dtau^order at tau (order 1..3).
 template <typename S>
@@ -102,31 +92,18 @@ class SmoothNlp final : public Nlp {
     if (has_duration_row()) {
       for (int k = 0; k < segments_; ++k) structure_.push_back({static_cast<int>(rows_.size()), k});
     }
-    // Lower triangle of each (segment, joint) 5 x 5 block; blocks share T_k and the via states.
-    std::map<std::pair<int, int>, int> index;
+    // One 5 x 5 Hessian block per (segment, joint); blocks share T_k and the via states.
     for (int k = 0; k < segments_; ++k) {
-      for (int i = 0; i < n_; ++i) {
-        const std::array<int, kSlots> cols = columns(k, i);
-        for (int a = 0; a < kSlots; ++a) {
-          for (int b = 0; b <= a; ++b) {
-            if (cols[a] < 0 || cols[b] < 0) continue;
-            const std::pair<int, int> entry{std::max(cols[a], cols[b]), std::min(cols[a], cols[b])};
-            const auto [it, inserted] = index.emplace(entry, static_cast<int>(hessian_structure_.size()));
-            if (inserted) hessian_structure_.push_back(entry);
-            hessian_scatter_.push_back({k * n_ + i, a, b, it->second});
-          }
-        }
-      }
+      for (int i = 0; i < n_; ++i) hessian_.add_block(columns(k, i));
     }
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       rows_of_block_[static_cast<std::size_t>(rows_[r].segment * n_ + rows_[r].joint)].push_back(static_cast<int>(r));
     }
   }
 
-  std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_structure_; }
+  std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_.structure(); }
 
   Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda) const override {
-    Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_structure_.size()));
     std::vector<Eigen::Matrix<double, kSlots, kSlots>> blocks(static_cast<std::size_t>(segments_ * n_));
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
@@ -154,8 +131,7 @@ class SmoothNlp final : public Nlp {
         }
       }
     }
-    for (const HessianScatter& h : hessian_scatter_) values[h.index] += blocks[static_cast<std::size_t>(h.block)](h.a, h.b);
-    return values;
+    return hessian_.values(blocks);
   }
 
   int num_variables() const override { return num_state_variables(p_); }
@@ -305,9 +281,9 @@ class SmoothNlp final : public Nlp {
         return S(v, s);
       }
     };
-    return quintic_hermite<S>(p_.waypoints[static_cast<std::size_t>(k)].q[i],
-                              p_.waypoints[static_cast<std::size_t>(k) + 1].q[i], value(1), value(2), value(3),
-                              value(4), value(0));
+    const double q0 = p_.waypoints[static_cast<std::size_t>(k)].q[i];
+    return quintic_coefficients<S>(q0, p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - q0, value(1), value(3),
+                                   value(2), value(4), value(0));
   }
 
   const Problem& p_;
@@ -318,12 +294,7 @@ class SmoothNlp final : public Nlp {
   std::vector<double> jerk_weight_;
   std::vector<LimitRow> rows_;
   std::vector<std::pair<int, int>> structure_;
-  // The exact Hessian: entry (a, b) of block (segment, joint) goes to hessian_structure_[index].
-  struct HessianScatter {
-    int block, a, b, index;
-  };
-  std::vector<std::pair<int, int>> hessian_structure_;
-  std::vector<HessianScatter> hessian_scatter_;
+  BlockHessian<kSlots> hessian_;  // one block per (segment, joint), in that order
   std::vector<std::vector<int>> rows_of_block_;  // the limit rows of each (segment, joint)
 };
 
@@ -347,10 +318,10 @@ PiecewisePolynomial quintic_trajectory(const Problem& problem, const WaypointSta
     const double T = states.durations[static_cast<std::size_t>(k)];
     breaks.push_back(breaks.back() + T);
     for (int i = 0; i < n; ++i) {
-      const std::array<double, 6> c = quintic_hermite<double>(
-          problem.waypoints[static_cast<std::size_t>(k)].q[i], problem.waypoints[static_cast<std::size_t>(k) + 1].q[i],
-          states.velocity(k, i), states.acceleration(k, i), states.velocity(k + 1, i), states.acceleration(k + 1, i),
-          T);
+      const double q0 = problem.waypoints[static_cast<std::size_t>(k)].q[i];
+      const std::array<double, 6> c = quintic_coefficients<double>(
+          q0, problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] - q0, states.velocity(k, i),
+          states.velocity(k + 1, i), states.acceleration(k, i), states.acceleration(k + 1, i), T);
       coefficients.insert(coefficients.end(), c.begin(), c.end());
     }
   }

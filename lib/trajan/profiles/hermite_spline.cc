@@ -19,7 +19,7 @@ std::vector<double> hermite_coefficients(int m, const double* x, double T) {
     const auto c = cubic_coefficients(x[0], x[2] - x[0], x[1], x[3], T);
     return {c.begin(), c.end()};
   }
-  const auto c = quintic_coefficients(x[0], x[3] - x[0], x[1], x[4], x[2], x[5], T);
+  const auto c = quintic_coefficients<double>(x[0], x[3] - x[0], x[1], x[4], x[2], x[5], T);
   return {c.begin(), c.end()};
 }
 

@@ -1,0 +1,194 @@
+#include "batch_command.h"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "exit_codes.h"
+#include "progress.h"
+#include "trajan/core/error.h"
+#include "trajan/io/atomic_file.h"
+#include "trajan/io/child_process.h"
+#include "trajan/io/manifest.h"
+#include "trajan/io/trajectory_csv.h"
+
+namespace trajan::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BatchOptions {
+  std::string input, shard, out;
+  int jobs = 1;
+};
+
+struct Shard {
+  int index = 0, count = 1;
+};
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  char slash = 0, rest = 0;
+  std::istringstream in(text);
+  if (!(in >> s.index >> slash >> s.count) || slash != '/' || (in >> rest) || s.count < 1 || s.index < 0 ||
+      s.index >= s.count) {
+    throw InvalidInput("--shard '" + text + "' must be I/N with 0 <= I < N (e.g. --shard $SLURM_ARRAY_TASK_ID/8)");
+  }
+  return s;
+}
+
+// One problem's result, as its row of the batch summary.
+struct Result {
+  int exit_code = 0;
+  std::string profile, duration, max_violation, worst_v, worst_a, worst_j, message;
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+// The last row of a summary CSV (generate: the only one; optimise: the optimum's), by column name.
+void read_summary(const fs::path& path, Result& r) {
+  std::ifstream in(path);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  const std::vector<std::string> names = split(header), cells = split(last);
+  double worst[3] = {0, 0, 0};
+  for (std::size_t c = 0; c < names.size() && c < cells.size(); ++c) {
+    if (names[c] == "profile") r.profile = cells[c];
+    if (names[c] == "duration") r.duration = cells[c];
+    if (names[c] == "max_violation") r.max_violation = cells[c];
+    const char* ratios[3] = {"ratio_v", "ratio_a", "ratio_j"};
+    for (int q = 0; q < 3; ++q) {
+      if (names[c].rfind(ratios[q], 0) == 0) worst[q] = std::max(worst[q], std::stod(cells[c]));
+    }
+  }
+  r.worst_v = io::format_number(worst[0]);
+  r.worst_a = io::format_number(worst[1]);
+  r.worst_j = io::format_number(worst[2]);
+}
+
+// The child's error message: its last line that says "error", else its last line.
+std::string error_message(const fs::path& output) {
+  std::ifstream in(output);
+  std::string line, last, error;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    last = line;
+    if (line.find("error") != std::string::npos || line.find("trajan optimise:") != std::string::npos) error = line;
+  }
+  std::string m = error.empty() ? last : error;
+  for (char& c : m) {
+    if (c == '"') c = '\'';
+  }
+  return m;
+}
+
+std::string entry_directory(int index, const io::BatchEntry& e) {
+  std::ostringstream name;
+  name << std::setw(4) << std::setfill('0') << index << "-" << fs::path(e.problem).stem().string();
+  return name.str();
+}
+
+Result run_entry(const fs::path& self, const fs::path& dir, const io::BatchEntry& e) {
+  fs::create_directories(dir);
+  std::vector<std::string> argv{self.string(), e.command, e.problem};
+  argv.insert(argv.end(), e.options.begin(), e.options.end());
+  for (const std::string& a : {std::string("--output"), (dir / "trajectory.csv").string(), std::string("--summary"),
+                               (dir / "summary.csv").string()}) {
+    argv.push_back(a);
+  }
+  if (e.command == "optimise") argv.push_back("--quiet");
+  Result r;
+  r.exit_code = io::run_process(argv, dir / "output.txt");
+  if (r.exit_code == 0) {
+    read_summary(dir / "summary.csv", r);
+  } else {
+    r.message = r.exit_code < 0 ? "could not start " + self.string() : error_message(dir / "output.txt");
+  }
+  return r;
+}
+
+int run(const BatchOptions& o) {
+  const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
+  if (o.jobs < 1) throw InvalidInput("--jobs " + std::to_string(o.jobs) + " must be at least 1");
+  const std::vector<io::BatchEntry> all = io::load_batch(o.input);
+  std::vector<int> mine;  // indices into all
+  for (int k = 0; k < static_cast<int>(all.size()); ++k) {
+    if (k % shard.count == shard.index) mine.push_back(k);
+  }
+  std::error_code error;
+  fs::create_directories(o.out, error);
+  if (error) throw io::OutputError(o.out + ": cannot create the directory: " + error.message());
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+
+  std::vector<Result> results(mine.size());
+  std::atomic<int> next{0}, done{0}, failed{0};
+  const auto worker = [&] {
+    for (int j; (j = next++) < static_cast<int>(mine.size());) {
+      const io::BatchEntry& e = all[static_cast<std::size_t>(mine[static_cast<std::size_t>(j)])];
+      results[static_cast<std::size_t>(j)] = run_entry(self, fs::path(o.out) / entry_directory(mine[static_cast<std::size_t>(j)], e), e);
+      if (results[static_cast<std::size_t>(j)].exit_code != 0) ++failed;
+      ++done;
+    }
+  };
+  Progress progress("batch", static_cast<int>(mine.size()));
+  std::vector<std::thread> workers;
+  for (int w = 0; w < std::min<int>(o.jobs, static_cast<int>(mine.size())); ++w) workers.emplace_back(worker);
+  while (done < static_cast<int>(mine.size())) {
+    progress.update(done, failed);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (std::thread& w : workers) w.join();
+  progress.finish(done, failed);
+
+  // Rows in manifest order, nothing that depends on --jobs or timing; shard 0 (or an unsharded batch) writes the
+  // header, so that the shards' files concatenate into one CSV.
+  std::string csv;
+  if (shard.index == 0) {
+    csv = "index,problem,command,status,exit_code,profile,duration,max_violation,worst_ratio_v,worst_ratio_a,"
+          "worst_ratio_j,message\n";
+  }
+  for (std::size_t j = 0; j < mine.size(); ++j) {
+    const io::BatchEntry& e = all[static_cast<std::size_t>(mine[j])];
+    const Result& r = results[j];
+    csv += std::to_string(mine[j]) + "," + e.problem + "," + e.command + "," + (r.exit_code == 0 ? "ok" : "error") +
+           "," + std::to_string(r.exit_code) + "," + r.profile + "," + r.duration + "," + r.max_violation + "," +
+           r.worst_v + "," + r.worst_a + "," + r.worst_j + ",\"" + r.message + "\"\n";
+  }
+  const std::string name = o.shard.empty() ? "summary.csv"
+                                           : "summary-" + std::to_string(shard.index) + "-of-" +
+                                                 std::to_string(shard.count) + ".csv";
+  io::AtomicOutputs outputs;
+  outputs.add(fs::path(o.out) / name, csv);
+  outputs.commit();
+  std::cout << "batch: " << mine.size() << " problems (" << failed << " failed), summary "
+            << (fs::path(o.out) / name).string() << "\n";
+  return failed == 0 ? kSuccess : kFailure;
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BatchOptions>();
+  CLI::App* cmd = app.add_subcommand("batch", "Run many problems (a manifest or a glob), in parallel, into one summary");
+  cmd->add_option("input", o->input, "Manifest (one problem per line, optionally 'optimise OPTIONS'), or a glob such "
+                                     "as 'problems/*.yaml'")
+      ->required();
+  cmd->add_option("-j,--jobs", o->jobs, "Problems run at once (default 1)");
+  cmd->add_option("--shard", o->shard, "I/N: only every N-th problem, starting at the I-th (0-based), for job arrays");
+  cmd->add_option("--out", o->out, "Output directory: summary CSV and one folder per problem")->required();
+  cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run(*o); }); });
+}
+
+}  // namespace trajan::cli
