@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "exit_codes.h"
+#include "progress.h"
 #include "trajan/control/controller.h"
 #include "trajan/core/error.h"
 #include "trajan/dynamics/inverse_dynamics.h"
@@ -105,9 +106,12 @@ int run(const CompareOptions& o) {
   std::vector<std::string> produced, simulated;
   double longest = 0.0;  // [s] the longest trajectory, for the plots' sample stride
   io::AtomicOutputs data;
+  Progress progress("compare", static_cast<int>(o.profiles.size()));
+  int failed = 0;
   for (const std::string& name : o.profiles) {
-    std::cerr << "compare: " << name << "\n";
+    progress.update(static_cast<int>(rows.size()), failed);
     const Outcome outcome = run_profile(problem, name);
+    if (outcome.status == "failed") ++failed;
     io::ComparisonRow row{name, outcome.status, outcome.note, std::nullopt, std::nullopt, std::nullopt};
     if (outcome.trajectory) {
       const PiecewisePolynomial& t = *outcome.trajectory;
@@ -130,6 +134,7 @@ int run(const CompareOptions& o) {
     }
     rows.push_back(std::move(row));
   }
+  progress.finish(static_cast<int>(rows.size()), failed);
   data.commit();
 
   std::vector<std::string> plots;

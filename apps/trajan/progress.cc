@@ -40,7 +40,7 @@ std::string Progress::line(int done, int failed) const {
 void Progress::update(int done, int failed) {
   if (done == last_done_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (!terminal_ && now - last_print_ < std::chrono::seconds(10)) return;
+  if (!terminal_ && last_done_ >= 0 && now - last_print_ < std::chrono::seconds(10)) return;
   last_done_ = done;
   last_print_ = now;
   std::fputs((line(done, failed) + (terminal_ ? "" : "\n")).c_str(), stderr);
