@@ -27,6 +27,7 @@ add_executable(trajan_tests
   io/robot_file_test.cc
   io/batch_and_report_test.cc
   robot/kinematics_test.cc
+  robot/inverse_kinematics_test.cc
   dynamics/dynamics_test.cc
   simulate/simulator_test.cc
   identify/identify_test.cc
