@@ -26,6 +26,7 @@ add_executable(trajan_tests
   io/trajectory_csv_test.cc
   io/robot_file_test.cc
   io/batch_and_report_test.cc
+  io/gcode_test.cc
   robot/kinematics_test.cc
   robot/inverse_kinematics_test.cc
   dynamics/dynamics_test.cc

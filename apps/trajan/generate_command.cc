@@ -8,6 +8,7 @@
 
 #include "exit_codes.h"
 #include "joint_report.h"
+#include "task_space_input.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
 #include "trajan/io/atomic_file.h"
@@ -27,6 +28,7 @@ struct GenerateOptions {
   double rate = 0.0;    // [Hz]; 0: the problem's sample_rate
   std::vector<double> velocity, acceleration, jerk;  // limit overrides in the problem's units
   bool list_profiles = false;
+  WaypointInputs inputs;  // --waypoints, --gcode, --robot
 };
 
 // One number for every joint, or one per joint, in the problem's units.
@@ -59,8 +61,10 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   if (!o.jerk.empty()) problem.limits.jerk = override_limit(o.jerk, joints, scale, "jerk-limit");
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
+  const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
 
-  const PiecewisePolynomial trajectory = generate(problem);
+  PiecewisePolynomial trajectory = generate(problem);
+  if (gcode) trajectory = keep_feed_rates(trajectory, problem, *gcode);
   const TrajectorySummary summary =
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
@@ -124,6 +128,7 @@ void add_generate_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_option("--jerk-limit", options->jerk, "Jerk limit(s), problem units")->delimiter(',');
   cmd->add_flag("--list-profiles", options->list_profiles, "List the profiles and exit");
+  add_waypoint_input_options(cmd, options->inputs);
   cmd->callback([options, &exit_code] {
     exit_code = run_reporting_errors([&] {
       if (options->list_profiles) {

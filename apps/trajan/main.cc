@@ -7,6 +7,7 @@
 #include "exit_codes.h"
 #include "generate_command.h"
 #include "identify_command.h"
+#include "ik_command.h"
 #include "optimise_command.h"
 #include "simulate_command.h"
 
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   trajan::cli::add_optimise_command(app, exit_code);
   trajan::cli::add_compare_command(app, exit_code);
   trajan::cli::add_batch_command(app, exit_code);
+  trajan::cli::add_ik_command(app, exit_code);
   trajan::cli::add_simulate_command(app, exit_code);
   trajan::cli::add_torques_command(app, exit_code);
   trajan::cli::add_identify_command(app, exit_code);

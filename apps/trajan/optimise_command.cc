@@ -8,6 +8,7 @@
 
 #include "exit_codes.h"
 #include "joint_report.h"
+#include "task_space_input.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
 #include "trajan/io/atomic_file.h"
@@ -28,6 +29,7 @@ struct OptimiseOptions {
   std::string output, summary;
   double rate = 0.0;
   bool quiet = false;
+  WaypointInputs inputs;  // --waypoints, --gcode, --robot
 };
 
 // "objective 4.9072 (seed 5.6073, 12.49 % lower)" in the objective's own unit.
@@ -121,10 +123,12 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
     spec.weight_jerk = o.weights[1];
   }
   if (o.rate > 0.0) problem.sample_rate = o.rate;
+  const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
   if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
 
-  const optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
+  optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
   if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+  if (gcode) r.trajectory = keep_feed_rates(r.trajectory, problem, *gcode);
   const TrajectorySummary summary =
       summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySummary seed =
@@ -162,6 +166,7 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-s,--summary", options->summary, "Summary CSV: the seed's row and the optimum's");
   cmd->add_option("--rate", options->rate, "Sample rate in Hz of the trajectory CSV")->check(CLI::Range(1e-6, 1e6));
   cmd->add_flag("-q,--quiet", options->quiet, "No per-iteration progress on stderr");
+  add_waypoint_input_options(cmd, options->inputs);
   cmd->callback([options, &exit_code] {
     exit_code = run_reporting_errors([&] {
       io::AtomicOutputs outputs;

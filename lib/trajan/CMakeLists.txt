@@ -81,7 +81,10 @@ add_library(trajan_io
   io/comparison_report.cc
   io/plots.cc
   io/child_process.cc
-  io/manifest.cc)
+  io/manifest.cc
+  io/gcode.cc
+  io/task_space.cc
+  io/waypoint_csv.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
 

@@ -277,5 +277,37 @@ printf '%s generate --output x.csv\n' "$via" >"$work/bad_manifest2.txt"
 expect 2 "option '--output' is set by the batch itself" -- batch "$work/bad_manifest2.txt" --out "$work/b6"
 expect 0 "2 problems (0 failed)" -- batch "$source_dir/problems/biagiotti_ex_3_*.yaml" --out "$work/b7" --jobs 2
 
+# Task space (issue 7): teach-pendant CSV waypoints, G-code through IK with the feed rate kept, trajan ik.
+printf 't,q1,q2\n0,0,0\n1.5,0.5,-0.5\n3,1,0\n' >"$work/pendant.csv"
+expect 0 "3 waypoints" -- generate "$good" --waypoints "$work/pendant.csv" --profile cubic --output "$work/pendant_traj.csv"
+check "pendant waypoint reached at its time" awk -F, '$1 == 1.5 { found = 1; exit !(($2 - 0.5)^2 < 1e-20 && ($3 + 0.5)^2 < 1e-20) } END { if (!found) exit 1 }' "$work/pendant_traj.csv"
+pendant_problem=$(problem pendant.yaml 'limits: {velocity: [1, 2], acceleration: [2, 2], jerk: [10, 10]}
+waypoints_csv: pendant.csv
+profile: cubic')
+expect 0 "3 waypoints" -- generate "$pendant_problem"
+printf 't,q1,q2\n0,0,0\n0,1,1\n' >"$work/pendant_bad.csv"
+expect 2 "row 2 has t = 0, not after the previous row's 0" -- generate "$good" --waypoints "$work/pendant_bad.csv"
+robot=$source_dir/data/robots/puma560.yaml
+expect 0 "time-scaled by" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --output "$work/gcode.csv"
+"$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" >"$work/gcode_out.txt" 2>&1
+check "every G1 move within its feed rate" awk '/^move/ { table = 1; next } /^time-scaled/ { table = 0 }
+  table && $3 != "rapid" { if ($4 > $3 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 5 }' "$work/gcode_out.txt"
+printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG1 X650 F3000\nG2 X600 Y0 I1 J0\n' >"$work/arc.nc"
+expect 2 "arc.nc:4: word 'G2' is not supported" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/arc.nc" --robot "$robot" --output "$work/never.csv"
+printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG1 X3000 F3000\n' >"$work/far.nc"
+expect 2 "far.nc:3: via point 1 at (" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc" --robot "$robot"
+expect 2 "--gcode needs --robot" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc"
+check "task-space errors wrote nothing" test ! -e "$work/never.csv"
+poses=$(problem poses.yaml 'poses:
+  - {t: 0, position: [0.5963, -0.15005, -0.01435], quaternion: [0.70710678, 0, 0.70710678, 0]}
+  - {t: 1, position: [0.55, -0.05, 0.05], quaternion: [0.65328148, 0.27059805, 0.65328148, -0.27059805]}
+  - {t: 2, position: [0.45, 0.1, 0.0], quaternion: [0.70710678, 0, 0.70710678, 0]}
+sample_rate: 50')
+expect 0 "" -- generate "$poses" --output "$work/poses.csv"
+expect 0 "worst residual" -- ik "$robot" "$work/poses.csv" --seed 0,0.785398,-3.14159,0,0.785398,0 --output "$work/joints.csv"
+check "ik writes t,q1..q6 for every pose" test "$(head -1 "$work/joints.csv")" = "t,q1,q2,q3,q4,q5,q6" -a "$(wc -l <"$work/joints.csv")" -eq "$(wc -l <"$work/poses.csv")"
+expect 2 "not reached by robot puma560" -- ik "$robot" "$work/poses.csv" --tool 0,0,3 --output "$work/never_ik.csv"
+check "failed ik wrote nothing" test ! -e "$work/never_ik.csv"
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -4,12 +4,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/io/waypoint_csv.h"
 #include "trajan/io/yaml_reader.h"
 
 namespace trajan::io {
@@ -62,7 +64,7 @@ OptimiseSpec parse_optimise(const YamlReader& r, const YAML::Node& node) {
 Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
-                                 "blend_acceleration", "robot", "simulate", "optimise"});
+                                 "blend_acceleration", "robot", "simulate", "optimise", "waypoints_csv"});
   Problem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
   double scale = 1.0;
@@ -76,11 +78,18 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
     }
   }
   const YAML::Node waypoints = root["waypoints"];
-  if (!waypoints.IsSequence() || waypoints.size() < 2) {
+  int joints = -1;
+  if (root["waypoints_csv"]) {
+    if (waypoints) r.fail(root["waypoints_csv"], "waypoints_csv", "give waypoints or waypoints_csv, not both");
+    const std::filesystem::path csv = r.text(root["waypoints_csv"], "waypoints_csv");
+    const std::filesystem::path resolved =
+        csv.is_absolute() ? csv : std::filesystem::path(r.source()).parent_path() / csv;
+    p.waypoints = waypoints_from_csv(load_csv(resolved.string(), "the waypoint CSV"), scale);
+    joints = static_cast<int>(p.waypoints.front().q.size());
+  } else if (!waypoints.IsSequence() || waypoints.size() < 2) {
     r.fail(waypoints.IsDefined() ? waypoints : root, "waypoints", "must be a list of at least two waypoints");
   }
-  int joints = -1;
-  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+  for (std::size_t k = 0; waypoints && k < waypoints.size(); ++k) {
     const YAML::Node w = waypoints[k];
     const std::string field = "waypoints[" + std::to_string(k) + "]";
     r.only_known_fields(w, field, {"q", "qd", "qdd", "t"});

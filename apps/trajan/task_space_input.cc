@@ -1,0 +1,89 @@
+#include "task_space_input.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "trajan/core/error.h"
+#include "trajan/io/robot_file.h"
+#include "trajan/io/task_space.h"
+#include "trajan/io/waypoint_csv.h"
+#include "trajan/optimise/waypoint_states.h"
+#include "trajan/robot/kinematics.h"
+
+namespace trajan::cli {
+
+void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs) {
+  command->add_option("--waypoints", inputs.waypoints_csv,
+                      "Waypoints from a recording: CSV with q1..qn and optionally t (problem units)");
+  command->add_option("--gcode", inputs.gcode, "Waypoints from G-code (G0/G1 X Y Z [A B C] F), by IK of --robot");
+  command->add_option("--robot", inputs.robot, "Robot file (YAML or .urdf) for --gcode");
+}
+
+std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& in) {
+  if (!in.waypoints_csv.empty() && !in.gcode.empty()) throw InvalidInput("give --waypoints or --gcode, not both");
+  const double scale = problem.units == "deg" ? M_PI / 180.0 : 1.0;
+  if (!in.waypoints_csv.empty()) {
+    problem.waypoints = io::waypoints_from_csv(io::load_csv(in.waypoints_csv, "the waypoint CSV"), scale);
+    return std::nullopt;
+  }
+  if (in.gcode.empty()) {
+    if (!in.robot.empty()) throw InvalidInput("--robot is for --gcode (IK of the program's points)");
+    return std::nullopt;
+  }
+  if (in.robot.empty()) throw InvalidInput("--gcode needs --robot: the points are solved by its inverse kinematics");
+  GcodeRun run{io::load_robot(in.robot), io::load_gcode(in.gcode)};
+  const int n = run.robot.num_joints();
+  // The IK starts from the problem's first waypoint when it fits the robot (the arm's current posture), else zero;
+  // the tool keeps that posture's orientation where the program gives no A B C.
+  const Eigen::VectorXd seed = problem.waypoints.size() > 0 && problem.waypoints.front().q.size() == n
+                                   ? problem.waypoints.front().q
+                                   : Eigen::VectorXd::Zero(n);
+  std::vector<std::string> names;
+  for (const io::GcodePoint& p : run.points) names.push_back(in.gcode + ":" + std::to_string(p.line));
+  const io::JointWaypoints joints = io::solve_poses(
+      run.robot, io::gcode_poses(run.points, forward_kinematics(run.robot, seed).linear()), names, seed);
+  if (joints.q.size() < 2) throw InvalidInput(in.gcode + ": one move only; a trajectory needs a start and a goal");
+  if (problem.limits.num_joints() != n) {
+    throw InvalidInput(in.gcode + ": the problem's limits are for " + std::to_string(problem.limits.num_joints()) +
+                       " joints; robot " + run.robot.name + " has " + std::to_string(n));
+  }
+  problem.waypoints.clear();
+  for (const Eigen::VectorXd& q : joints.q) problem.waypoints.push_back({q, std::nullopt, std::nullopt, std::nullopt});
+  double worst_position = 0.0, worst_orientation = 0.0;
+  for (const IkSummary& s : joints.ik) {
+    worst_position = std::max(worst_position, s.position_error);
+    worst_orientation = std::max(worst_orientation, s.orientation_error);
+  }
+  std::cout << "G-code " << in.gcode << ": " << run.points.size() << " points solved by IK of " << run.robot.name
+            << ", worst residual " << worst_position << " m, " << worst_orientation << " rad\n";
+  return run;
+}
+
+PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run) {
+  const optimise::WaypointStates along = optimise::states_along(trajectory, problem);
+  std::vector<double> times{trajectory.start_time()};
+  for (double d : along.durations) times.push_back(times.back() + d);
+  const std::vector<double> peaks = io::peak_tool_speeds(run.robot, trajectory, times, problem.sample_rate);
+  double factor = 1.0;
+  for (std::size_t k = 0; k < peaks.size(); ++k) {
+    const double feed = run.points[k + 1].feed;
+    if (std::isfinite(feed)) factor = std::max(factor, peaks[k] / feed);
+  }
+  std::cout << std::left << std::setw(8) << "move" << std::setw(8) << "line" << std::right << std::setw(14)
+            << "feed [m/s]" << std::setw(18) << "peak tool [m/s]" << "\n";
+  for (std::size_t k = 0; k < peaks.size(); ++k) {
+    const double feed = run.points[k + 1].feed;
+    std::cout << std::left << std::setw(8) << k + 1 << std::setw(8) << run.points[k + 1].line << std::right
+              << std::setw(14) << (std::isfinite(feed) ? std::to_string(feed) : std::string("rapid"))
+              << std::setw(18) << peaks[k] / factor << "\n";
+  }
+  if (factor > 1.0) {
+    std::cout << "time-scaled by " << std::setprecision(6) << factor
+              << " so that every G1 move keeps its feed rate (joint peaks fall with it)\n";
+    return trajectory.time_scaled(factor);
+  }
+  return trajectory;
+}
+
+}  // namespace trajan::cli

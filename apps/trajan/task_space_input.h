@@ -1,0 +1,38 @@
+#pragma once
+
+// The task-space and teach-pendant inputs of generate and optimise (issue 7): --waypoints joints.csv replaces the
+// problem's waypoints by a recording; --gcode prog.nc --robot R by the inverse kinematics of the program's points,
+// and the result is slowed, if need be, until every G1 move keeps its feed rate.
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "trajan/core/piecewise_polynomial.h"
+#include "trajan/io/gcode.h"
+#include "trajan/profiles/problem.h"
+#include "trajan/robot/robot_model.h"
+
+namespace trajan::cli {
+
+struct WaypointInputs {
+  std::string waypoints_csv, gcode, robot;
+};
+
+void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs);
+
+struct GcodeRun {
+  Robot robot;
+  std::vector<io::GcodePoint> points;
+};
+
+// Replaces the problem's waypoints as the inputs say (nothing when none is given). Throws InvalidInput naming the
+// file, line or via point.
+std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& inputs);
+
+// The trajectory time-scaled by the largest ratio of a G1 move's peak tool-point speed to its feed (when above 1),
+// with the per-move table printed on stdout.
+PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run);
+
+}  // namespace trajan::cli

@@ -1,0 +1,64 @@
+#include "trajan/io/task_space.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/robot/kinematics.h"
+
+namespace trajan::io {
+
+JointWaypoints solve_poses(const Robot& robot, const std::vector<Eigen::Isometry3d>& poses,
+                           const std::vector<std::string>& names, const Eigen::VectorXd& seed) {
+  IkOptions options;
+  options.position_only = robot.num_joints() < 6;
+  options.position_tolerance = options.orientation_tolerance = 1e-10;
+  JointWaypoints w;
+  Eigen::VectorXd previous = seed;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const IkResult r = inverse_kinematics(robot, poses[k], previous, options);
+    if (r.summary.termination != Termination::kSuccess) {
+      std::ostringstream m;
+      m << names[k] << ": via point " << k << " at (" << poses[k].translation().transpose()
+        << ") m is not reached by robot " << robot.name << ": " << r.summary.message;
+      throw InvalidInput(m.str());
+    }
+    w.q.push_back(r.q);
+    w.ik.push_back(r.summary);
+    previous = r.q;
+  }
+  return w;
+}
+
+std::vector<Eigen::Isometry3d> gcode_poses(const std::vector<GcodePoint>& points,
+                                           const Eigen::Matrix3d& default_rotation) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const GcodePoint& p : points) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = p.oriented ? p.rotation() : default_rotation;
+    pose.translation() = p.position;
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+std::vector<double> peak_tool_speeds(const Robot& robot, const PiecewisePolynomial& trajectory,
+                                     const std::vector<double>& point_times, double rate) {
+  std::vector<double> peaks;
+  for (std::size_t k = 0; k + 1 < point_times.size(); ++k) {
+    double peak = 0.0;
+    const double t0 = point_times[k], t1 = point_times[k + 1];
+    const int steps = std::max(2, static_cast<int>(std::ceil((t1 - t0) * rate)));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = t0 + (t1 - t0) * s / steps;
+      const Eigen::VectorXd q = trajectory.value(t), qd = trajectory.derivative(t, 1);
+      peak = std::max(peak, (geometric_jacobian(robot, q).topRows(3) * qd).norm());
+    }
+    peaks.push_back(peak);
+  }
+  return peaks;
+}
+
+}  // namespace trajan::io
