@@ -6,6 +6,7 @@
 #include <coin/IpTNLP.hpp>
 #include <chrono>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -176,7 +177,9 @@ NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options) {
   // An option Ipopt refuses (a typo, a type mismatch) is a bug here: fail loudly rather than run with defaults.
   if (!accepted) throw std::logic_error("Ipopt refused one of trajan's options");
   NlpResult result;
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  // No options file: Ipopt would otherwise read ./ipopt.opt, and a stray file would change results unseen.
+  std::istringstream no_options_file;
+  if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     result.status = "Ipopt_Initialize_Failed";
     return result;
   }
