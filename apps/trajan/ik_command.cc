@@ -9,6 +9,8 @@
 #include "trajan/io/robot_file.h"
 #include "trajan/io/task_space.h"
 #include "trajan/io/trajectory_csv.h"
+#include "trajan/lie/so3.h"
+#include "trajan/robot/inverse_kinematics.h"
 #include "trajan/robot/kinematics.h"
 
 namespace trajan::cli {
@@ -51,13 +53,35 @@ int run(const IkOptionsCli& o) {
     names.push_back(o.poses + ": row " + std::to_string(k + 2) + " (t = " + io::format_number(t[k]) + " s)");
   }
   const io::JointWaypoints joints = io::solve_poses(robot, poses, names, seed);
+  // Joint velocities by the inverse Jacobian of the tool twist: the linear velocity by central differences of the
+  // positions (one-sided at the ends), the angular velocity from the CSV's body angular velocity where it has one
+  // (omega_base = R omega_body), else by differences of the rotations.
+  const bool has_omega = table.columns.count("wx") && table.columns.count("wy") && table.columns.count("wz");
+  std::vector<Eigen::VectorXd> qd;
+  int damped = 0;
+  for (std::size_t k = 0; k < t.size() && t.size() > 1; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, t.size() - 1);
+    const double dt = t[b] - t[a];
+    Eigen::VectorXd twist(6);
+    twist.head<3>() = (poses[b].translation() - poses[a].translation()) / dt;
+    if (has_omega) {
+      twist.tail<3>() = poses[k].linear() * Eigen::Vector3d(table.column("wx")[k], table.column("wy")[k], table.column("wz")[k]);
+    } else {
+      twist.tail<3>() = so3::log(poses[b].linear() * poses[a].linear().transpose()) / dt;
+    }
+    const JointVelocity v = inverse_jacobian(robot, joints.q[k], twist, n < 6);
+    damped += v.damped ? 1 : 0;
+    qd.push_back(v.qd);
+  }
   if (!o.output.empty()) {
     std::string csv = "t";
     for (int i = 1; i <= n; ++i) csv += ",q" + std::to_string(i);
+    for (int i = 1; i <= n && !qd.empty(); ++i) csv += ",qd" + std::to_string(i);
     csv += "\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
       csv += io::format_number(t[k]);
       for (int i = 0; i < n; ++i) csv += "," + io::format_number(joints.q[k][i]);
+      for (int i = 0; i < n && !qd.empty(); ++i) csv += "," + io::format_number(qd[k][i]);
       csv += "\n";
     }
     io::AtomicOutputs outputs;
@@ -78,6 +102,10 @@ int run(const IkOptionsCli& o) {
               << std::setw(15) << std::setprecision(4) << s.manipulability << "\n";
   }
   std::cout << "worst residual " << std::setprecision(3) << worst_p << " m, " << worst_r << " rad\n";
+  if (damped > 0) {
+    std::cout << "near a singularity at " << damped << " poses: their joint velocities come from the damped inverse "
+              << "Jacobian and miss the twist there\n";
+  }
   return kSuccess;
 }
 
