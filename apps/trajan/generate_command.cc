@@ -64,7 +64,7 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
 
   PiecewisePolynomial trajectory = generate(problem);
-  if (gcode) trajectory = keep_feed_rates(trajectory, problem, *gcode);
+  if (gcode) trajectory = keep_feed_rates(trajectory, problem, *gcode, o.inputs.tool_acceleration);
   const TrajectorySummary summary =
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);

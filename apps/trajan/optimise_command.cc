@@ -128,7 +128,7 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
 
   optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
   if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
-  if (gcode) r.trajectory = keep_feed_rates(r.trajectory, problem, *gcode);
+  if (gcode) r.trajectory = keep_feed_rates(r.trajectory, problem, *gcode, o.inputs.tool_acceleration);
   const TrajectorySummary summary =
       summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySummary seed =

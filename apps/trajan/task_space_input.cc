@@ -18,6 +18,9 @@ void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs) {
                       "Waypoints from a recording: CSV with q1..qn and optionally t (problem units)");
   command->add_option("--gcode", inputs.gcode, "Waypoints from G-code (G0/G1 X Y Z [A B C] F), by IK of --robot");
   command->add_option("--robot", inputs.robot, "Robot file (YAML or .urdf) for --gcode");
+  command->add_option("--tool-acceleration", inputs.tool_acceleration,
+                      "With --gcode: limit on the tool point's acceleration [m/s^2] (default none)")
+      ->check(CLI::PositiveNumber);
 }
 
 std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& in) {
@@ -60,27 +63,32 @@ std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs
   return run;
 }
 
-PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run) {
+PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run,
+                                    double tool_acceleration) {
   const optimise::WaypointStates along = optimise::states_along(trajectory, problem);
   std::vector<double> times{trajectory.start_time()};
   for (double d : along.durations) times.push_back(times.back() + d);
-  const std::vector<double> peaks = io::peak_tool_speeds(run.robot, trajectory, times, problem.sample_rate);
+  const std::vector<io::ToolPeaks> peaks = io::peak_tool_motion(run.robot, trajectory, times, problem.sample_rate);
+  // Time scaling by f divides speeds by f and accelerations by f^2.
   double factor = 1.0;
   for (std::size_t k = 0; k < peaks.size(); ++k) {
     const double feed = run.points[k + 1].feed;
-    if (std::isfinite(feed)) factor = std::max(factor, peaks[k] / feed);
+    if (std::isfinite(feed)) factor = std::max(factor, peaks[k].speed / feed);
+    if (tool_acceleration > 0.0) factor = std::max(factor, std::sqrt(peaks[k].acceleration / tool_acceleration));
   }
   std::cout << std::left << std::setw(8) << "move" << std::setw(8) << "line" << std::right << std::setw(14)
-            << "feed [m/s]" << std::setw(18) << "peak tool [m/s]" << "\n";
+            << "feed [m/s]" << std::setw(18) << "peak tool [m/s]" << std::setw(20) << "peak tool [m/s^2]" << "\n";
   for (std::size_t k = 0; k < peaks.size(); ++k) {
     const double feed = run.points[k + 1].feed;
     std::cout << std::left << std::setw(8) << k + 1 << std::setw(8) << run.points[k + 1].line << std::right
               << std::setw(14) << (std::isfinite(feed) ? std::to_string(feed) : std::string("rapid"))
-              << std::setw(18) << peaks[k] / factor << "\n";
+              << std::setw(18) << peaks[k].speed / factor << std::setw(20) << peaks[k].acceleration / (factor * factor)
+              << "\n";
   }
   if (factor > 1.0) {
     std::cout << "time-scaled by " << std::setprecision(6) << factor
-              << " so that every G1 move keeps its feed rate (joint peaks fall with it)\n";
+              << " so that every move keeps its feed rate" << (tool_acceleration > 0.0 ? " and the tool acceleration limit" : "")
+              << " (joint peaks fall with it)\n";
     return trajectory.time_scaled(factor);
   }
   return trajectory;

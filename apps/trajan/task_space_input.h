@@ -18,6 +18,7 @@ namespace trajan::cli {
 
 struct WaypointInputs {
   std::string waypoints_csv, gcode, robot;
+  double tool_acceleration = 0.0;  // [m/s^2] --tool-acceleration: limit on the tool point's acceleration; 0 = none
 };
 
 void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs);
@@ -31,8 +32,10 @@ struct GcodeRun {
 // file, line or via point.
 std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& inputs);
 
-// The trajectory time-scaled by the largest ratio of a G1 move's peak tool-point speed to its feed (when above 1),
-// with the per-move table printed on stdout.
-PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run);
+// The trajectory time-scaled (slower, by the smallest factor) so that every G1 move's peak tool-point speed is within
+// its feed and, with a tool acceleration limit, every move's peak tool acceleration within it; the per-move table is
+// printed on stdout.
+PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run,
+                                    double tool_acceleration);
 
 }  // namespace trajan::cli

@@ -296,6 +296,10 @@ printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG1 X650 F3000\nG2 X600 Y0 I1 J0\n' 
 expect 2 "arc.nc:4: word 'G2' is not supported" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/arc.nc" --robot "$robot" --output "$work/never.csv"
 printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG1 X3000 F3000\n' >"$work/far.nc"
 expect 2 "far.nc:3: via point 1 at (" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc" --robot "$robot"
+expect 0 "and the tool acceleration limit" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --tool-acceleration 0.01
+"$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --tool-acceleration 0.01 >"$work/gcode_acc.txt" 2>&1
+check "every move within the tool acceleration limit" awk '/^move/ { table = 1; next } /^time-scaled/ { table = 0 }
+  table { if ($5 > 0.01 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 6 }' "$work/gcode_acc.txt"
 expect 2 "--gcode needs --robot" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc"
 check "task-space errors wrote nothing" test ! -e "$work/never.csv"
 poses=$(problem poses.yaml 'poses:

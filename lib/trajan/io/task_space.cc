@@ -44,17 +44,20 @@ std::vector<Eigen::Isometry3d> gcode_poses(const std::vector<GcodePoint>& points
   return poses;
 }
 
-std::vector<double> peak_tool_speeds(const Robot& robot, const PiecewisePolynomial& trajectory,
-                                     const std::vector<double>& point_times, double rate) {
-  std::vector<double> peaks;
+std::vector<ToolPeaks> peak_tool_motion(const Robot& robot, const PiecewisePolynomial& trajectory,
+                                        const std::vector<double>& point_times, double rate) {
+  std::vector<ToolPeaks> peaks;
   for (std::size_t k = 0; k + 1 < point_times.size(); ++k) {
-    double peak = 0.0;
+    ToolPeaks peak;
     const double t0 = point_times[k], t1 = point_times[k + 1];
     const int steps = std::max(2, static_cast<int>(std::ceil((t1 - t0) * rate)));
     for (int s = 0; s <= steps; ++s) {
       const double t = t0 + (t1 - t0) * s / steps;
-      const Eigen::VectorXd q = trajectory.value(t), qd = trajectory.derivative(t, 1);
-      peak = std::max(peak, (geometric_jacobian(robot, q).topRows(3) * qd).norm());
+      const Eigen::VectorXd q = trajectory.value(t), qd = trajectory.derivative(t, 1), qdd = trajectory.derivative(t, 2);
+      const Eigen::MatrixXd J = geometric_jacobian(robot, q);
+      peak.speed = std::max(peak.speed, (J.topRows(3) * qd).norm());
+      const Eigen::Vector3d a = J.topRows(3) * qdd + geometric_jacobian_derivative(robot, q, qd).topRows(3) * qd;
+      peak.acceleration = std::max(peak.acceleration, a.norm());
     }
     peaks.push_back(peak);
   }

@@ -29,9 +29,14 @@ JointWaypoints solve_poses(const Robot& robot, const std::vector<Eigen::Isometry
 std::vector<Eigen::Isometry3d> gcode_poses(const std::vector<GcodePoint>& points,
                                            const Eigen::Matrix3d& default_rotation);
 
-// Per G-code move k (from point k to k + 1), the peak tool-point speed of the joint trajectory over the time it
-// takes (sampled at `rate`), given the times at which it passes the points.
-std::vector<double> peak_tool_speeds(const Robot& robot, const PiecewisePolynomial& trajectory,
-                                     const std::vector<double>& point_times, double rate);
+// Per G-code move k (from point k to k + 1), the peak tool-point speed |J_v qd| and acceleration
+// |J_v qdd + Jdot_v qd| of the joint trajectory over the time it takes (sampled at `rate`), given the times at which
+// it passes the points.
+struct ToolPeaks {
+  double speed = 0.0;         // [m/s]
+  double acceleration = 0.0;  // [m/s^2]
+};
+std::vector<ToolPeaks> peak_tool_motion(const Robot& robot, const PiecewisePolynomial& trajectory,
+                                        const std::vector<double>& point_times, double rate);
 
 }  // namespace trajan::io
