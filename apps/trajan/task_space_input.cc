@@ -1,5 +1,6 @@
 #include "task_space_input.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -63,19 +64,38 @@ std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs
   return run;
 }
 
-PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run,
-                                    double tool_acceleration) {
+namespace {
+
+// The times at which the trajectory passes the G-code points, and the tool's peaks over each move.
+std::vector<io::ToolPeaks> tool_peaks(const PiecewisePolynomial& trajectory, const Problem& problem,
+                                      const GcodeRun& run) {
   const optimise::WaypointStates along = optimise::states_along(trajectory, problem);
   std::vector<double> times{trajectory.start_time()};
   for (double d : along.durations) times.push_back(times.back() + d);
-  const std::vector<io::ToolPeaks> peaks = io::peak_tool_motion(run.robot, trajectory, times, problem.sample_rate);
-  // Time scaling by f divides speeds by f and accelerations by f^2.
-  double factor = 1.0;
+  return io::peak_tool_motion(run.robot, trajectory, times, problem.sample_rate);
+}
+
+// Per move, the time scaling that brings it within its feed and the tool acceleration limit (1: within already).
+// Time scaling by f divides speeds by f and accelerations by f^2.
+std::vector<double> move_ratios(const std::vector<io::ToolPeaks>& peaks, const GcodeRun& run, double tool_acceleration) {
+  std::vector<double> ratios;
   for (std::size_t k = 0; k < peaks.size(); ++k) {
+    double r = 1.0;
     const double feed = run.points[k + 1].feed;
-    if (std::isfinite(feed)) factor = std::max(factor, peaks[k].speed / feed);
-    if (tool_acceleration > 0.0) factor = std::max(factor, std::sqrt(peaks[k].acceleration / tool_acceleration));
+    if (std::isfinite(feed)) r = std::max(r, peaks[k].speed / feed);
+    if (tool_acceleration > 0.0) r = std::max(r, std::sqrt(peaks[k].acceleration / tool_acceleration));
+    ratios.push_back(r);
   }
+  return ratios;
+}
+
+}  // namespace
+
+PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run,
+                                    double tool_acceleration) {
+  const std::vector<io::ToolPeaks> peaks = tool_peaks(trajectory, problem, run);
+  const std::vector<double> ratios = move_ratios(peaks, run, tool_acceleration);
+  const double factor = *std::max_element(ratios.begin(), ratios.end());
   std::cout << std::left << std::setw(8) << "move" << std::setw(8) << "line" << std::right << std::setw(14)
             << "feed [m/s]" << std::setw(18) << "peak tool [m/s]" << std::setw(20) << "peak tool [m/s^2]" << "\n";
   for (std::size_t k = 0; k < peaks.size(); ++k) {

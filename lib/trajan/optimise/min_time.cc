@@ -72,6 +72,7 @@ std::array<double, 4> pulses_of(const VelocityChange<double>& change, double a_s
 constexpr int kPartVariables = 4;
 constexpr int kMoveVariables = 2 * kPartVariables + 1;  // start part, cruise time, end part
 constexpr int kMoveSlots = 3 + kMoveVariables;           // T_k, v_k, v_k+1, then the move's own variables
+constexpr int kCruiseSlot = 7;            // slot of the cruise time among the move's slots
 constexpr double kRegularisation = 1e-3;  // relative to the longest seed segment: see MinTimeNlp::objective
 
 // The transcription: variables T_k, the via velocities, and per segment and joint the nine phase variables
@@ -106,7 +107,9 @@ class MinTimeNlp final : public Nlp {
         Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(k * n_ + i)];
         block = move_hessian(x, k, i, lambda.segment(row(k, i), kRowsPerMove));
         // The objective's regularisation: each phase variable belongs to one move.
-        for (int a = 3; a < kMoveSlots; ++a) block(a, a) += 2.0 * regularisation_ * sigma;
+        for (int a = 3; a < kMoveSlots; ++a) {
+          if (a != kCruiseSlot) block(a, a) += 2.0 * regularisation_ * sigma;
+        }
       }
     }
     return hessian_.values(blocks);
@@ -159,18 +162,21 @@ class MinTimeNlp final : public Nlp {
 
   Eigen::VectorXd initial_point() const override { return start_; }
 
-  // sum_k T_k + epsilon |phases|^2: the regularisation gives the joints that are not the slowest of their segment,
-  // whose phases are otherwise free along a whole family of feasible profiles, one profile (the one with the shortest
-  // ramps), which keeps the Newton steps well defined. It does not move the optimum of the critical joints, whose
-  // phases sit at bounds and active constraints (measured: the single-joint optimum agrees with the closed form to
-  // 1e-9 relative).
+  // sum_k T_k + epsilon |pulse durations|^2: the regularisation gives the joints that are not the slowest of their
+  // segment, whose phases are otherwise free along a whole family of feasible profiles, one profile: the smallest
+  // pulses, the rest of the time spent cruising (the cruise time is not penalised, or a long segment would be filled
+  // with back-and-forth pulses). That keeps the Newton steps well defined, and it does not move the optimum of the
+  // critical joints, whose phases sit at bounds and active constraints (the single-joint optimum agrees with the
+  // closed form to 1e-6 relative in the tests).
   double objective(const Eigen::VectorXd& x) const override {
-    return x.head(segments_).sum() + regularisation_ * x.tail(num_phase_variables()).squaredNorm();
+    double pulses = 0.0;
+    for (int m = move_index(0, 0); m < num_variables(); ++m) pulses += regularised(m) ? x[m] * x[m] : 0.0;
+    return x.head(segments_).sum() + regularisation_ * pulses;
   }
   Eigen::VectorXd objective_gradient(const Eigen::VectorXd& x) const override {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(num_variables());
     g.head(segments_).setOnes();
-    g.tail(num_phase_variables()) = 2.0 * regularisation_ * x.tail(num_phase_variables());
+    for (int m = move_index(0, 0); m < num_variables(); ++m) g[m] = regularised(m) ? 2.0 * regularisation_ * x[m] : 0.0;
     return g;
   }
 
@@ -242,7 +248,10 @@ class MinTimeNlp final : public Nlp {
   int velocity_index(int waypoint, int joint) const { return segments_ + (waypoint - 1) * n_ + joint; }
   int move_index(int k, int i) const { return segments_ + (segments_ - 1) * n_ + (k * n_ + i) * kMoveVariables; }
   int row(int k, int i) const { return (k * n_ + i) * kRowsPerMove; }
-  int num_phase_variables() const { return segments_ * n_ * kMoveVariables; }
+  // Every phase variable but the cruise time (the fifth of each move's nine).
+  bool regularised(int variable) const {
+    return (variable - move_index(0, 0)) % kMoveVariables != kCruiseSlot - 3;
+  }
 
   // The part's initial acceleration: the start's for the first segment, the goal's (mirrored: -a) for the end part
   // of the last; zero at via points, which the transcription passes at zero acceleration.
