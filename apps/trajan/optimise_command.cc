@@ -1,5 +1,6 @@
 #include "optimise_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -16,6 +17,7 @@
 #include "trajan/io/summary_csv.h"
 #include "trajan/io/trajectory_csv.h"
 #include "trajan/optimise/optimiser.h"
+#include "trajan/optimise/waypoint_states.h"
 
 namespace trajan::cli {
 namespace {
@@ -39,8 +41,8 @@ std::string improvement(const optimise::OptimisationResult& r, const std::string
   s << std::setprecision(9) << r.solver.objective << unit << " (seed " << r.seed_profile << ": " << r.seed_objective
     << unit;
   if (r.seed_objective > 0.0) {
-    s << ", " << std::setprecision(4) << 100.0 * (r.seed_objective - r.solver.objective) / r.seed_objective
-      << " % lower";
+    const double change = 100.0 * (r.solver.objective - r.seed_objective) / r.seed_objective;
+    s << ", " << std::setprecision(4) << std::abs(change) << (change <= 0.0 ? " % lower" : " % higher");
   }
   s << ")";
   return s.str();
@@ -126,8 +128,29 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
   if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
 
+  if (gcode && spec.objective == "min-time") constrain_via_tool_speeds(problem, *gcode);
   optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
   if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+  if (gcode && spec.objective == "min-time") {
+    // The feeds bound the tool speed at the via points inside the NLP; inside the moves they (and the tool
+    // acceleration limit) become lower bounds on the segment durations: a move too fast by a factor gets its
+    // duration times that factor as a bound, and the NLP is solved again, until every move keeps its limits.
+    constexpr int kRounds = 8;
+    for (int round = 1; round <= kRounds; ++round) {
+      const std::vector<double> ratios = task_space_ratios(r.trajectory, problem, *gcode, o.inputs.tool_acceleration);
+      if (*std::max_element(ratios.begin(), ratios.end()) <= 1.0 + 1e-9) break;
+      const std::vector<double> durations = optimise::states_along(r.trajectory, problem).durations;
+      spec.min_segment_durations.resize(durations.size(), 0.0);
+      for (std::size_t k = 0; k < durations.size(); ++k) {
+        if (ratios[k] > 1.0) spec.min_segment_durations[k] = durations[k] * ratios[k] * (1.0 + 1e-6);
+      }
+      r = optimise::optimise(problem, nlp_options(problem, o.quiet));
+      if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+      std::cout << "task-space limits, round " << round << ": segment duration bounds raised, optimum "
+                << std::setprecision(9) << r.trajectory.duration() << " s\n";
+    }
+  }
+  // What is left (smooth objectives, or rounds that did not settle) is met by one uniform time scaling.
   if (gcode) r.trajectory = keep_feed_rates(r.trajectory, problem, *gcode, o.inputs.tool_acceleration);
   const TrajectorySummary summary =
       summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());

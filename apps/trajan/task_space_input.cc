@@ -91,12 +91,26 @@ std::vector<double> move_ratios(const std::vector<io::ToolPeaks>& peaks, const G
 
 }  // namespace
 
+std::vector<double> task_space_ratios(const PiecewisePolynomial& trajectory, const Problem& problem,
+                                      const GcodeRun& run, double tool_acceleration) {
+  return move_ratios(tool_peaks(trajectory, problem, run), run, tool_acceleration);
+}
+
+void constrain_via_tool_speeds(Problem& problem, const GcodeRun& run) {
+  for (std::size_t w = 1; w + 1 < problem.waypoints.size(); ++w) {
+    const double limit = std::min(run.points[w].feed, run.points[w + 1].feed);  // the moves ending and starting here
+    if (!std::isfinite(limit)) continue;
+    problem.optimise.via_speed_limits.push_back(
+        {static_cast<int>(w), geometric_jacobian(run.robot, problem.waypoints[w].q).topRows(3), limit});
+  }
+}
+
 PiecewisePolynomial keep_feed_rates(const PiecewisePolynomial& trajectory, const Problem& problem, const GcodeRun& run,
                                     double tool_acceleration) {
   const std::vector<io::ToolPeaks> peaks = tool_peaks(trajectory, problem, run);
   const std::vector<double> ratios = move_ratios(peaks, run, tool_acceleration);
   const double factor = *std::max_element(ratios.begin(), ratios.end());
-  std::cout << std::left << std::setw(8) << "move" << std::setw(8) << "line" << std::right << std::setw(14)
+  std::cout << std::setprecision(6) << std::left << std::setw(8) << "move" << std::setw(8) << "line" << std::right << std::setw(14)
             << "feed [m/s]" << std::setw(18) << "peak tool [m/s]" << std::setw(20) << "peak tool [m/s^2]" << "\n";
   for (std::size_t k = 0; k < peaks.size(); ++k) {
     const double feed = run.points[k + 1].feed;

@@ -32,6 +32,15 @@ struct GcodeRun {
 // file, line or via point.
 std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& inputs);
 
+// Per G-code move, the factor by which its duration must grow to keep its feed and the tool acceleration limit
+// (1 where it does already).
+std::vector<double> task_space_ratios(const PiecewisePolynomial& trajectory, const Problem& problem,
+                                      const GcodeRun& run, double tool_acceleration);
+
+// The feed rates as min-time constraints: the tool speed at every via point within the feeds of the G1 moves that
+// meet there (the problem's waypoints must be the program's points).
+void constrain_via_tool_speeds(Problem& problem, const GcodeRun& run);
+
 // The trajectory time-scaled (slower, by the smallest factor) so that every G1 move's peak tool-point speed is within
 // its feed and, with a tool acceleration limit, every move's peak tool acceleration within it; the per-move table is
 // printed on stdout.

@@ -300,6 +300,13 @@ expect 0 "and the tool acceleration limit" -- generate "$source_dir/problems/pum
 "$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --tool-acceleration 0.01 >"$work/gcode_acc.txt" 2>&1
 check "every move within the tool acceleration limit" awk '/^move/ { table = 1; next } /^time-scaled/ { table = 0 }
   table { if ($5 > 0.01 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 6 }' "$work/gcode_acc.txt"
+"$trajan" optimise "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --quiet >"$work/gcode_opt.txt" 2>&1
+check "optimise --gcode keeps the feeds inside the NLP (duration bounds, no final scaling)" bash -c '
+  grep -q "task-space limits, round 1" "$1" && ! grep -q "time-scaled" "$1" && grep -q "Solve_Succeeded" "$1"' _ "$work/gcode_opt.txt"
+check "optimise --gcode: every G1 move within its feed rate" awk '/^move/ { table = 1; next } /^optimise/ { table = 0 }
+  table && $3 != "rapid" { if ($4 > $3 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 5 }' "$work/gcode_opt.txt"
+check "optimise --gcode: shorter than generate's uniform time scaling" awk '/^duration/ { d[++n] = $2 } END { exit !(n == 2 && d[2] < d[1]) }' \
+  <("$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot"; cat "$work/gcode_opt.txt")
 expect 2 "--gcode needs --robot" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc"
 check "task-space errors wrote nothing" test ! -e "$work/never.csv"
 poses=$(problem poses.yaml 'poses:

@@ -145,6 +145,26 @@ TEST_CASE("min-time with waypoint times keeps them; given via velocities are met
   CHECK(check_promises(timed.trajectory, p).empty());
 }
 
+TEST_CASE("min-time with task-space rows: the tool speed at the via points and the segment duration bounds hold",
+          "[optimise]") {
+  Problem p = random_problem(3, 2, 31);
+  const OptimisationResult free = optimise(p, solver_options("ipopt"));
+  REQUIRE(free.solver.termination == Termination::kSuccess);
+  const WaypointStates before = states_along(free.trajectory, p);
+  Eigen::MatrixXd J(3, 3);
+  J << 0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.2, 0.1, 0.6;
+  const double limit = 0.25 * (J * before.velocity.row(1).transpose()).norm();
+  p.optimise.via_speed_limits = {{1, J, limit}};
+  p.optimise.min_segment_durations = {0.0, 0.0, 1.5 * before.durations[2]};
+  const OptimisationResult bounded = optimise(p, solver_options("ipopt"));
+  REQUIRE(bounded.solver.termination == Termination::kSuccess);
+  const WaypointStates after = states_along(bounded.trajectory, p);
+  CHECK((J * after.velocity.row(1).transpose()).norm() <= limit * (1 + 1e-7));
+  CHECK(after.durations[2] >= 1.5 * before.durations[2] * (1 - 1e-9));
+  CHECK(bounded.trajectory.duration() >= free.trajectory.duration());
+  CHECK(check_promises(bounded.trajectory, p).empty());
+}
+
 TEST_CASE("min-jerk rest to rest without active limits: the 10-15-6 quintic, integral of j^2 = 720 h^2 / T^5",
           "[optimise]") {
   for (const char* solver : {"ipopt", "nlopt"}) {

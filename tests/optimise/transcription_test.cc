@@ -75,9 +75,16 @@ void check_derivatives(const Nlp& nlp, unsigned seed) {
 
 TEST_CASE("min-time transcription: exact Jacobian and Lagrangian Hessian against central differences",
           "[optimise][derivatives]") {
-  const Problem p = three_joints_two_vias();
+  Problem p = three_joints_two_vias();
   const std::unique_ptr<Nlp> nlp = min_time_nlp(p, stopping_states(p));
   check_derivatives(*nlp, 1);
+  // With task-space rows: the tool speed |J v|^2 at both via points.
+  Eigen::MatrixXd J(3, 3);
+  J << 0.3, -0.2, 0.1, 0.0, 0.5, -0.4, 0.2, 0.1, 0.6;
+  p.optimise.via_speed_limits = {{1, J, 0.4}, {2, 0.5 * J.transpose(), 0.3}};
+  p.optimise.min_segment_durations = {0.0, 2.0, 0.0};
+  const std::unique_ptr<Nlp> with_tool = min_time_nlp(p, stopping_states(p));
+  check_derivatives(*with_tool, 5);
 }
 
 TEST_CASE("smooth transcription: exact Jacobian and Lagrangian Hessian against central differences, min-jerk and "

@@ -96,12 +96,25 @@ class MinTimeNlp final : public Nlp {
         hessian_.add_block(cols);  // the move's 12 x 12 block; blocks overlap in T_k and the via velocities
       }
     }
+    // Tool speed at via points: |J v|^2 <= limit^2, one row each over the via's velocities (a block of its own, in
+    // the first n slots of a 12-slot block).
+    for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
+      const int w = p_.optimise.via_speed_limits[r].waypoint;
+      std::array<int, kMoveSlots> cols;
+      cols.fill(-1);
+      for (int i = 0; i < n_; ++i) {
+        structure_.push_back({num_move_rows() + static_cast<int>(r), velocity_index(w, i)});
+        if (i < kMoveSlots) cols[static_cast<std::size_t>(i)] = velocity_index(w, i);
+      }
+      hessian_.add_block(cols);
+    }
   }
 
   std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_.structure(); }
 
   Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda) const override {
-    std::vector<Eigen::Matrix<double, kMoveSlots, kMoveSlots>> blocks(static_cast<std::size_t>(segments_ * n_));
+    std::vector<Eigen::Matrix<double, kMoveSlots, kMoveSlots>> blocks(
+        static_cast<std::size_t>(segments_ * n_) + p_.optimise.via_speed_limits.size());
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
         Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(k * n_ + i)];
@@ -112,18 +125,31 @@ class MinTimeNlp final : public Nlp {
         }
       }
     }
+    for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
+      const Eigen::MatrixXd& J = p_.optimise.via_speed_limits[r].jacobian;
+      Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(segments_ * n_) + r];
+      block.setZero();
+      const int m = std::min(n_, kMoveSlots);
+      block.topLeftCorner(m, m) = 2.0 * lambda[num_move_rows() + static_cast<int>(r)] * (J.transpose() * J).topLeftCorner(m, m);
+    }
     return hessian_.values(blocks);
   }
 
   int num_variables() const override { return move_index(segments_, 0); }
-  int num_constraints() const override { return segments_ * n_ * kRowsPerMove; }
+  int num_constraints() const override {
+    return num_move_rows() + static_cast<int>(p_.optimise.via_speed_limits.size());
+  }
 
   void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
     lo = Eigen::VectorXd::Zero(num_variables());
     hi = Eigen::VectorXd::Constant(num_variables(), kInfinity);
     const std::vector<double> times = p_.times();
     for (int k = 0; k < segments_; ++k) {
-      if (p_.has_times()) lo[k] = hi[k] = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
+      if (p_.has_times()) {
+        lo[k] = hi[k] = times[static_cast<std::size_t>(k) + 1] - times[static_cast<std::size_t>(k)];
+      } else if (static_cast<std::size_t>(k) < p_.optimise.min_segment_durations.size()) {
+        lo[k] = p_.optimise.min_segment_durations[static_cast<std::size_t>(k)];
+      }
     }
     for (int w = 1; w < segments_; ++w) {
       const Waypoint& via = p_.waypoints[static_cast<std::size_t>(w)];
@@ -150,6 +176,10 @@ class MinTimeNlp final : public Nlp {
   void constraint_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
     lo = Eigen::VectorXd::Zero(num_constraints());
     hi = Eigen::VectorXd::Zero(num_constraints());
+    for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
+      const double limit = p_.optimise.via_speed_limits[r].limit;
+      hi[num_move_rows() + static_cast<int>(r)] = limit * limit;
+    }
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
         for (int r = 3; r < kRowsPerMove; ++r) {
@@ -188,6 +218,9 @@ class MinTimeNlp final : public Nlp {
         for (int r = 0; r < kRowsPerMove; ++r) g[row(k, i) + r] = rows[static_cast<std::size_t>(r)];
       }
     }
+    for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
+      g[num_move_rows() + static_cast<int>(r)] = (p_.optimise.via_speed_limits[r].jacobian * via_velocity(x, r)).squaredNorm();
+    }
     return g;
   }
 
@@ -207,6 +240,11 @@ class MinTimeNlp final : public Nlp {
           }
         }
       }
+    }
+    for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
+      const Eigen::MatrixXd& J = p_.optimise.via_speed_limits[r].jacobian;
+      const Eigen::VectorXd gradient = 2.0 * J.transpose() * (J * via_velocity(x, r));
+      for (int i = 0; i < n_; ++i) values[nz++] = gradient[i];
     }
     return values;
   }
@@ -248,6 +286,13 @@ class MinTimeNlp final : public Nlp {
   int velocity_index(int waypoint, int joint) const { return segments_ + (waypoint - 1) * n_ + joint; }
   int move_index(int k, int i) const { return segments_ + (segments_ - 1) * n_ + (k * n_ + i) * kMoveVariables; }
   int row(int k, int i) const { return (k * n_ + i) * kRowsPerMove; }
+  int num_move_rows() const { return segments_ * n_ * kRowsPerMove; }
+  Eigen::VectorXd via_velocity(const Eigen::VectorXd& x, std::size_t r) const {
+    const int w = p_.optimise.via_speed_limits[r].waypoint;
+    Eigen::VectorXd v(n_);
+    for (int i = 0; i < n_; ++i) v[i] = x[velocity_index(w, i)];
+    return v;
+  }
   // Every phase variable but the cruise time (the fifth of each move's nine).
   bool regularised(int variable) const {
     return (variable - move_index(0, 0)) % kMoveVariables != kCruiseSlot - 3;
@@ -356,7 +401,7 @@ class MinTimeNlp final : public Nlp {
     }
     Eigen::VectorXd x = Eigen::VectorXd::Zero(num_variables());
     for (int k = 0; k < segments_; ++k) {
-      double T = states.durations[static_cast<std::size_t>(k)];
+      double T = std::max(states.durations[static_cast<std::size_t>(k)], lo[k]);
       if (!p_.has_times()) {
         for (int i = 0; i < n_; ++i) T = std::max(T, minimum_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i)).duration());
       }
@@ -415,6 +460,13 @@ void check_jerk_limited_problem(const Problem& problem) {
           << ") is not given: the minimum-time optimisation needs every velocity, acceleration and jerk limit";
         throw InvalidInput(m.str());
       }
+    }
+  }
+  for (const OptimiseSpec::ViaSpeedLimit& v : problem.optimise.via_speed_limits) {
+    if (v.waypoint < 1 || v.waypoint + 1 >= static_cast<int>(problem.waypoints.size()) || v.jacobian.rows() != 3 ||
+        v.jacobian.cols() != n || n > 12 || !(v.limit > 0.0)) {
+      throw InvalidInput("a tool speed limit at waypoints[" + std::to_string(v.waypoint) +
+                         "] needs an interior via point, a 3 x joints Jacobian (at most 12 joints) and a positive limit");
     }
   }
   for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {

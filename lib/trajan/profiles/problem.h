@@ -27,6 +27,15 @@ struct OptimiseSpec {
   double weight_jerk = 0.01;
   std::string seed = "double-s";  // the analytic generator (profile name) whose trajectory starts the NLP
   std::string solver = "ipopt";   // ipopt | nlopt | nlopt:slsqp | nlopt:mma | nlopt:ccsaq
+  // Task-space limits for min-time (trajan optimise --gcode sets them, from the robot's Jacobian at the via points):
+  // the tool-point speed |J_w qd_w| <= limit at via point w, and lower bounds on the segment durations [s].
+  struct ViaSpeedLimit {
+    int waypoint = 0;
+    Eigen::MatrixXd jacobian;  // 3 x joints: the tool point's linear-velocity Jacobian there
+    double limit = 0.0;        // [m/s]
+  };
+  std::vector<ViaSpeedLimit> via_speed_limits;
+  std::vector<double> min_segment_durations;
 };
 
 struct Problem {
