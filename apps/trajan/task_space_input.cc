@@ -61,6 +61,16 @@ std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs
   }
   std::cout << "G-code " << in.gcode << ": " << run.points.size() << " points solved by IK of " << run.robot.name
             << ", worst residual " << worst_position << " m, " << worst_orientation << " rad\n";
+  if (run.points.size() <= 50) {
+    std::cout << std::left << std::setw(8) << "point" << std::setw(8) << "line" << std::right << std::setw(16)
+              << "position [m]" << std::setw(16) << "rotation [rad]" << std::setw(16) << "manipulability\n";
+    for (std::size_t k = 0; k < run.points.size(); ++k) {
+      const IkSummary& s = joints.ik[k];
+      std::cout << std::left << std::setw(8) << k << std::setw(8) << run.points[k].line << std::right
+                << std::setprecision(3) << std::setw(16) << s.position_error << std::setw(16) << s.orientation_error
+                << std::setw(15) << std::setprecision(4) << s.manipulability << "\n";
+    }
+  }
   return run;
 }
 
