@@ -29,6 +29,7 @@ add_executable(trajan_tests
   io/gcode_test.cc
   robot/kinematics_test.cc
   robot/inverse_kinematics_test.cc
+  robot/motor_rating_test.cc
   dynamics/dynamics_test.cc
   simulate/simulator_test.cc
   identify/identify_test.cc

@@ -35,7 +35,8 @@ target_link_libraries(trajan_lie PUBLIC trajan_profiles)
 add_library(trajan_robot
   robot/robot_model.cc
   robot/kinematics.cc
-  robot/inverse_kinematics.cc)
+  robot/inverse_kinematics.cc
+  robot/motor_rating.cc)
 target_link_libraries(trajan_robot PUBLIC trajan_core trajan_lie)
 
 add_library(trajan_dynamics

@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -9,13 +12,94 @@
 #include "trajan/core/error.h"
 #include "trajan/io/robot_file.h"
 #include "trajan/io/yaml_reader.h"
+#include "trajan/robot/motor_rating.h"
 
 namespace trajan::io {
 namespace {
 
-Link parse_joint(const YamlReader& r, const YAML::Node& j, const std::string& field, bool modified) {
+// A motor catalogue (data/motors/): per series the speed and acceleration ratings, and the range of rated torques.
+struct CatalogueSeries {
+  MotorRating rating;  // rated_torque and gear_ratio unset
+  double torque_min = 0.0, torque_max = 0.0;  // [N m]
+};
+using MotorCatalogue = std::map<std::string, CatalogueSeries>;
+
+MotorCatalogue load_catalogue(const YamlReader& robot_reader, const YAML::Node& node, const std::string& source) {
+  const std::filesystem::path given = robot_reader.text(node, "motor_catalogue");
+  const std::filesystem::path path = given.is_absolute() ? given : std::filesystem::path(source).parent_path() / given;
+  std::ifstream in(path);
+  if (!in) robot_reader.fail(node, "motor_catalogue", "cannot open " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  const YamlReader r(path.string());
+  const YAML::Node root = r.load(text.str());
+  r.only_known_fields(root, "", {"source", "series"});
+  MotorCatalogue catalogue;
+  for (const auto& entry : root["series"]) {
+    const std::string name = entry.first.as<std::string>(), field = "series." + name;
+    const YAML::Node s = entry.second;
+    r.only_known_fields(s, field, {"capacity", "inertia", "rated_torque", "peak_torque", "rated_speed_rpm",
+                                   "max_speed_rpm", "rated_acceleration", "power_w"});
+    CatalogueSeries c;
+    c.rating.rated_speed_rpm = r.finite(s["rated_speed_rpm"], field + ".rated_speed_rpm");
+    c.rating.max_speed_rpm = r.number_or(s["max_speed_rpm"], field + ".max_speed_rpm", 0.0);
+    c.rating.rated_acceleration = r.finite(s["rated_acceleration"], field + ".rated_acceleration");
+    const Eigen::VectorXd torque = r.vector(s["rated_torque"], field + ".rated_torque", 2, false);
+    c.torque_min = torque[0];
+    c.torque_max = torque[1];
+    catalogue[name] = c;
+  }
+  return catalogue;
+}
+
+// The joint's motor: ratings given directly, or a catalogue series and the rated torque; the joint limits follow
+// (motor_rating.h). A limit also given under limits: is a contradiction, refused.
+void apply_motor(const YamlReader& r, const YAML::Node& m, const std::string& field, const MotorCatalogue* catalogue,
+                 const YAML::Node& limits, Link& link) {
+  r.only_known_fields(m, field, {"series", "rated_speed_rpm", "max_speed_rpm", "rated_acceleration", "rated_torque",
+                                 "peak_torque", "gear_ratio"});
+  MotorRating motor;
+  if (m["series"]) {
+    const std::string series = r.text(m["series"], field + ".series");
+    if (catalogue == nullptr) r.fail(m["series"], field + ".series", "needs motor_catalogue: at the top of the robot file");
+    const auto it = catalogue->find(series);
+    if (it == catalogue->end()) r.fail(m["series"], field + ".series", "'" + series + "' is not in the motor catalogue");
+    motor = it->second.rating;
+    motor.rated_torque = r.finite(m["rated_torque"], field + ".rated_torque");
+    if (motor.rated_torque < it->second.torque_min || motor.rated_torque > it->second.torque_max) {
+      std::ostringstream why;
+      why << "= " << motor.rated_torque << " N m is outside series " << series << "'s range [" << it->second.torque_min
+          << ", " << it->second.torque_max << "] N m";
+      r.fail(m["rated_torque"], field + ".rated_torque", why.str());
+    }
+  }
+  motor.rated_speed_rpm = r.number_or(m["rated_speed_rpm"], field + ".rated_speed_rpm", motor.rated_speed_rpm);
+  motor.max_speed_rpm = r.number_or(m["max_speed_rpm"], field + ".max_speed_rpm", motor.max_speed_rpm);
+  motor.rated_acceleration = r.number_or(m["rated_acceleration"], field + ".rated_acceleration", motor.rated_acceleration);
+  motor.rated_torque = r.number_or(m["rated_torque"], field + ".rated_torque", motor.rated_torque);
+  motor.peak_torque = r.number_or(m["peak_torque"], field + ".peak_torque", motor.peak_torque);
+  motor.gear_ratio = r.number_or(m["gear_ratio"], field + ".gear_ratio", motor.gear_ratio);
+  try {
+    motor.validate(field);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(r.source() + ": " + e.what());
+  }
+  for (const char* limit : {"velocity", "acceleration", "torque"}) {
+    if (limits && limits[limit]) {
+      r.fail(limits[limit], field.substr(0, field.rfind('.')) + ".limits." + limit,
+             "is also set by the joint's motor: give one or the other");
+    }
+  }
+  const JointRatings joint = joint_ratings(motor);
+  link.velocity_limit = joint.velocity;
+  link.acceleration_limit = joint.acceleration;
+  link.torque_limit = joint.torque;
+}
+
+Link parse_joint(const YamlReader& r, const YAML::Node& j, const std::string& field, bool modified,
+                 const MotorCatalogue* catalogue) {
   r.only_known_fields(j, field, {"name", "type", "d", "a", "alpha", "theta", "offset", "mass", "com", "inertia", "limits",
-                     "friction", "armature"});
+                     "friction", "armature", "motor"});
   Link link;
   if (j["name"]) link.name = j["name"].as<std::string>();
   const std::string type = j["type"] ? j["type"].as<std::string>() : "revolute";
@@ -59,6 +143,7 @@ Link parse_joint(const YamlReader& r, const YAML::Node& j, const std::string& fi
     link.coulomb = r.number_or(friction["coulomb"], field + ".friction.coulomb", 0.0);
   }
   link.armature = r.number_or(j["armature"], field + ".armature", 0.0);
+  if (j["motor"]) apply_motor(r, j["motor"], field + ".motor", catalogue, j["limits"], link);
   return link;
 }
 
@@ -80,7 +165,10 @@ Robot parse_robot_yaml(const std::string& text, const std::string& source) {
 namespace {
 
 Robot parse_robot(const YamlReader& r, const YAML::Node& root, const std::string& source) {
-  r.only_known_fields(root, "robot", {"name", "gravity", "convention", "joints", "tool", "coulomb_smoothing"});
+  r.only_known_fields(root, "robot", {"name", "gravity", "convention", "joints", "tool", "coulomb_smoothing",
+                                      "motor_catalogue"});
+  std::optional<MotorCatalogue> catalogue;
+  if (root["motor_catalogue"]) catalogue = load_catalogue(r, root["motor_catalogue"], source);
   Robot robot;
   if (root["name"]) robot.name = root["name"].as<std::string>();
   if (root["gravity"]) robot.gravity = r.vector(root["gravity"], "gravity", 3, false);
@@ -92,7 +180,8 @@ Robot parse_robot(const YamlReader& r, const YAML::Node& root, const std::string
   const YAML::Node joints = root["joints"];
   if (!joints.IsSequence() || joints.size() == 0) r.fail(joints.IsDefined() ? joints : root, "joints", "must be a non-empty list");
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    robot.links.push_back(parse_joint(r, joints[i], "joints[" + std::to_string(i) + "]", convention == "modified"));
+    robot.links.push_back(parse_joint(r, joints[i], "joints[" + std::to_string(i) + "]", convention == "modified",
+                                      catalogue ? &*catalogue : nullptr));
   }
   if (const YAML::Node tool = root["tool"]) {
     r.only_known_fields(tool, "tool", {"position", "quaternion"});
