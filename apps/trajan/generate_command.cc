@@ -15,6 +15,7 @@
 #include "trajan/io/problem_yaml.h"
 #include "trajan/io/summary_csv.h"
 #include "trajan/io/trajectory_csv.h"
+#include "trajan/lie/se3_screw.h"
 #include "trajan/profiles/profile_registry.h"
 
 namespace trajan::cli {
@@ -47,6 +48,8 @@ void list_profiles() {
   for (const ProfileInfo& p : joint_profiles()) std::cout << std::left << std::setw(22) << p.name << p.description << "\n";
   std::cout << std::left << std::setw(22) << "se3-cubic"
             << "pose problems (poses:): position cubic spline, orientation SO(3) cubic R_k exp(r(t))\n";
+  std::cout << std::left << std::setw(22) << "se3-screw"
+            << "pose problems (poses:): screw motion T_k exp(s xi_k) per segment, s the 10-15-6 quintic\n";
   std::cout << std::left << std::setw(22) << "se3-quintic"
             << "pose problems (poses:): position quintic spline, orientation SO(3) cubic\n";
 }
@@ -75,16 +78,43 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   return kSuccess;
 }
 
+// The screw-motion pose trajectory: its positions are not polynomials, so its peaks are over the samples and it has
+// no summary CSV row (whose columns are exact extrema).
+int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
+  if (!o.summary.empty()) {
+    throw InvalidInput(o.problem + ": --summary reports exact extrema of polynomial positions; se3-screw has none "
+                       "(use se3-cubic or se3-quintic for a summary row)");
+  }
+  const ScrewTrajectory screw = ScrewTrajectory::through_poses(problem.times, problem.positions, problem.rotations);
+  const PoseSamples samples = screw.sample(problem.sample_rate);
+  if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
+  outputs.commit();
+  double speed = 0.0, omega = 0.0, alpha = 0.0;
+  for (int n = 0; n < samples.t.size(); ++n) {
+    speed = std::max(speed, screw.linear_velocity(samples.t[n]).norm());
+    omega = std::max(omega, samples.body_velocity.row(n).norm());
+    alpha = std::max(alpha, samples.body_acceleration.row(n).norm());
+  }
+  std::cout << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << ", profile se3-screw, "
+            << problem.times.size() << " poses\n"
+            << "duration " << std::setprecision(9) << screw.end_time() - screw.start_time() << " s, "
+            << samples.t.size() << " samples at " << problem.sample_rate << " Hz\n"
+            << std::setprecision(6) << "peak tool speed " << speed << " m/s, peak |omega| " << omega
+            << " rad/s, peak |alpha| " << alpha << " rad/s^2 (over the samples)\n";
+  return kSuccess;
+}
+
 int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
-  if (problem.profile != "se3-cubic" && problem.profile != "se3-quintic") {
+  if (problem.profile != "se3-cubic" && problem.profile != "se3-quintic" && problem.profile != "se3-screw") {
     throw InvalidInput(o.problem + ": profile '" + problem.profile +
-                       "' is not a pose profile; a problem with poses takes se3-cubic or se3-quintic");
+                       "' is not a pose profile; a problem with poses takes se3-cubic, se3-quintic or se3-screw");
   }
   if (!o.velocity.empty() || !o.acceleration.empty() || !o.jerk.empty()) {
     throw InvalidInput("joint limit overrides do not apply to a pose problem (" + o.problem + ")");
   }
+  if (problem.profile == "se3-screw") return generate_screw(problem, o, outputs);
   const Se3Trajectory trajectory = Se3Trajectory::through_poses(
       problem.times, problem.positions, problem.rotations,
       problem.profile == "se3-cubic" ? PositionInterpolation::kCubic : PositionInterpolation::kQuintic);

@@ -29,7 +29,8 @@ target_link_libraries(trajan_profiles PUBLIC trajan_core)
 add_library(trajan_lie
   lie/so3.cc
   lie/so3_trajectory.cc
-  lie/se3_trajectory.cc)
+  lie/se3_trajectory.cc
+  lie/se3_screw.cc)
 target_link_libraries(trajan_lie PUBLIC trajan_profiles)
 
 add_library(trajan_robot
