@@ -15,6 +15,7 @@ add_library(trajan_profiles
   profiles/trapezoid.cc
   profiles/lfpb.cc
   profiles/lfpb_via_points.cc
+  profiles/linear_quintic.cc
   profiles/double_s.cc
   profiles/cubic.cc
   profiles/quintic.cc

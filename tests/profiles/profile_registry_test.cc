@@ -28,7 +28,8 @@ TEST_CASE("every profile generates through the waypoints", "[registry]") {
   for (const ProfileInfo& info : joint_profiles()) {
     Problem p = three_joint_problem();
     p.profile = info.name;
-    if (info.name == "lfpb") {
+    const bool timed = info.name == "lfpb" || info.name == "linear-quintic";
+    if (timed) {
       p.waypoints[1].t = 2.0;
       p.waypoints[2].t = 4.0;
     }
@@ -40,7 +41,8 @@ TEST_CASE("every profile generates through the waypoints", "[registry]") {
     CHECK(check_state(traj, traj.end_time(), 0, p.waypoints[2].q, 1e-10, "goal") == "");
     CHECK(check_continuity(traj, 1, 1e-9) == "");
     // Untimed profiles other than bang-bang are fitted to (or built within) the velocity and acceleration limits.
-    if (info.name != "bang-bang" && info.name != "lfpb") CHECK(check_limits(traj, p.limits, 2, 1e-9) == "");
+    if (info.name != "bang-bang" && !timed) CHECK(check_limits(traj, p.limits, 2, 1e-9) == "");
+    if (info.name == "linear-quintic") CHECK(check_continuity(traj, 2, 1e-9) == "");  // 5-1-5: acceleration too
   }
 }
 

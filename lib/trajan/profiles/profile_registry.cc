@@ -10,6 +10,7 @@
 #include "trajan/profiles/double_s.h"
 #include "trajan/profiles/lfpb.h"
 #include "trajan/profiles/lfpb_via_points.h"
+#include "trajan/profiles/linear_quintic.h"
 #include "trajan/profiles/quintic_spline.h"
 #include "trajan/profiles/synchronise.h"
 #include "trajan/profiles/time_allocation.h"
@@ -103,16 +104,39 @@ PiecewisePolynomial generate_double_s(const Problem& p) {
       p.positions(), [&](int i, double a, double b) { return plan(i, a, b, 0.0, 0.0); }, times_if_given(p));
 }
 
-Eigen::VectorXd blend_accelerations(const Problem& p) {
+Eigen::VectorXd blend_accelerations(const Problem& p, const char* profile) {
   if (p.blend_acceleration) return *p.blend_acceleration;
   for (int i = 0; i < p.num_joints(); ++i) {
     if (std::isinf(p.limits.acceleration[i])) {
       std::ostringstream m;
-      m << "profile lfpb needs blend_acceleration or a finite acceleration limit for joint " << i + 1;
+      m << "profile " << profile << " needs blend_acceleration or a finite acceleration limit for joint " << i + 1;
       throw InvalidInput(m.str());
     }
   }
   return p.limits.acceleration;
+}
+
+// Linear with quintic blends: LFPB's plan, acceleration continuous; blend_acceleration is the peak |qdd|.
+PiecewisePolynomial generate_linear_quintic(const Problem& p) {
+  if (!p.has_times()) {
+    throw InvalidInput("profile linear-quintic needs a time t on every waypoint (the travel durations)");
+  }
+  require_rest_at_every_waypoint(p, "linear-quintic");
+  const std::vector<double> t = p.times();
+  const Eigen::MatrixXd q = p.positions();
+  const Eigen::VectorXd peak = blend_accelerations(p, "linear-quintic");
+  std::vector<PiecewisePolynomial> joints;
+  for (int i = 0; i < p.num_joints(); ++i) {
+    try {
+      const Eigen::VectorXd column = q.col(i);
+      joints.push_back(linear_quintic_blends(t, std::vector<double>(column.begin(), column.end()), peak[i]));
+    } catch (const InvalidInput& e) {
+      std::ostringstream m;
+      m << "joint " << i + 1 << ": " << e.what();
+      throw InvalidInput(m.str());
+    }
+  }
+  return PiecewisePolynomial::stack(joints);
 }
 
 PiecewisePolynomial generate_lfpb(const Problem& p) {
@@ -120,7 +144,7 @@ PiecewisePolynomial generate_lfpb(const Problem& p) {
   require_rest_at_every_waypoint(p, "lfpb");
   const std::vector<double> t = p.times();
   const Eigen::MatrixXd q = p.positions();
-  const Eigen::VectorXd ab = blend_accelerations(p);
+  const Eigen::VectorXd ab = blend_accelerations(p, "lfpb");
   std::vector<PiecewisePolynomial> joints;
   for (int i = 0; i < p.num_joints(); ++i) {
     try {
@@ -214,6 +238,8 @@ const std::vector<ProfileInfo>& joint_profiles() {
                     "every waypoint", generate_trapezoid},
       {"lfpb", "linear with parabolic blends over the waypoint times, through via points (5.1.1)-(5.1.7); blend "
                "acceleration from blend_acceleration or the acceleration limit", generate_lfpb, false},
+      {"linear-quintic", "linear with quintic blends (5-1-5): LFPB's lines, acceleration continuous; peak |qdd| = "
+                         "blend_acceleration or the acceleration limit", generate_linear_quintic, false},
       {"double-s", "jerk-limited double-S (Biagiotti & Melchiorri 3.4), time-optimal rest to rest, stopping at "
                    "every waypoint", generate_double_s},
       {"cubic", "cubic spline with continuous acceleration (approach 3), clamped end velocities",
