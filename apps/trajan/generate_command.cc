@@ -15,6 +15,7 @@
 #include "trajan/io/problem_yaml.h"
 #include "trajan/io/summary_csv.h"
 #include "trajan/io/trajectory_csv.h"
+#include "trajan/lie/frenet_frame.h"
 #include "trajan/lie/se3_screw.h"
 #include "trajan/profiles/profile_registry.h"
 
@@ -50,6 +51,8 @@ void list_profiles() {
             << "pose problems (poses:): position cubic spline, orientation SO(3) cubic R_k exp(r(t))\n";
   std::cout << std::left << std::setw(22) << "se3-screw"
             << "pose problems (poses:): screw motion T_k exp(s xi_k) per segment, s the 10-15-6 quintic\n";
+  std::cout << std::left << std::setw(22) << "frenet"
+            << "pose problems (poses:): quintic position, orientation the path's Frenet frame [T N B]\n";
   std::cout << std::left << std::setw(22) << "se3-quintic"
             << "pose problems (poses:): position quintic spline, orientation SO(3) cubic\n";
 }
@@ -107,9 +110,10 @@ int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io:
 int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
-  if (problem.profile != "se3-cubic" && problem.profile != "se3-quintic" && problem.profile != "se3-screw") {
+  if (problem.profile != "se3-cubic" && problem.profile != "se3-quintic" && problem.profile != "se3-screw" &&
+      problem.profile != "frenet") {
     throw InvalidInput(o.problem + ": profile '" + problem.profile +
-                       "' is not a pose profile; a problem with poses takes se3-cubic, se3-quintic or se3-screw");
+                       "' is not a pose profile; a problem with poses takes se3-cubic, se3-quintic, se3-screw or frenet");
   }
   if (!o.velocity.empty() || !o.acceleration.empty() || !o.jerk.empty()) {
     throw InvalidInput("joint limit overrides do not apply to a pose problem (" + o.problem + ")");
@@ -118,7 +122,11 @@ int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::Atomic
   const Se3Trajectory trajectory = Se3Trajectory::through_poses(
       problem.times, problem.positions, problem.rotations,
       problem.profile == "se3-cubic" ? PositionInterpolation::kCubic : PositionInterpolation::kQuintic);
-  const PoseSamples samples = trajectory.sample(problem.sample_rate);
+  // frenet: the quintic position path, the orientation [T N B] riding on it (the poses' orientations are not used).
+  const bool frenet = problem.profile == "frenet";
+  const PoseSamples samples =
+      frenet ? frenet_samples(trajectory.position, problem.sample_rate) : trajectory.sample(problem.sample_rate);
+  if (frenet) std::cout << "orientation: the Frenet frame of the path (the poses' quaternions are not used)\n";
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
   const TrajectorySummary summary = summarise(trajectory.position, JointLimits::unlimited(3), zero, zero);
   if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));

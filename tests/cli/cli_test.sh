@@ -317,6 +317,8 @@ sample_rate: 50')
 expect 0 "" -- generate "$poses" --output "$work/poses.csv"
 expect 0 "profile se3-screw" -- generate "$poses" --profile se3-screw --output "$work/screw.csv"
 check "screw pose CSV header" grep -qx 't,x,y,z,qw,qx,qy,qz,wx,wy,wz,ax,ay,az' <(head -1 "$work/screw.csv")
+expect 0 "the Frenet frame of the path" -- generate "$poses" --profile frenet --output "$work/frenet.csv" --summary "$work/frenet_s.csv"
+check "frenet quaternions are unit" awk -F, 'NR > 1 { n = $5^2 + $6^2 + $7^2 + $8^2; if ((n - 1)^2 > 1e-20) exit 1 }' "$work/frenet.csv"
 expect 2 "se3-screw has none" -- generate "$poses" --profile se3-screw --summary "$work/never_screw.csv"
 expect 0 "worst residual" -- ik "$robot" "$work/poses.csv" --seed 0,0.785398,-3.14159,0,0.785398,0 --output "$work/joints.csv"
 check "ik writes t,q1..q6,qd1..qd6 for every pose" test "$(head -1 "$work/joints.csv")" = "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6" -a "$(wc -l <"$work/joints.csv")" -eq "$(wc -l <"$work/poses.csv")"

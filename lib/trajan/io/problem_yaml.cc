@@ -156,8 +156,9 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
   }
   if (root["profile"]) {
     p.profile = r.text(root["profile"], "profile");
-    if (p.profile != "se3-cubic" && p.profile != "se3-quintic" && p.profile != "se3-screw") {
-      r.fail(root["profile"], "profile", "'" + p.profile + "' is not a pose profile (se3-cubic, se3-quintic, se3-screw)");
+    if (p.profile != "se3-cubic" && p.profile != "se3-quintic" && p.profile != "se3-screw" && p.profile != "frenet") {
+      r.fail(root["profile"], "profile",
+             "'" + p.profile + "' is not a pose profile (se3-cubic, se3-quintic, se3-screw, frenet)");
     }
   }
   p.sample_rate = sample_rate(r, root);

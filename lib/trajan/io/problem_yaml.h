@@ -18,7 +18,7 @@ struct PoseProblem {
   std::vector<double> times;                 // [s]
   std::vector<Eigen::Vector3d> positions;    // [m]
   std::vector<Eigen::Matrix3d> rotations;
-  std::string profile = "se3-cubic";         // se3-cubic | se3-quintic (R^3 x SO(3)) | se3-screw (exp of twists)
+  std::string profile = "se3-cubic";  // se3-cubic | se3-quintic (R^3 x SO(3)) | se3-screw | frenet (frame on the path)
   double sample_rate = 1000.0;               // [Hz]
 };
 
