@@ -33,7 +33,8 @@ PoseSamples frenet_samples(const PiecewisePolynomial& position, double rate_hz, 
     const Eigen::Vector3d pd = v.row(k).transpose(), pdd = a.row(k).transpose(), pddd = j.row(k).transpose();
     const double speed = pd.norm();
     Eigen::Vector3d tangent;
-    if (speed > 1e-12 * std::max(peak_speed, 1e-300)) {
+    const bool at_rest = !(speed > 1e-12 * std::max(peak_speed, 1e-300));
+    if (!at_rest) {
       tangent = pd / speed;
     } else {
       // At rest: the direction the path leaves in (or arrived from, at the end).
@@ -43,7 +44,7 @@ PoseSamples frenet_samples(const PiecewisePolynomial& position, double rate_hz, 
       tangent = tangent.norm() > 0.0 ? Eigen::Vector3d(tangent.normalized()) : Eigen::Vector3d::UnitX();
     }
     const Eigen::Vector3d cross = pd.cross(pdd);
-    const bool straight = !(cross.norm() > 1e-9 * std::pow(speed, 3) / scale) || speed == 0.0;
+    const bool straight = at_rest || !(cross.norm() > 1e-9 * std::pow(speed, 3) / scale);
     Eigen::Vector3d normal;
     FrenetPoint point;
     if (!straight) {

@@ -6,10 +6,11 @@
 // Darboux vector in frame coordinates, |p'| (tau, 0, kappa).
 //
 // Degenerate points, by rule: where the path is at rest (|p'| below 1e-12 of its peak) T is the direction the path
-// leaves in (the next sample's displacement; the previous one's at the end); where it is straight (|p' x p''| below
-// 1e-9 of |p'|^3 times the path's scale) N is carried over from the previous sample, projected perpendicular to T
-// (parallel transport), and at a straight start it is the unit vector perpendicular to T closest to the base axis
-// least aligned with T. So the frame is always orthonormal and continuous wherever the path is.
+// leaves in (the next sample's displacement; the previous one's at the end); there, and where the path is straight
+// (|p' x p''| below 1e-9 of |p'|^3 over the path's scale), N is carried over from the previous sample, projected onto
+// the plane perpendicular to T (parallel transport), with curvature and torsion taken as zero; at a straight start N
+// is the unit vector perpendicular to T closest to the base axis least aligned with T. So the frame is always
+// orthonormal.
 
 #include <vector>
 
