@@ -19,6 +19,7 @@ namespace {
 struct IkOptionsCli {
   std::string robot, poses, output;
   std::vector<double> tool, seed;
+  bool axis_only = false;
 };
 
 int run(const IkOptionsCli& o) {
@@ -52,7 +53,7 @@ int run(const IkOptionsCli& o) {
     poses.push_back(pose);
     names.push_back(o.poses + ": row " + std::to_string(k + 2) + " (t = " + io::format_number(t[k]) + " s)");
   }
-  const io::JointWaypoints joints = io::solve_poses(robot, poses, names, seed);
+  const io::JointWaypoints joints = io::solve_poses(robot, poses, names, seed, o.axis_only);
   // Joint velocities by the inverse Jacobian of the tool twist: the linear velocity by central differences of the
   // positions (one-sided at the ends), the angular velocity from the CSV's body angular velocity where it has one
   // (omega_base = R omega_body), else by differences of the rotations.
@@ -119,6 +120,8 @@ void add_ik_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", o->output, "Joint CSV to write: t,q1..qn");
   cmd->add_option("--tool", o->tool, "Tool point x,y,z [m] in the last link's frame (default: its origin)")->delimiter(',');
   cmd->add_option("--seed", o->seed, "Joint angles [rad] the first pose is solved from (default 0)")->delimiter(',');
+  cmd->add_flag("--axis-only", o->axis_only,
+                "Five-axis task: meet the position and the tool's z axis only; the rotation about it is free");
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run(*o); }); });
 }
 

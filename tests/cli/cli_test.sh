@@ -324,6 +324,7 @@ expect 0 "worst residual" -- ik "$robot" "$work/poses.csv" --seed 0,0.785398,-3.
 check "ik writes t,q1..q6,qd1..qd6 for every pose" test "$(head -1 "$work/joints.csv")" = "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6" -a "$(wc -l <"$work/joints.csv")" -eq "$(wc -l <"$work/poses.csv")"
 check "ik joint velocities agree with differences of the joint angles" awk -F, 'NR > 1 { t[NR] = $1; q[NR] = $2; qd[NR] = $8 }
   END { for (k = 3; k < NR; k++) { fd = (q[k + 1] - q[k - 1]) / (t[k + 1] - t[k - 1]); d = qd[k] - fd; if (d < 0) d = -d; a = fd < 0 ? -fd : fd; if (d > 2e-3 + 2e-2 * a) exit 1 } }' "$work/joints.csv"
+expect 0 "worst residual" -- ik "$robot" "$work/poses.csv" --seed 0,0.785398,-3.14159,0,0.785398,0 --axis-only --output "$work/joints_axis.csv"
 expect 2 "not reached by robot puma560" -- ik "$robot" "$work/poses.csv" --tool 0,0,3 --output "$work/never_ik.csv"
 check "failed ik wrote nothing" test ! -e "$work/never_ik.csv"
 

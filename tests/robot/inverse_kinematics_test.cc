@@ -54,6 +54,37 @@ TEST_CASE("IK: FK(IK(pose)) = pose to 1e-9 for random reachable PUMA 560 poses, 
   CHECK(converged >= 0.99 * cases);
 }
 
+TEST_CASE("IK, five-axis task: position and tool axis met to 1e-9, the rotation about the axis left near the seed's",
+          "[robot][ik]") {
+  const Robot puma = test::load_shipped_robot("puma560.yaml");
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> turn(-M_PI, M_PI);
+  IkOptions o;
+  o.axis_only = true;
+  int converged = 0, near_seed = 0;
+  for (int n = 0; n < 300; ++n) {
+    const Eigen::VectorXd q = random_within_limits(puma, rng);
+    Eigen::Isometry3d target = forward_kinematics(puma, q);
+    // Any rotation about the tool axis is the same five-axis target.
+    target.linear() = target.linear() * Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::VectorXd seed = q + test::random_vector(rng, 6, 0.2);
+    const IkResult r = inverse_kinematics(puma, target, seed, o);
+    if (r.summary.termination != Termination::kSuccess) {
+      WARN("not converged: " << r.summary.message);
+      continue;
+    }
+    const Eigen::Isometry3d reached = forward_kinematics(puma, r.q);
+    CHECK((reached.translation() - target.translation()).norm() < 1e-9);
+    CHECK((reached.linear().col(2) - target.linear().col(2)).norm() < 1e-9);
+    // The free rotation is spent near the seed (the steps are minimum-norm): almost always within 1 rad of it,
+    // although the full-pose target was turned by up to pi about the axis.
+    if ((r.q - seed).norm() < 1.0) ++near_seed;
+    ++converged;
+  }
+  CHECK(converged >= 0.98 * 300);
+  CHECK(near_seed >= 0.95 * converged);
+}
+
 TEST_CASE("IK: the two-link arm, position only, every reachable point from a seed near it", "[robot][ik]") {
   const Robot arm = test::load_shipped_robot("twolink.yaml");
   std::mt19937 rng(3);

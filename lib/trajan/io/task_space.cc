@@ -11,9 +11,10 @@
 namespace trajan::io {
 
 JointWaypoints solve_poses(const Robot& robot, const std::vector<Eigen::Isometry3d>& poses,
-                           const std::vector<std::string>& names, const Eigen::VectorXd& seed) {
+                           const std::vector<std::string>& names, const Eigen::VectorXd& seed, bool axis_only) {
   IkOptions options;
-  options.position_only = robot.num_joints() < 6;
+  options.position_only = robot.num_joints() < 5 || (robot.num_joints() < 6 && !axis_only);
+  options.axis_only = axis_only;
   options.position_tolerance = options.orientation_tolerance = 1e-10;
   JointWaypoints w;
   Eigen::VectorXd previous = seed;

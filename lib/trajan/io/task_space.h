@@ -22,8 +22,9 @@ struct JointWaypoints {
 // IK of each pose in turn, the first seeded by `seed`. `names[k]` names pose k in messages ("prog.nc:12").
 // Robots with fewer than 6 joints solve for the position only. Throws InvalidInput naming the pose and the reason
 // (distance to the target, manipulability) when one is not reached.
+// With axis_only, only each pose's tool z axis is prescribed (five-axis tasks).
 JointWaypoints solve_poses(const Robot& robot, const std::vector<Eigen::Isometry3d>& poses,
-                           const std::vector<std::string>& names, const Eigen::VectorXd& seed);
+                           const std::vector<std::string>& names, const Eigen::VectorXd& seed, bool axis_only = false);
 
 // The G-code points as poses; where the program gives no A B C, the tool keeps `default_rotation`.
 std::vector<Eigen::Isometry3d> gcode_poses(const std::vector<GcodePoint>& points,

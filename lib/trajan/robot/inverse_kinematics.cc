@@ -12,18 +12,38 @@
 namespace trajan {
 namespace {
 
-// The task error [p_target - p; log(R_target R^T)] in the base frame (first 3 rows only for position_only): to
-// first order it equals J dq with J the geometric Jacobian.
-Eigen::VectorXd task_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& pose, bool position_only) {
-  Eigen::VectorXd e(position_only ? 3 : 6);
+// The task error and Jacobian, to first order e = J dq: [p_target - p; log(R_target R^T)] with the geometric
+// Jacobian; the first 3 rows only for position_only; for axis_only the axis rows are z x z_target (the rotation that
+// turns the tool axis z onto the target's) with the angular rows projected off z (turning about z changes nothing).
+struct Task {
+  bool position_only, axis_only;
+  int rows() const { return position_only ? 3 : 6; }
+};
+
+Eigen::VectorXd task_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& pose, const Task& task) {
+  Eigen::VectorXd e(task.rows());
   e.head<3>() = target.translation() - pose.translation();
-  if (!position_only) e.tail<3>() = so3::log(target.linear() * pose.linear().transpose());
+  if (task.position_only) return e;
+  if (task.axis_only) {
+    const Eigen::Vector3d z = pose.linear().col(2), z_target = target.linear().col(2);
+    e.tail<3>() = z.cross(z_target);
+    // Past 90 degrees the cross product shrinks again: take the full angle along its direction.
+    const double angle = std::atan2(e.tail<3>().norm(), z.dot(z_target));
+    if (e.tail<3>().norm() > 0.0) e.tail<3>() *= angle / e.tail<3>().norm();
+    return e;
+  }
+  e.tail<3>() = so3::log(target.linear() * pose.linear().transpose());
   return e;
 }
 
-Eigen::MatrixXd task_jacobian(const Robot& robot, const Eigen::VectorXd& q, bool position_only) {
-  const Eigen::MatrixXd J = geometric_jacobian(robot, q);
-  return position_only ? Eigen::MatrixXd(J.topRows(3)) : J;
+Eigen::MatrixXd task_jacobian(const Robot& robot, const Eigen::VectorXd& q, const Task& task) {
+  Eigen::MatrixXd J = geometric_jacobian(robot, q);
+  if (task.position_only) return J.topRows(3);
+  if (task.axis_only) {
+    const Eigen::Vector3d z = forward_kinematics(robot, q).linear().col(2);
+    J.bottomRows(3) = (Eigen::Matrix3d::Identity() - z * z.transpose()) * J.bottomRows(3);
+  }
+  return J;
 }
 
 Eigen::VectorXd clamped_to_limits(const Robot& robot, Eigen::VectorXd q) {
@@ -34,8 +54,14 @@ Eigen::VectorXd clamped_to_limits(const Robot& robot, Eigen::VectorXd q) {
   return q;
 }
 
-double manipulability(const Eigen::MatrixXd& J) {
-  return std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
+// sqrt(det(J J^T)) as the product of the task's singular values: all rows' for a full task, all but the smallest for
+// axis_only (whose angular rows lose the direction along the tool axis by construction).
+double manipulability(const Eigen::MatrixXd& J, const Task& task) {
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+  const int count = std::min<int>(static_cast<int>(sigma.size()), task.rows() - (task.axis_only ? 1 : 0));
+  double product = 1.0;
+  for (int k = 0; k < count; ++k) product *= sigma[k];
+  return product;
 }
 
 }  // namespace
@@ -47,8 +73,9 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Isometry3d& target,
     throw InvalidInput("the IK seed has " + std::to_string(seed.size()) + " joints; robot " + robot.name + " has " +
                        std::to_string(n));
   }
+  const Task task{o.position_only, o.axis_only && !o.position_only};
   IkResult r{clamped_to_limits(robot, seed), {}};
-  Eigen::VectorXd e = task_error(target, forward_kinematics(robot, r.q), o.position_only);
+  Eigen::VectorXd e = task_error(target, forward_kinematics(robot, r.q), task);
   double cost = e.squaredNorm(), mu = o.initial_damping;
   const auto converged = [&](const Eigen::VectorXd& err) {
     return err.head<3>().norm() <= o.position_tolerance &&
@@ -57,7 +84,7 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Isometry3d& target,
   int rejected = 0;
   while (!converged(e) && r.summary.iterations < o.max_iterations) {
     ++r.summary.iterations;
-    Eigen::MatrixXd J = task_jacobian(robot, r.q, o.position_only);
+    Eigen::MatrixXd J = task_jacobian(robot, r.q, task);
     // Joints at a limit that the step would push further are held (active set): their columns are dropped and the
     // step re-solved, so that the others still reduce the error instead of the projection stalling it.
     Eigen::VectorXd step;
@@ -77,7 +104,7 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Isometry3d& target,
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > o.max_step) step *= o.max_step / largest;
     const Eigen::VectorXd trial = clamped_to_limits(robot, r.q + step);
-    const Eigen::VectorXd trial_error = task_error(target, forward_kinematics(robot, trial), o.position_only);
+    const Eigen::VectorXd trial_error = task_error(target, forward_kinematics(robot, trial), task);
     if (trial_error.squaredNorm() < cost) {
       r.q = trial;
       e = trial_error;
@@ -93,7 +120,7 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Isometry3d& target,
   IkSummary& s = r.summary;
   s.position_error = e.head<3>().norm();
   s.orientation_error = o.position_only ? 0.0 : e.tail<3>().norm();
-  s.manipulability = manipulability(task_jacobian(robot, r.q, o.position_only));
+  s.manipulability = manipulability(task_jacobian(robot, r.q, task), task);
   std::ostringstream m;
   if (converged(e)) {
     s.termination = Termination::kSuccess;
@@ -112,7 +139,7 @@ IkResult inverse_kinematics(const Robot& robot, const Eigen::Isometry3d& target,
 
 JointVelocity inverse_jacobian(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& twist,
                                bool position_only, double singular_threshold) {
-  const Eigen::MatrixXd J = task_jacobian(robot, q, position_only);
+  const Eigen::MatrixXd J = task_jacobian(robot, q, {position_only, false});
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& sigma = svd.singularValues();
   JointVelocity v;

@@ -16,7 +16,10 @@ struct IkOptions {
   int max_iterations = 100;              // Levenberg-Marquardt steps
   double position_tolerance = 1e-12;     // [m] stop when |p_target - p| is below it ...
   double orientation_tolerance = 1e-12;  // [rad] ... and the rotation error angle is below this
-  bool position_only = false;            // ignore the orientation (robots with fewer than 6 joints, tool axes)
+  bool position_only = false;            // ignore the orientation (robots with fewer than 6 joints)
+  // Five-axis tasks: only the direction of the tool's z axis is prescribed (the target's third column), the rotation
+  // about it is free; the step then keeps that rotation as near the seed's as the other rows allow (minimum norm).
+  bool axis_only = false;
   double initial_damping = 1e-6;         // mu of (J^T J + mu I) dq = J^T e at the first step, adapted after
   double max_step = 0.5;                 // [rad | m] largest change of a joint in one step
 };
@@ -26,7 +29,7 @@ struct IkSummary {
   std::string message;             // why it stopped, with the remaining error
   int iterations = 0;
   double position_error = 0.0;     // [m]
-  double orientation_error = 0.0;  // [rad] angle of R_target R^T
+  double orientation_error = 0.0;  // [rad] angle of R_target R^T (axis_only: angle between the tool axes)
   double manipulability = 0.0;     // sqrt(det(J J^T)) of the task rows at the solution (0: singular)
 };
 
