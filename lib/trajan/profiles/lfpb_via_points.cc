@@ -1,5 +1,7 @@
 #include "trajan/profiles/lfpb_via_points.h"
 
+#include "trajan/profiles/quintic.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -89,7 +91,11 @@ LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const s
 
 PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
                                     double blend_acceleration) {
-  const LfpbViaPointsPlan plan = plan_lfpb_via_points(times, q, blend_acceleration);
+  return lines_and_blends(times, q, plan_lfpb_via_points(times, q, blend_acceleration), BlendShape::kParabolic);
+}
+
+PiecewisePolynomial lines_and_blends(const std::vector<double>& times, const std::vector<double>& q,
+                                     const LfpbViaPointsPlan& plan, BlendShape shape) {
   const std::size_t n = q.size() - 1;
   // Line k passes through (t_{k+1}, q_{k+1}), except the last, which passes through (t_{n-1}, q_{n-1}).
   auto line = [&](std::size_t k, double t) {
@@ -97,15 +103,25 @@ PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std:
     return q[anchor] + plan.linear_velocity[k] * (t - times[anchor]);
   };
   SegmentBuilder b(times[0]);
-  b.add(plan.blend_duration[0], {q[0], 0.0, plan.blend_acceleration[0] / 2.0});
+  const auto blend = [&](double duration, double q0, double v_in, double v_out, double acceleration) {
+    if (shape == BlendShape::kParabolic) {
+      b.add(duration, {q0, v_in, acceleration / 2.0});
+    } else if (duration > 0.0) {
+      const std::array<double, 6> c =
+          quintic_coefficients<double>(q0, (v_in + v_out) * duration / 2.0, v_in, v_out, 0.0, 0.0, duration);
+      b.add(duration, {c[0], c[1], c[2], c[3], c[4], c[5]});
+    }
+  };
+  blend(plan.blend_duration[0], q[0], 0.0, plan.linear_velocity[0], plan.blend_acceleration[0]);
   for (std::size_t k = 0; k < n; ++k) {
     const double v = plan.linear_velocity[k];
     b.add(plan.linear_duration[k], {line(k, b.end_time()), v});
     const bool last = (k + 1 == n);
-    const double blend = last ? plan.blend_duration[n] : plan.blend_duration[k + 1];
+    const double duration = last ? plan.blend_duration[n] : plan.blend_duration[k + 1];
     // Start the blend where the line ends: at t_{k+1} - t_b/2 (or t_n - t_bn), whatever rounding left of it.
-    const double blend_start = last ? times[n] - blend : times[k + 1] - blend / 2.0;
-    b.add(blend, {line(k, blend_start), v, plan.blend_acceleration[last ? n : k + 1] / 2.0});
+    const double blend_start = last ? times[n] - duration : times[k + 1] - duration / 2.0;
+    blend(duration, line(k, blend_start), v, last ? 0.0 : plan.linear_velocity[k + 1],
+          plan.blend_acceleration[last ? n : k + 1]);
   }
   return b.build();
 }

@@ -24,4 +24,10 @@ LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const s
 PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
                                     double blend_acceleration);
 
+// The plan's lines joined by blends of the plan's durations: parabolic (LFPB), or the quintic from (q, v_in, 0) to
+// (q', v_out, 0), which covers the same displacement (linear_quintic.h).
+enum class BlendShape { kParabolic, kQuintic };
+PiecewisePolynomial lines_and_blends(const std::vector<double>& times, const std::vector<double>& q,
+                                     const LfpbViaPointsPlan& plan, BlendShape shape);
+
 }  // namespace trajan

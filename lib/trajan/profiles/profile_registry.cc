@@ -116,20 +116,22 @@ Eigen::VectorXd blend_accelerations(const Problem& p, const char* profile) {
   return p.limits.acceleration;
 }
 
-// Linear with quintic blends: LFPB's plan, acceleration continuous; blend_acceleration is the peak |qdd|.
-PiecewisePolynomial generate_linear_quintic(const Problem& p) {
+// The linear-with-blends profiles over the waypoint times, joint by joint: `one_joint(i, times, q)` for each,
+// errors prefixed with the joint.
+PiecewisePolynomial timed_blends(const Problem& p, const char* profile,
+                                 const std::function<PiecewisePolynomial(int, const std::vector<double>&,
+                                                                         const std::vector<double>&)>& one_joint) {
   if (!p.has_times()) {
-    throw InvalidInput("profile linear-quintic needs a time t on every waypoint (the travel durations)");
+    throw InvalidInput(std::string("profile ") + profile + " needs a time t on every waypoint (the travel durations)");
   }
-  require_rest_at_every_waypoint(p, "linear-quintic");
+  require_rest_at_every_waypoint(p, profile);
   const std::vector<double> t = p.times();
   const Eigen::MatrixXd q = p.positions();
-  const Eigen::VectorXd peak = blend_accelerations(p, "linear-quintic");
   std::vector<PiecewisePolynomial> joints;
   for (int i = 0; i < p.num_joints(); ++i) {
     try {
       const Eigen::VectorXd column = q.col(i);
-      joints.push_back(linear_quintic_blends(t, std::vector<double>(column.begin(), column.end()), peak[i]));
+      joints.push_back(one_joint(i, t, std::vector<double>(column.begin(), column.end())));
     } catch (const InvalidInput& e) {
       std::ostringstream m;
       m << "joint " << i + 1 << ": " << e.what();
@@ -140,27 +142,18 @@ PiecewisePolynomial generate_linear_quintic(const Problem& p) {
 }
 
 PiecewisePolynomial generate_lfpb(const Problem& p) {
-  if (!p.has_times()) throw InvalidInput("profile lfpb needs a time t on every waypoint (the travel durations)");
-  require_rest_at_every_waypoint(p, "lfpb");
-  const std::vector<double> t = p.times();
-  const Eigen::MatrixXd q = p.positions();
   const Eigen::VectorXd ab = blend_accelerations(p, "lfpb");
-  std::vector<PiecewisePolynomial> joints;
-  for (int i = 0; i < p.num_joints(); ++i) {
-    try {
-      if (q.rows() == 2) {
-        joints.push_back(lfpb(q(0, i), q(1, i), t[1] - t[0], ab[i]).shifted_to(t[0]));
-      } else {
-        const Eigen::VectorXd column = q.col(i);
-        joints.push_back(lfpb_via_points(t, std::vector<double>(column.begin(), column.end()), ab[i]));
-      }
-    } catch (const InvalidInput& e) {
-      std::ostringstream m;
-      m << "joint " << i + 1 << ": " << e.what();
-      throw InvalidInput(m.str());
-    }
-  }
-  return PiecewisePolynomial::stack(joints);
+  return timed_blends(p, "lfpb", [&](int i, const std::vector<double>& t, const std::vector<double>& q) {
+    return q.size() == 2 ? lfpb(q[0], q[1], t[1] - t[0], ab[i]).shifted_to(t[0]) : lfpb_via_points(t, q, ab[i]);
+  });
+}
+
+// Linear with quintic blends: LFPB's plan, acceleration continuous; blend_acceleration is the peak |qdd|.
+PiecewisePolynomial generate_linear_quintic(const Problem& p) {
+  const Eigen::VectorXd peak = blend_accelerations(p, "linear-quintic");
+  return timed_blends(p, "linear-quintic", [&](int i, const std::vector<double>& t, const std::vector<double>& q) {
+    return linear_quintic_blends(t, q, peak[i]);
+  });
 }
 
 // Splines: at the given times, or at allocated times and then scaled to the tightest limit when the ends are at rest
