@@ -27,7 +27,7 @@ TEST_CASE("SE(3) exp and log invert each other for 1,000 random twists", "[lie][
   }
 }
 
-TEST_CASE("screw motion: a pure rotation about a fixed axis stays that rotation; R3 x SO(3) cuts the chord",
+TEST_CASE("screw motion: a pure rotation about a fixed axis stays that rotation, where R3 x SO(3) cuts the chord",
           "[lie][screw]") {
   // A frame at p0 turned by 120 degrees about the vertical axis through c.
   const Eigen::Vector3d c(0.5, -0.2, 0.3), p0(1.0, 0.4, 0.3);

@@ -124,7 +124,7 @@ TEST_CASE("min-time through via points: no longer than the seed, every promise k
   }
 }
 
-TEST_CASE("min-time with waypoint times keeps them; given via velocities are met", "[optimise]") {
+TEST_CASE("min-time with waypoint times keeps them, and given via velocities", "[optimise]") {
   Problem p = random_problem(2, 2, 7);
   p.waypoints[1].qd = Eigen::Vector2d(0.5, -0.25);
   const OptimisationResult free = optimise(p, solver_options("ipopt"));

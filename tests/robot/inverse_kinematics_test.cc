@@ -119,7 +119,7 @@ TEST_CASE("IK along a path, each seeded by the previous solution, stays on the s
   CHECK(worst < 1e-8);
 }
 
-TEST_CASE("inverse Jacobian: the joint velocities reproduce the tool twist; damped and reported at a singularity",
+TEST_CASE("inverse Jacobian: the joint velocities reproduce the tool twist, damped and reported at a singularity",
           "[robot][ik]") {
   const Robot puma = test::load_shipped_robot("puma560.yaml");
   std::mt19937 rng(5);
