@@ -54,13 +54,13 @@ Eigen::VectorXd clamped_to_limits(const Robot& robot, Eigen::VectorXd q) {
   return q;
 }
 
-// sqrt(det(J J^T)) as the product of the task's singular values: all rows' for a full task, all but the smallest for
-// axis_only (whose angular rows lose the direction along the tool axis by construction).
+// sqrt(det(J J^T)); for axis_only, whose angular rows lose the direction along the tool axis by construction, the
+// product of all singular values but the smallest (an SVD only there: the determinant is the cheap common case).
 double manipulability(const Eigen::MatrixXd& J, const Task& task) {
+  if (!task.axis_only) return std::sqrt(std::max(0.0, (J * J.transpose()).determinant()));
   const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
-  const int count = std::min<int>(static_cast<int>(sigma.size()), task.rows() - (task.axis_only ? 1 : 0));
   double product = 1.0;
-  for (int k = 0; k < count; ++k) product *= sigma[k];
+  for (int k = 0; k + 1 < sigma.size(); ++k) product *= sigma[k];
   return product;
 }
 
