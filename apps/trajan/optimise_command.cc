@@ -17,6 +17,7 @@
 #include "trajan/io/summary_csv.h"
 #include "trajan/io/trajectory_csv.h"
 #include "trajan/optimise/optimiser.h"
+#include "trajan/optimise/smooth_transcription.h"
 #include "trajan/optimise/waypoint_states.h"
 
 namespace trajan::cli {
@@ -50,8 +51,8 @@ std::string improvement(const optimise::OptimisationResult& r, const std::string
 
 void print_solver_summary(const Problem& p, const optimise::OptimisationResult& r) {
   std::cout << "optimise " << p.optimise.objective << " with " << p.optimise.solver << ": " << r.solver.status << " ("
-            << to_string(r.solver.termination) << "), " << r.solver.iterations << " iterations, " << std::setprecision(4)
-            << 1e3 * r.solver.seconds << " ms";
+            << to_string(r.solver.termination) << "), " << r.solver.iterations << " iterations, "
+            << std::setprecision(4) << 1e3 * r.solver.seconds << " ms";
   if (r.refinements > 0) std::cout << ", " << r.refinements << " limit refinements";
   std::cout << "\nobjective " << improvement(r, p.optimise.objective) << ", max constraint violation "
             << std::setprecision(3) << r.solver.max_violation << "\n";
@@ -98,10 +99,8 @@ int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outp
     const TrajectorySummary s =
         summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
     double jerk_cost = 0.0;
-    for (int i = 0; i < problem.num_joints(); ++i) {
-      const double jmax = problem.limits.jerk[i];
-      jerk_cost += s.jerk_integral[i] / (std::isfinite(jmax) ? jmax * jmax : 1.0);
-    }
+    for (int i = 0; i < problem.num_joints(); ++i)
+      jerk_cost += optimise::jerk_cost_weight(problem.limits.jerk[i]) * s.jerk_integral[i];
     std::ostringstream name;
     name << "time-jerk w_jerk=" << w;
     rows.push_back({name.str(), s});

@@ -104,4 +104,4 @@ add_library(trajan_optimise
   optimise/nlopt_backend.cc
   optimise/smooth_transcription.cc
   optimise/optimiser.cc)
-target_link_libraries(trajan_optimise PUBLIC trajan_profiles Ceres::ceres PRIVATE PkgConfig::IPOPT NLopt::nlopt)
+target_link_libraries(trajan_optimise PUBLIC trajan_profiles PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt)

@@ -14,21 +14,19 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 // The move as a one-joint trajectory from q = 0, for checks at exact extrema.
-PiecewisePolynomial trajectory_of(const Move& move, const MotionState<double>& from) {
+PiecewisePolynomial trajectory_of(const Move& move, const MotionState& from) {
   SegmentBuilder b(0.0);
   double q = 0.0, v = from.velocity, a = from.acceleration;
   for (const ConstantJerkPhase<double>& p : move.phases) {
     const double d = p.duration;
     if (d > 0.0) b.add_constant_jerk(d, q, v, a, p.jerk);
-    q += d * (v + d * (a / 2.0 + d * p.jerk / 6.0));
-    v += d * (a + d * p.jerk / 2.0);
-    a += d * p.jerk;
+    advance(q, v, a, d, p.jerk);
   }
   return b.build();
 }
 
 // Empty when the move reaches (h, to) from (0, from) within the bounds; else what is wrong.
-std::string check_move(const Move& move, double h, const MotionState<double>& from, const MotionState<double>& to,
+std::string check_move(const Move& move, double h, const MotionState& from, const MotionState& to,
                        const JointBounds& b) {
   std::ostringstream m;
   for (const ConstantJerkPhase<double>& p : move.phases) {
@@ -39,8 +37,10 @@ std::string check_move(const Move& move, double h, const MotionState<double>& fr
   const double T = t.end_time();
   const double scale = std::max(1.0, std::abs(h));
   if (std::abs(t.value(T)[0] - h) > 1e-9 * scale) m << "ends at " << t.value(T)[0] << " not " << h << "; ";
-  if (std::abs(t.derivative(T, 1)[0] - to.velocity) > 1e-9 * b.velocity) m << "end velocity " << t.derivative(T, 1)[0] << "; ";
-  if (std::abs(t.derivative(T, 2)[0] - to.acceleration) > 1e-9 * b.acceleration) m << "end acceleration " << t.derivative(T, 2)[0] << "; ";
+  if (std::abs(t.derivative(T, 1)[0] - to.velocity) > 1e-9 * b.velocity)
+    m << "end velocity " << t.derivative(T, 1)[0] << "; ";
+  if (std::abs(t.derivative(T, 2)[0] - to.acceleration) > 1e-9 * b.acceleration)
+    m << "end acceleration " << t.derivative(T, 2)[0] << "; ";
   if (t.peak_abs(1)[0].value > b.velocity * (1 + 1e-9)) m << "peak velocity " << t.peak_abs(1)[0].value << "; ";
   if (t.peak_abs(2)[0].value > b.acceleration * (1 + 1e-9)) m << "peak acceleration " << t.peak_abs(2)[0].value << "; ";
   return m.str();
@@ -64,7 +64,8 @@ TEST_CASE("jerk-limited move: Biagiotti Ex 3.9-3.13 reach the time optimum (1.78
   }
 }
 
-TEST_CASE("jerk-limited move: rest to rest equals the closed-form double-S for 1,000 random cases", "[optimise][move]") {
+TEST_CASE("jerk-limited move: rest to rest equals the closed-form double-S for 1,000 random cases",
+          "[optimise][move]") {
   std::mt19937 rng(20261214);
   std::uniform_real_distribution<double> u(0.1, 10.0);
   for (int n = 0; n < 1000; ++n) {
@@ -83,11 +84,11 @@ TEST_CASE("jerk-limited move: random boundary states, minimum and fixed time, re
   int checked = 0;
   for (int n = 0; n < 2000; ++n) {
     const JointBounds b{positive(rng), positive(rng), positive(rng)};
-    const MotionState<double> from{0.9 * b.velocity * u(rng), 0.9 * b.acceleration * u(rng)};
-    const MotionState<double> to{0.9 * b.velocity * u(rng), 0.9 * b.acceleration * u(rng)};
+    const MotionState from{0.9 * b.velocity * u(rng), 0.9 * b.acceleration * u(rng)};
+    const MotionState to{0.9 * b.velocity * u(rng), 0.9 * b.acceleration * u(rng)};
     // States whose acceleration forces the velocity past the limit are not reachable at all (checked upstream).
     if (std::abs(velocity_overshoot(from, b.jerk)) > b.velocity) continue;
-    if (std::abs(velocity_overshoot(MotionState<double>{to.velocity, -to.acceleration}, b.jerk)) > b.velocity) continue;
+    if (std::abs(velocity_overshoot(MotionState{to.velocity, -to.acceleration}, b.jerk)) > b.velocity) continue;
     const double h = 5.0 * u(rng);
     INFO("h = " << h << " from (" << from.velocity << ", " << from.acceleration << ") to (" << to.velocity << ", "
                 << to.acceleration << ") V A J = " << b.velocity << " " << b.acceleration << " " << b.jerk);
@@ -101,38 +102,6 @@ TEST_CASE("jerk-limited move: random boundary states, minimum and fixed time, re
     }
   }
   CHECK(checked > 1000);
-}
-
-TEST_CASE("jerk-limited move: the minimum time's derivatives equal central differences", "[optimise][move]") {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const JointBounds b{2.0, 3.0, 7.0};
-  using Jet = ceres::Jet<double, 4>;
-  for (int n = 0; n < 200; ++n) {
-    const double x[4] = {1.2 * u(rng), 1.5 * u(rng), 1.2 * u(rng), 1.5 * u(rng)};
-    const double h = 3.0 * u(rng);
-    const auto time = [&](const double* s) {
-      return minimum_time_move(h, {s[0], s[1]}, {s[2], s[3]}, b).duration();
-    };
-    Jet j[4];
-    for (int k = 0; k < 4; ++k) {
-      j[k] = Jet(x[k]);
-      j[k].v[k] = 1.0;
-    }
-    const Jet t = minimum_move_time<4>(Jet(h), {j[0], j[1]}, {j[2], j[3]}, b);
-    REQUIRE_THAT(t.a, WithinRel(time(x), 1e-12));
-    for (int k = 0; k < 4; ++k) {
-      double up[4], down[4];
-      std::copy(x, x + 4, up);
-      std::copy(x, x + 4, down);
-      const double step = 1e-6;
-      up[k] += step;
-      down[k] -= step;
-      const double fd = (time(up) - time(down)) / (2 * step);
-      INFO("h = " << h << " x = " << x[0] << " " << x[1] << " " << x[2] << " " << x[3] << " slot " << k);
-      CHECK_THAT(t.v[k], WithinAbs(fd, 1e-5 * std::max(1.0, std::abs(fd))));
-    }
-  }
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "trajan/optimise/min_time.h"
 
+#include <ceres/jet.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -35,6 +37,21 @@ struct Part {
 
 double pulse_sign(double a_start) { return a_start >= 0.0 ? 1.0 : -1.0; }
 
+// Appends constant-jerk phases to a one-joint builder, starting exactly from `state` (position, velocity,
+// acceleration: each segment restarts on its waypoint), none past `end`; the phases sum to the segment's duration
+// only within rounding or the solver's tolerance, so a shortfall is padded and every joint ends together.
+template <typename Phases>
+void append_phases(SegmentBuilder& builder, const Phases& phases, std::array<double, 3> state, double end) {
+  auto& [q, v, a] = state;
+  for (const ConstantJerkPhase<double>& phase : phases) {
+    const double d = std::min(phase.duration, end - builder.end_time());
+    if (d <= 0.0) continue;
+    builder.add_constant_jerk(d, q, v, a, phase.jerk);
+    advance(q, v, a, d, phase.jerk);
+  }
+  if (builder.end_time() < end) builder.add(end - builder.end_time(), {q, v, a / 2.0});
+}
+
 template <typename S>
 Part<S> integrate_part(const S& v_start, double a_start, const S* pulses, double J) {
   const double sigma = pulse_sign(a_start);
@@ -48,11 +65,8 @@ Part<S> integrate_part(const S& v_start, double a_start, const S* pulses, double
   S p(0.0), v = v_start, a(a_start), duration(0.0);
   for (int m = 0; m < 6; ++m) {
     const ConstantJerkPhase<S>& phase = part.phases[static_cast<std::size_t>(m)];
-    const S& t = phase.duration;
-    p += t * (v + t * (a / 2.0 + t * phase.jerk / 6.0));
-    v += t * (a + t * phase.jerk / 2.0);
-    a += t * phase.jerk;
-    duration += t;
+    advance(p, v, a, phase.duration, phase.jerk);
+    duration += phase.duration;
     if (m == 2) part.velocity_between = v;
   }
   part.velocity_end = v;
@@ -62,7 +76,7 @@ Part<S> integrate_part(const S& v_start, double a_start, const S* pulses, double
 }
 
 // The pulse durations (u1, w1, u2, w2) of the fastest velocity change `change`, which starts at acceleration a_s.
-std::array<double, 4> pulses_of(const VelocityChange<double>& change, double a_start, double J) {
+std::array<double, 4> pulses_of(const VelocityChange& change, double a_start, double J) {
   const double s = change.phases[2].jerk > 0.0 ? -1.0 : 1.0;  // the last ramp runs at -s J
   const double alpha = change.phases[2].duration * J, hold = change.phases[1].duration;
   if (s == pulse_sign(a_start)) return {std::max(0.0, (alpha - std::abs(a_start)) / J), hold, 0.0, 0.0};
@@ -130,7 +144,8 @@ class MinTimeNlp final : public Nlp {
       Eigen::Matrix<double, kMoveSlots, kMoveSlots>& block = blocks[static_cast<std::size_t>(segments_ * n_) + r];
       block.setZero();
       const int m = std::min(n_, kMoveSlots);
-      block.topLeftCorner(m, m) = 2.0 * lambda[num_move_rows() + static_cast<int>(r)] * (J.transpose() * J).topLeftCorner(m, m);
+      block.topLeftCorner(m, m) =
+          2.0 * lambda[num_move_rows() + static_cast<int>(r)] * (J.transpose() * J).topLeftCorner(m, m);
     }
     return hessian_.values(blocks);
   }
@@ -219,7 +234,8 @@ class MinTimeNlp final : public Nlp {
       }
     }
     for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
-      g[num_move_rows() + static_cast<int>(r)] = (p_.optimise.via_speed_limits[r].jacobian * via_velocity(x, r)).squaredNorm();
+      g[num_move_rows() + static_cast<int>(r)] =
+          (p_.optimise.via_speed_limits[r].jacobian * via_velocity(x, r)).squaredNorm();
     }
     return g;
   }
@@ -262,18 +278,9 @@ class MinTimeNlp final : public Nlp {
         std::vector<ConstantJerkPhase<double>> phases(start.phases.begin(), start.phases.end());
         phases.push_back({s[7], 0.0});
         phases.insert(phases.end(), finish.phases.rbegin(), finish.phases.rend());
-        double q = p_.waypoints[static_cast<std::size_t>(k)].q[i], v = s[1], a = part_acceleration(k, i, 0);
         end += x[k];
-        for (const ConstantJerkPhase<double>& phase : phases) {
-          const double d = std::min(phase.duration, end - builder.end_time());
-          if (d <= 0.0) continue;
-          builder.add_constant_jerk(d, q, v, a, phase.jerk);
-          q += d * (v + d * (a / 2.0 + d * phase.jerk / 6.0));
-          v += d * (a + d * phase.jerk / 2.0);
-          a += d * phase.jerk;
-        }
-        // The phases sum to T_k within the solver's tolerance: pad a shortfall so every joint ends together.
-        if (builder.end_time() < end) builder.add(end - builder.end_time(), {q, v, a / 2.0});
+        append_phases(builder, phases,
+                      {p_.waypoints[static_cast<std::size_t>(k)].q[i], s[1], part_acceleration(k, i, 0)}, end);
       }
       joints.push_back(builder.build());
     }
@@ -342,7 +349,8 @@ class MinTimeNlp final : public Nlp {
     const double J = p_.limits.jerk[i];
     const Part<S> start = integrate_part(s[1], part_acceleration(k, i, 0), &s[3], J);
     const Part<S> finish = integrate_part(s[2], part_acceleration(k, i, 1), &s[8], J);
-    const double h = p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p_.waypoints[static_cast<std::size_t>(k)].q[i];
+    const double h =
+        p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p_.waypoints[static_cast<std::size_t>(k)].q[i];
     const S& cruise_time = s[7];
     return {start.velocity_end - finish.velocity_end,
             start.displacement + start.velocity_end * cruise_time + finish.displacement - h,
@@ -367,7 +375,8 @@ class MinTimeNlp final : public Nlp {
     const Part<Local> start = part(1, 3, 0), finish = part(2, 8, 1);
     const double cruise_time = s[7];
     const Eigen::Matrix<double, 5, 5> h_start =
-        lambda[0] * start.velocity_end.hessian + lambda[1] * (start.displacement.hessian + cruise_time * start.velocity_end.hessian) +
+        lambda[0] * start.velocity_end.hessian +
+        lambda[1] * (start.displacement.hessian + cruise_time * start.velocity_end.hessian) +
         lambda[3] * start.velocity_between.hessian + lambda[4] * start.velocity_end.hessian;
     const Eigen::Matrix<double, 5, 5> h_finish = -lambda[0] * finish.velocity_end.hessian +
                                                  lambda[1] * finish.displacement.hessian +
@@ -403,17 +412,21 @@ class MinTimeNlp final : public Nlp {
     for (int k = 0; k < segments_; ++k) {
       double T = std::max(states.durations[static_cast<std::size_t>(k)], lo[k]);
       if (!p_.has_times()) {
-        for (int i = 0; i < n_; ++i) T = std::max(T, minimum_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i)).duration());
+        for (int i = 0; i < n_; ++i) {
+          const Move fastest = minimum_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i));
+          T = std::max(T, fastest.duration());
+        }
       }
       x[k] = T;
       for (int i = 0; i < n_; ++i) {
         if (k > 0) x[velocity_index(k, i)] = states.velocity(k, i);
-        const std::optional<Move> move = fixed_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i), T);
+        const std::optional<Move> move =
+            fixed_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i), T);
         if (!move) continue;  // the solver starts from an infeasible point for this joint
         const double J = p_.limits.jerk[i], vc = move->cruise_velocity;
-        const MotionState<double> end_mirrored{to(states, k, i).velocity, -to(states, k, i).acceleration};
-        const std::array<double, 4> start = pulses_of(velocity_change(from(states, k, i).velocity, from(states, k, i).acceleration, vc, bounds_of(p_, i)), from(states, k, i).acceleration, J);
-        const std::array<double, 4> finish = pulses_of(velocity_change(end_mirrored.velocity, end_mirrored.acceleration, vc, bounds_of(p_, i)), end_mirrored.acceleration, J);
+        const MoveParts parts = move_parts(from(states, k, i), to(states, k, i), vc, bounds_of(p_, i));
+        const std::array<double, 4> start = pulses_of(parts.start, from(states, k, i).acceleration, J);
+        const std::array<double, 4> finish = pulses_of(parts.end, -to(states, k, i).acceleration, J);
         const int m = move_index(k, i);
         for (int q = 0; q < 4; ++q) {
           x[m + q] = start[static_cast<std::size_t>(q)];
@@ -428,8 +441,10 @@ class MinTimeNlp final : public Nlp {
   double step(int k, int i) const {
     return p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p_.waypoints[static_cast<std::size_t>(k)].q[i];
   }
-  static MotionState<double> from(const WaypointStates& s, int k, int i) { return {s.velocity(k, i), s.acceleration(k, i)}; }
-  static MotionState<double> to(const WaypointStates& s, int k, int i) { return {s.velocity(k + 1, i), s.acceleration(k + 1, i)}; }
+  static MotionState from(const WaypointStates& s, int k, int i) { return {s.velocity(k, i), s.acceleration(k, i)}; }
+  static MotionState to(const WaypointStates& s, int k, int i) {
+    return {s.velocity(k + 1, i), s.acceleration(k + 1, i)};
+  }
 
   const Problem& p_;
   int n_, segments_;
@@ -465,8 +480,9 @@ void check_jerk_limited_problem(const Problem& problem) {
   for (const OptimiseSpec::ViaSpeedLimit& v : problem.optimise.via_speed_limits) {
     if (v.waypoint < 1 || v.waypoint + 1 >= static_cast<int>(problem.waypoints.size()) || v.jacobian.rows() != 3 ||
         v.jacobian.cols() != n || n > 12 || !(v.limit > 0.0)) {
-      throw InvalidInput("a tool speed limit at waypoints[" + std::to_string(v.waypoint) +
-                         "] needs an interior via point, a 3 x joints Jacobian (at most 12 joints) and a positive limit");
+      throw InvalidInput(
+          "a tool speed limit at waypoints[" + std::to_string(v.waypoint) +
+          "] needs an interior via point, a 3 x joints Jacobian (at most 12 joints) and a positive limit");
     }
   }
   for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
@@ -491,7 +507,7 @@ void check_jerk_limited_problem(const Problem& problem) {
       // after the waypoint (unless it is the goal) and, looking back, before it (unless it is the start).
       for (const double ahead : {1.0, -1.0}) {
         if ((ahead > 0.0 && k + 1 == problem.waypoints.size()) || (ahead < 0.0 && k == 0)) continue;
-        const double overshoot = v + ahead * a * std::abs(a) / (2.0 * J);
+        const double overshoot = velocity_overshoot({v, ahead * a}, J);
         if (std::abs(overshoot) <= V * (1.0 + 1e-12)) continue;
         std::ostringstream m;
         m << joint_message("qdd", index, i, a) << " with qd = " << v << " forces a velocity of " << overshoot
@@ -570,19 +586,8 @@ PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const Waypoi
           << " s within the velocity limit (it would have to reverse past it)";
         throw InvalidInput(m.str());
       }
-      // Start each segment exactly on its waypoint and state; the phases carry it to the next.
-      double q = q0, v = states.velocity(k, i), a = states.acceleration(k, i), t = 0.0;
-      for (const ConstantJerkPhase<double>& phase : move->phases) {
-        const double d = std::min(phase.duration, T - t);
-        if (d > 0.0) builder.add_constant_jerk(d, q, v, a, phase.jerk);
-        q += d * (v + d * (a / 2.0 + d * phase.jerk / 6.0));
-        v += d * (a + d * phase.jerk / 2.0);
-        a += d * phase.jerk;
-        t += d;
-      }
       start += T;
-      // Pad a rounding shortfall so that every joint's segment ends at the same time.
-      if (builder.end_time() < start) builder.add(start - builder.end_time(), {q, v, a / 2.0});
+      append_phases(builder, move->phases, {q0, states.velocity(k, i), states.acceleration(k, i)}, start);
     }
     joints.push_back(builder.build());
   }

@@ -61,7 +61,6 @@ std::vector<double> violations(const PiecewisePolynomial& t, int k, int joint, i
 // exact extrema within kLimitTolerance. A failure is a bug here, not bad input.
 void verify(const PiecewisePolynomial& t, const Problem& problem) {
   const WaypointStates along = states_along(t, problem);  // throws when a waypoint is missed
-  const int last = static_cast<int>(problem.waypoints.size()) - 1;
   const double tol = 1e-7;
   const auto close = [tol](const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& scale) {
     for (int i = 0; i < a.size(); ++i) {
@@ -78,7 +77,6 @@ void verify(const PiecewisePolynomial& t, const Problem& problem) {
       !close(a_end, problem.goal_acceleration(), problem.limits.acceleration)) {
     throw std::logic_error("the optimised trajectory misses a boundary velocity or acceleration");
   }
-  (void)last;
   const TrajectorySummary s =
       summarise(t, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   if (s.max_violation > kLimitTolerance) {
@@ -104,10 +102,8 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
 double smooth_objective_value(const PiecewisePolynomial& t, const Problem& problem, const SmoothObjective& o) {
   const std::vector<double> jerk = t.integral_of_squared(3);
   double cost = 0.0;
-  for (int i = 0; i < problem.num_joints(); ++i) {
-    const double jmax = problem.limits.jerk[i];
-    cost += jerk[static_cast<std::size_t>(i)] / (std::isfinite(jmax) ? jmax * jmax : 1.0);
-  }
+  for (int i = 0; i < problem.num_joints(); ++i)
+    cost += jerk_cost_weight(problem.limits.jerk[i]) * jerk[static_cast<std::size_t>(i)];
   return o.duration ? cost : o.weight_time * t.duration() + o.weight_jerk * cost;
 }
 

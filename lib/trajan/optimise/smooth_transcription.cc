@@ -68,10 +68,7 @@ class SmoothNlp final : public Nlp {
         boundary_{{problem.start_velocity(), problem.start_acceleration()},
                   {problem.goal_velocity(), problem.goal_acceleration()}},
         rows_of_block_(static_cast<std::size_t>(segments_ * n_)) {
-    for (int i = 0; i < n_; ++i) {
-      const double jmax = p_.limits.jerk[i];
-      jerk_weight_.push_back(std::isfinite(jmax) ? 1.0 / (jmax * jmax) : 1.0);
-    }
+    for (int i = 0; i < n_; ++i) jerk_weight_.push_back(jerk_cost_weight(p_.limits.jerk[i]));
     const Eigen::VectorXd* limits[3] = {&p_.limits.velocity, &p_.limits.acceleration, &p_.limits.jerk};
     for (int k = 0; k < segments_; ++k) {
       for (int i = 0; i < n_; ++i) {
@@ -110,7 +107,8 @@ class SmoothNlp final : public Nlp {
         const std::size_t b = static_cast<std::size_t>(k * n_ + i);
         const std::array<Second, 6> c = coefficients<Second>(x, k, i);
         const Second T(x[k], 0);
-        blocks[b] = sigma * jerk_weight() * jerk_weight_[static_cast<std::size_t>(i)] * squared_jerk_integral(c, T).hessian;
+        blocks[b] =
+            sigma * jerk_weight() * jerk_weight_[static_cast<std::size_t>(i)] * squared_jerk_integral(c, T).hessian;
         for (const int r : rows_of_block_[b]) {
           const LimitRow& row = rows_[static_cast<std::size_t>(r)];
           const std::optional<double> extremum = tracked_time(row, x);

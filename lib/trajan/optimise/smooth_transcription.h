@@ -17,6 +17,7 @@
 // after one or two rounds. The integral is exact (closed form); derivatives exact (ceres::Jet and second-order
 // forward mode).
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -33,6 +34,11 @@ struct SmoothObjective {
   double weight_time = 1.0;
   double weight_jerk = 1.0;
 };
+
+// The weight of a joint's integral of squared jerk in both objectives: 1 / jmax^2, or 1 without a jerk limit.
+inline double jerk_cost_weight(double jerk_limit) {
+  return jerk_limit < std::numeric_limits<double>::infinity() ? 1.0 / (jerk_limit * jerk_limit) : 1.0;
+}
 
 // An interior extremum of derivative `order` (1..3) of one joint in one segment, found near normalised time s.
 struct TrackedExtremum {
