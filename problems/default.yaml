@@ -1,5 +1,6 @@
-# The default demo: a 6-joint arm through two via points under per-joint speed, acceleration and jerk ratings,
-# time-synchronised double-S (jerk-limited) stopping at each via point (`trajan generate`).
+# The default demo: a 6-joint arm through two via points under per-joint speed, acceleration and jerk ratings.
+# `trajan generate`: time-synchronised lines with double-S (jerk-limited) blends passing near the via points;
+# profile double-s-stop stops at each of them instead.
 name: default-6dof-pick-and-place
 units: deg
 limits:
@@ -13,8 +14,9 @@ waypoints:
   - q: [120, -45, 90, 0, 45, 90]
 profile: double-s
 sample_rate: 1000
-# `trajan optimise` (issue 3): minimum time through the via points without stopping, seeded by the double-S above.
+# `trajan optimise` (issue 3): minimum time through the via points without stopping, seeded by double-S moves
+# stopping at each via point (the seed must pass them).
 optimise:
   objective: min-time
-  seed: double-s
+  seed: double-s-stop
   solver: ipopt

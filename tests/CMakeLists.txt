@@ -14,6 +14,7 @@ add_executable(trajan_tests
   profiles/lfpb_via_points_test.cc
   profiles/linear_quintic_test.cc
   profiles/double_s_test.cc
+  profiles/double_s_via_points_test.cc
   profiles/cubic_test.cc
   profiles/quintic_test.cc
   profiles/cubic_spline_test.cc

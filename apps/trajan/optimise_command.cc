@@ -179,7 +179,7 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--objective", options->objective, "min-time | min-jerk | time-jerk (default: the problem's)")
       ->check(CLI::IsMember({"min-time", "min-jerk", "time-jerk"}));
   cmd->add_option("--solver", options->solver, "ipopt | nlopt | nlopt:slsqp | nlopt:mma | nlopt:ccsaq");
-  cmd->add_option("--seed", options->seed, "Analytic profile that seeds the NLP (default double-s)");
+  cmd->add_option("--seed", options->seed, "Analytic profile that seeds the NLP, passing the via points (default double-s-stop)");
   cmd->add_option("--duration", options->duration, "Total time [s] for min-jerk")->check(CLI::PositiveNumber);
   cmd->add_option("--weights", options->weights, "time-jerk weights w_t,w_j")->delimiter(',');
   cmd->add_option("--sweep", options->sweep, "time-jerk: solve once per jerk weight, e.g. 0.001,0.01,0.1")

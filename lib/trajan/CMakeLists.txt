@@ -17,6 +17,7 @@ add_library(trajan_profiles
   profiles/lfpb_via_points.cc
   profiles/linear_quintic.cc
   profiles/double_s.cc
+  profiles/double_s_via_points.cc
   profiles/cubic.cc
   profiles/quintic.cc
   profiles/hermite_spline.cc

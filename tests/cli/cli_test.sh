@@ -58,7 +58,10 @@ check "degrees written as radians" awk -F, 'END { exit !($2 > 3.14159265 && $2 <
 expect 0 "double-s" -- generate --list-profiles
 expect 0 "--rate" -- generate --help
 expect 0 "" -- --version
-expect 0 "" -- generate "$source_dir/problems/default.yaml"
+expect 0 "within every limit" -- generate "$source_dir/problems/default.yaml" --summary "$work/blend.csv"
+expect 0 "within every limit" -- generate "$source_dir/problems/default.yaml" --profile double-s-stop --summary "$work/stop.csv"
+check "double-s through the via points is faster than stopping at them" \
+  awk -F, 'FNR == 2 { d[NR == FNR] = $2 } END { exit !(d[1] < d[0]) }' "$work/blend.csv" "$work/stop.csv"
 expect 0 "" -- generate "$source_dir/problems/notes_lfpb_via_points.yaml"
 expect 0 "" -- generate "$source_dir/problems/so3_cubic_notes.yaml" --output "$work/pose.csv"
 check "pose CSV header" grep -qx 't,x,y,z,qw,qx,qy,qz,wx,wy,wz,ax,ay,az' <(head -1 "$work/pose.csv")
@@ -196,7 +199,7 @@ waypoints:
   - q: [0.5, 1]
 optimise: {objective: min-time}')
 expect 0 "Solve_Succeeded" -- optimise "$via" --output "$work/opt.csv" --summary "$work/opt_s.csv"
-check "optimise summary rows" test "$(cut -d, -f1 "$work/opt_s.csv" | tr '\n' ' ')" = "profile double-s min-time "
+check "optimise summary rows" test "$(cut -d, -f1 "$work/opt_s.csv" | tr '\n' ' ')" = "profile double-s-stop min-time "
 check "optimum shorter than seed" awk -F, 'NR == 2 { seed = $2 } NR == 3 { exit !($2 < seed) }' "$work/opt_s.csv"
 check "optimised trajectory ends on the goal" awk -F, 'END { exit !(($2 - 0.5)^2 < 1e-16 && ($3 - 1)^2 < 1e-16) }' "$work/opt.csv"
 "$trajan" optimise "$via" 2>"$work/progress" >/dev/null

@@ -66,7 +66,16 @@ TEST_CASE("profiles refuse what they cannot honour", "[registry]") {
   CHECK_THROWS_WITH(generate(p), Contains("unknown profile 'no-such'; known profiles: bang-bang"));
   p = three_joint_problem();
   p.waypoints[0].qd = Eigen::Vector3d(0.1, 0, 0);
-  CHECK_THROWS_WITH(generate(p), Contains("double-s with nonzero start or goal velocity"));
+  p.profile = "double-s-stop";
+  CHECK_THROWS_WITH(generate(p), Contains("double-s-stop with nonzero start or goal velocity"));
+  p.profile = "double-s";  // through the via point, boundary velocities are fine
+  CHECK_NOTHROW(generate(p));
+  p = three_joint_problem();
+  p.waypoints[1].t = 2.0;
+  p.waypoints[2].t = 5.0;
+  CHECK_THROWS_WITH(generate(p), Contains("profile double-s through via points chooses its own times"));
+  p.profile = "double-s-stop";
+  CHECK(generate(p).end_time() == 5.0);
   p = three_joint_problem();
   p.limits.jerk[1] = 0.0;
   CHECK_THROWS_WITH(generate(p), Contains("jerk limit 0 of joint 2 must be positive"));

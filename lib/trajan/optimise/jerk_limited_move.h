@@ -18,6 +18,8 @@
 #include <array>
 #include <optional>
 
+#include "trajan/core/constant_jerk.h"
+
 namespace trajan::optimise {
 
 struct JointBounds {
@@ -25,23 +27,6 @@ struct JointBounds {
   double acceleration = 0.0;  // A > 0 [/s^2]
   double jerk = 0.0;          // J > 0 [/s^3]
 };
-
-// A phase of constant jerk; a template because the transcription differentiates its durations (ceres::Jet,
-// second-order forward mode).
-template <typename S>
-struct ConstantJerkPhase {
-  S duration{};  // [s]
-  S jerk{};      // [/s^3]
-};
-
-// Position, velocity and acceleration carried exactly over a phase of constant jerk.
-template <typename S>
-void advance(S& position, S& velocity, S& acceleration, const S& duration, const S& jerk) {
-  const S& t = duration;
-  position += t * (velocity + t * (acceleration / 2.0 + t * jerk / 6.0));
-  velocity += t * (acceleration + t * jerk / 2.0);
-  acceleration += t * jerk;
-}
 
 // The boundary state of a move: velocity and acceleration.
 struct MotionState {

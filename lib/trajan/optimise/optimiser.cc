@@ -24,13 +24,13 @@ struct Seed {
 };
 
 Seed make_seed(const Problem& problem) {
+  const ProfileInfo& info = find_profile(problem.optimise.seed);
+  if (!info.passes_via_points && problem.waypoints.size() > 2) {
+    throw InvalidInput("optimise.seed '" + info.name +
+                       "' does not pass through the via points; seed with a profile that does (e.g. double-s-stop)");
+  }
   Problem seed_problem = problem;
   seed_problem.profile = problem.optimise.seed;
-  const ProfileInfo& info = find_profile(problem.optimise.seed);
-  if (!info.passes_via_points) {
-    throw InvalidInput("optimise.seed '" + info.name +
-                       "' does not pass through the via points; seed with a profile that does (e.g. double-s)");
-  }
   try {
     PiecewisePolynomial trajectory = generate(seed_problem);
     WaypointStates states = states_along(trajectory, problem);
@@ -38,10 +38,10 @@ Seed make_seed(const Problem& problem) {
   } catch (const InvalidInput& e) {
     // The book's double-S cannot synchronise joints with nonzero boundary velocities; the jerk-limited moves of
     // min_time.h, stopping at every via point, are the same seed there.
-    if (info.name != "double-s") throw;
+    if (info.name != "double-s-stop" && info.name != "double-s") throw;
     WaypointStates states = stopping_states(problem);
     check_jerk_limited_problem(problem);
-    return {jerk_limited_trajectory(problem, states), std::move(states), "double-s (jerk-limited moves)"};
+    return {jerk_limited_trajectory(problem, states), std::move(states), info.name + " (jerk-limited moves)"};
   }
 }
 

@@ -41,16 +41,6 @@ void check_input(const DoubleSInput& in) {
   }
 }
 
-// Jerk time and whole duration of a phase changing the velocity by dv >= 0 from and to zero acceleration, as fast
-// as amax and jmax allow (3.19): a triangle in acceleration unless amax is reached.
-std::pair<double, double> velocity_change(double dv, double amax, double jmax) {
-  if (dv * jmax < amax * amax) {
-    const double tj = std::sqrt(dv / jmax);
-    return {tj, 2.0 * tj};
-  }
-  return {amax / jmax, amax / jmax + dv / amax};
-}
-
 // Rest to rest with vmax out of reach: the closed forms of B&M §3.4.1 with v0 = v1 = 0, time-optimal.
 Phases rest_to_rest_without_cruise(double h, double amax, double jmax) {
   const double tj = amax / jmax;
@@ -90,6 +80,14 @@ Phases without_cruise(double h, double v0, double v1, double amax, double jmax, 
 
 }  // namespace
 
+std::pair<double, double> fastest_velocity_change(double dv, double amax, double jmax) {
+  if (dv * jmax < amax * amax) {
+    const double tj = std::sqrt(dv / jmax);
+    return {tj, 2.0 * tj};
+  }
+  return {amax / jmax, amax / jmax + dv / amax};
+}
+
 DoubleSProfile plan_double_s(const DoubleSInput& in) {
   check_input(in);
   const double sigma = (in.q1 >= in.q0) ? 1.0 : -1.0;
@@ -118,8 +116,8 @@ DoubleSProfile plan_double_s(const DoubleSInput& in) {
 
   // Case 1, vmax reached (3.19)-(3.20): acceleration and deceleration phases from v0 and v1 up to vmax.
   Phases p{};
-  std::tie(p.Tj1, p.Ta) = velocity_change(vmax - v0, amax, jmax);
-  std::tie(p.Tj2, p.Td) = velocity_change(vmax - v1, amax, jmax);
+  std::tie(p.Tj1, p.Ta) = fastest_velocity_change(vmax - v0, amax, jmax);
+  std::tie(p.Tj2, p.Td) = fastest_velocity_change(vmax - v1, amax, jmax);
   p.Tv = h / vmax - p.Ta / 2.0 * (1.0 + v0 / vmax) - p.Td / 2.0 * (1.0 + v1 / vmax);  // (3.25)
   if (p.Tv <= 0.0) {
     // Case 2, vmax not reached.

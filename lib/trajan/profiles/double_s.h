@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "trajan/core/joint_limits.h"
@@ -37,6 +38,11 @@ struct DoubleSProfile {
 // velocities against the displacement, or no double-S reaching q1 (B&M (3.17): the displacement is too short to
 // change the velocity from v0 to v1 within the limits).
 DoubleSProfile plan_double_s(const DoubleSInput& input);
+
+// Jerk time Tj and whole duration T of the fastest change of velocity by dv >= 0 from and to zero acceleration
+// (B&M (3.19)): a triangle of acceleration (T = 2 Tj = 2 sqrt(dv / jmax)) unless amax is reached, then a trapezoid
+// (Tj = amax / jmax, T = Tj + dv / amax).
+std::pair<double, double> fastest_velocity_change(double dv, double amax, double jmax);
 
 // The profile as a cubic piecewise polynomial starting at t = 0 (phases of zero length are omitted).
 PiecewisePolynomial double_s(const DoubleSProfile& profile);

@@ -25,7 +25,7 @@ struct OptimiseSpec {
   std::optional<double> duration;      // [s] total time; required by min-jerk, which shares it among the segments
   double weight_time = 1.0;            // time-jerk: w_t T + w_j sum_i integral (qddd_i / jmax_i)^2 dt
   double weight_jerk = 0.01;
-  std::string seed = "double-s";  // the analytic generator (profile name) whose trajectory starts the NLP
+  std::string seed = "double-s-stop";  // the analytic generator (profile name) whose trajectory starts the NLP
   std::string solver = "ipopt";   // ipopt | nlopt | nlopt:slsqp | nlopt:mma | nlopt:ccsaq
   // Task-space limits for min-time (trajan optimise --gcode sets them, from the robot's Jacobian at the via points):
   // the tool-point speed |J_w qd_w| <= limit at via point w, and lower bounds on the segment durations [s].

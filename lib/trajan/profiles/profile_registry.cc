@@ -8,6 +8,7 @@
 #include "trajan/profiles/bang_bang.h"
 #include "trajan/profiles/cubic_spline.h"
 #include "trajan/profiles/double_s.h"
+#include "trajan/profiles/double_s_via_points.h"
 #include "trajan/profiles/lfpb.h"
 #include "trajan/profiles/lfpb_via_points.h"
 #include "trajan/profiles/linear_quintic.h"
@@ -82,12 +83,12 @@ PiecewisePolynomial generate_trapezoid(const Problem& p) {
       times_if_given(p));
 }
 
-PiecewisePolynomial generate_double_s(const Problem& p) {
+PiecewisePolynomial generate_double_s_stop(const Problem& p, const std::string& profile) {
   const auto plan = [&](int i, double a, double b, double v0, double v1) {
     return double_s(plan_double_s({.q0 = a, .q1 = b, .v0 = v0, .v1 = v1, .vmax = p.limits.velocity[i],
                                    .amax = p.limits.acceleration[i], .jmax = p.limits.jerk[i]}));
   };
-  reject_nonzero_at_ends(p, Field::kQdd, "double-s");
+  reject_nonzero_at_ends(p, Field::kQdd, profile);
   // State to state (nonzero boundary velocities) is the book's algorithm for a single joint and a single move; time
   // scaling would change the velocities, so joints cannot be synchronised that way.
   const bool moving_ends = !p.start_velocity().isZero() || !p.goal_velocity().isZero();
@@ -95,13 +96,29 @@ PiecewisePolynomial generate_double_s(const Problem& p) {
     return plan(0, p.waypoints[0].q[0], p.waypoints[1].q[0], p.start_velocity()[0], p.goal_velocity()[0]);
   }
   if (moving_ends) {
-    throw InvalidInput(
-        "double-s with nonzero start or goal velocity is supported for one joint, one move and no times; for "
-        "several joints or via points use rest-to-rest boundaries (or the optimiser)");
+    throw InvalidInput(profile +
+                       " with nonzero start or goal velocity is supported for one joint, one move and no times; for "
+                       "several joints use via points with profile double-s, or the optimiser");
   }
-  require_rest_at_every_waypoint(p, "double-s");
+  require_rest_at_every_waypoint(p, profile);
   return stop_at_every_waypoint(
       p.positions(), [&](int i, double a, double b) { return plan(i, a, b, 0.0, 0.0); }, times_if_given(p));
+}
+
+// double-s: the closed-form move between two waypoints; through via points, lines with double-S blends.
+PiecewisePolynomial generate_double_s(const Problem& p) {
+  if (p.waypoints.size() == 2) return generate_double_s_stop(p, "double-s");
+  if (p.has_times()) {
+    throw InvalidInput(
+        "profile double-s through via points chooses its own times from the limits; remove the waypoint times, or "
+        "use double-s-stop (stops at each via point at its time) or lfpb / linear-quintic (lines over timed via "
+        "points)");
+  }
+  reject_nonzero_at_ends(p, Field::kQdd, "double-s");
+  reject_given_at_via_points(p, Field::kQd, "double-s");
+  reject_given_at_via_points(p, Field::kQdd, "double-s");
+  return double_s_via_points(
+      plan_double_s_via_points(p.positions(), p.limits, p.start_velocity(), p.goal_velocity()), p.limits);
 }
 
 Eigen::VectorXd blend_accelerations(const Problem& p, const char* profile) {
@@ -233,8 +250,11 @@ const std::vector<ProfileInfo>& joint_profiles() {
                "acceleration from blend_acceleration or the acceleration limit", generate_lfpb, false},
       {"linear-quintic", "linear with quintic blends (5-1-5): LFPB's lines, acceleration continuous; peak |qdd| = "
                          "blend_acceleration or the acceleration limit", generate_linear_quintic, false},
-      {"double-s", "jerk-limited double-S (Biagiotti & Melchiorri 3.4), time-optimal rest to rest, stopping at "
-                   "every waypoint", generate_double_s},
+      {"double-s", "jerk-limited double-S (Biagiotti & Melchiorri 3.4), time-optimal rest to rest; through via "
+                   "points lines with double-S blends (3-2-3-1-3-2-3) that pass near them without stopping",
+       generate_double_s, false},
+      {"double-s-stop", "double-S moves stopping at every waypoint (at its time when times are given)",
+       [](const Problem& p) { return generate_double_s_stop(p, "double-s-stop"); }},
       {"cubic", "cubic spline with continuous acceleration (approach 3), clamped end velocities",
        [](const Problem& p) { return generate_cubic(p, SplineEnds::kClamped, "cubic"); }},
       {"cubic-natural", "cubic spline with continuous acceleration, zero acceleration at both ends",
