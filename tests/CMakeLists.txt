@@ -13,6 +13,7 @@ add_executable(trajan_tests
   profiles/lfpb_test.cc
   profiles/lfpb_via_points_test.cc
   profiles/linear_quintic_test.cc
+  profiles/linear_circular_test.cc
   profiles/double_s_test.cc
   profiles/double_s_via_points_test.cc
   profiles/cubic_test.cc

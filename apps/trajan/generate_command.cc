@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <stdexcept>
 #include <sstream>
 
 #include "exit_codes.h"
@@ -17,6 +19,7 @@
 #include "trajan/io/trajectory_csv.h"
 #include "trajan/lie/frenet_frame.h"
 #include "trajan/lie/se3_screw.h"
+#include "trajan/profiles/linear_circular.h"
 #include "trajan/profiles/profile_registry.h"
 
 namespace trajan::cli {
@@ -46,15 +49,78 @@ Eigen::VectorXd override_limit(const std::vector<double>& values, int joints, do
 }
 
 void list_profiles() {
-  for (const ProfileInfo& p : joint_profiles()) std::cout << std::left << std::setw(22) << p.name << p.description << "\n";
-  std::cout << std::left << std::setw(22) << "se3-cubic"
-            << "pose problems (poses:): position cubic spline, orientation SO(3) cubic R_k exp(r(t))\n";
-  std::cout << std::left << std::setw(22) << "se3-screw"
-            << "pose problems (poses:): screw motion T_k exp(s xi_k) per segment, s the 10-15-6 quintic\n";
-  std::cout << std::left << std::setw(22) << "frenet"
-            << "pose problems (poses:): quintic position, orientation the path's Frenet frame [T N B]\n";
-  std::cout << std::left << std::setw(22) << "se3-quintic"
-            << "pose problems (poses:): position quintic spline, orientation SO(3) cubic\n";
+  const auto line = [](const std::string& name, const std::string& description) {
+    std::cout << std::left << std::setw(22) << name << description << "\n";
+  };
+  for (const ProfileInfo& p : joint_profiles()) line(p.name, p.description);
+  line("linear-circular", "task space R^n (the joints are the axes): lines joined by circular arcs (blend: {radius} or "
+                          "{deviation}), speed profile under the velocity and acceleration limits");
+  for (const io::PoseProfileInfo& p : io::pose_profiles()) line(p.name, p.description);
+}
+
+// Peaks over the samples of trajectories that are not polynomials (their exact extrema are not computed), with the
+// limits' ratios; a sample beyond a limit is a bug in trajan, never a file.
+void report_sampled_peaks(const TrajectorySamples& samples, const JointLimits& limits) {
+  std::cout << "peaks over the samples, and as % of the limit\naxis            |v|       v%         |a|       a%\n";
+  for (int i = 0; i < samples.derivative[1].cols(); ++i) {
+    const double v = samples.derivative[1].col(i).cwiseAbs().maxCoeff();
+    const double a = samples.derivative[2].col(i).cwiseAbs().maxCoeff();
+    std::cout << std::left << std::setw(6) << i + 1 << std::right << std::setw(13) << v << std::setw(8)
+              << std::fixed << std::setprecision(1) << 100 * v / limits.velocity[i] << "%" << std::defaultfloat
+              << std::setprecision(6) << std::setw(12) << a << std::setw(8) << std::fixed << std::setprecision(1)
+              << 100 * a / limits.acceleration[i] << "%" << std::defaultfloat << std::setprecision(6) << "\n";
+  }
+}
+
+void verify_sampled(const TrajectorySamples& samples, const Problem& problem, const std::string& profile) {
+  const auto bug = [&](const std::string& what) {
+    throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
+  };
+  for (const Eigen::MatrixXd& d : samples.derivative) {
+    if (!d.allFinite() && &d != &samples.derivative[3]) bug("is not finite");
+  }
+  const Eigen::Index last = samples.t.size() - 1;
+  if ((samples.derivative[0].row(0).transpose() - problem.waypoints.front().q).norm() > 1e-9 ||
+      (samples.derivative[0].row(last).transpose() - problem.waypoints.back().q).norm() > 1e-9) {
+    bug("misses the start or the goal");
+  }
+  for (int i = 0; i < samples.derivative[1].cols(); ++i) {
+    if (samples.derivative[1].col(i).cwiseAbs().maxCoeff() > problem.limits.velocity[i] * (1 + 1e-9) ||
+        samples.derivative[2].col(i).cwiseAbs().maxCoeff() > problem.limits.acceleration[i] * (1 + 1e-9)) {
+      bug("exceeds a limit of axis " + std::to_string(i + 1));
+    }
+  }
+}
+
+// Linear with circular blends: a task-space path sampled at the rate (positions are not polynomials in t, so there
+// is no summary CSV row, whose columns are exact extrema).
+int generate_linear_circular(Problem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
+  if (!o.summary.empty()) {
+    throw InvalidInput("--summary reports exact extrema of polynomial trajectories; linear-circular has arcs (its "
+                       "peaks over the samples are printed)");
+  }
+  const LinearCircularTrajectory trajectory = linear_circular(problem);
+  const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
+  verify_sampled(samples, problem, "linear-circular");
+  if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
+  outputs.commit();
+  double largest_deviation = 0.0, smallest_radius = std::numeric_limits<double>::infinity();
+  int arcs = 0;
+  for (const PathPiece& p : trajectory.path().pieces()) {
+    if (!p.is_arc) continue;
+    ++arcs;
+    smallest_radius = std::min(smallest_radius, p.radius);
+    largest_deviation = std::max(largest_deviation, trajectory.path().deviation(p.via_point));
+  }
+  std::cout << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << ", profile linear-circular, "
+            << problem.num_joints() << " axes, " << problem.waypoints.size() << " waypoints\n"
+            << "path length " << trajectory.path().length() << ", " << arcs << " arcs";
+  if (arcs > 0) std::cout << " (smallest radius " << smallest_radius << ", via points passed within " << largest_deviation << ")";
+  std::cout << "\nduration " << std::setprecision(9) << trajectory.duration() << " s, " << samples.t.size()
+            << " samples at " << problem.sample_rate << " Hz\n" << std::setprecision(6);
+  report_sampled_peaks(samples, problem.limits);
+  std::cout << "jerk is not bounded: the curvature steps where a line meets an arc\n";
+  return kSuccess;
 }
 
 int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
@@ -68,6 +134,10 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
+  if (problem.profile == "linear-circular") {
+    if (gcode) throw InvalidInput("linear-circular takes the waypoints of the problem, not a G-code program");
+    return generate_linear_circular(problem, o, outputs);
+  }
 
   PiecewisePolynomial trajectory = generate(problem);
   if (gcode) trajectory = keep_feed_rates(trajectory, problem, *gcode, o.inputs.tool_acceleration);
@@ -110,11 +180,7 @@ int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io:
 int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
-  if (problem.profile != "se3-cubic" && problem.profile != "se3-quintic" && problem.profile != "se3-screw" &&
-      problem.profile != "frenet") {
-    throw InvalidInput(o.problem + ": profile '" + problem.profile +
-                       "' is not a pose profile; a problem with poses takes se3-cubic, se3-quintic, se3-screw or frenet");
-  }
+  io::check_pose_profile(problem.profile, o.problem + ": profile ");
   if (!o.velocity.empty() || !o.acceleration.empty() || !o.jerk.empty()) {
     throw InvalidInput("joint limit overrides do not apply to a pose problem (" + o.problem + ")");
   }

@@ -16,6 +16,7 @@ add_library(trajan_profiles
   profiles/lfpb.cc
   profiles/lfpb_via_points.cc
   profiles/linear_quintic.cc
+  profiles/linear_circular.cc
   profiles/double_s.cc
   profiles/double_s_via_points.cc
   profiles/cubic.cc

@@ -56,6 +56,27 @@ expect 0 "" -- generate "$deg" --output "$work/deg.csv"
 check "degrees written as radians" awk -F, 'END { exit !($2 > 3.14159265 && $2 < 3.14159266) }' "$work/deg.csv"
 
 expect 0 "double-s" -- generate --list-profiles
+for name in linear-quintic linear-circular double-s double-s-stop se3-screw frenet; do
+  check "--list-profiles names $name" grep -q "^$name " <("$trajan" generate --list-profiles)
+done
+
+# Linear with circular blends: task-space samples within the axis limits, arcs reported, exact-extrema summary refused.
+square="$source_dir/problems/linear_circular_square.yaml"
+expect 0 "3 arcs (smallest radius 0.05" -- generate "$square" --output "$work/lc.csv"
+check "linear-circular keeps 0.25 m/s and 1 m/s^2 on every axis" awk -F, 'NR > 1 {
+  for (i = 5; i <= 7; ++i) if ($i > 0.25 + 1e-9 || -$i > 0.25 + 1e-9) exit 1
+  for (i = 8; i <= 10; ++i) if ($i > 1 + 1e-9 || -$i > 1 + 1e-9) exit 1 }' "$work/lc.csv"
+check "linear-circular ends on the last waypoint" awk -F, 'END { exit !(($2 - 0.4)^2 + ($3 + 0.2)^2 + ($4 - 0.3)^2 < 1e-18) }' "$work/lc.csv"
+expect 2 "linear-circular has arcs" -- generate "$square" --summary "$work/lc_s.csv"
+check "no summary written" test ! -e "$work/lc_s.csv"
+big=$(problem big_radius.yaml "$(sed 's/radius: 0.05/radius: 0.3/' "$square")")
+expect 2 "blend radius 0.3 does not fit at waypoints[1]" -- generate "$big" --output "$work/big.csv"
+check "nothing written for a radius that does not fit" test ! -e "$work/big.csv"
+noblend=$(problem no_blend.yaml "$(grep -v '^blend:' "$square")")
+expect 2 "needs blend.radius or blend.deviation" -- generate "$noblend"
+both=$(problem both_blend.yaml "$(sed 's/radius: 0.05/radius: 0.05, deviation: 0.01/' "$square")")
+expect 2 "both_blend.yaml:14:8: blend: give radius or deviation (one of them)" -- generate "$both"
+expect 2 "profile linear-circular has circular arcs" -- compare "$square" --profiles linear-circular --out "$work/lc_cmp"
 expect 0 "--rate" -- generate --help
 expect 0 "" -- --version
 expect 0 "within every limit" -- generate "$source_dir/problems/default.yaml" --summary "$work/blend.csv"

@@ -64,7 +64,7 @@ OptimiseSpec parse_optimise(const YamlReader& r, const YAML::Node& node) {
 Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
-                                 "blend_acceleration", "robot", "simulate", "optimise", "waypoints_csv"});
+                                 "blend_acceleration", "blend", "robot", "simulate", "optimise", "waypoints_csv"});
   Problem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
   double scale = 1.0;
@@ -118,6 +118,18 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   if (root["blend_acceleration"]) {
     p.blend_acceleration = scale * r.limit(root["blend_acceleration"], "blend_acceleration", joints);
   }
+  if (const YAML::Node blend = root["blend"]) {
+    r.only_known_fields(blend, "blend", {"radius", "deviation"});
+    if (blend["radius"].IsDefined() == blend["deviation"].IsDefined()) {
+      r.fail(blend, "blend", "give radius or deviation (one of them)");
+    }
+    for (const char* key : {"radius", "deviation"}) {
+      if (!blend[key]) continue;
+      const double value = scale * r.finite(blend[key], std::string("blend.") + key);
+      if (!(value > 0.0)) r.fail(blend[key], std::string("blend.") + key, "must be positive");
+      (std::string(key) == "radius" ? p.blend_radius : p.blend_deviation) = value;
+    }
+  }
   if (root["profile"]) p.profile = r.text(root["profile"], "profile");
   p.sample_rate = sample_rate(r, root);
   if (root["optimise"]) p.optimise = parse_optimise(r, root["optimise"]);
@@ -156,9 +168,10 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
   }
   if (root["profile"]) {
     p.profile = r.text(root["profile"], "profile");
-    if (p.profile != "se3-cubic" && p.profile != "se3-quintic" && p.profile != "se3-screw" && p.profile != "frenet") {
-      r.fail(root["profile"], "profile",
-             "'" + p.profile + "' is not a pose profile (se3-cubic, se3-quintic, se3-screw, frenet)");
+    try {
+      check_pose_profile(p.profile, "");
+    } catch (const InvalidInput& e) {
+      r.fail(root["profile"], "profile", e.what());
     }
   }
   p.sample_rate = sample_rate(r, root);
@@ -166,6 +179,25 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
 }
 
 }  // namespace
+
+const std::vector<PoseProfileInfo>& pose_profiles() {
+  static const std::vector<PoseProfileInfo> profiles = {
+      {"se3-cubic", "pose problems (poses:): position cubic spline, orientation SO(3) cubic R_k exp(r(t))"},
+      {"se3-quintic", "pose problems (poses:): position quintic spline, orientation SO(3) cubic"},
+      {"se3-screw", "pose problems (poses:): screw motion T_k exp(s xi_k) per segment, s the 10-15-6 quintic"},
+      {"frenet", "pose problems (poses:): quintic position, orientation the path's Frenet frame [T N B]"},
+  };
+  return profiles;
+}
+
+void check_pose_profile(const std::string& name, const std::string& where) {
+  std::string known;
+  for (const PoseProfileInfo& p : pose_profiles()) {
+    if (p.name == name) return;
+    known += known.empty() ? p.name : std::string(", ") + p.name;
+  }
+  throw InvalidInput(where + "'" + name + "' is not a pose profile (" + known + ")");
+}
 
 ProblemFile parse_problem(const std::string& text, const std::string& source) {
   const YamlReader r(source);

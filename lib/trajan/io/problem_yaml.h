@@ -18,11 +18,20 @@ struct PoseProblem {
   std::vector<double> times;                 // [s]
   std::vector<Eigen::Vector3d> positions;    // [m]
   std::vector<Eigen::Matrix3d> rotations;
-  std::string profile = "se3-cubic";  // se3-cubic | se3-quintic (R^3 x SO(3)) | se3-screw | frenet (frame on the path)
+  std::string profile = "se3-cubic";  // one of pose_profiles()
   double sample_rate = 1000.0;               // [Hz]
 };
 
 using ProblemFile = std::variant<Problem, PoseProblem>;
+
+// The profiles a pose problem takes, with one line each for --list-profiles.
+struct PoseProfileInfo {
+  const char* name;
+  const char* description;
+};
+const std::vector<PoseProfileInfo>& pose_profiles();
+// Throws InvalidInput listing the pose profiles unless `name` is one; `where` prefixes the message.
+void check_pose_profile(const std::string& name, const std::string& where);
 
 // Parses YAML text; `source` names it in messages ("problem.yaml:4:11: limits.jerk[1] (joint 2) = -3: must be
 // positive"). Degrees (units: deg) are converted to radians here, so everything downstream is SI. Unknown fields

@@ -274,6 +274,10 @@ const ProfileInfo& find_profile(const std::string& name) {
   for (const ProfileInfo& p : joint_profiles()) {
     if (p.name == name) return p;
   }
+  if (name == "linear-circular") {
+    throw InvalidInput("profile linear-circular has circular arcs, not polynomials: trajan generate makes it (compare "
+                       "and optimise take the polynomial profiles)");
+  }
   std::ostringstream m;
   m << "unknown profile '" << name << "'; known profiles:";
   for (const ProfileInfo& p : joint_profiles()) m << " " << p.name;
