@@ -27,6 +27,7 @@ add_executable(trajan_tests
   lie/se3_trajectory_test.cc
   lie/se3_screw_test.cc
   lie/frenet_frame_test.cc
+  lie/tool_axis_test.cc
   io/problem_yaml_test.cc
   io/trajectory_csv_test.cc
   io/robot_file_test.cc

@@ -19,6 +19,7 @@
 #include "trajan/io/trajectory_csv.h"
 #include "trajan/lie/frenet_frame.h"
 #include "trajan/lie/se3_screw.h"
+#include "trajan/lie/tool_axis.h"
 #include "trajan/profiles/linear_circular.h"
 #include "trajan/profiles/profile_registry.h"
 
@@ -155,7 +156,7 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
 // no summary CSV row (whose columns are exact extrema).
 int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
   if (!o.summary.empty()) {
-    throw InvalidInput(o.problem + ": --summary reports exact extrema of polynomial positions; se3-screw has none "
+    throw InvalidInput("--summary reports exact extrema of polynomial positions; se3-screw has none "
                        "(use se3-cubic or se3-quintic for a summary row)");
   }
   const ScrewTrajectory screw = ScrewTrajectory::through_poses(problem.times, problem.positions, problem.rotations);
@@ -180,16 +181,30 @@ int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io:
 int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
-  io::check_pose_profile(problem.profile, o.problem + ": profile ");
+  io::check_pose_profile(problem.profile, "profile ");
   if (!o.velocity.empty() || !o.acceleration.empty() || !o.jerk.empty()) {
-    throw InvalidInput("joint limit overrides do not apply to a pose problem (" + o.problem + ")");
+    throw InvalidInput("joint limit overrides do not apply to a pose problem");
+  }
+  const bool frenet = problem.profile == "frenet", tool_axis = problem.profile == "tool-axis";
+  std::vector<Eigen::Matrix3d> rotations = problem.rotations;
+  if (tool_axis) {
+    // The axes only: frames by parallel transport from the first pose's (tool_axis.h).
+    rotations = tool_axis_frames(problem.axes, problem.rotations.empty() ? std::nullopt
+                                                                         : std::optional(problem.rotations.front()));
+    std::cout << "orientation: the tool axis through every pose's, the rotation about it free (parallel transport "
+              << (problem.rotations.empty() ? "from a stated first frame" : "from the first pose's frame") << ")\n";
+  } else if (frenet) {
+    rotations.assign(problem.times.size(), Eigen::Matrix3d::Identity());  // not used: the frame rides on the path
+  } else if (problem.first_pose_without_quaternion >= 0) {
+    throw InvalidInput("poses[" + std::to_string(problem.first_pose_without_quaternion) +
+                       "] gives only a tool axis; profile " + problem.profile +
+                       " needs a quaternion at every pose (tool-axis takes axes)");
   }
   if (problem.profile == "se3-screw") return generate_screw(problem, o, outputs);
   const Se3Trajectory trajectory = Se3Trajectory::through_poses(
-      problem.times, problem.positions, problem.rotations,
+      problem.times, problem.positions, rotations,
       problem.profile == "se3-cubic" ? PositionInterpolation::kCubic : PositionInterpolation::kQuintic);
   // frenet: the quintic position path, the orientation [T N B] riding on it (the poses' orientations are not used).
-  const bool frenet = problem.profile == "frenet";
   const PoseSamples samples =
       frenet ? frenet_samples(trajectory.position, problem.sample_rate) : trajectory.sample(problem.sample_rate);
   if (frenet) std::cout << "orientation: the Frenet frame of the path (the poses' quaternions are not used)\n";
@@ -245,7 +260,8 @@ void add_generate_command(CLI::App& app, int& exit_code) {
       if (const auto* joint = std::get_if<Problem>(&file)) {
         return naming_file(options->problem, [&] { return generate_joint(*joint, *options, outputs); });
       }
-      return generate_poses(std::get<io::PoseProblem>(file), *options, outputs);
+      return naming_file(options->problem,
+                         [&] { return generate_poses(std::get<io::PoseProblem>(file), *options, outputs); });
     });
   });
 }

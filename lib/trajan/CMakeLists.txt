@@ -34,7 +34,8 @@ add_library(trajan_lie
   lie/so3_trajectory.cc
   lie/se3_trajectory.cc
   lie/se3_screw.cc
-  lie/frenet_frame.cc)
+  lie/frenet_frame.cc
+  lie/tool_axis.cc)
 target_link_libraries(trajan_lie PUBLIC trajan_profiles)
 
 add_library(trajan_robot

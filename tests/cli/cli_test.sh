@@ -56,7 +56,7 @@ expect 0 "" -- generate "$deg" --output "$work/deg.csv"
 check "degrees written as radians" awk -F, 'END { exit !($2 > 3.14159265 && $2 < 3.14159266) }' "$work/deg.csv"
 
 expect 0 "double-s" -- generate --list-profiles
-for name in linear-quintic linear-circular double-s double-s-stop se3-screw frenet; do
+for name in linear-quintic linear-circular double-s double-s-stop se3-screw frenet tool-axis; do
   check "--list-profiles names $name" grep -q "^$name " <("$trajan" generate --list-profiles)
 done
 
@@ -349,6 +349,29 @@ check "ik writes t,q1..q6,qd1..qd6 for every pose" test "$(head -1 "$work/joints
 check "ik joint velocities agree with differences of the joint angles" awk -F, 'NR > 1 { t[NR] = $1; q[NR] = $2; qd[NR] = $8 }
   END { for (k = 3; k < NR; k++) { fd = (q[k + 1] - q[k - 1]) / (t[k + 1] - t[k - 1]); d = qd[k] - fd; if (d < 0) d = -d; a = fd < 0 ? -fd : fd; if (d > 2e-3 + 2e-2 * a) exit 1 } }' "$work/joints.csv"
 expect 0 "worst residual" -- ik "$robot" "$work/poses.csv" --seed 0,0.785398,-3.14159,0,0.785398,0 --axis-only --output "$work/joints_axis.csv"
+# Five-axis: only the tool axes are given; tool-axis carries them along the sphere and ik --axis-only uses the freedom.
+axes=$(problem axes.yaml 'poses:
+  - {t: 0, position: [0.5963, -0.15005, -0.01435], axis: [1, 0, 0]}
+  - {t: 1, position: [0.55, -0.05, 0.05], axis: [0.70710678, 0.70710678, 0]}
+  - {t: 2, position: [0.45, 0.1, 0.0], axis: [1, 0, 0]}
+profile: tool-axis
+sample_rate: 50')
+expect 0 "the rotation about it free" -- generate "$axes" --output "$work/axes.csv"
+check "tool-axis passes the middle axis at t = 1" awk -F, '$1 == 1 {
+  w = $5; x = $6; y = $7; z = $8; zx = 2 * (x * z + w * y); zy = 2 * (y * z - w * x); zz = 1 - 2 * (x * x + y * y)
+  d = (zx - 0.70710678)^2 + (zy - 0.70710678)^2 + zz^2; found = 1; exit !(d < 1e-14) } END { exit !found }' "$work/axes.csv"
+expect 0 "worst residual" -- ik "$robot" "$work/axes.csv" --seed 0,0.785398,-3.14159,0,0.785398,0 --axis-only --output "$work/joints_axes.csv"
+expect 2 "poses[0] gives only a tool axis; profile se3-cubic needs a quaternion" -- generate "$axes" --profile se3-cubic
+both_rot=$(problem both_rot.yaml 'poses:
+  - {t: 0, position: [0, 0, 0], axis: [1, 0, 0], quaternion: [1, 0, 0, 0]}
+  - {t: 1, position: [0, 0, 1], axis: [1, 0, 0]}')
+expect 2 "both_rot.yaml:2:5: poses[0]: give quaternion (the orientation) or axis" -- generate "$both_rot"
+opposite=$(problem opposite.yaml 'poses:
+  - {t: 0, position: [0, 0, 0], axis: [1, 0, 0]}
+  - {t: 1, position: [0, 0, 1], axis: [-1, 0, 0]}
+profile: tool-axis')
+expect 2 "opposite.yaml: poses[0] and poses[1] have opposite tool axes" -- generate "$opposite" --output "$work/never_axes.csv"
+check "nothing written for opposite axes" test ! -e "$work/never_axes.csv"
 expect 2 "not reached by robot puma560" -- ik "$robot" "$work/poses.csv" --tool 0,0,3 --output "$work/never_ik.csv"
 check "failed ik wrote nothing" test ! -e "$work/never_ik.csv"
 

@@ -145,9 +145,12 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const YAML::Node pose = poses[k];
     const std::string field = "poses[" + std::to_string(k) + "]";
-    r.only_known_fields(pose, field, {"t", "position", "quaternion"});
-    for (const char* required : {"t", "position", "quaternion"}) {
+    r.only_known_fields(pose, field, {"t", "position", "quaternion", "axis"});
+    for (const char* required : {"t", "position"}) {
       if (!pose[required]) r.fail(pose, field + "." + required, "is missing");
+    }
+    if (pose["quaternion"].IsDefined() == pose["axis"].IsDefined()) {
+      r.fail(pose, field, "give quaternion (the orientation) or axis (the tool axis only, profile tool-axis)");
     }
     p.times.push_back(r.finite(pose["t"], field + ".t"));
     if (k > 0 && !(p.times[k] > p.times[k - 1])) {
@@ -158,6 +161,17 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
     const Eigen::VectorXd xyz = r.vector(pose["position"], field + ".position", -1, false);
     if (xyz.size() != 3) r.fail(pose["position"], field + ".position", "must have 3 entries (x, y, z)");
     p.positions.emplace_back(xyz);
+    if (pose["axis"]) {
+      const Eigen::VectorXd axis = r.vector(pose["axis"], field + ".axis", -1, false);
+      if (axis.size() != 3 || std::abs(axis.norm() - 1.0) > 1e-6) {
+        std::ostringstream m;
+        m << "must be a unit vector [x, y, z]; its norm is " << axis.norm();
+        r.fail(pose["axis"], field + ".axis", m.str());
+      }
+      p.axes.emplace_back(axis.normalized());
+      if (p.first_pose_without_quaternion < 0) p.first_pose_without_quaternion = static_cast<int>(k);
+      continue;
+    }
     const Eigen::VectorXd wxyz = r.vector(pose["quaternion"], field + ".quaternion", -1, false);
     if (wxyz.size() != 4 || std::abs(wxyz.norm() - 1.0) > 1e-6) {
       std::ostringstream m;
@@ -165,7 +179,9 @@ PoseProblem parse_pose_problem(const YamlReader& r, const YAML::Node& root) {
       r.fail(pose["quaternion"], field + ".quaternion", m.str());
     }
     p.rotations.push_back(Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix());
+    p.axes.emplace_back(p.rotations.back().col(2));
   }
+  if (p.first_pose_without_quaternion >= 0) p.rotations.clear();
   if (root["profile"]) {
     p.profile = r.text(root["profile"], "profile");
     try {
@@ -186,6 +202,8 @@ const std::vector<PoseProfileInfo>& pose_profiles() {
       {"se3-quintic", "pose problems (poses:): position quintic spline, orientation SO(3) cubic"},
       {"se3-screw", "pose problems (poses:): screw motion T_k exp(s xi_k) per segment, s the 10-15-6 quintic"},
       {"frenet", "pose problems (poses:): quintic position, orientation the path's Frenet frame [T N B]"},
+      {"tool-axis", "pose problems (poses: with axis or quaternion): quintic position, the tool axis carried along the "
+                    "sphere (SO(3) cubic through parallel-transported frames), the rotation about it free"},
   };
   return profiles;
 }

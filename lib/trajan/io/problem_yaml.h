@@ -17,7 +17,9 @@ struct PoseProblem {
   std::string name;
   std::vector<double> times;                 // [s]
   std::vector<Eigen::Vector3d> positions;    // [m]
-  std::vector<Eigen::Matrix3d> rotations;
+  std::vector<Eigen::Vector3d> axes;         // the tool axis z of every pose (a quaternion's third column, or `axis`)
+  std::vector<Eigen::Matrix3d> rotations;    // one per pose when every pose has a quaternion, else empty
+  int first_pose_without_quaternion = -1;    // the first pose giving only `axis` (profile tool-axis), -1: none
   std::string profile = "se3-cubic";  // one of pose_profiles()
   double sample_rate = 1000.0;               // [Hz]
 };

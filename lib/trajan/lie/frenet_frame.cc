@@ -4,19 +4,9 @@
 #include <cmath>
 
 #include "trajan/core/error.h"
+#include "trajan/lie/so3.h"
 
 namespace trajan {
-namespace {
-
-// The unit vector perpendicular to t closest to the base axis least aligned with t.
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& t) {
-  Eigen::Index axis;
-  t.cwiseAbs().minCoeff(&axis);
-  const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
-  return (e - e.dot(t) * t).normalized();
-}
-
-}  // namespace
 
 PoseSamples frenet_samples(const PiecewisePolynomial& position, double rate_hz, std::vector<FrenetPoint>* points) {
   if (position.num_joints() != 3) throw InvalidInput("a Frenet frame needs a 3-D position path");
@@ -54,7 +44,7 @@ PoseSamples frenet_samples(const PiecewisePolynomial& position, double rate_hz, 
       point.torsion = cross.dot(pddd) / cross.squaredNorm();
     } else {
       normal = previous_normal - previous_normal.dot(tangent) * tangent;
-      normal = normal.norm() > 1e-6 ? Eigen::Vector3d(normal.normalized()) : perpendicular(tangent);
+      normal = normal.norm() > 1e-6 ? Eigen::Vector3d(normal.normalized()) : so3::perpendicular_unit(tangent);
       point.straight = true;
     }
     previous_normal = normal;

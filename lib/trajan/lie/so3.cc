@@ -99,4 +99,18 @@ Eigen::Matrix3d right_jacobian_derivative(const Eigen::Vector3d& r, const Eigen:
   return k.dalpha_by_t * rate * h + k.alpha * hd + k.dbeta_by_t * rate * h * h + k.beta * (hd * h + h * hd);
 }
 
+Eigen::Vector3d perpendicular_unit(const Eigen::Vector3d& t) {
+  Eigen::Index axis;
+  t.cwiseAbs().minCoeff(&axis);
+  const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+  return (e - e.dot(t) * t).normalized();
+}
+
+std::optional<Eigen::Matrix3d> smallest_rotation(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d n = a.cross(b);
+  const double angle = std::atan2(n.norm(), a.dot(b));
+  if (angle > M_PI - 1e-9) return std::nullopt;
+  return n.norm() > 0.0 ? exp(n.normalized() * angle) : Eigen::Matrix3d::Identity();
+}
+
 }  // namespace trajan::so3

@@ -5,6 +5,7 @@
 // reads the axis from the symmetric part of R near theta = pi, where the skew part vanishes.
 
 #include <Eigen/Core>
+#include <optional>
 
 namespace trajan::so3 {
 
@@ -21,5 +22,13 @@ Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& r);
 Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& r);
 // d/dt A(r(t)) given r and rdot, so that the body angular acceleration is A(r) rddot + dA/dt rdot.
 Eigen::Matrix3d right_jacobian_derivative(const Eigen::Vector3d& r, const Eigen::Vector3d& rdot);
+
+// The unit vector perpendicular to the unit vector t closest to the base axis least aligned with t: a stated rule for
+// completing a frame around one given axis.
+Eigen::Vector3d perpendicular_unit(const Eigen::Vector3d& t);
+
+// The smallest rotation taking unit vector a to unit vector b: about a x b by the angle between them (the identity
+// when they coincide). Antipodal vectors have no unique one: std::nullopt.
+std::optional<Eigen::Matrix3d> smallest_rotation(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 }  // namespace trajan::so3
