@@ -159,7 +159,7 @@ int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io:
     throw InvalidInput("--summary reports exact extrema of polynomial positions; se3-screw has none "
                        "(use se3-cubic or se3-quintic for a summary row)");
   }
-  const ScrewTrajectory screw = ScrewTrajectory::through_poses(problem.times, problem.positions, problem.rotations);
+  const ScrewTrajectory screw = ScrewTrajectory::cubic_through(problem.times, problem.positions, problem.rotations);
   const PoseSamples samples = screw.sample(problem.sample_rate);
   if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
   outputs.commit();

@@ -1,6 +1,7 @@
 #include "trajan/lie/se3_screw.h"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -16,14 +17,13 @@ TEST_CASE("SE(3) exp and log invert each other for 1,000 random twists", "[lie][
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int n = 0; n < 1000; ++n) {
-    const Twist xi{Eigen::Vector3d(u(rng), u(rng), u(rng)), 2.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized() * std::abs(u(rng))};
+    Vector6d xi;
+    xi << u(rng), u(rng), u(rng), 2.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized() * std::abs(u(rng));
     Eigen::Matrix3d R;
     Eigen::Vector3d p;
     se3_exp(xi, R, p);
-    const Twist back = se3_log(R, p);
-    INFO("v = " << xi.linear.transpose() << " omega = " << xi.angular.transpose());
-    REQUIRE((back.angular - xi.angular).norm() < 1e-9);
-    REQUIRE((back.linear - xi.linear).norm() < 1e-9);
+    INFO("xi = " << xi.transpose());
+    REQUIRE((se3_log(R, p) - xi).norm() < 1e-9);
   }
 }
 
@@ -35,7 +35,7 @@ TEST_CASE("screw motion: a pure rotation about a fixed axis stays that rotation,
   const std::vector<double> times{0.0, 2.0};
   const std::vector<Eigen::Vector3d> positions{p0, c + rz(phi) * (p0 - c)};
   const std::vector<Eigen::Matrix3d> rotations{Eigen::Matrix3d::Identity(), rz(phi)};
-  const ScrewTrajectory screw = ScrewTrajectory::through_poses(times, positions, rotations);
+  const ScrewTrajectory screw = ScrewTrajectory::cubic_through(times, positions, rotations);
   const PoseSamples s = screw.sample(100.0);
   for (Eigen::Index k = 0; k < s.t.size(); ++k) {
     Eigen::Matrix3d R;
@@ -55,35 +55,79 @@ TEST_CASE("screw motion: a pure rotation about a fixed axis stays that rotation,
   CHECK_THAT((middle - c).head<2>().norm(), Catch::Matchers::WithinRel(radius * std::cos(phi / 2), 1e-9));
 }
 
-TEST_CASE("screw motion: velocities against central differences, continuity and rest at every pose", "[lie][screw]") {
-  const std::vector<double> times{0.0, 1.0, 2.5};
+// J_r(xi) = sum_n (-ad)^n / (n + 1)! summed until the terms vanish (xi of moderate size).
+Matrix6d series_right_jacobian(const Vector6d& xi) {
+  Matrix6d term = Matrix6d::Identity(), sum = Matrix6d::Identity();
+  for (int n = 1; n < 60; ++n) {
+    term = term * (-se3_ad(xi)) / (n + 1.0);
+    sum += term;
+  }
+  return sum;
+}
+
+TEST_CASE("SE(3) right Jacobian: the closed form equals the series on both sides of the series switch, and its time "
+          "derivative equals differences", "[lie][screw]") {
+  std::mt19937 rng(86);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double angle : {0.0, 1e-9, 1e-4, 0.1, 0.4999, 0.5001, 1.0, 2.0, 3.0}) {
+    for (int n = 0; n < 50; ++n) {
+      Vector6d xi, rate;
+      xi << u(rng), u(rng), u(rng), angle * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      for (int i = 0; i < 6; ++i) rate[i] = u(rng);
+      INFO("xi = " << xi.transpose() << ", xi' = " << rate.transpose());
+      REQUIRE((se3_right_jacobian(xi) - series_right_jacobian(xi)).norm() < 1e-12);
+      const double h = 1e-6;
+      const Matrix6d fd = (se3_right_jacobian(xi + h * rate) - se3_right_jacobian(xi - h * rate)) / (2 * h);
+      REQUIRE((se3_right_jacobian_derivative(xi, rate) - fd).norm() < 1e-8);
+    }
+  }
+}
+
+TEST_CASE("screw cubic: body twist and its rate against differences of the poses, continuous through the via poses, "
+          "every pose met at its time, rest at the ends", "[lie][screw]") {
+  const std::vector<double> times{0.0, 1.0, 2.5, 3.0};
   const std::vector<Eigen::Vector3d> positions{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, 0.1, -0.2),
-                                               Eigen::Vector3d(0.1, 0.5, 0.2)};
-  const std::vector<Eigen::Matrix3d> rotations{
-      Eigen::Matrix3d::Identity(), so3::exp(Eigen::Vector3d(0.3, -0.5, 0.8)), so3::exp(Eigen::Vector3d(-0.4, 0.2, 1.5))};
-  const ScrewTrajectory screw = ScrewTrajectory::through_poses(times, positions, rotations);
+                                               Eigen::Vector3d(0.1, 0.5, 0.2), Eigen::Vector3d(-0.2, 0.4, 0.3)};
+  const std::vector<Eigen::Matrix3d> rotations{Eigen::Matrix3d::Identity(), so3::exp(Eigen::Vector3d(0.3, -0.5, 0.8)),
+                                               so3::exp(Eigen::Vector3d(-0.4, 0.2, 1.5)),
+                                               so3::exp(Eigen::Vector3d(0.1, 0.9, 1.1))};
+  const ScrewTrajectory screw = ScrewTrajectory::cubic_through(times, positions, rotations);
+  const auto twist_between = [&](double a, double b) {  // log(T(a)^-1 T(b)) / (b - a)
+    Eigen::Matrix3d Ra, Rb;
+    Eigen::Vector3d pa, pb;
+    screw.pose(a, Ra, pa);
+    screw.pose(b, Rb, pb);
+    return Vector6d(se3_log(Ra.transpose() * Rb, Ra.transpose() * (pb - pa)) / (b - a));
+  };
   const PoseSamples s = screw.sample(50.0);
-  const double h = 1e-6;
+  const double h = 1e-5;
   for (Eigen::Index k = 1; k + 1 < s.t.size(); ++k) {
-    Eigen::Matrix3d R0, R1, R;
-    Eigen::Vector3d p0, p1, p;
     const double t = s.t[k];
+    INFO("t = " << t);
+    // Differences across a via pose mix two cubics (the twist is continuous there, its rate is not).
+    if (std::any_of(times.begin(), times.end(), [&](double knot) { return std::abs(knot - t) < 2 * h; })) continue;
+    // The central twist log(T(t-h)^-1 T(t+h)) / 2h is the body twist at t to O(h^2).
+    CHECK((screw.body_twist(t) - twist_between(t - h, t + h)).norm() < 1e-6);
+    CHECK((screw.body_twist_rate(t) - (screw.body_twist(t + h) - screw.body_twist(t - h)) / (2 * h)).norm() < 1e-5);
+    CHECK((s.body_velocity.row(k).transpose() - screw.body_twist(t).tail<3>()).norm() == 0.0);
+    Eigen::Matrix3d R0, R1;
+    Eigen::Vector3d p0, p1;
     screw.pose(t - h, R0, p0);
     screw.pose(t + h, R1, p1);
-    screw.pose(t, R, p);
-    INFO("t = " << t);
     CHECK((screw.linear_velocity(t) - (p1 - p0) / (2 * h)).norm() < 1e-6);
-    const Eigen::Vector3d omega_body = so3::log(R0.transpose() * R1) / (2 * h);
-    CHECK((s.body_velocity.row(k).transpose() - omega_body).norm() < 1e-6);
   }
-  for (double t : times) {
+  for (std::size_t k = 0; k < times.size(); ++k) {
     Eigen::Matrix3d R;
     Eigen::Vector3d p;
-    screw.pose(t, R, p);
-    const std::size_t k = static_cast<std::size_t>(std::find(times.begin(), times.end(), t) - times.begin());
+    screw.pose(times[k], R, p);
     CHECK((p - positions[k]).norm() < 1e-12);
     CHECK((R - rotations[k]).norm() < 1e-12);
-    CHECK(screw.linear_velocity(t).norm() < 1e-12);
+    if (k == 0 || k + 1 == times.size()) {
+      CHECK(screw.body_twist(times[k]).norm() < 1e-12);
+      continue;
+    }
+    // Continuous twist at the via pose: the same from both segments, and equal to the mean of the neighbours' rates.
+    CHECK((screw.body_twist(times[k] - 1e-9) - screw.body_twist(times[k] + 1e-9)).norm() < 1e-6);
   }
 }
 

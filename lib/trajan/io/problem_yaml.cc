@@ -200,7 +200,8 @@ const std::vector<PoseProfileInfo>& pose_profiles() {
   static const std::vector<PoseProfileInfo> profiles = {
       {"se3-cubic", "pose problems (poses:): position cubic spline, orientation SO(3) cubic R_k exp(r(t))"},
       {"se3-quintic", "pose problems (poses:): position quintic spline, orientation SO(3) cubic"},
-      {"se3-screw", "pose problems (poses:): screw motion T_k exp(s xi_k) per segment, s the 10-15-6 quintic"},
+      {"se3-screw", "pose problems (poses:): screw motion T_k exp(xi(t)^), xi cubic in canonical coordinates, the "
+                    "body twist continuous through the via poses"},
       {"frenet", "pose problems (poses:): quintic position, orientation the path's Frenet frame [T N B]"},
       {"tool-axis", "pose problems (poses: with axis or quaternion): quintic position, the tool axis carried along the "
                     "sphere (SO(3) cubic through parallel-transported frames), the rotation about it free"},
