@@ -135,6 +135,16 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
+  // Blend settings only some profiles read: given for the profile asked for here, they would be silently dropped.
+  // (compare and optimise run other profiles on the same problem, whose blend settings are for its own profile.)
+  const bool blended = problem.profile == "lfpb" || problem.profile == "linear-quintic";
+  if ((problem.blend_radius || problem.blend_deviation) && problem.profile != "linear-circular") {
+    throw InvalidInput("blend.radius and blend.deviation apply to profile linear-circular only, not " + problem.profile);
+  }
+  if ((problem.blend_duration || problem.blend_acceleration) && !blended) {
+    throw InvalidInput(std::string(problem.blend_duration ? "blend.duration" : "blend_acceleration") +
+                       " applies to profiles lfpb and linear-quintic only, not " + problem.profile);
+  }
   if (problem.profile == "linear-circular") {
     if (gcode) throw InvalidInput("linear-circular takes the waypoints of the problem, not a G-code program");
     return generate_linear_circular(problem, o, outputs);

@@ -60,6 +60,16 @@ for name in linear-quintic linear-circular double-s double-s-stop se3-screw fren
   check "--list-profiles names $name" grep -q "^$name " <("$trajan" generate --list-profiles)
 done
 
+# Blends of a given duration (lfpb, linear-quintic); blend settings given for a profile that does not read them.
+timed_blend=$(problem timed_blend.yaml 'limits: {velocity: 5, acceleration: 20, jerk: 400}
+waypoints: [{q: [0], t: 0}, {q: [1], t: 1}, {q: [0.5], t: 2}, {q: [2], t: 3.5}]
+profile: linear-quintic
+blend: {duration: 0.3}')
+expect 0 "" -- generate "$timed_blend" --output "$work/tb.csv"
+check "a 0.3 s quintic blend ends at t = 0.3: acceleration zero from there" awk -F, '$1 > 0.3 && $1 < 0.34 { if ($4 > 1e-9 || -$4 > 1e-9) exit 1 }' "$work/tb.csv"
+expect 0 "" -- generate "$timed_blend" --profile lfpb
+expect 2 "blend.duration applies to profiles lfpb and linear-quintic only, not cubic" -- generate "$timed_blend" --profile cubic
+
 # Linear with circular blends: task-space samples within the axis limits, arcs reported, exact-extrema summary refused.
 square="$source_dir/problems/linear_circular_square.yaml"
 expect 0 "3 arcs (smallest radius 0.05" -- generate "$square" --output "$work/lc.csv"
@@ -75,7 +85,7 @@ check "nothing written for a radius that does not fit" test ! -e "$work/big.csv"
 noblend=$(problem no_blend.yaml "$(grep -v '^blend:' "$square")")
 expect 2 "needs blend.radius or blend.deviation" -- generate "$noblend"
 both=$(problem both_blend.yaml "$(sed 's/radius: 0.05/radius: 0.05, deviation: 0.01/' "$square")")
-expect 2 "both_blend.yaml:14:8: blend: give radius or deviation (one of them)" -- generate "$both"
+expect 2 "both_blend.yaml:14:8: blend: give one of duration, radius or deviation" -- generate "$both"
 expect 2 "profile linear-circular has circular arcs" -- compare "$square" --profiles linear-circular --out "$work/lc_cmp"
 expect 0 "--rate" -- generate --help
 expect 0 "" -- --version

@@ -9,6 +9,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "trajan/core/error.h"
 #include "trajan/io/waypoint_csv.h"
@@ -119,15 +120,16 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
     p.blend_acceleration = scale * r.limit(root["blend_acceleration"], "blend_acceleration", joints);
   }
   if (const YAML::Node blend = root["blend"]) {
-    r.only_known_fields(blend, "blend", {"radius", "deviation"});
-    if (blend["radius"].IsDefined() == blend["deviation"].IsDefined()) {
-      r.fail(blend, "blend", "give radius or deviation (one of them)");
-    }
-    for (const char* key : {"radius", "deviation"}) {
+    // duration [s] for lfpb / linear-quintic; radius or deviation (position units) for linear-circular.
+    r.only_known_fields(blend, "blend", {"radius", "deviation", "duration"});
+    if (blend.size() != 1) r.fail(blend, "blend", "give one of duration, radius or deviation");
+    for (const auto& [key, field, unit_scale] : {std::tuple{"radius", &p.blend_radius, scale},
+                                                 std::tuple{"deviation", &p.blend_deviation, scale},
+                                                 std::tuple{"duration", &p.blend_duration, 1.0}}) {
       if (!blend[key]) continue;
-      const double value = scale * r.finite(blend[key], std::string("blend.") + key);
+      const double value = unit_scale * r.finite(blend[key], std::string("blend.") + key);
       if (!(value > 0.0)) r.fail(blend[key], std::string("blend.") + key, "must be positive");
-      (std::string(key) == "radius" ? p.blend_radius : p.blend_deviation) = value;
+      *field = value;
     }
   }
   if (root["profile"]) p.profile = r.text(root["profile"], "profile");

@@ -2,6 +2,7 @@
 
 #include "trajan/profiles/quintic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,6 +19,23 @@ double sign(double x) { return (x > 0.0) - (x < 0.0); }
   m << "LFPB blend acceleration " << blend_acceleration << " is too low for the " << where << ": it needs at least "
     << needed;
   throw InvalidInput(m.str());
+}
+
+// The lines' durations between the blends; a negative one means neighbouring blends overlap.
+void set_linear_durations(LfpbViaPointsPlan& plan, const std::vector<double>& d, const char* remedy) {
+  const std::size_t n = d.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double before = (k == 0) ? plan.blend_duration[0] : plan.blend_duration[k] / 2.0;
+    const double after = (k + 1 == n) ? plan.blend_duration[n] : plan.blend_duration[k + 1] / 2.0;
+    plan.linear_duration[k] = d[k] - before - after;
+    if (plan.linear_duration[k] < -1e-12 * d[k]) {
+      std::ostringstream m;
+      m << "LFPB blends overlap on segment " << k << " (waypoints " << k << " to " << k + 1
+        << "): linear duration " << plan.linear_duration[k] << " s; " << remedy << " or lengthen the segment";
+      throw InvalidInput(m.str());
+    }
+    plan.linear_duration[k] = std::max(0.0, plan.linear_duration[k]);
+  }
 }
 
 }  // namespace
@@ -73,25 +91,73 @@ LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const s
     plan.blend_acceleration[k] = sign(change) * ab;
     plan.blend_duration[k] = std::abs(change) / ab;
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    const double before = (k == 0) ? plan.blend_duration[0] : plan.blend_duration[k] / 2.0;
-    const double after = (k + 1 == n) ? plan.blend_duration[n] : plan.blend_duration[k + 1] / 2.0;
-    plan.linear_duration[k] = d[k] - before - after;
-    if (plan.linear_duration[k] < -1e-12 * d[k]) {
+  set_linear_durations(plan, d, "raise the blend acceleration");
+  return plan;
+}
+
+LfpbViaPointsPlan plan_lfpb_via_points_with_blend_durations(const std::vector<double>& times,
+                                                            const std::vector<double>& q,
+                                                            const std::vector<double>& blend_durations) {
+  const std::size_t n = q.size() - 1;
+  if (q.size() < 3 || times.size() != q.size() || blend_durations.size() != q.size()) {
+    throw InvalidInput("LFPB through via points needs at least one via point, a time and a blend per waypoint");
+  }
+  std::vector<double> d(n);
+  for (std::size_t k = 0; k < n; ++k) d[k] = times[k + 1] - times[k];
+  const std::vector<double>& tb = blend_durations;
+  for (std::size_t k : {std::size_t{0}, n}) {
+    if (!(tb[k] > 0.0) || !(tb[k] < 2.0 * d[k == 0 ? 0 : n - 1])) {
       std::ostringstream m;
-      m << "LFPB blends overlap on segment " << k << " (waypoints " << k << " to " << k + 1
-        << "): linear duration " << plan.linear_duration[k] << " s; raise the blend acceleration " << ab
-        << " or the segment's duration";
+      m << "blend duration " << tb[k] << " s must be positive and shorter than twice the "
+        << (k == 0 ? "first" : "last") << " segment (" << d[k == 0 ? 0 : n - 1] << " s)";
       throw InvalidInput(m.str());
     }
-    plan.linear_duration[k] = std::max(0.0, plan.linear_duration[k]);
   }
+  LfpbViaPointsPlan plan;
+  plan.blend_duration = tb;
+  plan.linear_velocity.assign(n, 0.0);
+  plan.linear_duration.assign(n, 0.0);
+  // (5.1.6) and (5.1.7) solved for the line velocity with t_b given; (5.1.5) for the interior lines.
+  plan.linear_velocity[0] = (q[1] - q[0]) / (d[0] - tb[0] / 2.0);
+  plan.linear_velocity[n - 1] = (q[n] - q[n - 1]) / (d[n - 1] - tb[n] / 2.0);
+  for (std::size_t k = 1; k + 1 < n; ++k) plan.linear_velocity[k] = (q[k + 1] - q[k]) / d[k];
+  plan.blend_acceleration.assign(n + 1, 0.0);
+  plan.blend_acceleration[0] = plan.linear_velocity[0] / tb[0];
+  plan.blend_acceleration[n] = -plan.linear_velocity[n - 1] / tb[n];
+  for (std::size_t k = 1; k < n; ++k) {
+    const double change = plan.linear_velocity[k] - plan.linear_velocity[k - 1];
+    plan.blend_acceleration[k] = tb[k] > 0.0 ? change / tb[k] : 0.0;
+  }
+  set_linear_durations(plan, d, "shorten the blend duration");
   return plan;
 }
 
 PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
                                     double blend_acceleration) {
   return lines_and_blends(times, q, plan_lfpb_via_points(times, q, blend_acceleration), BlendShape::kParabolic);
+}
+
+void through_midpoint(std::vector<double>& times, std::vector<double>& q) {
+  if (q.size() != 2) return;
+  times.insert(times.begin() + 1, (times[0] + times[1]) / 2.0);
+  q.insert(q.begin() + 1, (q[0] + q[1]) / 2.0);
+}
+
+PiecewisePolynomial lines_and_blends_of_duration(std::vector<double> times, std::vector<double> q,
+                                                 double blend_duration, BlendShape shape) {
+  std::vector<double> durations(q.size(), blend_duration);
+  if (q.size() == 2) {
+    // One move: LFPB's t_b <= T / 2; the midpoint has no velocity change and so no blend.
+    if (!(blend_duration <= (times[1] - times[0]) / 2.0)) {
+      std::ostringstream m;
+      m << "blend duration " << blend_duration << " s exceeds half the move's duration, " << (times[1] - times[0]) / 2
+        << " s";
+      throw InvalidInput(m.str());
+    }
+    through_midpoint(times, q);
+    durations = {blend_duration, 0.0, blend_duration};
+  }
+  return lines_and_blends(times, q, plan_lfpb_via_points_with_blend_durations(times, q, durations), shape);
 }
 
 PiecewisePolynomial lines_and_blends(const std::vector<double>& times, const std::vector<double>& q,

@@ -23,11 +23,24 @@ LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const s
                                        double blend_acceleration);
 PiecewisePolynomial lfpb_via_points(const std::vector<double>& times, const std::vector<double>& q,
                                     double blend_acceleration);
+// The same plan with the blend at waypoint k lasting t_b[k] instead (the line velocities from (5.1.5)-(5.1.7) solved
+// for them, each blend's acceleration = its velocity change / t_b). Throws InvalidInput when an end blend is not
+// positive or neighbouring blends overlap.
+LfpbViaPointsPlan plan_lfpb_via_points_with_blend_durations(const std::vector<double>& times,
+                                                            const std::vector<double>& q,
+                                                            const std::vector<double>& blend_durations);
 
 // The plan's lines joined by blends of the plan's durations: parabolic (LFPB), or the quintic from (q, v_in, 0) to
 // (q', v_out, 0), which covers the same displacement (linear_quintic.h).
 enum class BlendShape { kParabolic, kQuintic };
 PiecewisePolynomial lines_and_blends(const std::vector<double>& times, const std::vector<double>& q,
                                      const LfpbViaPointsPlan& plan, BlendShape shape);
+
+// Two waypoints as one move through their midpoint at half time: both segments share one velocity, so the blend
+// there has no velocity change and the end blends are plain LFPB's ((5.1.6) with h / 2 over T / 2).
+void through_midpoint(std::vector<double>& times, std::vector<double>& q);
+// Lines and blends of one given duration (two waypoints through their midpoint, where no blend is needed).
+PiecewisePolynomial lines_and_blends_of_duration(std::vector<double> times, std::vector<double> q,
+                                                 double blend_duration, BlendShape shape);
 
 }  // namespace trajan

@@ -13,15 +13,10 @@ constexpr double kPeakRatio = 1.5;
 
 }  // namespace
 
-PiecewisePolynomial linear_quintic_blends(const std::vector<double>& times, const std::vector<double>& q,
+PiecewisePolynomial linear_quintic_blends(std::vector<double> times, std::vector<double> q,
                                           double peak_acceleration) {
   const double ab = peak_acceleration / kPeakRatio;
-  if (q.size() == 2) {
-    // Plain LFPB is LFPB through the midpoint at half time: both segments then share one velocity, the blend there
-    // has zero length, and the first and last blends are plain LFPB's ((5.1.6) with h / 2 over T / 2).
-    return linear_quintic_blends({times[0], (times[0] + times[1]) / 2.0, times[1]}, {q[0], (q[0] + q[1]) / 2.0, q[1]},
-                                 peak_acceleration);
-  }
+  through_midpoint(times, q);
   LfpbViaPointsPlan plan;
   try {
     plan = plan_lfpb_via_points(times, q, ab);

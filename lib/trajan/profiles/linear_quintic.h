@@ -13,7 +13,7 @@ namespace trajan {
 // continuous, zero at both ends of every blend, with peak 1.5 |v_out - v_in| / t_b. Planning with blend
 // acceleration peak / 1.5 therefore makes `peak_acceleration` the exact maximum |qdd|. Times t_0 .. t_n, n >= 1;
 // starts and ends at rest; like LFPB, the blends cut the corners at the via points.
-PiecewisePolynomial linear_quintic_blends(const std::vector<double>& times, const std::vector<double>& q,
-                                          double peak_acceleration);
+PiecewisePolynomial linear_quintic_blends(std::vector<double> times, std::vector<double> q, double peak_acceleration);
+// Blends of a given duration instead: lines_and_blends_of_duration(times, q, duration, BlendShape::kQuintic).
 
 }  // namespace trajan

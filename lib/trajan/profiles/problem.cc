@@ -90,6 +90,9 @@ void Problem::validate() const {
     m << "sample_rate " << sample_rate << " Hz must be positive and finite";
     throw InvalidInput(m.str());
   }
+  if (blend_acceleration && blend_duration) {
+    throw InvalidInput("give blend_acceleration or blend.duration, not both: each fixes the blends");
+  }
   if (blend_acceleration) {
     if (blend_acceleration->size() != n) {
       std::ostringstream m;

@@ -46,6 +46,7 @@ struct Problem {
   std::string profile = "double-s";
   double sample_rate = 1000.0;                        // [Hz]
   std::optional<Eigen::VectorXd> blend_acceleration;  // LFPB's |qdd_b| per joint; default: the acceleration limit
+  std::optional<double> blend_duration;               // lfpb, linear-quintic: every blend's duration instead [s]
   std::optional<double> blend_radius;                 // linear-circular: the arc radius at every via point
   std::optional<double> blend_deviation;              // linear-circular: the largest distance from a via point
   OptimiseSpec optimise;                              // read by `trajan optimise` only
