@@ -1,14 +1,17 @@
 // Generator speed. Targets (issue 2): 1-joint rest-to-rest double-S solve <= 0.3 us; 6-joint time-synchronised
-// double-S solve <= 2.5 us. Inputs vary per iteration so that no branch is predicted for free.
+// double-S solve <= 2.5 us. Issue 9's composite profiles have no stated targets; they are measured here. Inputs vary per iteration so that no branch is predicted for free.
 
 #include <benchmark/benchmark.h>
 
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "trajan/profiles/cubic_spline.h"
 #include "trajan/profiles/double_s.h"
+#include "trajan/profiles/double_s_via_points.h"
 #include "trajan/profiles/lfpb_via_points.h"
+#include "trajan/profiles/linear_circular.h"
 #include "trajan/profiles/quintic_spline.h"
 
 namespace {
@@ -106,5 +109,49 @@ void BM_Spline_6Joint(benchmark::State& state) {
 }
 BENCHMARK(BM_Spline_6Joint<1>)->Name("BM_CubicSpline_6Joint")->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK(BM_Spline_6Joint<2>)->Name("BM_QuinticSpline_6Joint")->Arg(10)->Arg(100)->Arg(1000);
+
+Eigen::MatrixXd random_waypoints(int points, int axes, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd q(points, axes);
+  for (int k = 0; k < points; ++k) {
+    for (int i = 0; i < axes; ++i) q(k, i) = u(rng);
+  }
+  return q;
+}
+
+// Double-S through N waypoints for 6 joints: the blend timing rounds, then the piecewise polynomial.
+void BM_DoubleSViaPoints_6Joint(benchmark::State& state) {
+  const Eigen::MatrixXd q = random_waypoints(static_cast<int>(state.range(0)), 6, 4);
+  const JointLimits limits{Eigen::VectorXd::Constant(6, 1.5), Eigen::VectorXd::Constant(6, 5.0),
+                           Eigen::VectorXd::Constant(6, 50.0)};
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(6);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(double_s_via_points(plan_double_s_via_points(q, limits, rest, rest), limits));
+  }
+}
+BENCHMARK(BM_DoubleSViaPoints_6Joint)->Arg(4)->Arg(12)->Arg(52)->Unit(benchmark::kMicrosecond);
+
+// Linear-circular through N points in R^3: the path, the speed profile, and sampling it at 1 kHz.
+void BM_LinearCircular_3Axes(benchmark::State& state) {
+  const Eigen::MatrixXd points = random_waypoints(static_cast<int>(state.range(0)), 3, 5);
+  const JointLimits limits{Eigen::VectorXd::Constant(3, 0.5), Eigen::VectorXd::Constant(3, 2.0),
+                           Eigen::VectorXd::Constant(3, std::numeric_limits<double>::infinity())};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(LinearCircularTrajectory(LinearCircularPath(points, {.radius = {}, .deviation = 0.02}),
+                                                      limits));
+  }
+}
+BENCHMARK(BM_LinearCircular_3Axes)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+void BM_LinearCircular_Sample1kHz(benchmark::State& state) {
+  const JointLimits limits{Eigen::VectorXd::Constant(3, 0.5), Eigen::VectorXd::Constant(3, 2.0),
+                           Eigen::VectorXd::Constant(3, std::numeric_limits<double>::infinity())};
+  const LinearCircularTrajectory t(LinearCircularPath(random_waypoints(10, 3, 5), {.radius = {}, .deviation = 0.02}),
+                                   limits);
+  for (auto _ : state) benchmark::DoNotOptimize(t.sample(1000.0));
+  state.counters["samples"] = static_cast<double>(t.sample(1000.0).t.size());
+}
+BENCHMARK(BM_LinearCircular_Sample1kHz)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -107,13 +107,11 @@ DoubleSViaPointPlan plan_double_s_via_points(const Eigen::MatrixXd& q, const Joi
   place_lines();
   for (int round = 0; round < 200; ++round) {
     for (int k = 0; k <= segments; ++k) D[k] = blend_needed(p, k, limits);
+    const std::vector<double> before = h;
+    for (int k = 0; k < segments; ++k) h[k] = (h[k] + (D[k] + D[k + 1]) / 2.0) / 2.0;
+    place_lines();  // lines the velocity limit holds longer stay so
     double change = 0.0;
-    for (int k = 0; k < segments; ++k) {
-      const double next = (h[k] + (D[k] + D[k + 1]) / 2.0) / 2.0;
-      change = std::max(change, std::abs(next - h[k]) / std::max(next, 1e-300));
-      h[k] = next;
-    }
-    place_lines();
+    for (int k = 0; k < segments; ++k) change = std::max(change, std::abs(h[k] - before[k]) / std::max(h[k], 1e-300));
     if (change < 1e-12) break;
   }
   // Then make it feasible exactly: line and blend durations only grow from here, so the rounds end (both are bounded:
