@@ -1,13 +1,14 @@
 #include "identify_command.h"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "exit_codes.h"
 #include "trajan/core/error.h"
+#include "trajan/dynamics/inertial_parameters.h"
 #include "trajan/identify/derivative_estimation.h"
 #include "trajan/identify/excitation.h"
 #include "trajan/identify/identifier.h"
@@ -96,7 +97,15 @@ int run_identify(const IdentifyOptions& o) {
     }
     outputs.add(o.report, csv);
   }
-  if (!o.output.empty()) outputs.add(o.output, io::robot_yaml(r.identified));
+  if (!o.output.empty()) {
+    // The identified robot file must describe a real body (issue 8): positive semi-definite pseudo-inertias and
+    // non-negative friction and armature, as the consistent fit guarantees; anything else is a bug here.
+    if (!physically_consistent(parameter_vector(r.identified), n) || !parameter_vector(r.identified).allFinite()) {
+      throw std::logic_error("the identified parameters are not physically consistent (a bug in trajan); " +
+                             o.output + " not written");
+    }
+    outputs.add(o.output, io::robot_yaml(r.identified));
+  }
   Eigen::VectorXd validation_rms;
   if (!o.validate.empty()) {
     bool validation_estimated = false;

@@ -28,7 +28,7 @@ std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs
   if (!in.waypoints_csv.empty() && !in.gcode.empty()) throw InvalidInput("give --waypoints or --gcode, not both");
   const double scale = problem.units == "deg" ? M_PI / 180.0 : 1.0;
   if (!in.waypoints_csv.empty()) {
-    problem.waypoints = io::waypoints_from_csv(io::load_csv(in.waypoints_csv, "the waypoint CSV"), scale);
+    problem.waypoints = io::waypoints_from_csv(io::load_csv(in.waypoints_csv, "the waypoint CSV", io::kMaxDescriptionBytes), scale);
     return std::nullopt;
   }
   if (in.gcode.empty()) {

@@ -76,6 +76,7 @@ target_link_libraries(trajan_identify PUBLIC trajan_dynamics PRIVATE Ceres::cere
 
 add_library(trajan_io
   io/atomic_file.cc
+  io/text_file.cc
   io/yaml_reader.cc
   io/problem_yaml.cc
   io/trajectory_csv.cc

@@ -71,6 +71,7 @@ LeastSquares base_least_squares(const Eigen::Matrix<double, Eigen::Dynamic, Eige
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   options.max_num_iterations = o.max_iterations;
+  options.max_solver_time_in_seconds = o.max_wall_time;
   options.logging_type = ceres::SILENT;
   options.function_tolerance = 1e-14;
   options.parameter_tolerance = 1e-14;
@@ -178,7 +179,8 @@ struct ConsistentFit {
 };
 
 Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& c, const Eigen::VectorXd& nominal,
-                               double prior, int n, int max_iterations, ceres::Solver::Summary& summary) {
+                               double prior, int n, const IdentificationOptions& o,
+                               ceres::Solver::Summary& summary) {
   Eigen::VectorXd theta = theta_of(nominal, n);
   auto* cost = new ceres::DynamicAutoDiffCostFunction<ConsistentFit, 13>(new ConsistentFit{&A, &c, &nominal, prior, n});
   cost->AddParameterBlock(static_cast<int>(theta.size()));
@@ -194,7 +196,8 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = max_iterations;
+  options.max_num_iterations = o.max_iterations;
+  options.max_solver_time_in_seconds = o.max_wall_time;
   options.logging_type = ceres::SILENT;
   // The weak prior leaves a slow tail along poorly identified directions; stop when the cost settles.
   options.function_tolerance = 1e-10;
@@ -224,6 +227,7 @@ void IdentificationOptions::validate() const {
   if (!(loss_scale > 0.0)) throw InvalidInput("identify loss_scale " + std::to_string(loss_scale) + " must be positive");
   if (!(prior_weight >= 0.0)) throw InvalidInput("identify prior_weight must be zero or positive");
   if (max_iterations < 1) throw InvalidInput("identify max_iterations must be at least 1");
+  if (!(max_wall_time > 0.0)) throw InvalidInput("identify max_wall_time must be positive");
 }
 
 bool physically_consistent(const Eigen::VectorXd& pi, int n) {
@@ -380,7 +384,7 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   }
   const double prior = std::sqrt(o.prior_weight) * std::sqrt(A.squaredNorm() / p);
   ceres::Solver::Summary consistent;
-  result.pi = fit_consistent(A, c, pi_nominal, prior, n, o.max_iterations, consistent);
+  result.pi = fit_consistent(A, c, pi_nominal, prior, n, o, consistent);
   result.identified = with_parameters(nominal, result.pi);
   summary.iterations += static_cast<int>(consistent.iterations.size());
   if (o.physically_consistent) {

@@ -33,6 +33,7 @@ struct IdentificationOptions {
   double prior_weight = 1e-6;          // weight of |pi - pi_nominal|^2 against the data term (>= 0)
   bool torque_offset = false;          // estimate a constant torque offset per joint (sensor bias) beside pi
   int max_iterations = 200;            // Ceres iterations per solve
+  double max_wall_time = 600.0;        // [s] per Ceres solve; beyond it Ceres stops and says so
   void validate() const;
 };
 

@@ -2,11 +2,11 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/io/text_file.h"
 
 namespace trajan::io {
 namespace {
@@ -154,11 +154,7 @@ std::vector<GcodePoint> parse_gcode(const std::string& text, const std::string& 
 }
 
 std::vector<GcodePoint> load_gcode(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InvalidInput(path + ": cannot open the G-code file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_gcode(text.str(), path);
+  return parse_gcode(read_text_file(path, "the G-code file", kMaxDescriptionBytes), path);
 }
 
 }  // namespace trajan::io

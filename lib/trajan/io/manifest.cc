@@ -3,10 +3,10 @@
 #include <glob.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/io/text_file.h"
 
 namespace trajan::io {
 namespace {
@@ -67,11 +67,7 @@ std::vector<BatchEntry> load_batch(const std::string& manifest_or_glob) {
   }
   const fs::path path = arg;
   if (path.extension() == ".yaml" || path.extension() == ".yml") return {{arg, "generate", {}, 0}};
-  std::ifstream in(path);
-  if (!in) throw InvalidInput(arg + ": cannot open the manifest");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_manifest(text.str(), arg, path.parent_path().string());
+  return parse_manifest(read_text_file(arg, "the manifest", kMaxDescriptionBytes), arg, path.parent_path().string());
 }
 
 }  // namespace trajan::io

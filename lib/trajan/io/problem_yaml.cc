@@ -5,13 +5,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "trajan/core/error.h"
+#include "trajan/io/text_file.h"
 #include "trajan/io/waypoint_csv.h"
 #include "trajan/io/yaml_reader.h"
 
@@ -85,7 +85,7 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
     const std::filesystem::path csv = r.text(root["waypoints_csv"], "waypoints_csv");
     const std::filesystem::path resolved =
         csv.is_absolute() ? csv : std::filesystem::path(r.source()).parent_path() / csv;
-    p.waypoints = waypoints_from_csv(load_csv(resolved.string(), "the waypoint CSV"), scale);
+    p.waypoints = waypoints_from_csv(load_csv(resolved.string(), "the waypoint CSV", kMaxDescriptionBytes), scale);
     joints = static_cast<int>(p.waypoints.front().q.size());
   } else if (!waypoints.IsSequence() || waypoints.size() < 2) {
     r.fail(waypoints.IsDefined() ? waypoints : root, "waypoints", "must be a list of at least two waypoints");
@@ -239,11 +239,7 @@ ProblemFile parse_problem(const std::string& text, const std::string& source) {
 }
 
 ProblemFile load_problem(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open the problem file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_problem(text.str(), path);
+  return parse_problem(read_text_file(path, "the problem file", kMaxDescriptionBytes), path);
 }
 
 }  // namespace trajan::io

@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "trajan/core/error.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/io/text_file.h"
 #include "trajan/io/yaml_reader.h"
 #include "trajan/robot/motor_rating.h"
 
@@ -27,12 +27,14 @@ using MotorCatalogue = std::map<std::string, CatalogueSeries>;
 MotorCatalogue load_catalogue(const YamlReader& robot_reader, const YAML::Node& node, const std::string& source) {
   const std::filesystem::path given = robot_reader.text(node, "motor_catalogue");
   const std::filesystem::path path = given.is_absolute() ? given : std::filesystem::path(source).parent_path() / given;
-  std::ifstream in(path);
-  if (!in) robot_reader.fail(node, "motor_catalogue", "cannot open " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  try {
+    text = read_text_file(path.string(), "the motor catalogue", kMaxDescriptionBytes);
+  } catch (const InvalidInput& e) {
+    robot_reader.fail(node, "motor_catalogue", e.what());
+  }
   const YamlReader r(path.string());
-  const YAML::Node root = r.load(text.str());
+  const YAML::Node root = r.load(text);
   r.only_known_fields(root, "", {"source", "series"});
   MotorCatalogue catalogue;
   for (const auto& entry : root["series"]) {
@@ -199,12 +201,9 @@ Robot parse_robot(const YamlReader& r, const YAML::Node& root, const std::string
 }  // namespace
 
 Robot load_robot(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open the robot file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path, "the robot file", kMaxDescriptionBytes);
   const bool urdf = path.size() >= 5 && path.compare(path.size() - 5, 5, ".urdf") == 0;
-  return urdf ? parse_robot_urdf(text.str(), path) : parse_robot_yaml(text.str(), path);
+  return urdf ? parse_robot_urdf(text, path) : parse_robot_yaml(text, path);
 }
 
 }  // namespace trajan::io

@@ -2,10 +2,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/io/text_file.h"
 
 namespace trajan::io {
 namespace {
@@ -122,12 +122,8 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
 
 namespace trajan::io {
 
-CsvTable load_csv(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open " + what);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_csv(text.str(), path);
+CsvTable load_csv(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
+  return parse_csv(read_text_file(path, what, max_bytes), path);
 }
 
 }  // namespace trajan::io

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "trajan/core/piecewise_polynomial.h"
+#include "trajan/io/text_file.h"
 #include "trajan/lie/se3_trajectory.h"
 
 namespace trajan::io {
@@ -30,8 +31,9 @@ struct CsvTable {
 // number.
 CsvTable parse_csv(const std::string& text, const std::string& source);
 
-// Reads and parses a CSV file; `what` names it in the message when it cannot be opened ("the log").
-CsvTable load_csv(const std::string& path, const std::string& what);
+// Reads and parses a CSV file; `what` names it in the message when it cannot be opened ("the log"). Files above
+// max_bytes are refused before they are read (text_file.h).
+CsvTable load_csv(const std::string& path, const std::string& what, std::uintmax_t max_bytes = kMaxDataBytes);
 
 // The shortest decimal text that reads back to exactly x ("inf" and "nan" for those).
 std::string format_number(double x);

@@ -54,8 +54,22 @@ void Problem::validate() const {
     m << "waypoints has " << waypoints.size() << " entries: a problem needs a start and a goal";
     throw InvalidInput(m.str());
   }
+  // Bounds far above real problems, so that a generated or corrupted file is refused before the generators and the
+  // NLP allocate for it (issue 8).
+  constexpr std::size_t kMaxWaypoints = 100'000;
+  constexpr int kMaxJoints = 64;
+  if (waypoints.size() > kMaxWaypoints) {
+    std::ostringstream m;
+    m << "waypoints has " << waypoints.size() << " entries, more than the " << kMaxWaypoints << " trajan takes";
+    throw InvalidInput(m.str());
+  }
   const int n = num_joints();
   if (n < 1) throw InvalidInput("waypoints[0].q is empty: a problem needs at least one joint");
+  if (n > kMaxJoints) {
+    std::ostringstream m;
+    m << "waypoints[0].q has " << n << " joints, more than the " << kMaxJoints << " trajan takes";
+    throw InvalidInput(m.str());
+  }
   limits.validate(n);
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     const Waypoint& w = waypoints[k];

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -191,6 +192,10 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   const Eigen::Map<const Eigen::VectorXd> y(N_VGetArrayPointer_Serial(solver.y), y0.size());
   auto record = [&](double t) {
     const Evaluation e = evaluate(context, t, y);
+    // A log row that is not finite is never written: the run stops there with the reason (issue 8).
+    if (!y.allFinite() || !e.qdd.allFinite() || !e.tau.allFinite()) {
+      throw std::runtime_error("the state, acceleration or torque is not finite (NaN or inf); the log ends before it");
+    }
     SimulationLog& log = result.log;
     log.t.push_back(t);
     log.q.push_back(y.head(n));
