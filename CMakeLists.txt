@@ -24,6 +24,21 @@ if(TRAJAN_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()
 
+# Hardening builds (issue 8, scripts/harden): the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer,
+# any report fatal; and libFuzzer targets for every reader (clang only).
+option(TRAJAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TRAJAN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(TRAJAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(TRAJAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRAJAN_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -38,6 +53,10 @@ add_subdirectory(apps/trajan)
 if(TRAJAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(apps/bench)
+endif()
+
+if(TRAJAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(TRAJAN_BUILD_TESTS)

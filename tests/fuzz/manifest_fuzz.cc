@@ -1,0 +1,10 @@
+// libFuzzer target: the batch manifest reader.
+
+#include "fuzz_input.h"
+#include "trajan/io/manifest.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return trajan::fuzz::run(data, size, [](const std::string& text) {
+    (void)trajan::io::parse_manifest(text, "fuzz.manifest", "/nonexistent");
+  });
+}
