@@ -33,6 +33,7 @@ add_executable(trajan_tests
   io/robot_file_test.cc
   io/batch_and_report_test.cc
   io/gcode_test.cc
+  io/atomic_output_test.cc
   robot/kinematics_test.cc
   robot/inverse_kinematics_test.cc
   robot/motor_rating_test.cc

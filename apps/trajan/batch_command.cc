@@ -1,16 +1,20 @@
 #include "batch_command.h"
 
+#include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "exit_codes.h"
 #include "progress.h"
 #include "trajan/core/error.h"
+#include "trajan/core/interruption.h"
 #include "trajan/io/atomic_file.h"
 #include "trajan/io/child_process.h"
 #include "trajan/io/manifest.h"
@@ -24,6 +28,7 @@ namespace fs = std::filesystem;
 struct BatchOptions {
   std::string input, shard, out;
   int jobs = 1;
+  bool resume = false;
 };
 
 struct Shard {
@@ -119,6 +124,32 @@ Result run_entry(const fs::path& self, const fs::path& dir, const io::BatchEntry
   return r;
 }
 
+constexpr const char* kSummaryHeader =
+    "index,problem,command,status,exit_code,profile,duration,max_violation,worst_ratio_v,worst_ratio_a,"
+    "worst_ratio_j,message\n";
+
+std::string summary_row(int index, const io::BatchEntry& e, const Result& r) {
+  return std::to_string(index) + "," + e.problem + "," + e.command + "," + (r.exit_code == 0 ? "ok" : "error") + "," +
+         std::to_string(r.exit_code) + "," + r.profile + "," + r.duration + "," + r.max_violation + "," + r.worst_v +
+         "," + r.worst_a + "," + r.worst_j + ",\"" + r.message + "\"\n";
+}
+
+// Each finished problem's row is kept in its folder (row.csv, written whole), so that an interrupted batch can
+// resume: a row whose index, problem and command match the entry is that entry's result.
+std::optional<std::string> finished_row(const fs::path& dir, int index, const io::BatchEntry& e) {
+  std::ifstream in(dir / "row.csv");
+  std::string row;
+  if (!std::getline(in, row)) return std::nullopt;
+  const std::string key = std::to_string(index) + "," + e.problem + "," + e.command + ",";
+  if (row.rfind(key, 0) != 0) return std::nullopt;
+  return row + "\n";
+}
+
+bool failed_row(const std::string& row) {
+  const std::vector<std::string> cells = split(row);
+  return cells.size() < 4 || cells[3] != "ok";
+}
+
 int run(const BatchOptions& o) {
   const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
   if (o.jobs < 1) throw InvalidInput("--jobs " + std::to_string(o.jobs) + " must be at least 1");
@@ -131,50 +162,74 @@ int run(const BatchOptions& o) {
   fs::create_directories(o.out, error);
   if (error) throw io::OutputError(o.out + ": cannot create the directory: " + error.message());
   const fs::path self = fs::read_symlink("/proc/self/exe");
+  const auto folder = [&](std::size_t j) {
+    const int index = mine[j];
+    return fs::path(o.out) / entry_directory(index, all[static_cast<std::size_t>(index)]);
+  };
 
-  std::vector<Result> results(mine.size());
-  std::atomic<int> next{0}, done{0}, failed{0};
+  std::vector<std::optional<std::string>> rows(mine.size());
+  int resumed = 0;
+  for (std::size_t j = 0; o.resume && j < mine.size(); ++j) {
+    rows[j] = finished_row(folder(j), mine[j], all[static_cast<std::size_t>(mine[j])]);
+    if (rows[j]) ++resumed;
+  }
+  std::vector<std::size_t> todo;
+  for (std::size_t j = 0; j < mine.size(); ++j) {
+    if (!rows[j]) todo.push_back(j);
+  }
+  if (o.resume) std::cout << "batch: " << resumed << " finished problems kept, " << todo.size() << " to run\n";
+
+  std::atomic<int> next{0}, done{0}, failed{0}, idle{0};
   const auto worker = [&] {
-    for (int j; (j = next++) < static_cast<int>(mine.size());) {
-      const io::BatchEntry& e = all[static_cast<std::size_t>(mine[static_cast<std::size_t>(j)])];
-      results[static_cast<std::size_t>(j)] = run_entry(self, fs::path(o.out) / entry_directory(mine[static_cast<std::size_t>(j)], e), e);
-      if (results[static_cast<std::size_t>(j)].exit_code != 0) ++failed;
+    for (int t; !stop_requested() && (t = next++) < static_cast<int>(todo.size());) {
+      const std::size_t j = todo[static_cast<std::size_t>(t)];
+      const io::BatchEntry& e = all[static_cast<std::size_t>(mine[j])];
+      const Result r = run_entry(self, folder(j), e);
+      if (stop_requested() && r.exit_code != 0) break;  // stopped with the batch: no result to keep
+      rows[j] = summary_row(mine[j], e, r);
+      io::AtomicOutputs kept(io::AtomicOutputs::WhenStopping::kWrite);
+      kept.add(folder(j) / "row.csv", *rows[j]);
+      kept.commit();
+      if (r.exit_code != 0) ++failed;
       ++done;
     }
+    ++idle;
   };
-  Progress progress("batch", static_cast<int>(mine.size()));
+  Progress progress("batch", static_cast<int>(todo.size()));
   std::vector<std::thread> workers;
-  for (int w = 0; w < std::min<int>(o.jobs, static_cast<int>(mine.size())); ++w) workers.emplace_back(worker);
-  while (done < static_cast<int>(mine.size())) {
+  const int count = std::min<int>(o.jobs, static_cast<int>(todo.size()));
+  for (int w = 0; w < count; ++w) workers.emplace_back(worker);
+  bool forwarded = false;
+  while (idle < count) {
+    if (stop_requested() && !forwarded) {
+      io::signal_running_children(SIGTERM);  // a SIGTERM for the batch alone reaches its problems too
+      forwarded = true;
+    }
     progress.update(done, failed);
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   for (std::thread& w : workers) w.join();
   progress.finish(done, failed);
+  if (stop_requested()) {
+    std::cout << "batch: stopped after " << resumed + done << " of " << mine.size()
+              << " problems; their rows are kept in their folders, and 'trajan batch ... --resume' runs the rest\n";
+    return kFailure;  // run_reporting_errors reports the interruption
+  }
 
   // Rows in manifest order, nothing that depends on --jobs or timing; shard 0 (or an unsharded batch) writes the
   // header, so that the shards' files concatenate into one CSV.
-  std::string csv;
-  if (shard.index == 0) {
-    csv = "index,problem,command,status,exit_code,profile,duration,max_violation,worst_ratio_v,worst_ratio_a,"
-          "worst_ratio_j,message\n";
-  }
-  for (std::size_t j = 0; j < mine.size(); ++j) {
-    const io::BatchEntry& e = all[static_cast<std::size_t>(mine[j])];
-    const Result& r = results[j];
-    csv += std::to_string(mine[j]) + "," + e.problem + "," + e.command + "," + (r.exit_code == 0 ? "ok" : "error") +
-           "," + std::to_string(r.exit_code) + "," + r.profile + "," + r.duration + "," + r.max_violation + "," +
-           r.worst_v + "," + r.worst_a + "," + r.worst_j + ",\"" + r.message + "\"\n";
-  }
+  std::string csv = shard.index == 0 ? kSummaryHeader : "";
+  for (const std::optional<std::string>& row : rows) csv += *row;
   const std::string name = o.shard.empty() ? "summary.csv"
                                            : "summary-" + std::to_string(shard.index) + "-of-" +
                                                  std::to_string(shard.count) + ".csv";
   io::AtomicOutputs outputs;
   outputs.add(fs::path(o.out) / name, csv);
   outputs.commit();
-  std::cout << "batch: " << mine.size() << " problems (" << failed << " failed), summary "
+  const auto failures = std::count_if(rows.begin(), rows.end(), [](const auto& row) { return failed_row(*row); });
+  std::cout << "batch: " << mine.size() << " problems (" << failures << " failed), summary "
             << (fs::path(o.out) / name).string() << "\n";
-  return failed == 0 ? kSuccess : kFailure;
+  return failures == 0 ? kSuccess : kFailure;
 }
 
 }  // namespace
@@ -188,6 +243,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-j,--jobs", o->jobs, "Problems run at once (default 1)");
   cmd->add_option("--shard", o->shard, "I/N: only every N-th problem, starting at the I-th (0-based), for job arrays");
   cmd->add_option("--out", o->out, "Output directory: summary CSV and one folder per problem")->required();
+  cmd->add_flag("--resume", o->resume,
+                "Keep the problems an earlier (interrupted) run into the same --out finished, and run the rest");
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run(*o); }); });
 }
 

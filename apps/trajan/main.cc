@@ -10,8 +10,10 @@
 #include "ik_command.h"
 #include "optimise_command.h"
 #include "simulate_command.h"
+#include "trajan/core/interruption.h"
 
 int main(int argc, char** argv) {
+  trajan::install_stop_handlers();
   CLI::App app{"trajan: trajectories for robot manipulators, generated, checked against joint limits and written "
                "as CSV"};
   app.set_version_flag("--version", "trajan 0.1.0");

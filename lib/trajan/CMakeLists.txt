@@ -5,7 +5,8 @@ add_library(trajan_core
   core/piecewise_polynomial.cc
   core/segment_builder.cc
   core/joint_limits.cc
-  core/trajectory_summary.cc)
+  core/trajectory_summary.cc
+  core/interruption.cc)
 target_include_directories(trajan_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(trajan_core PUBLIC Eigen3::Eigen)
 

@@ -311,6 +311,43 @@ printf '%s generate --output x.csv\n' "$via" >"$work/bad_manifest2.txt"
 expect 2 "option '--output' is set by the batch itself" -- batch "$work/bad_manifest2.txt" --out "$work/b6"
 expect 0 "2 problems (0 failed)" -- batch "$source_dir/problems/biagiotti_ex_3_*.yaml" --out "$work/b7" --jobs 2
 
+# Interruption (issue 8): SIGTERM during a long optimisation ends it with 143 and a message, nothing written; a batch
+# stopped midway keeps its finished rows, writes no summary, and --resume runs only the rest.
+slow=$(problem slow.yaml 'limits: {velocity: [1, 1, 1, 1, 1, 1], acceleration: [2, 2, 2, 2, 2, 2], jerk: [10, 10, 10, 10, 10, 10]}
+waypoints:
+  - q: [0, 0, 0, 0, 0, 0]
+  - q: [1, -1, 0.5, 0.3, -0.2, 1]
+  - q: [0.2, 0.5, -0.5, 1, 0.4, -1]
+  - q: [1, 1, 1, -1, 1, 0]
+  - q: [0, 0.5, 0, 0, 0, 0.5]
+optimise: {objective: min-time, solver: "nlopt:slsqp"}')
+"$trajan" optimise "$slow" --quiet --output "$work/slow.csv" --summary "$work/slow_s.csv" >/dev/null 2>"$work/slow.err" &
+pid=$!
+sleep 1.5
+kill -TERM "$pid"
+code=0
+wait "$pid" || code=$?
+check "SIGTERM during optimise: exit 143" test "$code" -eq 143
+check "SIGTERM during optimise: the message says so" grep -q "interrupted by SIGTERM" "$work/slow.err"
+check "SIGTERM during optimise: nothing written" test ! -e "$work/slow.csv" -a ! -e "$work/slow_s.csv"
+check "SIGTERM during optimise: no temporaries" test -z "$(ls -A "$work" | grep '^\.slow')"
+printf '%s\n' "$good" "$slow optimise" "$good generate --profile quintic" >"$work/stoppable.txt"
+"$trajan" batch "$work/stoppable.txt" --out "$work/stopped" >/dev/null 2>"$work/stopped.err" &
+pid=$!
+for _ in $(seq 100); do [[ -e $work/stopped/0000-good/row.csv ]] && break; sleep 0.1; done
+sleep 0.5
+kill -TERM "$pid"
+code=0
+wait "$pid" || code=$?
+check "SIGTERM during batch: exit 143" test "$code" -eq 143
+check "SIGTERM during batch: no summary" test ! -e "$work/stopped/summary.csv"
+check "SIGTERM during batch: the finished row is kept" grep -q '^0,.*good.yaml,generate,ok,0,' "$work/stopped/0000-good/row.csv"
+check "SIGTERM during batch: the stopped problem has no row" test ! -e "$work/stopped/0001-slow/row.csv"
+check "SIGTERM during batch: its optimisation wrote nothing" test ! -e "$work/stopped/0001-slow/trajectory.csv"
+printf '%s\n' "$good" "$good generate --profile cubic" "$good generate --profile quintic" >"$work/stoppable.txt"
+expect 0 "1 finished problems kept, 2 to run" -- batch "$work/stoppable.txt" --out "$work/stopped" --resume
+check "resumed batch: every row in order" test "$(cut -d, -f1,6 "$work/stopped/summary.csv" | tr '\n' ' ')" = "index,profile 0,double-s 1,cubic 2,quintic "
+
 # Task space (issue 7): teach-pendant CSV waypoints, G-code through IK with the feed rate kept, trajan ik.
 printf 't,q1,q2\n0,0,0\n1.5,0.5,-0.5\n3,1,0\n' >"$work/pendant.csv"
 expect 0 "3 waypoints" -- generate "$good" --waypoints "$work/pendant.csv" --profile cubic --output "$work/pendant_traj.csv"

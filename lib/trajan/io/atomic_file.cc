@@ -4,9 +4,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <pthread.h>
+
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
+
+#include "trajan/core/interruption.h"
 
 namespace trajan::io {
 namespace {
@@ -44,6 +49,24 @@ std::filesystem::path write_temporary(const std::filesystem::path& path, const s
   return name;
 }
 
+// Holds SIGINT and SIGTERM back for its lifetime: a signal arriving meanwhile is delivered after the files are whole.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t stop;
+    sigemptyset(&stop);
+    sigaddset(&stop, SIGINT);
+    sigaddset(&stop, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop, &previous_);
+  }
+  ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
 }  // namespace
 
 void AtomicOutputs::add(std::filesystem::path path, std::string content) {
@@ -51,6 +74,8 @@ void AtomicOutputs::add(std::filesystem::path path, std::string content) {
 }
 
 void AtomicOutputs::commit() {
+  if (when_stopping_ == WhenStopping::kRefuse && stop_requested()) throw Interrupted();
+  const SignalsHeld held;
   std::vector<std::filesystem::path> temporaries;
   try {
     for (const auto& [path, content] : files_) temporaries.push_back(write_temporary(path, content));

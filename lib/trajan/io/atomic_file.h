@@ -18,14 +18,21 @@ class OutputError : public std::runtime_error {
 
 class AtomicOutputs {
  public:
+  // Results of a run that was asked to stop are not written (interruption.h), unless they are whole on their own
+  // (a batch's finished rows, kept for --resume).
+  enum class WhenStopping { kRefuse, kWrite };
+  explicit AtomicOutputs(WhenStopping when_stopping = WhenStopping::kRefuse) : when_stopping_(when_stopping) {}
+
   // Queues `content` for `path`. Nothing is written yet.
   void add(std::filesystem::path path, std::string content);
-  // Writes every queued file to a temporary beside its target, then renames them all into place. On any failure
-  // the temporaries are removed and OutputError is thrown; files renamed before the failure stay (rename is the
-  // last step, so this can only happen for a later target on another file system).
+  // Writes every queued file to a temporary beside its target, then renames them all into place, with SIGINT and
+  // SIGTERM held back meanwhile. On any failure the temporaries are removed and OutputError is thrown; files renamed
+  // before the failure stay (rename is the last step, so this can only happen for a later target on another file
+  // system). Throws Interrupted, writing nothing, when a stop was requested (kRefuse).
   void commit();
 
  private:
+  WhenStopping when_stopping_;
   std::vector<std::pair<std::filesystem::path, std::string>> files_;
 };
 

@@ -5,9 +5,24 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <csignal>
+#include <mutex>
+#include <set>
+
 extern char** environ;
 
 namespace trajan::io {
+namespace {
+
+std::mutex running_mutex;
+std::set<pid_t> running;  // children started and not yet reaped
+
+}  // namespace
+
+void signal_running_children(int signal) {
+  const std::lock_guard<std::mutex> lock(running_mutex);
+  for (pid_t pid : running) ::kill(pid, signal);
+}
 
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& output) {
   posix_spawn_file_actions_t actions;
@@ -19,13 +34,23 @@ int run_process(const std::vector<std::string>& argv, const std::filesystem::pat
   for (std::string& a : args) pointers.push_back(a.data());
   pointers.push_back(nullptr);
   pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, pointers[0], &actions, nullptr, pointers.data(), environ);
+  int spawned = 0;
+  {
+    const std::lock_guard<std::mutex> lock(running_mutex);  // registered before a signal could be passed on
+    spawned = posix_spawnp(&pid, pointers[0], &actions, nullptr, pointers.data(), environ);
+    if (spawned == 0) running.insert(pid);
+  }
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return -1;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
+  int waited = 0;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
+  {
+    const std::lock_guard<std::mutex> lock(running_mutex);
+    running.erase(pid);
+  }
+  if (waited < 0) return -1;
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

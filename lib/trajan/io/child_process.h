@@ -12,4 +12,7 @@ namespace trajan::io {
 // its exit status, 128 + the signal number when a signal ended it, or -1 when it could not be started.
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& output);
 
+// Sends `signal` to every process run_process is waiting for (a batch passes its interruption on).
+void signal_running_children(int signal);
+
 }  // namespace trajan::io

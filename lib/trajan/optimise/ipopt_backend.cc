@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "trajan/core/interruption.h"
 #include "trajan/optimise/nlp.h"
 
 namespace trajan::optimise {
@@ -106,7 +107,7 @@ class IpoptAdapter : public Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (options_.on_iteration) options_.on_iteration(iter, obj_value, inf_pr);
-    return true;
+    return !stop_requested();  // false: Ipopt stops with User_Requested_Stop
   }
 
   Eigen::VectorXd solution_;

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "trajan/core/error.h"
+#include "trajan/core/interruption.h"
 #include "trajan/optimise/nlp.h"
 
 namespace trajan::optimise {
@@ -29,6 +30,7 @@ struct Context {
   std::vector<Side> inequalities, equalities;
   int evaluations = 0;
   Eigen::VectorXd last;  // the last point SLSQP evaluated
+  nlopt_opt opt = nullptr;
 };
 
 Eigen::VectorXd to_vector(unsigned n, const double* x) {
@@ -46,6 +48,7 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   }
   ++c->evaluations;
   if (c->options.on_iteration) c->options.on_iteration(c->evaluations, f, max_violation(c->nlp, xv));
+  if (stop_requested()) nlopt_force_stop(c->opt);  // NLopt returns NLOPT_FORCED_STOP
   return f;
 }
 
@@ -137,7 +140,7 @@ NlpResult solve_with_nlopt(const Nlp& nlp, const NlpOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const nlopt_algorithm algorithm = algorithm_named(options.nlopt_algorithm);
   const int n = nlp.num_variables();
-  Context context{nlp, options, nlp.jacobian_structure(), {}, {}, 0, {}};
+  Context context{nlp, options, nlp.jacobian_structure(), {}, {}, 0, {}, nullptr};
   Eigen::VectorXd lo, hi, glo, ghi;
   nlp.variable_bounds(lo, hi);
   nlp.constraint_bounds(glo, ghi);
@@ -151,6 +154,7 @@ NlpResult solve_with_nlopt(const Nlp& nlp, const NlpOptions& options) {
   }
   std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(algorithm, static_cast<unsigned>(n)),
                                                              &nlopt_destroy);
+  context.opt = opt.get();
   nlopt_set_lower_bounds(opt.get(), lo.data());
   nlopt_set_upper_bounds(opt.get(), hi.data());
   nlopt_set_min_objective(opt.get(), objective, &context);
@@ -178,7 +182,7 @@ NlpResult solve_with_nlopt(const Nlp& nlp, const NlpOptions& options) {
   result.iterations = context.evaluations;
   // NLopt returns the best point within the constraint tolerance; when SLSQP's last iterate is better but only
   // nearly feasible, project it and keep it if the projection succeeds (said in the status).
-  if (context.last.size() == n && nlp.objective(context.last) < f) {
+  if (r != NLOPT_FORCED_STOP && context.last.size() == n && nlp.objective(context.last) < f) {
     Eigen::VectorXd polished = context.last;
     if (restore_feasibility(nlp, polished, options.constraint_tolerance) && nlp.objective(polished) < f) {
       x = polished;

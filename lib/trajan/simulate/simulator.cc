@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/core/interruption.h"
 #include "trajan/dynamics/mass_matrix.h"
 
 namespace trajan {
@@ -243,6 +244,11 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
       if (flag < 0) break;
       record(log_times[k]);
       summary.final_time = log_times[k];
+      if (stop_requested()) {
+        summary.termination = Termination::kFailure;
+        summary.message = "interrupted by " + stop_signal_name();
+        break;
+      }
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (elapsed > options.max_wall_time) {
         summary.termination = Termination::kNoConvergence;
