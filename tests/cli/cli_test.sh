@@ -422,5 +422,58 @@ check "nothing written for opposite axes" test ! -e "$work/never_axes.csv"
 expect 2 "not reached by robot puma560" -- ik "$robot" "$work/poses.csv" --tool 0,0,3 --output "$work/never_ik.csv"
 check "failed ik wrote nothing" test ! -e "$work/never_ik.csv"
 
+# Error paths of every subcommand (issue 8): a missing input, a directory given as a file, an output in a directory
+# that does not exist, an unknown option; each exits non-zero naming the path or the option and writes nothing.
+nowhere="$work/no/such/dir"
+mkdir -p "$work/a_directory"
+declare -A inputs=(
+  [generate]="$good"
+  [optimise]="$via"
+  [simulate]="$sim --trajectory $work/sim_traj.csv"
+  [torques]="$work/sim_traj.csv --robot $work/twolink.yaml"
+  [identify]="--robot $work/nominal.yaml --log $work/ident_log.csv"
+  [ik]="$robot $work/poses.csv --seed 0,0.785398,-3.14159,0,0.785398,0"
+)
+declare -A output_flag=([generate]=--output [optimise]=--output [simulate]=--log [torques]=--output [identify]=--output [ik]=--output)
+for command in generate optimise simulate torques identify ik; do
+  # shellcheck disable=SC2086 # the inputs are word lists
+  expect 1 "cannot create a temporary file for $nowhere/out.csv" -- $command ${inputs[$command]} ${output_flag[$command]} "$nowhere/out.csv"
+  check "$command: nothing written into a missing directory" test ! -e "$nowhere"
+  expect 2 "The following argument was not expected: --no-such-option" -- $command ${inputs[$command]} --no-such-option
+done
+expect 1 "cannot create a temporary file for $nowhere/e.csv" -- excite --robot "$work/nominal.yaml" --output "$nowhere/e.csv" --max-evaluations 20
+for args in "generate $work/missing.yaml" "optimise $work/missing.yaml" "compare $work/missing.yaml --out $work/c" \
+  "batch $work/missing.txt --out $work/c" "ik $work/missing.yaml $work/poses.csv" "ik $robot $work/missing.csv" \
+  "simulate $work/missing.yaml --trajectory $work/sim_traj.csv" "simulate $sim --trajectory $work/missing.csv" \
+  "torques $work/missing.csv --robot $work/twolink.yaml" "torques $work/sim_traj.csv --robot $work/missing.yaml" \
+  "identify --robot $work/missing.yaml --log $work/ident_log.csv" "identify --robot $work/nominal.yaml --log $work/missing.csv" \
+  "excite --robot $work/missing.yaml --output $work/never_e.csv"; do
+  # shellcheck disable=SC2086
+  expect 2 "$work/missing" -- $args
+done
+check "missing inputs wrote nothing" test ! -e "$work/c" -a ! -e "$work/never_e.csv"
+expect 2 "a_directory: the problem file is not a regular file" -- generate "$work/a_directory"
+expect 2 "a_directory: the robot file is not a regular file" -- torques "$work/sim_traj.csv" --robot "$work/a_directory"
+expect 2 "a_directory: the log is not a regular file" -- identify --robot "$work/nominal.yaml" --log "$work/a_directory"
+expect 2 "/dev/zero: the problem file is not a regular file" -- generate /dev/zero
+expect 2 "compare takes a joint-space problem, not poses" -- compare "$poses" --out "$work/c"
+expect 2 "--objective: fastest not in {min-time,min-jerk,time-jerk}" -- optimise "$via" --objective fastest --output "$work/never_o.csv"
+expect 2 "via.yaml: solver 'cplex' is not one of ipopt, nlopt" -- optimise "$via" --solver cplex --output "$work/never_o.csv"
+check "bad optimise options wrote nothing" test ! -e "$work/never_o.csv"
+expect 2 "--seed has 2 values" -- ik "$robot" "$work/poses.csv" --seed 0,0 --output "$work/never_ik2.csv"
+expect 2 "--tool takes x,y,z [m]" -- ik "$robot" "$work/poses.csv" --tool 0,0 --output "$work/never_ik2.csv"
+printf 't,x,y,z\n0,0.5,0,0\n' >"$work/no_orientation.csv"
+expect 2 "no_orientation.csv: no column 'q" -- ik "$robot" "$work/no_orientation.csv" --output "$work/never_ik2.csv"
+check "bad ik input wrote nothing" test ! -e "$work/never_ik2.csv"
+expect 2 "excite harmonics 2 must lie in [3, 20]" -- excite --robot "$work/nominal.yaml" --output "$work/never_e.csv" --harmonics 2
+expect 2 "--rate" -- excite --robot "$work/nominal.yaml" --output "$work/never_e.csv" --rate 1e30
+check "bad excite options wrote nothing" test ! -e "$work/never_e.csv"
+# Resource bounds: an absurd rate or duration is refused before anything is allocated.
+expect 2 "more than the 10000000 joint-samples trajan writes" -- generate "$good" --rate 1e6 --velocity-limit 1e-6
+huge=$(problem huge_rate.yaml "$(cat "$good")
+sample_rate: 1e30")
+expect 2 "sample_rate" -- generate "$huge" --output "$work/never_huge.csv"
+check "absurd rate wrote nothing" test ! -e "$work/never_huge.csv"
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]
