@@ -162,6 +162,24 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   return kSuccess;
 }
 
+// What every pose trajectory promises, checked on its samples before they are written (a bug here becomes an error,
+// never a file): finite numbers, unit quaternions, the first and last poses' positions.
+void verify_pose_samples(const PoseSamples& s, const io::PoseProblem& problem) {
+  const auto bug = [&](const std::string& what) {
+    throw std::logic_error("profile " + problem.profile + " produced poses that " + what + " (a bug in trajan)");
+  };
+  if (!s.position.allFinite() || !s.quaternion.allFinite() || !s.body_velocity.allFinite() ||
+      !s.body_acceleration.allFinite()) {
+    bug("are not finite");
+  }
+  if (((s.quaternion.rowwise().norm().array() - 1.0).abs() > 1e-9).any()) bug("have quaternions that are not unit");
+  const Eigen::Index last = s.t.size() - 1;
+  if ((s.position.row(0).transpose() - problem.positions.front()).norm() > 1e-9 ||
+      (s.position.row(last).transpose() - problem.positions.back()).norm() > 1e-9) {
+    bug("miss the first or last position");
+  }
+}
+
 // The screw-motion pose trajectory: its positions are not polynomials, so its peaks are over the samples and it has
 // no summary CSV row (whose columns are exact extrema).
 int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
@@ -171,6 +189,7 @@ int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io:
   }
   const ScrewTrajectory screw = ScrewTrajectory::cubic_through(problem.times, problem.positions, problem.rotations);
   const PoseSamples samples = screw.sample(problem.sample_rate);
+  verify_pose_samples(samples, problem);
   if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
   outputs.commit();
   double speed = 0.0, omega = 0.0, alpha = 0.0;
@@ -220,6 +239,7 @@ int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::Atomic
   if (frenet) std::cout << "orientation: the Frenet frame of the path (the poses' quaternions are not used)\n";
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
   const TrajectorySummary summary = summarise(trajectory.position, JointLimits::unlimited(3), zero, zero);
+  verify_pose_samples(samples, problem);
   if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
   if (!o.summary.empty()) {
     outputs.add(o.summary, io::summary_csv({{problem.profile, summary}}));

@@ -301,30 +301,48 @@ namespace {
   throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
 }
 
-bool close_to(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return ((a - b).array().abs() <= 1e-9 * (1.0 + a.array().abs().max(b.array().abs()))).all();
+// Equal within rounding at the scale of what the trajectory moves through: evaluating a polynomial segment loses
+// digits relative to the size of its terms, not of the value at hand (a joint sweeping 1,500 rad on a long segment
+// and coming back to 0.02 rad; found by fuzzing).
+bool close_to(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& scale) {
+  return ((a - b).array().abs() <= 1e-9 * (1.0 + scale.array().max(a.array().abs().max(b.array().abs())))).all();
 }
 
 void verify(const Problem& p, const ProfileInfo& info, const PiecewisePolynomial& traj) {
   const auto at_end = [&](double t, int order) {
     return traj.derivative_on_segment(t == traj.start_time() ? 0 : traj.num_segments() - 1, t, order);
   };
-  if (!close_to(at_end(traj.start_time(), 0), p.waypoints.front().q)) generator_bug(info.name, "misses the start");
-  if (!close_to(at_end(traj.end_time(), 0), p.waypoints.back().q)) generator_bug(info.name, "misses the goal");
-  if (info.keeps_end_velocities && (!close_to(at_end(traj.start_time(), 1), p.start_velocity()) ||
-                                    !close_to(at_end(traj.end_time(), 1), p.goal_velocity()))) {
+  const int n = p.num_joints();
+  Eigen::VectorXd position_scale(n), velocity_scale(n);
+  const std::vector<PeakValue> peak_q = traj.peak_abs(0), peak_v = traj.peak_abs(1);
+  for (int i = 0; i < n; ++i) {
+    position_scale[i] = peak_q[static_cast<std::size_t>(i)].value;
+    velocity_scale[i] = peak_v[static_cast<std::size_t>(i)].value;
+  }
+  const Eigen::VectorXd time_scale = Eigen::VectorXd::Constant(1, std::abs(traj.end_time()));
+  const auto same_time = [&](double a, double b) {
+    return close_to(Eigen::VectorXd::Constant(1, a), Eigen::VectorXd::Constant(1, b), time_scale);
+  };
+  if (!close_to(at_end(traj.start_time(), 0), p.waypoints.front().q, position_scale)) {
+    generator_bug(info.name, "misses the start");
+  }
+  if (!close_to(at_end(traj.end_time(), 0), p.waypoints.back().q, position_scale)) {
+    generator_bug(info.name, "misses the goal");
+  }
+  if (info.keeps_end_velocities && (!close_to(at_end(traj.start_time(), 1), p.start_velocity(), velocity_scale) ||
+                                    !close_to(at_end(traj.end_time(), 1), p.goal_velocity(), velocity_scale))) {
     generator_bug(info.name, "misses a boundary velocity");
   }
-  if (p.has_times() && !close_to(Eigen::Vector2d(traj.start_time(), traj.end_time()),
-                                 Eigen::Vector2d(p.times().front(), p.times().back()))) {
+  if (p.has_times() && (!same_time(traj.start_time(), p.times().front()) ||
+                        !same_time(traj.end_time(), p.times().back()))) {
     generator_bug(info.name, "does not keep the waypoint times");
   }
   if (!info.passes_via_points) return;
   for (std::size_t k = 1; k + 1 < p.waypoints.size(); ++k) {
     bool found = false;
     for (int b = 0; b <= traj.num_segments() && !found; ++b) {
-      const double t = traj.breaks()[b];
-      found = close_to(traj.value(t), p.waypoints[k].q) && (!p.has_times() || close_to(Eigen::VectorXd::Constant(1, t), Eigen::VectorXd::Constant(1, p.times()[k])));
+      const double t = traj.breaks()[static_cast<std::size_t>(b)];
+      found = close_to(traj.value(t), p.waypoints[k].q, position_scale) && (!p.has_times() || same_time(t, p.times()[k]));
     }
     if (!found) generator_bug(info.name, "misses via point " + std::to_string(k));
   }
