@@ -30,7 +30,14 @@ void JointLimits::validate(int num_joints) const {
       throw InvalidInput(m.str());
     }
     for (int i = 0; i < num_joints; ++i) {
-      if (!((*values)[i] > 0.0)) throw InvalidInput(not_positive_message(name, i, (*values)[i]));
+      const double limit = (*values)[i];
+      if (!(limit > 0.0)) throw InvalidInput(not_positive_message(name, i, limit));
+      // A finite limit beyond 1e12 is no limit a motor has, and its squares and cubes overflow: write .inf.
+      if (std::isfinite(limit) && limit > 1e12) {
+        std::ostringstream m;
+        m << name << " " << limit << " of joint " << i + 1 << " is beyond 1e12; give .inf for no limit";
+        throw InvalidInput(m.str());
+      }
     }
   }
 }

@@ -12,6 +12,7 @@ double bang_bang_duration(double h, double amax) { return 2.0 * std::sqrt(std::a
 
 PiecewisePolynomial bang_bang(double q0, double q1, double amax) {
   if (!(amax > 0.0)) throw InvalidInput(not_positive_message("acceleration limit", 0, amax));
+  if (!std::isfinite(amax)) throw InvalidInput("bang-bang needs a finite acceleration limit");
   const double h = q1 - q0;
   if (h == 0.0) throw InvalidInput("bang-bang needs a nonzero displacement");
   const double ts = std::sqrt(std::abs(h) / amax);

@@ -19,11 +19,14 @@ void check_vector(const Eigen::VectorXd& v, int n, int waypoint, const char* fie
       << " joints (waypoints[0].q)";
     throw InvalidInput(m.str());
   }
+  // Beyond any real joint (160,000 turns, or 1,000 km): refused, since positions there keep no useful digits (a
+  // fuzzed 1e30 deg via point made the generators' goal checks fail on rounding).
+  constexpr double kLargest = 1e6;
   for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) {
+    if (!std::isfinite(v[i]) || std::abs(v[i]) > kLargest) {
       std::ostringstream m;
       m << "waypoints[" << waypoint << "]." << field << "[" << i << "] (joint " << i + 1 << ") is " << v[i]
-        << ": must be finite";
+        << ": must be finite and within +-" << kLargest << " (SI units)";
       throw InvalidInput(m.str());
     }
   }
@@ -83,9 +86,9 @@ void Problem::validate() const {
         << (waypoints[1].t ? "has one" : "has none") << ": give every waypoint after the first a time, or none";
       throw InvalidInput(m.str());
     }
-    if (w.t && !std::isfinite(*w.t)) {
+    if (w.t && (!std::isfinite(*w.t) || std::abs(*w.t) > 1e9)) {
       std::ostringstream m;
-      m << "waypoints[" << k << "].t is " << *w.t << ": must be finite";
+      m << "waypoints[" << k << "].t is " << *w.t << ": must be finite and within +-1e9 s";
       throw InvalidInput(m.str());
     }
   }

@@ -32,6 +32,8 @@ double trapezoid_duration(double h, double vmax, double amax) {
 PiecewisePolynomial trapezoid(double q0, double q1, double vmax, double amax) {
   if (!(vmax > 0.0)) throw InvalidInput(not_positive_message("velocity limit", 0, vmax));
   if (!(amax > 0.0)) throw InvalidInput(not_positive_message("acceleration limit", 0, amax));
+  // Without an acceleration limit the velocity would step: no trapezoid (found by fuzzing: NaN from inf * 0).
+  if (!std::isfinite(amax)) throw InvalidInput("a trapezoid needs a finite acceleration limit");
   const double h = q1 - q0;
   if (h == 0.0) throw InvalidInput("a trapezoid needs a nonzero displacement");
   const TrapezoidTimes t = trapezoid_times(h, vmax, amax);
