@@ -98,7 +98,10 @@ std::vector<GcodePoint> parse_gcode(const std::string& text, const std::string& 
     Eigen::Vector3d target = position, turn = angles;
     for (const Word& w : words_of(line, where)) {
       const auto integer = [&] {
-        if (w.value != std::floor(w.value)) throw InvalidInput(where + ": word '" + w.text + "' must be an integer");
+        // Range first: converting a double outside int's range is undefined (found by fuzzing: G3.3e96).
+        if (w.value != std::floor(w.value) || std::abs(w.value) > 1e6) {
+          throw InvalidInput(where + ": word '" + w.text + "' must be an integer code");
+        }
         return static_cast<int>(w.value);
       };
       switch (w.letter) {

@@ -51,7 +51,8 @@ std::vector<ToolPeaks> peak_tool_motion(const Robot& robot, const PiecewisePolyn
   for (std::size_t k = 0; k + 1 < point_times.size(); ++k) {
     ToolPeaks peak;
     const double t0 = point_times[k], t1 = point_times[k + 1];
-    const int steps = std::max(2, static_cast<int>(std::ceil((t1 - t0) * rate)));
+    // At the sample rate, within [2, 1e6] per move (the double is clamped before it becomes an int).
+    const int steps = static_cast<int>(std::clamp(std::ceil((t1 - t0) * rate), 2.0, 1e6));
     for (int s = 0; s <= steps; ++s) {
       const double t = t0 + (t1 - t0) * s / steps;
       const Eigen::VectorXd q = trajectory.value(t), qd = trajectory.derivative(t, 1), qdd = trajectory.derivative(t, 2);
