@@ -73,12 +73,15 @@ void report_sampled_peaks(const TrajectorySamples& samples, const JointLimits& l
   }
 }
 
+// A sampled trajectory that breaks its profile's promises is a bug in trajan: an error, never a file.
+[[noreturn]] void sampled_bug(const std::string& profile, const std::string& what) {
+  throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
+}
+
 void verify_sampled(const TrajectorySamples& samples, const Problem& problem, const std::string& profile) {
-  const auto bug = [&](const std::string& what) {
-    throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
-  };
-  for (const Eigen::MatrixXd& d : samples.derivative) {
-    if (!d.allFinite() && &d != &samples.derivative[3]) bug("is not finite");
+  const auto bug = [&](const std::string& what) { sampled_bug(profile, what); };
+  for (int order = 0; order <= 2; ++order) {  // positions to accelerations (the jerk steps where arcs begin)
+    if (!samples.derivative[static_cast<std::size_t>(order)].allFinite()) bug("is not finite");
   }
   const Eigen::Index last = samples.t.size() - 1;
   if ((samples.derivative[0].row(0).transpose() - problem.waypoints.front().q).norm() > 1e-9 ||
@@ -162,12 +165,10 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   return kSuccess;
 }
 
-// What every pose trajectory promises, checked on its samples before they are written (a bug here becomes an error,
-// never a file): finite numbers, unit quaternions, the first and last poses' positions.
+// What every pose trajectory promises, checked on its samples before they are written: finite numbers, unit
+// quaternions, the first and last poses' positions.
 void verify_pose_samples(const PoseSamples& s, const io::PoseProblem& problem) {
-  const auto bug = [&](const std::string& what) {
-    throw std::logic_error("profile " + problem.profile + " produced poses that " + what + " (a bug in trajan)");
-  };
+  const auto bug = [&](const std::string& what) { sampled_bug(problem.profile, what); };
   if (!s.position.allFinite() || !s.quaternion.allFinite() || !s.body_velocity.allFinite() ||
       !s.body_acceleration.allFinite()) {
     bug("are not finite");

@@ -202,28 +202,25 @@ PathSpeedLaw plan_path_speed(const LinearCircularPath& path, const JointLimits& 
   return {law.build(), std::move(piece_of_segment)};
 }
 
-Eigen::VectorXd LinearCircularTrajectory::derivative(double t, int order) const {
+std::array<Eigen::VectorXd, 4> LinearCircularTrajectory::derivatives(double t) const {
   const PiecewisePolynomial& law = law_.arc_length;
   const int k = law.segment_index(t);
   const int piece = law_.piece_of_segment[static_cast<std::size_t>(k)];
   const double s = law.derivative_on_segment(k, t, 0)[0];
-  if (order == 0) return path_.derivative(piece, s, 0);
   const double w = law.derivative_on_segment(k, t, 1)[0], dw = law.derivative_on_segment(k, t, 2)[0];
-  const Eigen::VectorXd p1 = path_.derivative(piece, s, 1);
-  if (order == 1) return p1 * w;
-  const Eigen::VectorXd p2 = path_.derivative(piece, s, 2);
-  if (order == 2) return p2 * w * w + p1 * dw;
-  return path_.derivative(piece, s, 3) * w * w * w + 3.0 * p2 * w * dw;
+  const Eigen::VectorXd p1 = path_.derivative(piece, s, 1), p2 = path_.derivative(piece, s, 2);
+  return {path_.derivative(piece, s, 0), p1 * w, p2 * w * w + p1 * dw,
+          path_.derivative(piece, s, 3) * w * w * w + 3.0 * p2 * w * dw};
 }
 
 TrajectorySamples LinearCircularTrajectory::sample(double rate_hz) const {
   TrajectorySamples out;
   out.t = law_.arc_length.sample(rate_hz).t;
   const int axes = static_cast<int>(path_.pieces().front().start.size());
-  for (int order = 0; order < 4; ++order) {
-    out.derivative[static_cast<std::size_t>(order)].resize(out.t.size(), axes);
-    Eigen::MatrixXd& d = out.derivative[static_cast<std::size_t>(order)];
-    for (int n = 0; n < out.t.size(); ++n) d.row(n) = derivative(out.t[n], order);
+  for (Eigen::MatrixXd& d : out.derivative) d.resize(out.t.size(), axes);
+  for (int n = 0; n < out.t.size(); ++n) {
+    const std::array<Eigen::VectorXd, 4> x = derivatives(out.t[n]);
+    for (std::size_t order = 0; order < 4; ++order) out.derivative[order].row(n) = x[order].transpose();
   }
   return out;
 }

@@ -22,6 +22,7 @@
 // arc, and so does the acceleration (as LFPB's does).
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -86,7 +87,8 @@ class LinearCircularTrajectory {
   double duration() const { return law_.arc_length.duration(); }
   // Position to jerk along every axis at t, from the path's derivatives and the chain rule:
   //   x' = p' w, x'' = p'' w^2 + p' w', x''' = p''' w^3 + 3 p'' w w' (w' piecewise constant).
-  Eigen::VectorXd derivative(double t, int order) const;
+  std::array<Eigen::VectorXd, 4> derivatives(double t) const;
+  Eigen::VectorXd derivative(double t, int order) const { return derivatives(t)[static_cast<std::size_t>(order)]; }
   TrajectorySamples sample(double rate_hz) const;
 
  private:

@@ -158,12 +158,15 @@ PiecewisePolynomial timed_blends(const Problem& p, const char* profile,
   return PiecewisePolynomial::stack(joints);
 }
 
+// Lines with every blend of the problem's blend.duration, in the given shape.
+PiecewisePolynomial blends_of_given_duration(const Problem& p, const char* profile, BlendShape shape) {
+  return timed_blends(p, profile, [&](int, const std::vector<double>& t, const std::vector<double>& q) {
+    return lines_and_blends_of_duration(t, q, *p.blend_duration, shape);
+  });
+}
+
 PiecewisePolynomial generate_lfpb(const Problem& p) {
-  if (p.blend_duration) {
-    return timed_blends(p, "lfpb", [&](int, const std::vector<double>& t, const std::vector<double>& q) {
-      return lines_and_blends_of_duration(t, q, *p.blend_duration, BlendShape::kParabolic);
-    });
-  }
+  if (p.blend_duration) return blends_of_given_duration(p, "lfpb", BlendShape::kParabolic);
   const Eigen::VectorXd ab = blend_accelerations(p, "lfpb");
   return timed_blends(p, "lfpb", [&](int i, const std::vector<double>& t, const std::vector<double>& q) {
     return q.size() == 2 ? lfpb(q[0], q[1], t[1] - t[0], ab[i]).shifted_to(t[0]) : lfpb_via_points(t, q, ab[i]);
@@ -173,11 +176,7 @@ PiecewisePolynomial generate_lfpb(const Problem& p) {
 // Linear with quintic blends: LFPB's plan, acceleration continuous; blend_acceleration is the peak |qdd|, or every
 // blend takes blend_duration.
 PiecewisePolynomial generate_linear_quintic(const Problem& p) {
-  if (p.blend_duration) {
-    return timed_blends(p, "linear-quintic", [&](int, const std::vector<double>& t, const std::vector<double>& q) {
-      return lines_and_blends_of_duration(t, q, *p.blend_duration, BlendShape::kQuintic);
-    });
-  }
+  if (p.blend_duration) return blends_of_given_duration(p, "linear-quintic", BlendShape::kQuintic);
   const Eigen::VectorXd peak = blend_accelerations(p, "linear-quintic");
   return timed_blends(p, "linear-quintic", [&](int i, const std::vector<double>& t, const std::vector<double>& q) {
     return linear_quintic_blends(t, q, peak[i]);
