@@ -57,7 +57,7 @@ TEST_CASE("M, C, N, RNEA and the regressor agree (PUMA 560 and two-link, 200 ran
       const Eigen::MatrixXd C = coriolis_matrix(r, q, qd);
       const Eigen::VectorXd tau = inverse_dynamics(r, q, qd, qdd);
       // RNEA = M qdd + C qd + N + friction.
-      const Eigen::VectorXd sum = M * qdd + C * qd + gravity_torques(r, q) + friction_torques(r, qd);
+      const Eigen::VectorXd sum = M * qdd + C * qd + gravity_torques(r, q) + joint_side_torques(r, qd);
       CHECK((tau - sum).norm() < 1e-10 * std::max(1.0, tau.norm()));
       // Mdot - 2C is skew-symmetric, with Mdot by central differences along qd.
       const double h = 1e-6;

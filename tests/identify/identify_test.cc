@@ -37,26 +37,66 @@ Robot nominal_robot() {
   return r;
 }
 
-// A log of an exciting motion (sums of sines, a few per joint), at `rate` Hz for `duration` s.
+// A log of an exciting motion (sums of sines, a few per joint, each joint at its own frequencies), at `rate` Hz
+// for `duration` s.
 IdentificationData exciting_log(const Robot& r, double rate, double duration, double phase, std::vector<double>* t = nullptr) {
-  const int samples = static_cast<int>(duration * rate) + 1;
-  IdentificationData d{Eigen::MatrixXd(samples, 2), Eigen::MatrixXd(samples, 2), Eigen::MatrixXd(samples, 2),
-                       Eigen::MatrixXd(samples, 2)};
+  const int samples = static_cast<int>(duration * rate) + 1, n = r.num_joints();
+  IdentificationData d{Eigen::MatrixXd(samples, n), Eigen::MatrixXd(samples, n), Eigen::MatrixXd(samples, n),
+                       Eigen::MatrixXd(samples, n)};
   const double w[3] = {2.0 * M_PI * 0.2, 2.0 * M_PI * 0.5, 2.0 * M_PI * 1.1};
   for (int s = 0; s < samples; ++s) {
     const double time = s / rate;
     if (t) t->push_back(time);
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < n; ++i) {
       double q = 0.0, qd = 0.0, qdd = 0.0;
       for (int k = 0; k < 3; ++k) {
-        const double a = 0.8 / (k + 1 + i), x = w[k] * time + phase * (k + 1) + i;
-        q += a * std::sin(x), qd += a * w[k] * std::cos(x), qdd -= a * w[k] * w[k] * std::sin(x);
+        const double a = 0.8 / (k + 1 + (i % 2)), wk = w[k] * (1.0 + 0.17 * (i / 2)), x = wk * time + phase * (k + 1) + i;
+        q += a * std::sin(x), qd += a * wk * std::cos(x), qdd -= a * wk * wk * std::sin(x);
       }
       d.q(s, i) = q, d.qd(s, i) = qd, d.qdd(s, i) = qdd;
     }
     d.tau.row(s) = inverse_dynamics(r, d.q.row(s).transpose(), d.qd.row(s).transpose(), d.qdd.row(s).transpose()).transpose();
   }
   return d;
+}
+
+// The PUMA 560 as the issue's user has it: no friction or rotor inertia, and a 2.5 kg payload on the flange.
+Robot puma_with_payload() {
+  Robot r = rigid(load_shipped_robot("puma560.yaml"));
+  Link& flange = r.links.back();
+  const double payload = 2.5;
+  const Eigen::Vector3d at(0.01, -0.02, 0.12);
+  const double m = flange.mass + payload;
+  const Eigen::Vector3d com = (flange.mass * flange.com + payload * at) / m;
+  const auto shift = [](double mass, const Eigen::Vector3d& d) {
+    return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  };
+  flange.inertia += shift(flange.mass, flange.com - com) + shift(payload, at - com) +
+                    Eigen::Vector3d(2e-3, 2e-3, 1e-3).asDiagonal().toDenseMatrix();
+  flange.mass = m, flange.com = com;
+  return r;
+}
+
+// Per joint, the RMS of a - b relative to the RMS of b.
+Eigen::VectorXd relative_rms_per_joint(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return ((a - b).colwise().norm().array() / b.colwise().norm().array().max(1e-300)).transpose();
+}
+
+// The torques of a robot (file) along a log's motion.
+Eigen::MatrixXd robot_torques(const Robot& r, const IdentificationData& d) {
+  Eigen::MatrixXd tau(d.q.rows(), d.q.cols());
+  for (int s = 0; s < d.q.rows(); ++s) {
+    tau.row(s) = inverse_dynamics(r, d.q.row(s).transpose(), d.qd.row(s).transpose(), d.qdd.row(s).transpose()).transpose();
+  }
+  return tau;
+}
+
+void add_noise(IdentificationData& d, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (int s = 0; s < d.tau.rows(); ++s) {
+    for (int j = 0; j < d.tau.cols(); ++j) d.tau(s, j) += noise(rng);
+  }
 }
 
 double relative_rms(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& measured) {
@@ -76,6 +116,33 @@ TEST_CASE("base parameters: Y pi = Y_B beta at random states", "[identify]") {
     const Eigen::MatrixXd Y = regressor(r, q, qd, qdd);
     const Eigen::VectorXd pi = parameter_vector(r);
     CHECK((b.regressor(Y) * b.of(pi) - Y * pi).norm() < 1e-10 * std::max(1.0, (Y * pi).norm()));
+  }
+}
+
+TEST_CASE("base parameters of the PUMA 560: Gautier's 36 rigid-body ones, a clear rank gap, no huge coefficients",
+          "[identify]") {
+  // Gautier (1991) and Khalil & Dombre (2002, the 6R arm with the PUMA's joint structure): 36 rigid-body base
+  // parameters, of which the first link keeps only its inertia about the joint axis. Beside them every joint's
+  // viscous and Coulomb friction, and the armatures of joints 3-6: Ia1 is grouped with link 1's inertia about its
+  // axis, and Ia2 with link 2's (joint 2 is perpendicular to joint 1, so Izz2 loads joint 2 alone, like the rotor).
+  const Robot r = load_shipped_robot("puma560.yaml");
+  const BaseParameters b = base_parameters(r);
+  const std::vector<std::string> names = parameter_names(6);
+  int rigid = 0, friction = 0, armature = 0;
+  for (int k : b.independent) {
+    const int within = k % kParametersPerLink;
+    (within < 10 ? rigid : within < 12 ? friction : armature) += 1;
+  }
+  INFO("pivots: smallest kept " << b.smallest_pivot << ", largest dropped " << b.largest_dropped_pivot);
+  CHECK(rigid == 36);
+  CHECK(friction == 12);
+  CHECK(armature == 4);
+  CHECK(b.smallest_pivot > 1e-6);
+  CHECK(b.largest_dropped_pivot < 1e-13);
+  // Every coefficient is a product of the arm's lengths (below 1 m) and small integers.
+  for (int i = 0; i < b.size(); ++i) {
+    INFO(b.names[i]);
+    CHECK(b.K.row(i).cwiseAbs().maxCoeff() < 3.0);
   }
 }
 
@@ -256,4 +323,59 @@ TEST_CASE("a noise-free log from the closed-loop simulator: base parameters to 1
     INFO(result.base.names[k]);
     CHECK_THAT(result.beta[k], WithinAbs(truth[k], 1e-6 * std::max(1.0, std::abs(truth[k]))));
   }
+}
+
+TEST_CASE("PUMA 560 with a payload, positions and noisy torques at 200 Hz: the robot file reproduces the estimate",
+          "[identify]") {
+  // The issue's case: the nominal file has friction and armature, the true robot has neither but carries a payload.
+  const Robot truth = puma_with_payload(), nominal = load_shipped_robot("puma560.yaml");
+  std::vector<double> t;
+  IdentificationData log = exciting_log(truth, 200.0, 30.0, 0.0, &t);
+  add_noise(log, 0.05, 1601);
+  const EstimatedStates e = estimate_derivatives(t, log.q, log.tau, FilterOptions{});
+  for (bool consistent : {false, true}) {
+    IdentificationOptions o;
+    o.physically_consistent = consistent;
+    const IdentificationResult r = identify(nominal, {e.q, e.qd, e.qdd, e.tau}, o);
+    INFO((consistent ? "--consistent: " : "least squares: ") << r.summary.message);
+    REQUIRE(r.summary.termination == Termination::kSuccess);
+    CHECK(r.beta_std.allFinite());
+    CHECK(std::isfinite(r.summary.condition_number));
+    CHECK(physically_consistent(r.pi, 6));
+    // A second trajectory: the written file's torques against the base estimate's prediction.
+    const IdentificationData second = exciting_log(truth, 100.0, 10.0, 1.1);
+    const Robot file = io::parse_robot_yaml(io::robot_yaml(r.identified), "identified.yaml");
+    const Eigen::MatrixXd estimate = predicted_torques(nominal, r.base, r.beta, second, r.offset);
+    const Eigen::VectorXd file_error = relative_rms_per_joint(robot_torques(file, second), estimate);
+    const Eigen::VectorXd estimate_error = relative_rms_per_joint(estimate, second.tau);
+    const Eigen::VectorXd nominal_error = relative_rms_per_joint(robot_torques(nominal, second), second.tau);
+    INFO("file vs estimate " << file_error.transpose() << "\nestimate vs truth " << estimate_error.transpose()
+                             << "\nnominal vs truth " << nominal_error.transpose());
+    CHECK(file_error.maxCoeff() < 0.01);
+    CHECK(estimate_error.maxCoeff() < 0.05);
+    // The log has no friction: what the file keeps of the nominal 0.2-9.5 N m s/rad and 0.6-26 N m is gone.
+    for (int j = 0; j < 6; ++j) {
+      INFO("joint " << j + 1 << ": viscous " << file.links[j].viscous << ", coulomb " << file.links[j].coulomb);
+      CHECK(file.links[j].viscous < 0.1 * nominal.links[j].viscous + 0.05);
+      CHECK(file.links[j].coulomb < 0.1 * nominal.links[j].coulomb + 0.05);
+    }
+  }
+}
+
+TEST_CASE("noise-free PUMA 560 log: the robot file reproduces the estimate to 1e-6", "[identify]") {
+  Robot truth = puma_with_payload();
+  truth.links[1].viscous = 4.0, truth.links[2].coulomb = 3.0, truth.links[3].armature = 0.2;  // friction too
+  const IdentificationData log = exciting_log(truth, 200.0, 20.0, 0.3);
+  const Robot nominal = load_shipped_robot("puma560.yaml");
+  const IdentificationResult r = identify(nominal, log, {});
+  INFO(r.summary.message);
+  REQUIRE(r.summary.termination == Termination::kSuccess);
+  const Eigen::VectorXd beta_truth = r.base.of(parameter_vector(truth));
+  CHECK((r.beta - beta_truth).norm() < 1e-6 * beta_truth.norm());
+  const IdentificationData second = exciting_log(truth, 100.0, 10.0, 1.7);
+  const Robot file = io::parse_robot_yaml(io::robot_yaml(r.identified), "identified.yaml");
+  const Eigen::VectorXd error =
+      relative_rms_per_joint(robot_torques(file, second), predicted_torques(nominal, r.base, r.beta, second));
+  INFO("file vs estimate " << error.transpose());
+  CHECK(error.maxCoeff() < 1e-6);
 }

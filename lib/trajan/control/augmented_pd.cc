@@ -14,7 +14,7 @@ class AugmentedPd : public Controller {
                          const Eigen::VectorXd&) const override {
     // M(q) qdd_d + C(q, qd) qd_d + N(q): the closed loop is M edd + C edot + Kv edot + Kp e = 0 (Proposition 4).
     const Eigen::VectorXd feedforward = mass_matrix(model_, q) * d.qdd + coriolis_matrix(model_, q, qd) * d.qd +
-                                        gravity_torques(model_, q) + friction_torques(model_, qd);
+                                        gravity_torques(model_, q) + joint_side_torques(model_, qd);
     return feedforward + kv_.cwiseProduct(d.qd - qd) + kp_.cwiseProduct(d.q - q);
   }
 

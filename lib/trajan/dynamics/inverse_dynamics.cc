@@ -56,9 +56,9 @@ double joint_friction(const Robot& robot, int joint, double qd) {
   return l.viscous * qd + l.coulomb * coulomb_shape(robot, qd);
 }
 
-Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd) {
+Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd) {
   Eigen::VectorXd tau(robot.num_joints());
-  for (int i = 0; i < robot.num_joints(); ++i) tau[i] = joint_friction(robot, i, qd[i]);
+  for (int i = 0; i < robot.num_joints(); ++i) tau[i] = joint_friction(robot, i, qd[i]) + robot.links[i].torque_offset;
   return tau;
 }
 
@@ -66,7 +66,10 @@ Eigen::VectorXd inverse_dynamics(const Robot& robot, const Eigen::VectorXd& q, c
                                  const Eigen::VectorXd& qdd) {
   const auto own = [&](int i) { return inertial_parameters(robot.links[i]); };
   Eigen::VectorXd tau = newton_euler(robot, own, robot.gravity, q, qd, qdd);
-  for (int i = 0; i < robot.num_joints(); ++i) tau[i] += robot.links[i].armature * qdd[i] + joint_friction(robot, i, qd[i]);
+  for (int i = 0; i < robot.num_joints(); ++i) {
+    const Link& l = robot.links[i];
+    tau[i] += l.armature * qdd[i] + joint_friction(robot, i, qd[i]) + l.torque_offset;
+  }
   return tau;
 }
 

@@ -12,7 +12,7 @@
 
 namespace trajan {
 
-// tau = M qdd + C qd + N + viscous qd + coulomb coulomb_shape(qd) + armature qdd.
+// tau = M qdd + C qd + N + viscous qd + coulomb coulomb_shape(qd) + armature qdd + torque_offset.
 Eigen::VectorXd inverse_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                  const Eigen::VectorXd& qdd);
 
@@ -25,8 +25,9 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
 // Gravity torques N(q).
 Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q);
 
-// Joint friction viscous qd + coulomb coulomb_shape(qd).
-Eigen::VectorXd friction_torques(const Robot& robot, const Eigen::VectorXd& qd);
+// What each joint adds to the rigid body's torque at velocity qd: friction, viscous qd + coulomb coulomb_shape(qd),
+// and the constant torque offset.
+Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd);
 // qd / sqrt(qd^2 + eps^2) with eps = robot.coulomb_smoothing, or sign(qd) when eps is 0 (sign(0) = 0).
 double coulomb_shape(const Robot& robot, double qd);
 // Friction torque of one joint: viscous qd + coulomb coulomb_shape(qd).

@@ -4,6 +4,8 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,23 +52,20 @@ ceres::LossFunction* make_loss(const IdentificationOptions& o) {
   return nullptr;
 }
 
-struct LeastSquares {
-  Eigen::VectorXd beta;
-  ceres::Solver::Summary summary;
-};
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// YB is row-major by (sample, joint): row s * n + j.
-LeastSquares base_least_squares(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& YB,
-                                const Eigen::VectorXd& tau, const Eigen::VectorXd& weights, int n,
-                                const IdentificationOptions& o, const Eigen::VectorXd& start, bool robust) {
-  const int r = static_cast<int>(YB.cols());
-  LeastSquares ls{start, {}};
+// The M-estimator with a robust loss, by Ceres: one residual block per torque. X is row-major by (sample, joint):
+// row s * n + j.
+Eigen::VectorXd robust_least_squares(const RowMatrix& X, const Eigen::VectorXd& tau, const Eigen::VectorXd& weights,
+                                     int n, const IdentificationOptions& o, const Eigen::VectorXd& start,
+                                     ceres::Solver::Summary& summary) {
+  const int r = static_cast<int>(X.cols());
+  Eigen::VectorXd x = start;
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  for (int row = 0; row < YB.rows(); ++row) {
-    problem.AddResidualBlock(new TorqueResidual(YB.row(row).data(), r, tau[row], weights[row % n]),
-                             robust ? make_loss(o) : nullptr, ls.beta.data());
+  for (int row = 0; row < X.rows(); ++row) {
+    problem.AddResidualBlock(new TorqueResidual(X.row(row).data(), r, tau[row], weights[row % n]), make_loss(o), x.data());
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
@@ -76,8 +75,76 @@ LeastSquares base_least_squares(const Eigen::Matrix<double, Eigen::Dynamic, Eige
   options.function_tolerance = 1e-14;
   options.parameter_tolerance = 1e-14;
   options.gradient_tolerance = 1e-16;
-  ceres::Solve(options, &problem, &ls.summary);
-  return ls;
+  ceres::Solve(options, &problem, &summary);
+  return x;
+}
+
+// One joint's rows of the regression, reduced by Householder QR: X_j = Q_j [R_j; 0], z_j = the first rows of
+// Q_j^T tau_j. Any per-joint weighting of the least-squares problem is then the small stack [R_j / sigma_j] (Golub &
+// Van Loan 5.3): the 100,000-row regression is factored once, at full precision (no normal equations).
+struct JointFactor {
+  Eigen::MatrixXd R;
+  Eigen::VectorXd z;
+};
+
+std::vector<JointFactor> factor_joints(const RowMatrix& X, const Eigen::VectorXd& tau, int n) {
+  const int samples = static_cast<int>(X.rows()) / n, c = static_cast<int>(X.cols());
+  std::vector<JointFactor> factors(n);
+  for (int j = 0; j < n; ++j) {
+    Eigen::MatrixXd Xj(samples, c);
+    Eigen::VectorXd tj(samples);
+    for (int s = 0; s < samples; ++s) Xj.row(s) = X.row(s * n + j), tj[s] = tau[s * n + j];
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Xj);
+    const int rows = std::min(samples, c);
+    factors[j].R = qr.matrixQR().topRows(rows).triangularView<Eigen::Upper>();
+    factors[j].z = (qr.householderQ().adjoint() * tj).head(rows);
+  }
+  return factors;
+}
+
+// The stack [R_j w_j] (and [z_j w_j]) for per-joint weights w.
+Eigen::MatrixXd stacked(const std::vector<JointFactor>& f, const Eigen::VectorXd& w, Eigen::VectorXd* z = nullptr) {
+  int rows = 0;
+  for (const JointFactor& j : f) rows += static_cast<int>(j.R.rows());
+  Eigen::MatrixXd S(rows, f.front().R.cols());
+  if (z) z->resize(rows);
+  int at = 0;
+  for (std::size_t j = 0; j < f.size(); ++j) {
+    const int k = static_cast<int>(f[j].R.rows());
+    S.middleRows(at, k) = w[static_cast<int>(j)] * f[j].R;
+    if (z) z->segment(at, k) = w[static_cast<int>(j)] * f[j].z;
+    at += k;
+  }
+  return S;
+}
+
+// Which of the fitted columns does the log excite? Column-pivoted QR of the unit-norm columns of the regression
+// (through its factors); a pivot below the tolerance relative to the largest leaves its column, and every later
+// one, dependent on those before.
+std::vector<bool> excited_columns(const std::vector<JointFactor>& f, double tolerance) {
+  Eigen::MatrixXd S = stacked(f, Eigen::VectorXd::Ones(static_cast<int>(f.size())));
+  const Eigen::VectorXd norms = S.colwise().norm().transpose();
+  std::vector<bool> excited(S.cols(), false);
+  if (norms.maxCoeff() <= 0.0) return excited;
+  for (int c = 0; c < S.cols(); ++c) S.col(c) = norms[c] > 1e-12 * norms.maxCoeff() ? Eigen::VectorXd(S.col(c) / norms[c]) : Eigen::VectorXd::Zero(S.rows());
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(S);
+  qr.setThreshold(tolerance);
+  const Eigen::VectorXi perm = qr.colsPermutation().indices();
+  for (int k = 0; k < qr.rank(); ++k) excited[perm[k]] = true;
+  return excited;
+}
+
+// Weighted linear least squares through the factors: min sum_j w_j^2 |X_j x - tau_j|^2. Returns x and the
+// triangular factor R_w of the weighted problem (R_w^T R_w is its normal matrix).
+Eigen::VectorXd weighted_least_squares(const std::vector<JointFactor>& f, const Eigen::VectorXd& w, Eigen::MatrixXd* Rw) {
+  Eigen::VectorXd z;
+  const Eigen::MatrixXd S = stacked(f, w, &z);
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(S);
+  const int c = static_cast<int>(S.cols());
+  const Eigen::MatrixXd R = qr.matrixQR().topRows(c).triangularView<Eigen::Upper>();
+  const Eigen::VectorXd y = (qr.householderQ().adjoint() * z).head(c);
+  if (Rw) *Rw = R;
+  return R.triangularView<Eigen::Upper>().solve(y);
 }
 
 // The derivative of the robust loss at a residual of r noise sigmas (1 without one): the weight each torque
@@ -179,9 +246,9 @@ struct ConsistentFit {
 };
 
 Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& c, const Eigen::VectorXd& nominal,
-                               double prior, int n, const IdentificationOptions& o,
-                               ceres::Solver::Summary& summary) {
-  Eigen::VectorXd theta = theta_of(nominal, n);
+                               const Eigen::VectorXd& start, double prior, int n, const IdentificationOptions& o,
+                               ceres::Solver::Summary& summary, double function_tolerance) {
+  Eigen::VectorXd theta = theta_of(start, n);
   auto* cost = new ceres::DynamicAutoDiffCostFunction<ConsistentFit, 13>(new ConsistentFit{&A, &c, &nominal, prior, n});
   cost->AddParameterBlock(static_cast<int>(theta.size()));
   cost->SetNumResiduals(static_cast<int>(A.rows() + nominal.size()));
@@ -199,8 +266,7 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   options.max_num_iterations = o.max_iterations;
   options.max_solver_time_in_seconds = o.max_wall_time;
   options.logging_type = ceres::SILENT;
-  // The weak prior leaves a slow tail along poorly identified directions; stop when the cost settles.
-  options.function_tolerance = 1e-10;
+  options.function_tolerance = function_tolerance;
   options.gradient_tolerance = 1e-12;
   options.parameter_tolerance = 1e-10;
   ceres::Solve(options, &problem, &summary);
@@ -208,11 +274,20 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   return Eigen::Map<const Eigen::VectorXd>(pi.data(), static_cast<int>(pi.size()));
 }
 
-// Where the robust first pass starts: the nominal robot's base parameters, no offsets.
-Eigen::VectorXd start_point(const BaseParameters& base, const Robot& nominal, int fitted) {
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(fitted);
-  x.head(base.size()) = base.of(parameter_vector(nominal));
-  return x;
+// Every link with a first moment has a mass (a robot file stores the centre of mass h / m).
+bool consistent_masses(const Eigen::VectorXd& pi, int n) {
+  for (int i = 0; i < n; ++i) {
+    const double m = pi[kParametersPerLink * i];
+    if (!(m > 0.0) && pi.segment<3>(kParametersPerLink * i + 1).norm() > 0.0) return false;
+  }
+  return true;
+}
+
+// The prior's weight: prior_weight times the least-determined direction the data fixes (the smallest singular value
+// of A), so that the nominal robot decides only what the log leaves open and never pulls an estimated direction.
+double prior_scale(const Eigen::MatrixXd& A, double prior_weight) {
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
+  return std::sqrt(prior_weight) * (s.size() ? s.minCoeff() : 0.0);
 }
 
 Termination termination_of(const ceres::Solver::Summary& s) {
@@ -253,6 +328,14 @@ Eigen::MatrixXd predicted_torques(const Robot& robot, const BaseParameters& base
   return tau;
 }
 
+std::vector<std::string> unexcited_names(const IdentificationResult& result) {
+  std::vector<std::string> names;
+  for (int k = 0; k < result.base.size(); ++k) {
+    if (!result.excited[k]) names.push_back(result.base.names[k]);
+  }
+  return names;
+}
+
 IdentificationResult identify(const Robot& nominal, const IdentificationData& data, const IdentificationOptions& o) {
   o.validate();
   const int n = nominal.num_joints(), samples = static_cast<int>(data.q.rows());
@@ -271,29 +354,61 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
     throw InvalidInput("identification needs at least " + std::to_string(2 * r) + " torque values for " +
                        std::to_string(r) + " base parameters; the log has " + std::to_string(samples * n));
   }
-  // The stacked regressor, row s * n + j for joint j at sample s.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Y(samples * n, p);
+  const Eigen::VectorXd pi_nominal = parameter_vector(nominal);
+  const Eigen::VectorXd beta_nominal = base.of(pi_nominal);
+  Eigen::VectorXd offset_nominal(n);
+  for (int j = 0; j < n; ++j) offset_nominal[j] = nominal.links[j].torque_offset;
+
+  // The base regressor stacked over the log, row s * n + j for joint j at sample s, then the candidate columns:
+  // every base parameter and, with torque_offset, one unit column per joint.
+  RowMatrix YB(samples * n, r);
   Eigen::VectorXd tau(samples * n);
   for (int s = 0; s < samples; ++s) {
-    Y.middleRows(s * n, n) = regressor(nominal, data.q.row(s).transpose(), data.qd.row(s).transpose(), data.qdd.row(s).transpose());
+    const Eigen::MatrixXd Y = regressor(nominal, data.q.row(s).transpose(), data.qd.row(s).transpose(), data.qdd.row(s).transpose());
+    for (int k = 0; k < r; ++k) YB.block(s * n, k, n, 1) = Y.col(base.independent[k]);
     tau.segment(s * n, n) = data.tau.row(s).transpose();
   }
-  // The fitted columns: the base regressor, then one unit column per joint for the torque offsets.
-  const int fitted = r + (o.torque_offset ? n : 0);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> YB =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(samples * n, fitted);
-  for (int k = 0; k < r; ++k) YB.col(k) = Y.col(base.independent[k]);
-  for (int j = 0; o.torque_offset && j < n; ++j) {
-    for (int s = 0; s < samples; ++s) YB(s * n + j, r + j) = 1.0;
+  const int candidates = r + (o.torque_offset ? n : 0);
+  RowMatrix all(samples * n, candidates);
+  all.leftCols(r) = YB;
+  if (o.torque_offset) {
+    all.rightCols(n).setZero();
+    for (int s = 0; s < samples; ++s) all.block(s * n, r, n, n).setIdentity();
+  }
+  // Columns the log does not excite are not fitted: their parameters keep the nominal values, which are moved
+  // to the measured side with the nominal offsets when those are not estimated.
+  for (int s = 0; !o.torque_offset && s < samples; ++s) tau.segment(s * n, n) -= offset_nominal;
+  const std::vector<JointFactor> all_factors = factor_joints(all, tau, n);
+  const std::vector<bool> excited = excited_columns(all_factors, o.excitation_tolerance);
+  std::vector<int> fitted_columns;
+  for (int c = 0; c < candidates; ++c) {
+    if (excited[c]) fitted_columns.push_back(c);
+  }
+  const int fitted = static_cast<int>(fitted_columns.size());
+  RowMatrix X(samples * n, fitted);
+  for (int k = 0; k < fitted; ++k) X.col(k) = all.col(fitted_columns[k]);
+  Eigen::VectorXd fixed_values = Eigen::VectorXd::Zero(candidates);
+  fixed_values.head(r) = beta_nominal;
+  if (o.torque_offset) fixed_values.tail(n) = offset_nominal;
+  Eigen::VectorXd measured = tau;
+  Eigen::VectorXd fixed_part = Eigen::VectorXd::Zero(candidates);
+  for (int c = 0; c < candidates; ++c) {
+    if (!excited[c]) measured -= all.col(c) * fixed_values[c], fixed_part[c] = fixed_values[c];
   }
 
   // Pass 1: unweighted, for the noise of each joint; pass 2: weighted by 1 / sigma_j.
   const bool robust = o.loss != IdentificationOptions::Loss::kNone;
-  // Pass 1 without a robust loss is plain linear least squares: solved directly, by QR.
-  const Eigen::VectorXd first_beta =
-      robust ? base_least_squares(YB, tau, Eigen::VectorXd::Ones(n), n, o, start_point(base, nominal, fitted), true).beta
-             : Eigen::VectorXd(YB.colPivHouseholderQr().solve(tau));
-  const Eigen::VectorXd residual = tau - YB * first_beta;
+  // The fitted columns' factors: Q_j^T X_j = R_j's columns, Q_j^T measured_j = z_j - R_j (fixed part).
+  std::vector<JointFactor> factors(n);
+  for (int j = 0; j < n; ++j) {
+    factors[j].R.resize(all_factors[j].R.rows(), fitted);
+    for (int k = 0; k < fitted; ++k) factors[j].R.col(k) = all_factors[j].R.col(fitted_columns[k]);
+    factors[j].z = all_factors[j].z - all_factors[j].R * fixed_part;
+  }
+  Eigen::VectorXd first = weighted_least_squares(factors, Eigen::VectorXd::Ones(n), nullptr);
+  ceres::Solver::Summary ceres_summary;
+  if (robust) first = robust_least_squares(X, measured, Eigen::VectorXd::Ones(n), n, o, first, ceres_summary);
+  const Eigen::VectorXd residual = measured - X * first;
   Eigen::VectorXd sigma(n);
   for (int j = 0; j < n; ++j) {
     std::vector<double> e;
@@ -305,99 +420,120 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
     } else {
       double sum = 0.0;
       for (double x : e) sum += x * x;
-      sigma[j] = std::sqrt(sum / std::max(1, samples - r / n));
+      sigma[j] = std::sqrt(sum / std::max(1, samples - fitted / n));
     }
     // Exact data (simulated, noise-free) leaves only rounding: keep the weights finite and the joints comparable.
     sigma[j] = std::max(sigma[j], 1e-9 * std::max(1.0, data.tau.col(j).cwiseAbs().maxCoeff()));
   }
-  const LeastSquares second = base_least_squares(YB, tau, sigma.cwiseInverse(), n, o, first_beta, robust);
-  result.beta = second.beta.head(r);
-  result.offset = o.torque_offset ? Eigen::VectorXd(second.beta.tail(n)) : Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd Rw;
+  Eigen::VectorXd estimate = weighted_least_squares(factors, sigma.cwiseInverse(), &Rw);
   IdentificationSummary& summary = result.summary;
+  if (robust) {
+    estimate = robust_least_squares(X, measured, sigma.cwiseInverse(), n, o, estimate, ceres_summary);
+    summary.iterations = static_cast<int>(ceres_summary.iterations.size());
+    summary.termination = termination_of(ceres_summary);
+    summary.message = "Ceres " + ceres_summary.BriefReport();
+  } else {
+    summary.termination = Termination::kSuccess;
+    summary.message = "weighted linear least squares (Householder QR)";
+  }
   summary.noise_sigma = sigma;
-  summary.iterations = static_cast<int>(second.summary.iterations.size());
-  summary.termination = termination_of(second.summary);
-  summary.message = "Ceres " + second.summary.BriefReport();
 
-  // The covariance (J^T J)^-1 of the weighted problem at the solution, each torque weighted by the robust loss's
-  // derivative there; computed on the r x r normal matrix (Ceres's dense covariance would decompose the whole
-  // Jacobian). A direction this log does not excite has no finite variance: its standard deviation is infinite.
-  const Eigen::VectorXd final_residual = tau - YB * second.beta;
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(fitted, fitted), Gw = Eigen::MatrixXd::Zero(fitted, fitted);
-  for (int row = 0; row < YB.rows(); ++row) {
-    const double s_j = sigma[row % n];
-    const Eigen::VectorXd y = YB.row(row).transpose() / s_j;
-    G.selfadjointView<Eigen::Lower>().rankUpdate(y);
-    Gw.selfadjointView<Eigen::Lower>().rankUpdate(y, loss_weight(o, final_residual[row] / s_j));
-  }
-  G = G.selfadjointView<Eigen::Lower>();
-  Gw = Gw.selfadjointView<Eigen::Lower>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Gw);
-  const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G).eigenvalues();
-  summary.condition_number = std::sqrt(eig.maxCoeff() / std::max(eig.minCoeff(), 1e-300));
-  if (eigen.eigenvalues().minCoeff() > 1e-12 * eigen.eigenvalues().maxCoeff()) {
-    const Eigen::MatrixXd V = eigen.eigenvectors();
-    const Eigen::MatrixXd covariance = V * eigen.eigenvalues().cwiseInverse().asDiagonal() * V.transpose();
-    const Eigen::VectorXd std = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-    result.beta_std = std.head(r);
-    result.offset_std = o.torque_offset ? Eigen::VectorXd(std.tail(n)) : Eigen::VectorXd::Zero(n);
+  // The information matrix of the weighted problem at the solution, each torque weighted by the robust loss's
+  // derivative there (Huber 1981); its inverse is the covariance.
+  Eigen::MatrixXd information;
+  if (robust) {
+    const Eigen::VectorXd final_residual = measured - X * estimate;
+    information = Eigen::MatrixXd::Zero(fitted, fitted);
+    for (int row = 0; row < X.rows(); ++row) {
+      const double s_j = sigma[row % n];
+      information.selfadjointView<Eigen::Lower>().rankUpdate(X.row(row).transpose() / s_j,
+                                                             loss_weight(o, final_residual[row] / s_j));
+    }
+    information = information.selfadjointView<Eigen::Lower>();
   } else {
-    result.beta_std = Eigen::VectorXd::Constant(r, INFINITY);
-    result.offset_std = Eigen::VectorXd::Constant(n, o.torque_offset ? INFINITY : 0.0);
-    summary.message += "; the log does not excite every base parameter (condition number " +
-                       std::to_string(summary.condition_number) + "): standard deviations are infinite";
+    information = Rw.transpose() * Rw;
+  }
+  const Eigen::VectorXd singular = Eigen::JacobiSVD<Eigen::MatrixXd>(Rw).singularValues();
+  summary.condition_number = singular.maxCoeff() / std::max(singular.minCoeff(), 1e-300);
+  // Standard deviations: sqrt(diag(information^-1)), on the unit-diagonal scaling for accuracy.
+  const Eigen::VectorXd scale = information.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(scale.asDiagonal() * information * scale.asDiagonal());
+  const Eigen::VectorXd std = (scale.asDiagonal() * ldlt.solve(Eigen::MatrixXd::Identity(fitted, fitted)) *
+                               scale.asDiagonal()).diagonal().cwiseMax(0.0).cwiseSqrt();
+
+  // Back to every base parameter and offset: the estimates where excited, the nominal values elsewhere.
+  Eigen::VectorXd value = fixed_values, value_std = Eigen::VectorXd::Constant(candidates, NAN);
+  for (int k = 0; k < fitted; ++k) value[fitted_columns[k]] = estimate[k], value_std[fitted_columns[k]] = std[k];
+  result.beta = value.head(r);
+  result.beta_std = value_std.head(r);
+  result.excited.assign(excited.begin(), excited.begin() + r);
+  result.offset = o.torque_offset ? Eigen::VectorXd(value.tail(n)) : offset_nominal;
+  result.offset_std = o.torque_offset ? Eigen::VectorXd(value_std.tail(n)) : Eigen::VectorXd::Zero(n);
+  std::string not_excited;
+  for (int c = 0; c < candidates; ++c) {
+    if (!excited[c]) not_excited += (not_excited.empty() ? "" : ", ") + (c < r ? base.names[c] : "offset" + std::to_string(c - r + 1));
   }
 
-  // A physically consistent full set: fitted to the torques, or to the base estimate.
-  const Eigen::VectorXd pi_nominal = parameter_vector(nominal);
-  Eigen::MatrixXd A;
-  Eigen::VectorXd c;
-  if (o.physically_consistent) {
-    // |W (tau - Y pi)|^2 = |L^T pi - L^-1 b|^2 + const with Y^T W^2 Y = L L^T, b = Y^T W^2 tau: 13n residuals
-    // instead of one per torque sample.
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(p, p);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(p);
-    for (int row = 0; row < Y.rows(); ++row) {
-      const double w = 1.0 / sigma[row % n];
-      const Eigen::VectorXd y = Y.row(row).transpose() * w;
-      H.selfadjointView<Eigen::Lower>().rankUpdate(y);
-      b += y * (w * (tau[row] - result.offset[row % n]));
-    }
-    H = H.selfadjointView<Eigen::Lower>();
-    H.diagonal().array() += 1e-12 * H.trace() / p;  // unidentifiable directions are left to the prior
-    const Eigen::LLT<Eigen::MatrixXd> llt(H);
-    A = llt.matrixU();
-    c = llt.matrixL().solve(b);
-  } else {
-    // Base parameters matched, each in units of its standard deviation.
-    A = Eigen::MatrixXd::Zero(r, p);
-    for (int k = 0; k < r; ++k) {
-      const double scale = 1.0 / std::max(result.beta_std[k], 1e-9 * std::max(1.0, std::abs(result.beta[k])));
-      A(k, base.independent[k]) = scale;
-      for (std::size_t d = 0; d < base.dependent.size(); ++d) A(k, base.dependent[d]) = scale * base.K(k, static_cast<int>(d));
-    }
-    c.resize(r);
-    for (int k = 0; k < r; ++k) {
-      const double scale = 1.0 / std::max(result.beta_std[k], 1e-9 * std::max(1.0, std::abs(result.beta[k])));
-      c[k] = scale * result.beta[k];
-    }
+  // A physically consistent full set whose torques on this log are nearest the estimate's: |U (B pi - beta)|^2
+  // over the excited base parameters, U^T U their block of the information matrix (offsets held at the estimate).
+  std::vector<int> excited_base;
+  for (int k = 0; k < fitted; ++k) {
+    if (fitted_columns[k] < r) excited_base.push_back(k);
   }
-  const double prior = std::sqrt(o.prior_weight) * std::sqrt(A.squaredNorm() / p);
-  ceres::Solver::Summary consistent;
-  result.pi = fit_consistent(A, c, pi_nominal, prior, n, o, consistent);
+  const int e = static_cast<int>(excited_base.size());
+  Eigen::MatrixXd G_bb(e, e), B_e(e, p);
+  Eigen::VectorXd beta_e(e);
+  const Eigen::MatrixXd B = base.map();
+  for (int a = 0; a < e; ++a) {
+    for (int b = 0; b < e; ++b) G_bb(a, b) = information(excited_base[a], excited_base[b]);
+    B_e.row(a) = B.row(fitted_columns[excited_base[a]]);
+    beta_e[a] = estimate[excited_base[a]];
+  }
+  // Stage 1 in a metric that keeps the log-Cholesky fit well conditioned (each base parameter relative to its
+  // size; the information matrix's condition, from units and correlations, stalls Levenberg-Marquardt), with the
+  // nominal robot as a prior on what the log leaves open.
+  const double typical = 1e-3 * std::max(beta_e.cwiseAbs().maxCoeff(), 1e-300);
+  const Eigen::VectorXd relative = beta_e.cwiseAbs().cwiseMax(typical).cwiseInverse();
+  const Eigen::MatrixXd A1 = relative.asDiagonal() * B_e;
+  const Eigen::VectorXd c1 = relative.cwiseProduct(beta_e);
+  ceres::Solver::Summary first_stage, consistent;
+  const Eigen::VectorXd pi1 =
+      fit_consistent(A1, c1, pi_nominal, pi_nominal, prior_scale(A1, o.prior_weight), n, o, first_stage, 1e-8);
+  // Stage 2: the estimate is physically realisable where the smallest change of pi1 that matches it exactly
+  // (B_e delta = beta - B_e pi1) keeps the set consistent; then the file reproduces the estimate exactly. Otherwise
+  // the nearest consistent set in the information metric, |U (B pi - beta)|^2, U^T U the information of the
+  // excited base parameters (offsets held at the estimate), from pi1 and without the prior (which stage 1 has
+  // spent on the directions the log leaves open). Its optimum lies on the boundary of the consistent set, which
+  // the log-Cholesky form only approaches: it stops when the cost settles to 1e-6.
+  const Eigen::VectorXd delta = B_e.transpose() * (B_e * B_e.transpose()).ldlt().solve(beta_e - B_e * pi1);
+  const Eigen::VectorXd exact = pi1 + delta;
+  Termination consistent_termination = Termination::kSuccess;
+  std::string consistent_message = "the consistent set matches the estimate exactly (its start: Ceres " +
+                                   first_stage.BriefReport() + ")";
+  if (physically_consistent(exact, n) && consistent_masses(exact, n)) {
+    result.pi = exact;
+    summary.iterations += static_cast<int>(first_stage.iterations.size());
+  } else {
+    const Eigen::MatrixXd U = Eigen::LLT<Eigen::MatrixXd>(G_bb).matrixU();
+    result.pi = fit_consistent(U * B_e, U * beta_e, pi_nominal, pi1, 0.0, n, o, consistent, 1e-6);
+    summary.iterations += static_cast<int>(first_stage.iterations.size() + consistent.iterations.size());
+    consistent_termination = termination_of(consistent);
+    consistent_message = "the nearest consistent set: Ceres " + consistent.BriefReport();
+  }
   result.identified = with_parameters(nominal, result.pi);
-  summary.iterations += static_cast<int>(consistent.iterations.size());
+  for (int j = 0; j < n; ++j) result.identified.links[j].torque_offset = result.offset[j];
   if (o.physically_consistent) {
     result.beta = base.of(result.pi);
-    summary.termination = termination_of(consistent);
-    summary.message = "Ceres " + consistent.BriefReport();
-  } else if (termination_of(consistent) != Termination::kSuccess) {
-    summary.message += "; consistent set: Ceres " + consistent.BriefReport();
+    summary.termination = consistent_termination;
+    summary.message = consistent_message;
+  } else if (consistent_termination != Termination::kSuccess) {
+    summary.message += "; " + consistent_message;
   }
-  Eigen::VectorXd fitted_beta(fitted);
-  fitted_beta.head(r) = result.beta;
-  if (o.torque_offset) fitted_beta.tail(n) = result.offset;
-  const Eigen::VectorXd fit_residual = tau - YB * fitted_beta;
+  if (!not_excited.empty()) summary.message += "; not excited by this log, kept at the nominal values: " + not_excited;
+  // tau has the nominal offsets removed already when they are not estimated.
+  Eigen::VectorXd fit_residual = tau - YB * result.beta;
+  for (int s = 0; o.torque_offset && s < samples; ++s) fit_residual.segment(s * n, n) -= result.offset;
   summary.residual_rms = Eigen::VectorXd::Zero(n);
   for (int row = 0; row < fit_residual.size(); ++row) summary.residual_rms[row % n] += fit_residual[row] * fit_residual[row];
   summary.residual_rms = (summary.residual_rms / samples).cwiseSqrt();

@@ -1,15 +1,19 @@
 #pragma once
 
-// Dynamic parameter identification, tau = Y(q, qd, qdd) pi (the notes' Property 2), with Ceres:
+// Dynamic parameter identification, tau = Y(q, qd, qdd) pi (+ offset) (the notes' Property 2):
 //  1. least squares on the base parameters beta (Y pi = Y_B beta), each joint's residuals weighted by its torque
 //     noise sigma_j, estimated from the residuals of a first, unweighted fit (with a robust loss, from their median
-//     absolute deviation); optionally a robust loss (Huber, Cauchy) for outliers; standard deviations from Ceres's
-//     covariance;
+//     absolute deviation). Without a robust loss both passes are linear least squares, solved on the per-joint Gram
+//     matrices; with one (Huber, Cauchy) Ceres solves the M-estimator. Standard deviations from the (loss-weighted)
+//     Gauss-Newton covariance. A base parameter that this log does not excite (its column is dependent on the
+//     others in the log's regressor, e.g. a joint that never moves) is named and not estimated: it keeps the
+//     nominal robot's value.
 //  2. a physically consistent full parameter set: every link's pseudo-inertia J = [Sigma h; h^T m] positive definite
 //     by the log-Cholesky parametrisation J = U U^T (Rucker & Wensing 2022), friction and armature non-negative as
-//     squares, the nominal robot as a weak prior. It fits either the torques directly (physically_consistent mode)
-//     or the base parameters of step 1 (to write a robot file that reproduces them).
-
+//     squares, the nominal robot as a weak prior, fitted by Ceres to the base estimate in the metric of the log's
+//     information matrix: |Y_B (B pi - beta)|^2 over the log, i.e. the consistent set whose torques on this log are
+//     nearest the estimate's (equal where the estimate is physically realisable). In physically_consistent mode
+//     the reported estimate is then the consistent set's own, B pi.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -31,7 +35,9 @@ struct IdentificationOptions {
   double loss_scale = 2.0;             // where the robust loss bends, in units of the joint's noise sigma (> 0)
   bool physically_consistent = false;  // estimate the full consistent set from the torques (else base LS)
   double prior_weight = 1e-6;          // weight of |pi - pi_nominal|^2 against the data term (>= 0)
-  bool torque_offset = false;          // estimate a constant torque offset per joint (sensor bias) beside pi
+  bool torque_offset = false;          // estimate a constant torque offset per joint (else the nominal's are kept)
+  double excitation_tolerance = 1e-8;  // a base column whose pivot (unit-norm columns) is below this fraction of
+                                       // the largest is not excited by the log
   int max_iterations = 200;            // Ceres iterations per solve
   double max_wall_time = 600.0;        // [s] per Ceres solve; beyond it Ceres stops and says so
   void validate() const;
@@ -49,15 +55,19 @@ struct IdentificationSummary {
 
 struct IdentificationResult {
   BaseParameters base;
-  Eigen::VectorXd beta, beta_std;  // base parameter estimates and standard deviations
+  Eigen::VectorXd beta, beta_std;  // base parameter estimates and standard deviations (NaN where not excited)
+  std::vector<bool> excited;       // per base parameter: estimated from this log (else the nominal value)
   Eigen::VectorXd offset, offset_std;  // per joint torque offsets (zero unless torque_offset)
   Eigen::VectorXd pi;              // a physically consistent full set (parameter_vector order)
-  Robot identified;                // the nominal robot with pi
+  Robot identified;                // the nominal robot with pi and the torque offsets
   IdentificationSummary summary;
 };
 
 // Throws InvalidInput for data of the wrong shape or non-finite values (with the row and column).
 IdentificationResult identify(const Robot& nominal, const IdentificationData& data, const IdentificationOptions& options);
+
+// Names of the base parameters the log does not excite (empty when it excites all).
+std::vector<std::string> unexcited_names(const IdentificationResult& result);
 
 // Predicted torques of the base model (plus the offsets, when given) for each sample (rows).
 Eigen::MatrixXd predicted_torques(const Robot& robot, const BaseParameters& base, const Eigen::VectorXd& beta,

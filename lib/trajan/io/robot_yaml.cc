@@ -101,7 +101,7 @@ void apply_motor(const YamlReader& r, const YAML::Node& m, const std::string& fi
 Link parse_joint(const YamlReader& r, const YAML::Node& j, const std::string& field, bool modified,
                  const MotorCatalogue* catalogue) {
   r.only_known_fields(j, field, {"name", "type", "d", "a", "alpha", "theta", "offset", "mass", "com", "inertia", "limits",
-                     "friction", "armature", "motor"});
+                     "friction", "armature", "torque_offset", "motor"});
   Link link;
   if (j["name"]) link.name = j["name"].as<std::string>();
   const std::string type = j["type"] ? j["type"].as<std::string>() : "revolute";
@@ -145,6 +145,7 @@ Link parse_joint(const YamlReader& r, const YAML::Node& j, const std::string& fi
     link.coulomb = r.number_or(friction["coulomb"], field + ".friction.coulomb", 0.0);
   }
   link.armature = r.number_or(j["armature"], field + ".armature", 0.0);
+  link.torque_offset = r.number_or(j["torque_offset"], field + ".torque_offset", 0.0);
   if (j["motor"]) apply_motor(r, j["motor"], field + ".motor", catalogue, j["limits"], link);
   return link;
 }

@@ -54,7 +54,8 @@ std::string robot_yaml(const Robot& robot) {
         << ", " << number(l.com.y()) << ", " << number(l.com.z()) << "], inertia: [" << number(I(0, 0)) << ", "
         << number(I(1, 1)) << ", " << number(I(2, 2)) << ", " << number(I(0, 1)) << ", " << number(I(1, 2)) << ", "
         << number(I(0, 2)) << "],\n     friction: {viscous: " << number(l.viscous) << ", coulomb: "
-        << number(l.coulomb) << "}, armature: " << number(l.armature) << ",\n     limits: {" << limits(l) << "}}\n";
+        << number(l.coulomb) << "}, armature: " << number(l.armature) << ", torque_offset: " << number(l.torque_offset)
+        << ",\n     limits: {" << limits(l) << "}}\n";
   }
   if (!robot.tool.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
     const Eigen::Quaterniond q(robot.tool.linear());

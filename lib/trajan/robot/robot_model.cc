@@ -84,6 +84,10 @@ void Robot::validate(const std::string& source) const {
         fail(i, value.str());
       }
     }
+    if (!std::isfinite(l.torque_offset)) {
+      value << "torque offset " << l.torque_offset << " must be finite";
+      fail(i, value.str());
+    }
     if (!(l.position_min < l.position_max)) {
       value << "position limits [" << l.position_min << ", " << l.position_max << "] must be increasing";
       fail(i, value.str());

@@ -37,6 +37,7 @@ struct Link {
   double viscous = 0.0;    // [N m s/rad] joint-side viscous friction
   double coulomb = 0.0;    // [N m] joint-side Coulomb friction, coulomb qd / sqrt(qd^2 + coulomb_smoothing^2)
   double armature = 0.0;   // [kg m^2] rotor inertia reflected to the joint (Jm G^2)
+  double torque_offset = 0.0;  // [N m | N] a constant torque in the joint's equation (a sensor or drive offset)
 
   // Joint limits (infinite when not given).
   double position_min = -INFINITY, position_max = INFINITY;
