@@ -44,6 +44,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(urdfdom REQUIRED)
+# TinyXML (urdfdom's own XML library, libtinyxml-dev): identified URDF robots are written by editing the user's file
+# in place, so that every element urdfdom does not model (transmissions, Gazebo tags, comments) is kept.
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
 

@@ -9,25 +9,75 @@
 #include "exit_codes.h"
 #include "trajan/core/error.h"
 #include "trajan/dynamics/inertial_parameters.h"
+#include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/identify/derivative_estimation.h"
 #include "trajan/identify/excitation.h"
 #include "trajan/identify/identifier.h"
 #include "trajan/io/atomic_file.h"
 #include "trajan/io/log_csv.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/io/text_file.h"
 
 namespace trajan::cli {
 namespace {
 
 struct IdentifyOptions {
-  std::string robot, log, validate, output, report, predicted, loss = "none";
+  std::string robot, log, validate, output, report, predicted, loss = "none", log_window, validate_window;
   double loss_scale = 2.0, cutoff = 0.0, prior = 1e-6;
   int order = 4, decimate = 1;
-  bool consistent = false, offset = false;
+  bool consistent = false, offset = false, no_armature = false;
 };
 
-// The log's t, q, tau (and qd, qdd when both are logged; otherwise estimated by filtering).
-IdentificationData read_log(const std::string& path, const Robot& robot, const FilterOptions& filter, bool* estimated) {
+// One end of a time window: empty for open, else a number in seconds.
+double window_end(const std::string& text, double open, const std::string& option, const std::string& window) {
+  if (text.empty()) return open;
+  std::size_t used = 0;
+  double x = NAN;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(x)) {
+    throw InvalidInput(option + " '" + window + "': expected START:END in seconds (either may be empty), e.g. 0:14");
+  }
+  return x;
+}
+
+// A time window "A:B" [s]: the samples with A <= t < B.
+std::pair<double, double> parse_window(const std::string& text, const std::string& option) {
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    throw InvalidInput(option + " '" + text + "': expected START:END in seconds (either may be empty), e.g. 0:14");
+  }
+  const std::pair<double, double> w{window_end(text.substr(0, colon), -INFINITY, option, text),
+                                    window_end(text.substr(colon + 1), INFINITY, option, text)};
+  if (!(w.first < w.second)) throw InvalidInput(option + " '" + text + "': START must be before END");
+  return w;
+}
+
+// The rows of d with window.first <= t < window.second.
+IdentificationData cut(const IdentificationData& d, const std::vector<double>& t, const std::pair<double, double>& window,
+                       const std::string& path, const std::string& option) {
+  std::vector<int> rows;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] >= window.first && t[k] < window.second) rows.push_back(static_cast<int>(k));
+  }
+  if (rows.empty()) throw InvalidInput(path + ": no sample in " + option + " (after the filter's edges are trimmed)");
+  IdentificationData out{Eigen::MatrixXd(rows.size(), d.q.cols()), Eigen::MatrixXd(rows.size(), d.q.cols()),
+                         Eigen::MatrixXd(rows.size(), d.q.cols()), Eigen::MatrixXd(rows.size(), d.q.cols())};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const int r = static_cast<int>(k);
+    out.q.row(r) = d.q.row(rows[k]), out.qd.row(r) = d.qd.row(rows[k]);
+    out.qdd.row(r) = d.qdd.row(rows[k]), out.tau.row(r) = d.tau.row(rows[k]);
+  }
+  return out;
+}
+
+// The log's t, q, tau (and qd, qdd when both are logged; otherwise estimated by filtering the whole log), cut to
+// the window.
+IdentificationData read_log(const std::string& path, const Robot& robot, const FilterOptions& filter, bool* estimated,
+                            const std::string& window, const std::string& option) {
   const io::CsvTable table = io::load_csv(path, "the log");
   const bool has_derivatives = table.columns.count("qd1") && table.columns.count("qdd1");
   const io::JointSamples s = io::read_joint_samples(table, has_derivatives, has_derivatives);
@@ -49,13 +99,41 @@ IdentificationData read_log(const std::string& path, const Robot& robot, const F
     }
   }
   *estimated = !has_derivatives;
-  if (has_derivatives) return {s.q, s.qd, s.qdd, tau};
+  const std::pair<double, double> w = window.empty() ? std::pair<double, double>{-INFINITY, INFINITY} : parse_window(window, option);
+  if (has_derivatives) return cut({s.q, s.qd, s.qdd, tau}, s.t, w, path, option);
   const EstimatedStates e = estimate_derivatives(s.t, s.q, tau, filter);
-  return {e.q, e.qd, e.qdd, e.tau};
+  return cut({e.q, e.qd, e.qdd, e.tau}, e.t, w, path, option);
+}
+
+bool is_urdf(const std::string& path) { return path.size() >= 5 && path.compare(path.size() - 5, 5, ".urdf") == 0; }
+
+// The identified robot in the form the nominal came in: robot YAML, or the nominal URDF with the identified values.
+std::string identified_file(const Robot& identified, const std::string& nominal_path, const std::string& output) {
+  if (is_urdf(nominal_path) != is_urdf(output)) {
+    throw InvalidInput("--output " + output + ": the robot came from " + nominal_path + "; an identified robot is written "
+                       "in the form it came in (" + (is_urdf(nominal_path) ? "URDF, .urdf" : "robot YAML") + ")");
+  }
+  if (!is_urdf(output)) return io::robot_yaml(identified);
+  return io::robot_urdf(identified, io::read_text_file(nominal_path, "the robot file", io::kMaxDescriptionBytes),
+                        nominal_path);
+}
+
+// The torques of a robot along a log's motion (rows: samples).
+Eigen::MatrixXd robot_torques(const Robot& robot, const IdentificationData& d) {
+  Eigen::MatrixXd tau(d.q.rows(), d.q.cols());
+  for (int s = 0; s < d.q.rows(); ++s) {
+    tau.row(s) = inverse_dynamics(robot, d.q.row(s).transpose(), d.qd.row(s).transpose(), d.qdd.row(s).transpose()).transpose();
+  }
+  return tau;
+}
+
+Eigen::VectorXd rms_error(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& measured) {
+  return ((predicted - measured).colwise().squaredNorm() / static_cast<double>(measured.rows())).cwiseSqrt().transpose();
 }
 
 // Relative standard deviation in %; "-" for an estimate at zero, where it is meaningless.
 std::string relative_std(double estimate, double std) {
+  if (std::isnan(std)) return "not fitted";
   if (std::abs(estimate) < 1e-9 * std::max(1.0, std)) return "-";
   std::ostringstream s;
   s << std::setprecision(3) << 100.0 * std / std::abs(estimate) << "%";
@@ -78,22 +156,28 @@ int run_identify(const IdentifyOptions& o) {
   options.physically_consistent = o.consistent;
   options.prior_weight = o.prior;
   options.torque_offset = o.offset;
+  options.estimate_armature = !o.no_armature;
   bool estimated = false;
-  const IdentificationData data = read_log(o.log, nominal, filter, &estimated);
+  const IdentificationData data = read_log(o.log, nominal, filter, &estimated, o.log_window, "--log-window");
   const IdentificationResult r = identify(nominal, data, options);
   const IdentificationSummary& s = r.summary;
   const int n = nominal.num_joints();
 
   io::AtomicOutputs outputs;
   if (!o.report.empty()) {
-    std::string csv = "parameter,estimate,std,rel_std_percent\n";
+    // A base parameter the log does not excite keeps the nominal value: excited 0, no standard deviation.
+    std::string csv = "parameter,estimate,std,rel_std_percent,excited\n";
     for (int k = 0; k < r.base.size(); ++k) {
+      const bool excited = r.excited[k];
       const double rel = r.beta[k] != 0.0 ? 100.0 * r.beta_std[k] / std::abs(r.beta[k]) : INFINITY;
-      csv += "\"" + r.base.names[k] + "\"," + io::format_number(r.beta[k]) + "," + io::format_number(r.beta_std[k]) + "," +
-             io::format_number(rel) + "\n";
+      csv += "\"" + r.base.names[k] + "\"," + io::format_number(r.beta[k]) + "," +
+             (excited ? io::format_number(r.beta_std[k]) + "," + io::format_number(rel) : std::string(",")) + "," +
+             (excited ? "1" : "0") + "\n";
     }
     for (int i = 0; o.offset && i < n; ++i) {
-      csv += "offset" + std::to_string(i + 1) + "," + io::format_number(r.offset[i]) + "," + io::format_number(r.offset_std[i]) + ",\n";
+      const bool excited = !std::isnan(r.offset_std[i]);
+      csv += "offset" + std::to_string(i + 1) + "," + io::format_number(r.offset[i]) + "," +
+             (excited ? io::format_number(r.offset_std[i]) : "") + ",," + (excited ? "1" : "0") + "\n";
     }
     outputs.add(o.report, csv);
   }
@@ -104,23 +188,29 @@ int run_identify(const IdentifyOptions& o) {
       throw std::logic_error("the identified parameters are not physically consistent (a bug in trajan); " +
                              o.output + " not written");
     }
-    outputs.add(o.output, io::robot_yaml(r.identified));
+    outputs.add(o.output, identified_file(r.identified, o.robot, o.output));
   }
-  Eigen::VectorXd validation_rms;
+  Eigen::VectorXd validation_rms, file_rms, nominal_rms;
   if (!o.validate.empty()) {
     bool validation_estimated = false;
-    const IdentificationData v = read_log(o.validate, nominal, filter, &validation_estimated);
+    const IdentificationData v = read_log(o.validate, nominal, filter, &validation_estimated, o.validate_window, "--validate-window");
     const Eigen::MatrixXd predicted = predicted_torques(nominal, r.base, r.beta, v, r.offset);
-    validation_rms = ((predicted - v.tau).colwise().squaredNorm() / static_cast<double>(v.tau.rows())).cwiseSqrt().transpose();
+    // What the user takes away is the robot file: its torques beside the estimate's and the nominal robot's.
+    const Eigen::MatrixXd file = robot_torques(r.identified, v);
+    validation_rms = rms_error(predicted, v.tau);
+    file_rms = rms_error(file, v.tau);
+    nominal_rms = rms_error(robot_torques(nominal, v), v.tau);
     if (!o.predicted.empty()) {
       std::string csv = "sample";
-      for (int i = 1; i <= n; ++i) csv += ",tau" + std::to_string(i);
-      for (int i = 1; i <= n; ++i) csv += ",tau_predicted" + std::to_string(i);
+      for (const char* column : {"tau", "tau_predicted", "tau_file"}) {
+        for (int i = 1; i <= n; ++i) csv += std::string(",") + column + std::to_string(i);
+      }
       csv += "\n";
       for (int k = 0; k < v.tau.rows(); ++k) {
         csv += std::to_string(k);
-        for (int i = 0; i < n; ++i) csv += "," + io::format_number(v.tau(k, i));
-        for (int i = 0; i < n; ++i) csv += "," + io::format_number(predicted(k, i));
+        for (const Eigen::MatrixXd* m : {&v.tau, &predicted, &file}) {
+          for (int i = 0; i < n; ++i) csv += "," + io::format_number((*m)(k, i));
+        }
         csv += "\n";
       }
       outputs.add(o.predicted, csv);
@@ -147,8 +237,17 @@ int run_identify(const IdentifyOptions& o) {
   }
   for (int i = 0; i < n; ++i) {
     std::cout << "joint " << i + 1 << ": noise sigma " << s.noise_sigma[i] << ", residual RMS " << s.residual_rms[i];
-    if (validation_rms.size()) std::cout << ", validation RMS " << validation_rms[i];
+    if (validation_rms.size()) {
+      std::cout << "; validation RMS: estimate " << validation_rms[i] << ", robot file " << file_rms[i] << ", nominal "
+                << nominal_rms[i];
+    }
     std::cout << "\n";
+  }
+  if (s.file_deviation.maxCoeff() > 1e-6) {
+    std::cout << "the estimate is not physically realisable: the robot file (the nearest consistent set) differs from "
+                 "it on this log by";
+    for (int i = 0; i < n; ++i) std::cout << (i ? ", " : " ") << std::setprecision(3) << 100.0 * s.file_deviation[i] << "%";
+    std::cout << " of the torque RMS (joints 1-" << n << "); --consistent estimates the consistent set itself\n";
   }
   std::cout << to_string(s.termination) << ": " << s.message << " (" << s.wall_time << " s)\n";
   return s.termination == Termination::kSuccess ? kSuccess : kNotConverged;
@@ -161,14 +260,18 @@ void add_identify_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("identify", "Identify the dynamic parameters from a log (Ceres)");
   cmd->add_option("--robot", o->robot, "Nominal robot file (YAML or .urdf)")->required();
   cmd->add_option("--log", o->log, "Log CSV: t, q1..qn, tau1..taun (qd, qdd optional)")->required();
-  cmd->add_option("--validate", o->validate, "A second log to predict");
-  cmd->add_option("-o,--output", o->output, "Identified robot YAML to write (physically consistent)");
+  cmd->add_option("--validate", o->validate, "A second log to predict (it may be the same file, another window)");
+  cmd->add_option("--log-window", o->log_window, "Fit on the samples with START <= t < END [s] (START:END, either may be empty)");
+  cmd->add_option("--validate-window", o->validate_window, "Predict the --validate samples with START <= t < END [s]");
+  cmd->add_option("-o,--output", o->output, "Identified robot to write, physically consistent: robot YAML, or .urdf for a URDF robot");
   cmd->add_option("--report", o->report, "Report CSV: base parameter, estimate, std, relative std %");
   cmd->add_option("--predicted", o->predicted, "With --validate: measured and predicted torques CSV");
   cmd->add_option("--loss", o->loss, "Robust loss: none (default), huber, cauchy");
   cmd->add_option("--loss-scale", o->loss_scale, "Where the robust loss bends, in noise sigmas (default 2)");
   cmd->add_flag("--consistent", o->consistent, "Fit a physically consistent full parameter set to the torques");
-  cmd->add_flag("--offset", o->offset, "Estimate a constant torque offset per joint (not written to the robot file)");
+  cmd->add_flag("--offset", o->offset, "Estimate a constant torque offset per joint (written to the robot file as torque_offset)");
+  cmd->add_flag("--no-armature", o->no_armature,
+                "Keep the nominal rotor inertias (link-side joint torque sensors do not measure them)");
   cmd->add_option("--prior", o->prior, "Weight of the nominal robot as a prior (default 1e-6)");
   cmd->add_option("--cutoff", o->cutoff, "Low-pass cut-off in Hz for estimated derivatives (default min(10, rate/5))");
   cmd->add_option("--order", o->order, "Butterworth order (default 4)");

@@ -84,6 +84,7 @@ add_library(trajan_io
   io/summary_csv.cc
   io/robot_yaml.cc
   io/robot_urdf.cc
+  io/robot_urdf_writer.cc
   io/robot_yaml_writer.cc
   io/simulation_setup.cc
   io/log_csv.cc
@@ -94,7 +95,7 @@ add_library(trajan_io
   io/gcode.cc
   io/task_space.cc
   io/waypoint_csv.cc)
-target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES})
+target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY})
 target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 # Ipopt has no CMake package on Debian 12: pkg-config (coinor-libipopt-dev).

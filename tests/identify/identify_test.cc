@@ -8,6 +8,7 @@
 #include "trajan/identify/derivative_estimation.h"
 #include "trajan/identify/excitation.h"
 #include "trajan/identify/identifier.h"
+#include "trajan/io/log_csv.h"
 #include "trajan/io/robot_file.h"
 #include "trajan/profiles/hermite_spline.h"
 #include "trajan/simulate/simulator.h"

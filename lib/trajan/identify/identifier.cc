@@ -87,17 +87,13 @@ struct JointFactor {
   Eigen::VectorXd z;
 };
 
-std::vector<JointFactor> factor_joints(const RowMatrix& X, const Eigen::VectorXd& tau, int n) {
-  const int samples = static_cast<int>(X.rows()) / n, c = static_cast<int>(X.cols());
-  std::vector<JointFactor> factors(n);
-  for (int j = 0; j < n; ++j) {
-    Eigen::MatrixXd Xj(samples, c);
-    Eigen::VectorXd tj(samples);
-    for (int s = 0; s < samples; ++s) Xj.row(s) = X.row(s * n + j), tj[s] = tau[s * n + j];
-    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Xj);
-    const int rows = std::min(samples, c);
+std::vector<JointFactor> factor_joints(const std::vector<Eigen::MatrixXd>& C, const std::vector<Eigen::VectorXd>& tau) {
+  std::vector<JointFactor> factors(C.size());
+  for (std::size_t j = 0; j < C.size(); ++j) {
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(C[j]);
+    const int rows = static_cast<int>(std::min(C[j].rows(), C[j].cols()));
     factors[j].R = qr.matrixQR().topRows(rows).triangularView<Eigen::Upper>();
-    factors[j].z = (qr.householderQ().adjoint() * tj).head(rows);
+    factors[j].z = (qr.householderQ().adjoint() * tau[j]).head(rows);
   }
   return factors;
 }
@@ -178,7 +174,7 @@ void link_parameters(const T* th, T* pi) {
   pi[0] = J(3, 3);
   pi[1] = J(0, 3), pi[2] = J(1, 3), pi[3] = J(2, 3);
   pi[4] = I(0, 0), pi[5] = I(0, 1), pi[6] = I(0, 2), pi[7] = I(1, 1), pi[8] = I(1, 2), pi[9] = I(2, 2);
-  for (int k = 10; k < 13; ++k) pi[k] = th[k] * th[k];
+  for (int k = 10; k < 13; ++k) pi[k] = th[k];  // friction and armature, bounded below by zero
 }
 
 Eigen::Matrix4d pseudo_inertia(const Eigen::VectorXd& pi, int link) {
@@ -211,8 +207,7 @@ Eigen::VectorXd theta_of(const Eigen::VectorXd& pi, int n) {
     th[1] = std::log(U(0, 0) / e), th[2] = std::log(U(1, 1) / e), th[3] = std::log(U(2, 2) / e);
     th[4] = U(0, 1) / e, th[5] = U(0, 2) / e, th[6] = U(1, 2) / e;
     th[7] = U(0, 3) / e, th[8] = U(1, 3) / e, th[9] = U(2, 3) / e;
-    // Friction and armature are squares: start them off zero, where the square's derivative would pin them there.
-    for (int k = 10; k < 13; ++k) th[k] = std::sqrt(std::max(pi[kParametersPerLink * i + k], 1e-3));
+    for (int k = 10; k < 13; ++k) th[k] = std::max(pi[kParametersPerLink * i + k], 0.0);
   }
   return theta;
 }
@@ -224,6 +219,14 @@ std::vector<T> parameters_of(const T* theta, int n) {
   return pi;
 }
 
+// The value of a double or of a ceres::Jet.
+inline double scalar_part(double x) { return x; }
+template <typename T, int N>
+double scalar_part(const ceres::Jet<T, N>& x) {
+  return x.a;
+}
+constexpr double kMaxExponent = 30.0;  // of the log-Cholesky exponents: e^60 in a pseudo-inertia is no real link
+
 // |A pi(theta) - c|^2 + prior^2 |pi(theta) - pi_nominal|^2.
 struct ConsistentFit {
   const Eigen::MatrixXd* A;
@@ -233,6 +236,13 @@ struct ConsistentFit {
   int n;
   template <typename T>
   bool operator()(T const* const* parameters, T* residuals) const {
+    // A trust-region step that would overflow exp is a failed evaluation: Ceres rejects it and shrinks the region.
+    // (Bounds on the exponents instead make Ceres project its steps, and its linear model then stalls.)
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < 4; ++k) {
+        if (!(scalar_part(parameters[0][kTheta * i + k]) < kMaxExponent)) return false;
+      }
+    }
     const std::vector<T> pi = parameters_of(parameters[0], n);
     const int p = static_cast<int>(pi.size());
     for (int r = 0; r < A->rows(); ++r) {
@@ -249,18 +259,23 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
                                const Eigen::VectorXd& start, double prior, int n, const IdentificationOptions& o,
                                ceres::Solver::Summary& summary, double function_tolerance) {
   Eigen::VectorXd theta = theta_of(start, n);
+  // Armatures not estimated stay the nominal robot's.
+  std::vector<int> constant;
+  for (int i = 0; !o.estimate_armature && i < n; ++i) {
+    constant.push_back(kTheta * i + 12);
+    theta[kTheta * i + 12] = nominal[kParametersPerLink * i + 12];
+  }
   auto* cost = new ceres::DynamicAutoDiffCostFunction<ConsistentFit, 13>(new ConsistentFit{&A, &c, &nominal, prior, n});
   cost->AddParameterBlock(static_cast<int>(theta.size()));
   cost->SetNumResiduals(static_cast<int>(A.rows() + nominal.size()));
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, theta.data());
-  // The log-Cholesky exponents stay where exp is finite: a trust-region step into overflow would only be rejected.
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 4; ++k) {
-      problem.SetParameterLowerBound(theta.data(), kTheta * i + k, -30.0);
-      problem.SetParameterUpperBound(theta.data(), kTheta * i + k, 30.0);
-    }
+    // Friction and armature as bounds, not squares: a square's derivative vanishes at zero, where an estimate that
+    // the data would make negative ends up, and Levenberg-Marquardt stalls there.
+    for (int k = 10; k < 13; ++k) problem.SetParameterLowerBound(theta.data(), kTheta * i + k, 0.0);
   }
+  if (!constant.empty()) problem.SetManifold(theta.data(), new ceres::SubsetManifold(static_cast<int>(theta.size()), constant));
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = o.max_iterations;
@@ -359,68 +374,88 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   Eigen::VectorXd offset_nominal(n);
   for (int j = 0; j < n; ++j) offset_nominal[j] = nominal.links[j].torque_offset;
 
-  // The base regressor stacked over the log, row s * n + j for joint j at sample s, then the candidate columns:
-  // every base parameter and, with torque_offset, one unit column per joint.
-  RowMatrix YB(samples * n, r);
-  Eigen::VectorXd tau(samples * n);
+  // Per joint j, the candidate columns over the log (rows: samples): every base parameter's regressor column and,
+  // with torque_offset, the unit columns of the offsets (1 in joint j's own). Kept per joint, column-major, so that
+  // each joint's block is factored in place.
+  const int candidates = r + (o.torque_offset ? n : 0);
+  std::vector<Eigen::MatrixXd> C(n, Eigen::MatrixXd::Zero(samples, candidates));
+  std::vector<Eigen::VectorXd> tau(n, Eigen::VectorXd(samples));
   for (int s = 0; s < samples; ++s) {
     const Eigen::MatrixXd Y = regressor(nominal, data.q.row(s).transpose(), data.qd.row(s).transpose(), data.qdd.row(s).transpose());
-    for (int k = 0; k < r; ++k) YB.block(s * n, k, n, 1) = Y.col(base.independent[k]);
-    tau.segment(s * n, n) = data.tau.row(s).transpose();
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < r; ++k) C[j](s, k) = Y(j, base.independent[k]);
+      // The nominal offsets are known torques when they are not estimated.
+      tau[j][s] = data.tau(s, j) - (o.torque_offset ? 0.0 : offset_nominal[j]);
+    }
   }
-  const int candidates = r + (o.torque_offset ? n : 0);
-  RowMatrix all(samples * n, candidates);
-  all.leftCols(r) = YB;
-  if (o.torque_offset) {
-    all.rightCols(n).setZero();
-    for (int s = 0; s < samples; ++s) all.block(s * n, r, n, n).setIdentity();
-  }
-  // Columns the log does not excite are not fitted: their parameters keep the nominal values, which are moved
-  // to the measured side with the nominal offsets when those are not estimated.
-  for (int s = 0; !o.torque_offset && s < samples; ++s) tau.segment(s * n, n) -= offset_nominal;
-  const std::vector<JointFactor> all_factors = factor_joints(all, tau, n);
+  for (int j = 0; o.torque_offset && j < n; ++j) C[j].col(r + j).setOnes();
+  // Columns the log does not excite are not fitted: their parameters keep the nominal values (moved to the
+  // measured side).
+  const std::vector<JointFactor> all_factors = factor_joints(C, tau);
   const std::vector<bool> excited = excited_columns(all_factors, o.excitation_tolerance);
+  // A base parameter that is one rotor inertia alone is not fitted when the armatures are not estimated.
+  std::vector<bool> estimated = excited;
+  for (int k = 0; !o.estimate_armature && k < r; ++k) {
+    if (base.independent[k] % kParametersPerLink == 12 && base.K.row(k).isZero(0.0)) estimated[k] = false;
+  }
   std::vector<int> fitted_columns;
   for (int c = 0; c < candidates; ++c) {
-    if (excited[c]) fitted_columns.push_back(c);
+    if (estimated[c]) fitted_columns.push_back(c);
   }
   const int fitted = static_cast<int>(fitted_columns.size());
-  RowMatrix X(samples * n, fitted);
-  for (int k = 0; k < fitted; ++k) X.col(k) = all.col(fitted_columns[k]);
-  Eigen::VectorXd fixed_values = Eigen::VectorXd::Zero(candidates);
-  fixed_values.head(r) = beta_nominal;
-  if (o.torque_offset) fixed_values.tail(n) = offset_nominal;
-  Eigen::VectorXd measured = tau;
-  Eigen::VectorXd fixed_part = Eigen::VectorXd::Zero(candidates);
+  Eigen::VectorXd fixed_part = Eigen::VectorXd::Zero(candidates);  // the nominal values of what is not fitted
   for (int c = 0; c < candidates; ++c) {
-    if (!excited[c]) measured -= all.col(c) * fixed_values[c], fixed_part[c] = fixed_values[c];
+    if (!estimated[c]) fixed_part[c] = c < r ? beta_nominal[c] : offset_nominal[c - r];
   }
+  // Every candidate's value: the fitted x where fitted, the fixed part elsewhere.
+  const auto values = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd v = fixed_part;
+    for (int k = 0; k < fitted; ++k) v[fitted_columns[k]] = x[k];
+    return v;
+  };
+  const auto residuals = [&](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd v = values(x);
+    std::vector<Eigen::VectorXd> e(n);
+    for (int j = 0; j < n; ++j) e[j] = tau[j] - C[j] * v;
+    return e;
+  };
 
   // Pass 1: unweighted, for the noise of each joint; pass 2: weighted by 1 / sigma_j.
   const bool robust = o.loss != IdentificationOptions::Loss::kNone;
-  // The fitted columns' factors: Q_j^T X_j = R_j's columns, Q_j^T measured_j = z_j - R_j (fixed part).
+  // The fitted columns' factors: Q_j^T C_j's fitted columns = R_j's, Q_j^T (tau_j - C_j fixed) = z_j - R_j fixed.
   std::vector<JointFactor> factors(n);
   for (int j = 0; j < n; ++j) {
     factors[j].R.resize(all_factors[j].R.rows(), fitted);
     for (int k = 0; k < fitted; ++k) factors[j].R.col(k) = all_factors[j].R.col(fitted_columns[k]);
     factors[j].z = all_factors[j].z - all_factors[j].R * fixed_part;
   }
+  // The robust M-estimator works on every torque: the fitted columns and the measured side, row s * n + j.
+  RowMatrix X;
+  Eigen::VectorXd measured;
+  if (robust) {
+    X.resize(samples * n, fitted);
+    measured.resize(samples * n);
+    for (int j = 0; j < n; ++j) {
+      const Eigen::VectorXd m = tau[j] - C[j] * fixed_part;
+      for (int s = 0; s < samples; ++s) {
+        for (int k = 0; k < fitted; ++k) X(s * n + j, k) = C[j](s, fitted_columns[k]);
+        measured[s * n + j] = m[s];
+      }
+    }
+  }
   Eigen::VectorXd first = weighted_least_squares(factors, Eigen::VectorXd::Ones(n), nullptr);
   ceres::Solver::Summary ceres_summary;
   if (robust) first = robust_least_squares(X, measured, Eigen::VectorXd::Ones(n), n, o, first, ceres_summary);
-  const Eigen::VectorXd residual = measured - X * first;
+  const std::vector<Eigen::VectorXd> residual = residuals(first);
   Eigen::VectorXd sigma(n);
   for (int j = 0; j < n; ++j) {
-    std::vector<double> e;
-    for (int s = 0; s < samples; ++s) e.push_back(residual[s * n + j]);
     if (robust) {  // 1.4826 x median absolute deviation: the noise level that outliers do not inflate
+      std::vector<double> e(residual[j].data(), residual[j].data() + samples);
       for (double& x : e) x = std::abs(x);
       std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
       sigma[j] = 1.4826 * e[e.size() / 2];
     } else {
-      double sum = 0.0;
-      for (double x : e) sum += x * x;
-      sigma[j] = std::sqrt(sum / std::max(1, samples - fitted / n));
+      sigma[j] = std::sqrt(residual[j].squaredNorm() / std::max(1, samples - fitted / n));
     }
     // Exact data (simulated, noise-free) leaves only rounding: keep the weights finite and the joints comparable.
     sigma[j] = std::max(sigma[j], 1e-9 * std::max(1.0, data.tau.col(j).cwiseAbs().maxCoeff()));
@@ -463,11 +498,12 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
                                scale.asDiagonal()).diagonal().cwiseMax(0.0).cwiseSqrt();
 
   // Back to every base parameter and offset: the estimates where excited, the nominal values elsewhere.
-  Eigen::VectorXd value = fixed_values, value_std = Eigen::VectorXd::Constant(candidates, NAN);
-  for (int k = 0; k < fitted; ++k) value[fitted_columns[k]] = estimate[k], value_std[fitted_columns[k]] = std[k];
+  const Eigen::VectorXd value = values(estimate);
+  Eigen::VectorXd value_std = Eigen::VectorXd::Constant(candidates, NAN);
+  for (int k = 0; k < fitted; ++k) value_std[fitted_columns[k]] = std[k];
   result.beta = value.head(r);
   result.beta_std = value_std.head(r);
-  result.excited.assign(excited.begin(), excited.begin() + r);
+  result.excited.assign(estimated.begin(), estimated.begin() + r);
   result.offset = o.torque_offset ? Eigen::VectorXd(value.tail(n)) : offset_nominal;
   result.offset_std = o.torque_offset ? Eigen::VectorXd(value_std.tail(n)) : Eigen::VectorXd::Zero(n);
   std::string not_excited;
@@ -531,11 +567,23 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
     summary.message += "; " + consistent_message;
   }
   if (!not_excited.empty()) summary.message += "; not excited by this log, kept at the nominal values: " + not_excited;
-  // tau has the nominal offsets removed already when they are not estimated.
-  Eigen::VectorXd fit_residual = tau - YB * result.beta;
-  for (int s = 0; o.torque_offset && s < samples; ++s) fit_residual.segment(s * n, n) -= result.offset;
-  summary.residual_rms = Eigen::VectorXd::Zero(n);
-  for (int row = 0; row < fit_residual.size(); ++row) summary.residual_rms[row % n] += fit_residual[row] * fit_residual[row];
+  // The fit's residuals with the reported values (the consistent set's in physically_consistent mode).
+  Eigen::VectorXd reported(fitted);
+  for (int k = 0; k < fitted; ++k) {
+    const int c = fitted_columns[k];
+    reported[k] = c < r ? result.beta[c] : result.offset[c - r];
+  }
+  const std::vector<Eigen::VectorXd> fit_residual = residuals(reported);
+  // How far the written set's torques are from the estimate's on this log (zero where it is realisable).
+  const Eigen::VectorXd reported_values = values(reported);
+  Eigen::VectorXd file_values = reported_values;
+  file_values.head(r) = base.of(result.pi);
+  summary.file_deviation.resize(n);
+  for (int j = 0; j < n; ++j) {
+    summary.file_deviation[j] = (C[j] * (file_values - reported_values)).norm() / std::max(tau[j].norm(), 1e-300);
+  }
+  summary.residual_rms.resize(n);
+  for (int j = 0; j < n; ++j) summary.residual_rms[j] = fit_residual[j].squaredNorm();
   summary.residual_rms = (summary.residual_rms / samples).cwiseSqrt();
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -36,6 +36,8 @@ struct IdentificationOptions {
   bool physically_consistent = false;  // estimate the full consistent set from the torques (else base LS)
   double prior_weight = 1e-6;          // weight of |pi - pi_nominal|^2 against the data term (>= 0)
   bool torque_offset = false;          // estimate a constant torque offset per joint (else the nominal's are kept)
+  bool estimate_armature = true;       // false: keep the nominal rotor inertias (torques measured on the link side,
+                                       // by joint torque sensors, do not contain them)
   double excitation_tolerance = 1e-8;  // a base column whose pivot (unit-norm columns) is below this fraction of
                                        // the largest is not excited by the log
   int max_iterations = 200;            // Ceres iterations per solve
@@ -51,12 +53,15 @@ struct IdentificationSummary {
   double condition_number = 0.0;      // of the noise-weighted base regressor
   Eigen::VectorXd noise_sigma;        // per joint, estimated torque noise
   Eigen::VectorXd residual_rms;       // per joint, of the final fit (unweighted)
+  Eigen::VectorXd file_deviation;     // per joint, RMS of (consistent set - estimate) torques on the log / torque RMS:
+                                      // 0 where the estimate is physically realisable (and in consistent mode)
 };
 
 struct IdentificationResult {
   BaseParameters base;
   Eigen::VectorXd beta, beta_std;  // base parameter estimates and standard deviations (NaN where not excited)
-  std::vector<bool> excited;       // per base parameter: estimated from this log (else the nominal value)
+  std::vector<bool> excited;       // per base parameter: estimated from this log (else the nominal value: not
+                                   // excited, or a rotor inertia with estimate_armature false)
   Eigen::VectorXd offset, offset_std;  // per joint torque offsets (zero unless torque_offset)
   Eigen::VectorXd pi;              // a physically consistent full set (parameter_vector order)
   Robot identified;                // the nominal robot with pi and the torque offsets

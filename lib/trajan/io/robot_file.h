@@ -20,4 +20,10 @@ Robot parse_robot_yaml(const std::string& text, const std::string& source);
 std::string robot_yaml(const Robot& robot);
 Robot parse_robot_urdf(const std::string& xml, const std::string& source);
 
+// The URDF the robot was read from (original_xml, from source), with the robot's inertial and joint parameters:
+// each moving link's <inertial> (its fixed attachments' inertials are merged into it and removed, with a comment),
+// <dynamics damping friction>, and trajan's <trajan:drive armature torque_offset> extension inside the joint.
+// Everything else in the file is kept. Throws InvalidInput when the file's chain is not the robot's.
+std::string robot_urdf(const Robot& robot, const std::string& original_xml, const std::string& source);
+
 }  // namespace trajan::io

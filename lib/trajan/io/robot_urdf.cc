@@ -1,23 +1,17 @@
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "trajan/core/error.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/io/urdf_chain.h"
 
 namespace trajan::io {
 namespace {
-
-Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << pose.position.x, pose.position.y, pose.position.z;
-  T.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return T;
-}
 
 // Mass properties in some frame: mass, centre of mass, inertia about the COM.
 struct MassProperties {
@@ -29,7 +23,7 @@ struct MassProperties {
 MassProperties of_link(const urdf::Link& link) {
   MassProperties p;
   if (!link.inertial) return p;
-  const Eigen::Isometry3d T = to_isometry(link.inertial->origin);
+  const Eigen::Isometry3d T = detail::to_isometry(link.inertial->origin);
   const urdf::Inertial& i = *link.inertial;
   Eigen::Matrix3d I;
   I << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
@@ -56,14 +50,53 @@ MassProperties combined(const MassProperties& a, const MassProperties& b, const 
   return s;
 }
 
+// What a joint's <trajan:drive> says (detail::kDriveElement).
+struct DriveExtension {
+  double armature = 0.0, torque_offset = 0.0;
+};
+
+double drive_attribute(const TiXmlElement& e, const char* name, const std::string& joint, const std::string& source) {
+  double x = 0.0;
+  const int status = e.QueryDoubleAttribute(name, &x);
+  if (status == TIXML_NO_ATTRIBUTE) return 0.0;
+  if (status != TIXML_SUCCESS || !std::isfinite(x)) {
+    const char* text = e.Attribute(name);
+    throw InvalidInput(source + ": joint '" + joint + "': " + detail::kDriveElement + " " + name + " '" + (text ? text : "") +
+                       "' is not a number");
+  }
+  return x;
+}
+
+std::map<std::string, DriveExtension> drive_extensions(const std::string& xml, const std::string& source) {
+  std::map<std::string, DriveExtension> drives;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.RootElement();
+  for (const TiXmlElement* j = robot ? robot->FirstChildElement("joint") : nullptr; j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* d = j->FirstChildElement(detail::kDriveElement);
+    const char* name = j->Attribute("name");
+    if (!d || !name) continue;
+    drives[name] = {drive_attribute(*d, "armature", name, source), drive_attribute(*d, "torque_offset", name, source)};
+  }
+  return drives;
+}
+
 }  // namespace
 
-Robot parse_robot_urdf(const std::string& xml, const std::string& source) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) throw InvalidInput(source + ": not a valid URDF (urdfdom could not parse it; see its message above)");
-  Robot robot;
-  robot.name = model->getName();
-  urdf::LinkConstSharedPtr link = model->getRoot();
+namespace detail {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() << pose.position.x, pose.position.y, pose.position.z;
+  T.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return T;
+}
+
+UrdfChain serial_chain(const urdf::ModelInterface& model, const std::string& source) {
+  UrdfChain chain;
+  urdf::LinkConstSharedPtr link = model.getRoot();
   if (!link) throw InvalidInput(source + ": URDF has no root link");
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed transforms since the last moving joint
   while (true) {
@@ -73,56 +106,68 @@ Robot parse_robot_urdf(const std::string& xml, const std::string& source) {
     }
     if (link->child_joints.empty()) break;
     const urdf::JointSharedPtr& joint = link->child_joints.front();
-    const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
+    const urdf::LinkConstSharedPtr child = model.getLink(joint->child_link_name);
     const Eigen::Isometry3d origin = to_isometry(joint->parent_to_joint_origin_transform);
     if (joint->type == urdf::Joint::FIXED) {
       pending = pending * origin;
-      // A fixed child's mass belongs to the last moving link (or to the fixed base, where it does not matter).
-      if (!robot.links.empty()) {
-        Link& last = robot.links.back();
-        const MassProperties merged = combined({last.mass, last.com, last.inertia}, of_link(*child), pending);
-        last.mass = merged.mass;
-        last.com = merged.com;
-        last.inertia = merged.inertia;
-      }
-      link = child;
-      continue;
-    }
-    Link l;
-    l.name = joint->name;
-    if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {
-      l.type = JointType::kRevolute;
-    } else if (joint->type == urdf::Joint::PRISMATIC) {
-      l.type = JointType::kPrismatic;
+      // A fixed child belongs to the last moving link (or to the fixed base, where its mass does not matter).
+      if (!chain.joints.empty()) chain.joints.back().attached.push_back({child, pending});
+    } else if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS ||
+               joint->type == urdf::Joint::PRISMATIC) {
+      chain.joints.push_back({joint, child, pending * origin, {}});
+      pending = Eigen::Isometry3d::Identity();
     } else {
       throw InvalidInput(source + ": joint '" + joint->name + "' is floating or planar: only revolute, continuous, "
                          "prismatic and fixed joints form a serial chain");
     }
-    l.before = pending * origin;
-    pending = Eigen::Isometry3d::Identity();
-    l.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
-    if (l.axis.norm() == 0.0) throw InvalidInput(source + ": joint '" + joint->name + "' has a zero axis");
+    link = child;
+  }
+  chain.tool = pending;
+  return chain;
+}
+
+}  // namespace detail
+
+Robot parse_robot_urdf(const std::string& xml, const std::string& source) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) throw InvalidInput(source + ": not a valid URDF (urdfdom could not parse it; see its message above)");
+  const detail::UrdfChain chain = detail::serial_chain(*model, source);
+  const std::map<std::string, DriveExtension> drives = drive_extensions(xml, source);
+  Robot robot;
+  robot.name = model->getName();
+  for (const detail::UrdfMovingJoint& m : chain.joints) {
+    const urdf::Joint& joint = *m.joint;
+    Link l;
+    l.name = joint.name;
+    l.type = joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+    l.before = m.before;
+    l.axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (l.axis.norm() == 0.0) throw InvalidInput(source + ": joint '" + joint.name + "' has a zero axis");
     l.axis.normalize();
-    const MassProperties p = of_link(*child);
+    MassProperties p = of_link(*m.child);
+    for (const detail::UrdfAttachedLink& a : m.attached) p = combined(p, of_link(*a.link), a.placement);
     l.mass = p.mass;
     l.com = p.com;
     l.inertia = p.inertia;
-    if (joint->dynamics) {
-      l.viscous = joint->dynamics->damping;
-      l.coulomb = joint->dynamics->friction;
+    if (joint.dynamics) {
+      l.viscous = joint.dynamics->damping;
+      l.coulomb = joint.dynamics->friction;
     }
-    if (joint->limits) {
-      if (joint->type != urdf::Joint::CONTINUOUS) {
-        l.position_min = joint->limits->lower;
-        l.position_max = joint->limits->upper;
+    if (joint.limits) {
+      if (joint.type != urdf::Joint::CONTINUOUS) {
+        l.position_min = joint.limits->lower;
+        l.position_max = joint.limits->upper;
       }
-      if (joint->limits->velocity > 0.0) l.velocity_limit = joint->limits->velocity;
-      if (joint->limits->effort > 0.0) l.torque_limit = joint->limits->effort;
+      if (joint.limits->velocity > 0.0) l.velocity_limit = joint.limits->velocity;
+      if (joint.limits->effort > 0.0) l.torque_limit = joint.limits->effort;
+    }
+    if (const auto d = drives.find(joint.name); d != drives.end()) {
+      l.armature = d->second.armature;
+      l.torque_offset = d->second.torque_offset;
     }
     robot.links.push_back(l);
-    link = child;
   }
-  robot.tool = pending;
+  robot.tool = chain.tool;
   robot.validate(source);
   return robot;
 }
