@@ -43,6 +43,13 @@ add_executable(trajan_tests
   optimise/jerk_limited_move_test.cc
   optimise/optimiser_test.cc
   optimise/transcription_test.cc)
+# The real Panda log (Gaz et al. 2019) is GPL-3.0: it is never copied into the project; its test reads it by path
+# from ../shared and exists only where that folder does.
+set(TRAJAN_PANDA_LOG_DIR "${PROJECT_SOURCE_DIR}/../shared/data/logs/panda_gaz2019")
+if(EXISTS "${TRAJAN_PANDA_LOG_DIR}/panda_traj1_1khz.csv")
+  target_sources(trajan_tests PRIVATE identify/panda_log_test.cc)
+  target_compile_definitions(trajan_tests PRIVATE TRAJAN_PANDA_LOG_DIR="${TRAJAN_PANDA_LOG_DIR}")
+endif()
 target_include_directories(trajan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajan_tests PRIVATE trajan_test_main trajan_io trajan_optimise Catch2::Catch2)
 target_compile_definitions(trajan_tests PRIVATE TRAJAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <random>
 
 #include "support/robots.h"
@@ -8,8 +9,8 @@
 #include "trajan/identify/derivative_estimation.h"
 #include "trajan/identify/excitation.h"
 #include "trajan/identify/identifier.h"
-#include "trajan/io/log_csv.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/io/text_file.h"
 #include "trajan/profiles/hermite_spline.h"
 #include "trajan/simulate/simulator.h"
 
@@ -379,4 +380,104 @@ TEST_CASE("noise-free PUMA 560 log: the robot file reproduces the estimate to 1e
       relative_rms_per_joint(robot_torques(file, second), predicted_torques(nominal, r.base, r.beta, second));
   INFO("file vs estimate " << error.transpose());
   CHECK(error.maxCoeff() < 1e-6);
+}
+
+TEST_CASE("a joint the log does not move: its parameters are named, kept at the nominal values, the rest estimated",
+          "[identify]") {
+  Robot truth = puma_with_payload();
+  IdentificationData log = exciting_log(truth, 200.0, 20.0, 0.3);
+  log.q.col(5).setConstant(0.4), log.qd.col(5).setZero(), log.qdd.col(5).setZero();
+  for (int s = 0; s < log.q.rows(); ++s) {
+    log.tau.row(s) = inverse_dynamics(truth, log.q.row(s).transpose(), log.qd.row(s).transpose(), log.qdd.row(s).transpose()).transpose();
+  }
+  const Robot nominal = load_shipped_robot("puma560.yaml");
+  const IdentificationResult r = identify(nominal, log, {});
+  INFO(r.summary.message);
+  REQUIRE(r.summary.termination == Termination::kSuccess);
+  const std::vector<std::string> unexcited = unexcited_names(r);
+  CHECK(!unexcited.empty());
+  CHECK(r.summary.message.find("not excited by this log") != std::string::npos);
+  const Eigen::VectorXd nominal_beta = r.base.of(parameter_vector(nominal));
+  for (int k = 0; k < r.base.size(); ++k) {
+    INFO(r.base.names[k] << " = " << r.beta[k] << " +- " << r.beta_std[k]);
+    if (r.excited[k]) {
+      CHECK(std::isfinite(r.beta_std[k]));
+      CHECK(std::abs(r.beta[k]) < 1e3);
+    } else {
+      CHECK(std::isnan(r.beta_std[k]));
+      CHECK(r.beta[k] == nominal_beta[k]);
+    }
+  }
+  // Joint 6's own friction is among them: it never moves.
+  CHECK(std::find(unexcited.begin(), unexcited.end(), "fv6") != unexcited.end());
+  // The torques of this log are still reproduced exactly.
+  CHECK(relative_rms(predicted_torques(nominal, r.base, r.beta, log), log.tau) < 1e-8);
+}
+
+TEST_CASE("torque offsets: estimated, stored in the robot file, used by the dynamics, kept when not estimated",
+          "[identify]") {
+  Robot truth = true_robot();
+  truth.links[0].torque_offset = 0.7, truth.links[1].torque_offset = -0.3;
+  const IdentificationData log = exciting_log(truth, 200.0, 10.0, 0.0);
+  IdentificationOptions o;
+  o.torque_offset = true;
+  const IdentificationResult r = identify(nominal_robot(), log, o);
+  CHECK_THAT(r.offset[0], WithinAbs(0.7, 1e-6));
+  CHECK_THAT(r.offset[1], WithinAbs(-0.3, 1e-6));
+  const Robot file = io::parse_robot_yaml(io::robot_yaml(r.identified), "identified.yaml");
+  CHECK_THAT(file.links[0].torque_offset, WithinAbs(0.7, 1e-6));
+  CHECK(relative_rms(robot_torques(file, log), log.tau) < 1e-6);
+  // A nominal robot that carries the offsets: identification without --offset keeps them and fits the rest.
+  Robot nominal = nominal_robot();
+  nominal.links[0].torque_offset = 0.7, nominal.links[1].torque_offset = -0.3;
+  const IdentificationResult kept = identify(nominal, log, {});
+  CHECK(kept.identified.links[0].torque_offset == 0.7);
+  CHECK(relative_rms(predicted_torques(nominal, kept.base, kept.beta, log, kept.offset), log.tau) < 1e-8);
+  CHECK(relative_rms(robot_torques(kept.identified, log), log.tau) < 1e-6);
+}
+
+TEST_CASE("URDF robots: identified and written back as URDF that reproduces the estimate, nothing else lost",
+          "[identify]") {
+  // The Panda URDF (a fixed hand merged into link 7, <dynamics> with attributes urdfdom does not read).
+  const std::string path = std::string(TRAJAN_SOURCE_DIR) + "/data/robots/panda.urdf";
+  const std::string xml = io::read_text_file(path, "the robot file", io::kMaxDescriptionBytes);
+  const Robot nominal = io::parse_robot_urdf(xml, path);
+  Robot truth = nominal;
+  truth.links[6].mass += 0.8;  // a payload
+  truth.links[2].viscous = 0.4, truth.links[4].armature = 0.05, truth.links[1].torque_offset = -0.2;
+  const IdentificationData log = exciting_log(truth, 200.0, 20.0, 0.2);
+  IdentificationOptions o;
+  o.torque_offset = true;
+  const IdentificationResult r = identify(nominal, log, o);
+  INFO(r.summary.message);
+  REQUIRE(r.summary.termination == Termination::kSuccess);
+  const std::string written = io::robot_urdf(r.identified, xml, path);
+  const Robot back = io::parse_robot_urdf(written, "identified.urdf");
+  const IdentificationData second = exciting_log(truth, 100.0, 5.0, 1.3);
+  const Eigen::VectorXd error =
+      relative_rms_per_joint(robot_torques(back, second), predicted_torques(nominal, r.base, r.beta, second, r.offset));
+  INFO("file vs estimate " << error.transpose());
+  CHECK(error.maxCoeff() < 1e-6);
+  CHECK_THAT(back.links[1].torque_offset, WithinAbs(-0.2, 1e-6));
+  // Kept: the hand and its frame, the non-standard <dynamics> attributes, the safety controllers, the comment.
+  for (const char* kept : {"panda_hand", "panda_hand_tcp_joint", "mu_viscous=\"16\"", "safety_controller", "holdout copy",
+                           "trajan:drive", "inertial merged into link panda_link7"}) {
+    INFO(kept);
+    CHECK(written.find(kept) != std::string::npos);
+  }
+  CHECK((back.tool.matrix() - nominal.tool.matrix()).norm() < 1e-12);
+}
+
+TEST_CASE("the URDF extension: armature and torque offset read back, bad values named", "[identify]") {
+  const std::string xml = R"(<robot name="r" xmlns:trajan="urn:trajan"><link name="a"/><link name="b">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+    <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/><trajan:drive armature="0.25" torque_offset="-0.5"/></joint></robot>)";
+  const Robot r = io::parse_robot_urdf(xml, "r.urdf");
+  CHECK(r.links[0].armature == 0.25);
+  CHECK(r.links[0].torque_offset == -0.5);
+  std::string bad = xml;
+  bad.replace(bad.find("0.25"), 4, "lots");
+  CHECK_THROWS_WITH(io::parse_robot_urdf(bad, "r.urdf"),
+                    Catch::Matchers::Contains("r.urdf: joint 'j1': trajan:drive armature 'lots' is not a number"));
 }
