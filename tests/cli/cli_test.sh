@@ -203,8 +203,47 @@ expect 0 "condition number" -- excite --robot "$work/nominal.yaml" --output "$wo
 check "excitation header" grep -qx 't,q1,q2,qd1,qd2,qdd1,qdd2,qddd1,qddd2' <(head -1 "$work/excite.csv")
 expect 0 "simulation success" -- simulate "$truesim" --trajectory "$work/excite.csv" --log "$work/ident_log.csv"
 expect 0 "base parameters" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --validate "$work/ident_log.csv" --output "$work/identified.yaml" --report "$work/report.csv" --predicted "$work/pred.csv"
-check "report header" grep -qx 'parameter,estimate,std,rel_std_percent' <(head -1 "$work/report.csv")
-check "predicted header" grep -qx 'sample,tau1,tau2,tau_predicted1,tau_predicted2' <(head -1 "$work/pred.csv")
+check "report header" grep -qx 'parameter,estimate,std,rel_std_percent,excited' <(head -1 "$work/report.csv")
+check "predicted header" grep -qx 'sample,tau1,tau2,tau_predicted1,tau_predicted2,tau_file1,tau_file2' <(head -1 "$work/pred.csv")
+# What the summary prints of the robot file is what the written columns give (validation RMS of tau_file).
+printed=$("$trajan" identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --validate "$work/ident_log.csv" 2>/dev/null |
+  sed -n 's/^joint 1:.*robot file \([^,]*\),.*/\1/p')
+recomputed=$(awk -F, 'NR > 1 { d = $6 - $2; s += d * d; n++ } END { printf "%.4g", sqrt(s / n) }' "$work/pred.csv")
+check "file RMS printed = file RMS of the written columns ($printed vs $recomputed)" \
+  awk -v a="$printed" -v b="$recomputed" 'BEGIN { exit !(a - b < 1e-4 * (b + 1e-12) && b - a < 1e-4 * (b + 1e-12)) }'
+# Windows of one log: fit the first 6 s, predict the rest.
+expect 0 "validation RMS" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --log-window 0:6 --validate "$work/ident_log.csv" --validate-window 6:
+expect 2 "--log-window '6': expected START:END" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --log-window 6
+expect 2 "--log-window 'a:3': expected START:END" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --log-window a:3
+expect 2 "--log-window '5:1': START must be before END" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --log-window 5:1
+expect 2 "no sample in --validate-window" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --validate "$work/ident_log.csv" --validate-window 500:
+expect 0 "base parameters" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --no-armature
+# Offsets go into the file and are used by torques.
+expect 0 "offset2" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --offset --output "$work/with_offset.yaml"
+check "offsets written" grep -q "torque_offset" "$work/with_offset.yaml"
+# A URDF robot is written back as URDF (and a YAML robot is not).
+expect 2 "an identified robot is written in the form it came in (robot YAML)" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --output "$work/never.urdf"
+check "no URDF written" test ! -e "$work/never.urdf"
+cat >"$work/twolink.urdf" <<'URDF'
+<?xml version="1.0"?>
+<robot name="twolink-urdf">
+  <!-- a comment the identified file keeps -->
+  <link name="base"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="50" velocity="2"/></joint>
+  <link name="l1"><inertial><origin xyz="0.5 0 0"/><mass value="1.3"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.04"/></inertial></link>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="50" velocity="2"/></joint>
+  <link name="l2"><inertial><origin xyz="0.5 0 0"/><mass value="1.2"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.04"/></inertial></link>
+</robot>
+URDF
+expect 0 "base parameters" -- identify --robot "$work/twolink.urdf" --log "$work/ident_log.csv" --offset --output "$work/identified.urdf"
+check "URDF keeps the comment" grep -q "a comment the identified file keeps" "$work/identified.urdf"
+check "URDF carries the offsets" grep -q "trajan:drive" "$work/identified.urdf"
+expect 0 "" -- torques "$work/excite.csv" --robot "$work/identified.urdf"
+expect 2 "(URDF, .urdf)" -- identify --robot "$work/twolink.urdf" --log "$work/ident_log.csv" --output "$work/never.yaml"
 expect 0 "within every torque limit" -- torques "$work/excite.csv" --robot "$work/identified.yaml"
 expect 0 "base parameters" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --consistent --loss huber
 expect 0 "offset2" -- identify --robot "$work/nominal.yaml" --log "$work/ident_log.csv" --offset
