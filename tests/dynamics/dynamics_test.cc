@@ -44,7 +44,9 @@ TEST_CASE("two-link arm: M and N are the textbook closed forms", "[dynamics]") {
 TEST_CASE("M, C, N, RNEA and the regressor agree (PUMA 560 and two-link, 200 random states each)",
           "[dynamics][random]") {
   for (const char* name : {"puma560.yaml", "twolink.yaml"}) {
-    const Robot r = load_shipped_robot(name);
+    Robot r = load_shipped_robot(name);
+    // Torque offsets are part of the joint's equation: RNEA, M, C, N + joint side and the forward dynamics agree.
+    for (int i = 0; i < r.num_joints(); ++i) r.links[i].torque_offset = 0.1 * (i + 1) * (i % 2 ? -1 : 1);
     const int n = r.num_joints();
     std::mt19937 rng(1601);
     for (int trial = 0; trial < 200; ++trial) {
@@ -65,7 +67,9 @@ TEST_CASE("M, C, N, RNEA and the regressor agree (PUMA 560 and two-link, 200 ran
       const Eigen::MatrixXd S = Mdot - 2 * C;
       CHECK((S + S.transpose()).norm() < 1e-7 * std::max(1.0, Mdot.norm()));
       // Y pi = RNEA.
-      CHECK((regressor(r, q, qd, qdd) * parameter_vector(r) - tau).norm() < 1e-10 * std::max(1.0, tau.norm()));
+      Eigen::VectorXd offsets(n);
+      for (int i = 0; i < n; ++i) offsets[i] = r.links[i].torque_offset;
+      CHECK((regressor(r, q, qd, qdd) * parameter_vector(r) + offsets - tau).norm() < 1e-10 * std::max(1.0, tau.norm()));
       // Forward dynamics inverts inverse dynamics.
       CHECK((forward_dynamics(r, q, qd, tau) - qdd).norm() < 1e-9 * std::max(1.0, qdd.norm()));
     }

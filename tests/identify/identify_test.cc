@@ -329,13 +329,20 @@ TEST_CASE("a noise-free log from the closed-loop simulator: base parameters to 1
 
 TEST_CASE("PUMA 560 with a payload, positions and noisy torques at 200 Hz: the robot file reproduces the estimate",
           "[identify]") {
-  // The issue's case: the nominal file has friction and armature, the true robot has neither but carries a payload.
-  const Robot truth = puma_with_payload(), nominal = load_shipped_robot("puma560.yaml");
+  // The issue's case: the nominal file has friction and armature, the true robot has neither but carries a payload;
+  // then the same robot with half the nominal friction.
+  const Robot nominal = load_shipped_robot("puma560.yaml");
+  for (const bool with_friction : {false, true}) {
+  Robot truth = puma_with_payload();
+  for (int j = 0; with_friction && j < 6; ++j) {
+    truth.links[j].viscous = 0.5 * nominal.links[j].viscous, truth.links[j].coulomb = 0.5 * nominal.links[j].coulomb;
+  }
   std::vector<double> t;
   IdentificationData log = exciting_log(truth, 200.0, 30.0, 0.0, &t);
   add_noise(log, 0.05, 1601);
   const EstimatedStates e = estimate_derivatives(t, log.q, log.tau, FilterOptions{});
   for (bool consistent : {false, true}) {
+    INFO((with_friction ? "with friction" : "without friction"));
     IdentificationOptions o;
     o.physically_consistent = consistent;
     const IdentificationResult r = identify(nominal, {e.q, e.qd, e.qdd, e.tau}, o);
@@ -355,12 +362,16 @@ TEST_CASE("PUMA 560 with a payload, positions and noisy torques at 200 Hz: the r
                              << "\nnominal vs truth " << nominal_error.transpose());
     CHECK(file_error.maxCoeff() < 0.01);
     CHECK(estimate_error.maxCoeff() < 0.05);
-    // The log has no friction: what the file keeps of the nominal 0.2-9.5 N m s/rad and 0.6-26 N m is gone.
+    // The file's friction is the log's: none (the nominal 0.2-9.5 N m s/rad and 0.6-26 N m gone), or half the
+    // nominal (viscous and Coulomb friction trade off on a multi-sine with filtered accelerations: joint 1's come
+    // out 3.9 and 11.2 for 2.9 and 13.0).
     for (int j = 0; j < 6; ++j) {
       INFO("joint " << j + 1 << ": viscous " << file.links[j].viscous << ", coulomb " << file.links[j].coulomb);
-      CHECK(file.links[j].viscous < 0.1 * nominal.links[j].viscous + 0.05);
-      CHECK(file.links[j].coulomb < 0.1 * nominal.links[j].coulomb + 0.05);
+      const double share = with_friction ? 0.25 : 0.1;
+      CHECK(std::abs(file.links[j].viscous - truth.links[j].viscous) < share * nominal.links[j].viscous + 0.05);
+      CHECK(std::abs(file.links[j].coulomb - truth.links[j].coulomb) < share * nominal.links[j].coulomb + 0.05);
     }
+  }
   }
 }
 
