@@ -57,3 +57,6 @@ catch_discover_tests(trajan_tests)
 
 # The CLI is tested end to end: exit codes, messages and the files it writes (or does not write).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR})
+# Faults and load (issue 18): full disks, file-size limits, killed workers and batches, concurrent writers, and a
+# load test (TRAJAN_LOAD_PROBLEMS, 300 by default here; the README's figures are from 10,000).
+add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/faults_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR})

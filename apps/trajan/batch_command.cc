@@ -1,8 +1,15 @@
 #include "batch_command.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -115,9 +122,13 @@ Result run_entry(const fs::path& self, const fs::path& dir, const io::BatchEntry
   }
   if (e.command == "optimise") argv.push_back("--quiet");
   Result r;
-  r.exit_code = io::run_process(argv, dir / "output.txt");
+  int signal = 0;
+  r.exit_code = io::run_process(argv, dir / "output.txt", &signal);
   if (r.exit_code == 0) {
     read_summary(dir / "summary.csv", r);
+  } else if (signal != 0) {  // killed from outside (the OOM killer, a SIGKILL): it left no message of its own
+    r.message = std::string("killed by SIG") + (sigabbrev_np(signal) ? sigabbrev_np(signal) : "?") + " (signal " +
+                std::to_string(signal) + ")";
   } else {
     r.message = r.exit_code < 0 ? "could not start " + self.string() : error_message(dir / "output.txt");
   }
@@ -150,6 +161,28 @@ bool failed_row(const std::string& row) {
   return cells.size() < 4 || cells[3] != "ok";
 }
 
+// Held for a batch's run: a second batch into the same --out refuses to start instead of interleaving its files.
+// flock is released by the kernel when the process ends, however it ends (a SIGKILL leaves no stale lock).
+class OutLock {
+ public:
+  explicit OutLock(const fs::path& out) {
+    const fs::path path = out / ".trajan-batch.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw io::OutputError("cannot create " + path.string() + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw io::OutputError(out.string() + ": another trajan batch is running into this folder (it holds " +
+                            path.string() + "); wait for it, or give another --out");
+    }
+  }
+  ~OutLock() { ::close(fd_); }
+  OutLock(const OutLock&) = delete;
+  OutLock& operator=(const OutLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 int run(const BatchOptions& o) {
   const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
   if (o.jobs < 1) throw InvalidInput("--jobs " + std::to_string(o.jobs) + " must be at least 1");
@@ -161,6 +194,8 @@ int run(const BatchOptions& o) {
   std::error_code error;
   fs::create_directories(o.out, error);
   if (error) throw io::OutputError(o.out + ": cannot create the directory: " + error.message());
+  const OutLock lock(o.out);
+  const auto started = std::chrono::steady_clock::now();
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const auto folder = [&](std::size_t j) {
     const int index = mine[j];
@@ -227,8 +262,15 @@ int run(const BatchOptions& o) {
   outputs.add(fs::path(o.out) / name, csv);
   outputs.commit();
   const auto failures = std::count_if(rows.begin(), rows.end(), [](const auto& row) { return failed_row(*row); });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  rusage self_usage{}, children{};
+  getrusage(RUSAGE_SELF, &self_usage);
+  getrusage(RUSAGE_CHILDREN, &children);  // ru_maxrss: the largest of the problems' processes
   std::cout << "batch: " << mine.size() << " problems (" << failures << " failed), summary "
-            << (fs::path(o.out) / name).string() << "\n";
+            << (fs::path(o.out) / name).string() << "\n"
+            << "batch: " << done << " run in " << std::setprecision(3) << seconds << " s (" << done / std::max(seconds, 1e-9)
+            << " problems/s); peak RSS " << self_usage.ru_maxrss / 1024 << " MB (batch), " << children.ru_maxrss / 1024
+            << " MB (largest problem)\n";
   return failures == 0 ? kSuccess : kFailure;
 }
 

@@ -18,6 +18,9 @@ void install_stop_handlers() {
   action.sa_flags = SA_RESETHAND;  // the second signal takes the default action: the process ends at once
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // A write beyond the file-size limit (ulimit -f) then fails with EFBIG, which the writer reports and cleans up
+  // after, instead of SIGXFSZ ending the process with its temporary file left behind.
+  signal(SIGXFSZ, SIG_IGN);
 }
 
 bool stop_requested() { return received != 0; }

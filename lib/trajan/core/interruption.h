@@ -10,7 +10,7 @@
 
 namespace trajan {
 
-// Installs the handlers for SIGINT and SIGTERM (once, from main).
+// Installs the handlers for SIGINT and SIGTERM, and ignores SIGXFSZ (once, from main).
 void install_stop_handlers();
 bool stop_requested();
 int stop_signal();  // the signal received, 0 when none

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "trajan/core/error.h"
@@ -219,55 +220,82 @@ std::vector<T> parameters_of(const T* theta, int n) {
   return pi;
 }
 
-// The value of a double or of a ceres::Jet.
-inline double scalar_part(double x) { return x; }
-template <typename T, int N>
-double scalar_part(const ceres::Jet<T, N>& x) {
-  return x.a;
-}
 constexpr double kMaxExponent = 30.0;  // of the log-Cholesky exponents: e^60 in a pseudo-inertia is no real link
 
-// |A pi(theta) - c|^2 + prior^2 |pi(theta) - pi_nominal|^2.
-struct ConsistentFit {
-  const Eigen::MatrixXd* A;
-  const Eigen::VectorXd* c;
-  const Eigen::VectorXd* nominal;
-  double prior;
-  int n;
-  template <typename T>
-  bool operator()(T const* const* parameters, T* residuals) const {
+// |A pi(theta) - c|^2 + prior^2 (|pi(theta) - pi_nominal|^2 + |chol(theta) - chol(theta_nominal)|^2): the prior
+// both on the parameters and on the log-Cholesky coordinates, which keeps the directions the data leaves open at
+// moderate exponents (left free, they drift towards exp's overflow, and the trust region stalls there).
+// pi(theta) is link by link, so its Jacobian is block diagonal: each link's 13 x 13 block by forward-mode
+// differentiation (ceres::Jet), then J = [A; prior] times the blocks, instead of differentiating A pi(theta) as a whole.
+class ConsistentFit : public ceres::CostFunction {
+ public:
+  ConsistentFit(const Eigen::MatrixXd& A, const Eigen::VectorXd& c, const Eigen::VectorXd& nominal,
+                const Eigen::VectorXd& theta_nominal, double prior, int n)
+      : A_(A), c_(c), nominal_(nominal), theta_nominal_(theta_nominal), prior_(prior), n_(n) {
+    mutable_parameter_block_sizes()->push_back(kTheta * n);
+    set_num_residuals(static_cast<int>(A.rows()) + kParametersPerLink * n + 10 * n);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double* theta = parameters[0];
     // A trust-region step that would overflow exp is a failed evaluation: Ceres rejects it and shrinks the region.
     // (Bounds on the exponents instead make Ceres project its steps, and its linear model then stalls.)
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n_; ++i) {
       for (int k = 0; k < 4; ++k) {
-        if (!(scalar_part(parameters[0][kTheta * i + k]) < kMaxExponent)) return false;
+        if (!(theta[kTheta * i + k] < kMaxExponent)) return false;
       }
     }
-    const std::vector<T> pi = parameters_of(parameters[0], n);
-    const int p = static_cast<int>(pi.size());
-    for (int r = 0; r < A->rows(); ++r) {
-      T sum = T(-(*c)[r]);
-      for (int k = 0; k < p; ++k) sum += (*A)(r, k) * pi[k];
-      residuals[r] = sum;
+    using Jet = ceres::Jet<double, kTheta>;
+    const int p = kParametersPerLink * n_, e = static_cast<int>(A_.rows());
+    Eigen::VectorXd pi(p);
+    std::vector<Eigen::Matrix<double, kParametersPerLink, kTheta>> blocks(n_);
+    for (int i = 0; i < n_; ++i) {
+      Jet th[kTheta], out[kParametersPerLink];
+      for (int k = 0; k < kTheta; ++k) th[k] = Jet(theta[kTheta * i + k], k);
+      link_parameters(th, out);
+      for (int k = 0; k < kParametersPerLink; ++k) {
+        pi[kParametersPerLink * i + k] = out[k].a;
+        blocks[i].row(k) = out[k].v.transpose();
+      }
     }
-    for (int k = 0; k < p; ++k) residuals[A->rows() + k] = prior * (pi[k] - (*nominal)[k]);
+    Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
+    r.head(e) = A_ * pi - c_;
+    r.segment(e, p) = prior_ * (pi - nominal_);
+    for (int i = 0; i < n_; ++i) {
+      for (int k = 0; k < 10; ++k) r[e + p + 10 * i + k] = prior_ * (theta[kTheta * i + k] - theta_nominal_[kTheta * i + k]);
+    }
+    if (jacobians && jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jacobians[0], num_residuals(), kTheta * n_);
+      J.setZero();
+      for (int i = 0; i < n_; ++i) {
+        J.block(0, kTheta * i, e, kTheta) = A_.middleCols(kParametersPerLink * i, kParametersPerLink) * blocks[i];
+        J.block(e + kParametersPerLink * i, kTheta * i, kParametersPerLink, kTheta) = prior_ * blocks[i];
+        J.block(e + p + 10 * i, kTheta * i, 10, 10).diagonal().setConstant(prior_);
+      }
+    }
     return true;
   }
+
+ private:
+  const Eigen::MatrixXd& A_;
+  const Eigen::VectorXd& c_;
+  const Eigen::VectorXd& nominal_;
+  const Eigen::VectorXd& theta_nominal_;
+  double prior_;
+  int n_;
 };
 
+// Levenberg-Marquardt from theta (log-Cholesky coordinates); returns the final coordinates.
 Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& c, const Eigen::VectorXd& nominal,
-                               const Eigen::VectorXd& start, double prior, int n, const IdentificationOptions& o,
+                               Eigen::VectorXd theta, double prior, int n, const IdentificationOptions& o,
                                ceres::Solver::Summary& summary, double function_tolerance) {
-  Eigen::VectorXd theta = theta_of(start, n);
   // Armatures not estimated stay the nominal robot's.
   std::vector<int> constant;
   for (int i = 0; !o.estimate_armature && i < n; ++i) {
     constant.push_back(kTheta * i + 12);
     theta[kTheta * i + 12] = nominal[kParametersPerLink * i + 12];
   }
-  auto* cost = new ceres::DynamicAutoDiffCostFunction<ConsistentFit, 13>(new ConsistentFit{&A, &c, &nominal, prior, n});
-  cost->AddParameterBlock(static_cast<int>(theta.size()));
-  cost->SetNumResiduals(static_cast<int>(A.rows() + nominal.size()));
+  const Eigen::VectorXd theta_nominal = theta_of(nominal, n);
+  auto* cost = new ConsistentFit(A, c, nominal, theta_nominal, prior, n);
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, theta.data());
   for (int i = 0; i < n; ++i) {
@@ -285,8 +313,47 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
   options.gradient_tolerance = 1e-12;
   options.parameter_tolerance = 1e-10;
   ceres::Solve(options, &problem, &summary);
+  return theta;
+}
+
+Eigen::VectorXd pi_of(const Eigen::VectorXd& theta, int n) {
   const std::vector<double> pi = parameters_of(theta.data(), n);
   return Eigen::Map<const Eigen::VectorXd>(pi.data(), static_cast<int>(pi.size()));
+}
+
+// From a consistent set theta near the estimate, Gauss-Newton steps of least norm in the log-Cholesky coordinates
+// onto A pi(theta) = c: every iterate is consistent by construction, and where the estimate is realisable nearby
+// they converge quadratically to a set that matches it exactly. Returns theta when they do (A pi = c to 1e-12).
+std::optional<Eigen::VectorXd> match_exactly(const Eigen::MatrixXd& A, const Eigen::VectorXd& c,
+                                             const Eigen::VectorXd& nominal, Eigen::VectorXd theta, int n,
+                                             const IdentificationOptions& o) {
+  const Eigen::VectorXd theta_nominal = theta_of(nominal, n);
+  const ConsistentFit cost(A, c, nominal, theta_nominal, 0.0, n);
+  const int rows = cost.num_residuals();
+  Eigen::VectorXd residual(rows);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J(rows, theta.size());
+  const auto misfit = [&](const Eigen::VectorXd& x, double** jacobian) {
+    const double* parameters[] = {x.data()};
+    return cost.Evaluate(parameters, residual.data(), jacobian) ? residual.head(A.rows()).norm() : INFINITY;
+  };
+  double* jacobians[] = {J.data()};
+  double current = misfit(theta, jacobians);
+  for (int iteration = 0; iteration < 20 && std::isfinite(current); ++iteration) {
+    if (current <= 1e-12 * c.norm()) return theta;
+    Eigen::MatrixXd Jr = J.topRows(A.rows());
+    for (int i = 0; !o.estimate_armature && i < n; ++i) Jr.col(kTheta * i + 12).setZero();  // kept at the nominal
+    const Eigen::VectorXd step = Jr.completeOrthogonalDecomposition().solve(residual.head(A.rows()));
+    // The full step, or the first of its halves that lowers the misfit (the map is not linear far away).
+    double length = 1.0, next = misfit(theta - step, nullptr);
+    while (!(next < current) && length > 1e-9) {
+      length *= 0.5;
+      next = misfit(theta - length * step, nullptr);
+    }
+    if (!(next < current)) return std::nullopt;
+    theta -= length * step;
+    current = misfit(theta, jacobians);
+  }
+  return current <= 1e-12 * c.norm() ? std::optional<Eigen::VectorXd>(theta) : std::nullopt;
 }
 
 // Every link with a first moment has a mass (a robot file stores the centre of mass h / m).
@@ -534,30 +601,44 @@ IdentificationResult identify(const Robot& nominal, const IdentificationData& da
   const Eigen::MatrixXd A1 = relative.asDiagonal() * B_e;
   const Eigen::VectorXd c1 = relative.cwiseProduct(beta_e);
   ceres::Solver::Summary first_stage, consistent;
-  const Eigen::VectorXd pi1 =
-      fit_consistent(A1, c1, pi_nominal, pi_nominal, prior_scale(A1, o.prior_weight), n, o, first_stage, 1e-8);
-  // Stage 2: the estimate is physically realisable where the smallest change of pi1 that matches it exactly
-  // (B_e delta = beta - B_e pi1) keeps the set consistent; then the file reproduces the estimate exactly. Otherwise
-  // the nearest consistent set in the information metric, |U (B pi - beta)|^2, U^T U the information of the
-  // excited base parameters (offsets held at the estimate), from pi1 and without the prior (which stage 1 has
-  // spent on the directions the log leaves open). Its optimum lies on the boundary of the consistent set, which
-  // the log-Cholesky form only approaches: it stops when the cost settles to 1e-6.
-  const Eigen::VectorXd delta = B_e.transpose() * (B_e * B_e.transpose()).ldlt().solve(beta_e - B_e * pi1);
-  const Eigen::VectorXd exact = pi1 + delta;
+  const Eigen::VectorXd theta1 = fit_consistent(A1, c1, pi_nominal, theta_of(pi_nominal, n),
+                                                prior_scale(A1, o.prior_weight), n, o, first_stage, 1e-8);
+  // Stage 2: where the estimate is physically realisable near that set, Gauss-Newton steps within the consistent
+  // sets match it exactly, and the file reproduces the estimate. Otherwise the nearest consistent set in the
+  // information metric, |U (B pi - beta)|^2, U^T U the information of the excited base parameters (offsets held at
+  // the estimate), from stage 1's set and without the prior (which stage 1 has spent on the directions the log
+  // leaves open). Its optimum lies on the boundary of the consistent set, which the log-Cholesky form only
+  // approaches: it stops when the cost settles to 1e-6. A robot file stores each link's mass, centre of mass and
+  // inertia about it, so the set must also survive that round trip (a near-zero mass with a first moment would not).
+  const auto representable = [&](const Eigen::VectorXd& pi) {
+    const Eigen::VectorXd back = parameter_vector(with_parameters(nominal, pi));
+    return physically_consistent(back, n) && consistent_masses(back, n) &&
+           (B_e * back - beta_e).norm() <= 1e-10 * beta_e.norm();
+  };
+  const std::optional<Eigen::VectorXd> exact = match_exactly(A1, c1, pi_nominal, theta1, n, o);
   Termination consistent_termination = Termination::kSuccess;
   std::string consistent_message = "the consistent set matches the estimate exactly (its start: Ceres " +
                                    first_stage.BriefReport() + ")";
-  if (physically_consistent(exact, n) && consistent_masses(exact, n)) {
-    result.pi = exact;
+  // Friction and armature that the estimate puts at zero come out of the steps as round-off either side of it.
+  Eigen::VectorXd exact_pi = exact ? pi_of(*exact, n) : Eigen::VectorXd();
+  for (int i = 0; exact && i < n; ++i) {
+    for (int k = 10; k < 13; ++k) {
+      double& x = exact_pi[kParametersPerLink * i + k];
+      if (x < 0.0 && x > -1e-9) x = 0.0;
+    }
+  }
+  if (exact && representable(exact_pi)) {
+    result.pi = exact_pi;
     summary.iterations += static_cast<int>(first_stage.iterations.size());
   } else {
     const Eigen::MatrixXd U = Eigen::LLT<Eigen::MatrixXd>(G_bb).matrixU();
-    result.pi = fit_consistent(U * B_e, U * beta_e, pi_nominal, pi1, 0.0, n, o, consistent, 1e-6);
+    result.pi = pi_of(fit_consistent(U * B_e, U * beta_e, pi_nominal, theta1, 0.0, n, o, consistent, 1e-6), n);
     summary.iterations += static_cast<int>(first_stage.iterations.size() + consistent.iterations.size());
     consistent_termination = termination_of(consistent);
     consistent_message = "the nearest consistent set: Ceres " + consistent.BriefReport();
   }
   result.identified = with_parameters(nominal, result.pi);
+  result.pi = parameter_vector(result.identified);  // what the file holds, to the last bit
   for (int j = 0; j < n; ++j) result.identified.links[j].torque_offset = result.offset[j];
   if (o.physically_consistent) {
     result.beta = base.of(result.pi);

@@ -40,7 +40,7 @@ struct IdentificationOptions {
                                        // by joint torque sensors, do not contain them)
   double excitation_tolerance = 1e-8;  // a base column whose pivot (unit-norm columns) is below this fraction of
                                        // the largest is not excited by the log
-  int max_iterations = 200;            // Ceres iterations per solve
+  int max_iterations = 1000;           // Ceres iterations per solve (the consistent fit may need hundreds)
   double max_wall_time = 600.0;        // [s] per Ceres solve; beyond it Ceres stops and says so
   void validate() const;
 };

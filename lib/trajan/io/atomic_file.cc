@@ -20,10 +20,31 @@ namespace {
   throw OutputError("cannot " + what + " " + path.string() + ": " + std::strerror(error));
 }
 
+// Temporaries are named .<target>.trajan-<pid>-XXXXXX beside their target: hidden, never matched by a result's
+// name, and traceable to the process that made them.
+std::string temporary_prefix(const std::filesystem::path& path) { return "." + path.filename().string() + ".trajan-"; }
+
+// Removes the temporaries of `path` left by processes that no longer exist (killed by SIGKILL, or by a power cut,
+// before they could clean up). Only trajan's own pattern, and only when the pid in the name is gone.
+void remove_stale_temporaries(const std::filesystem::path& path) {
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
+  const std::string prefix = temporary_prefix(path);
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (pid <= 0 || end == nullptr || *end != '-' || std::strlen(end) != 7) continue;  // "-XXXXXX"
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), error);
+  }
+}
+
 // Writes content to a new temporary file in path's directory and returns the temporary's name.
 std::filesystem::path write_temporary(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
-  std::string name = (directory / ("." + path.filename().string() + ".XXXXXX")).string();
+  remove_stale_temporaries(path);
+  std::string name = (directory / (temporary_prefix(path) + std::to_string(::getpid()) + "-XXXXXX")).string();
   const int fd = mkstemp(name.data());
   if (fd < 0) fail("create a temporary file for", path, errno);
   std::size_t written = 0;

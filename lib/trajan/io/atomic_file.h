@@ -1,7 +1,10 @@
 #pragma once
 
 // Output files are written whole or not at all (DESIGN.md, "CLI"): each goes to a temporary file in its own
-// directory, and only when every one of a command's outputs is complete are they renamed into place.
+// directory (.<name>.trajan-<pid>-XXXXXX), and only when every one of a command's outputs is complete are they
+// renamed into place. Two processes writing the same file leave one complete file of one of them (rename is
+// atomic). Temporaries of processes that no longer exist (a SIGKILL, a power cut) are removed by the next write of
+// the same target.
 
 #include <filesystem>
 #include <stdexcept>

@@ -24,7 +24,8 @@ void signal_running_children(int signal) {
   for (pid_t pid : running) ::kill(pid, signal);
 }
 
-int run_process(const std::vector<std::string>& argv, const std::filesystem::path& output) {
+int run_process(const std::vector<std::string>& argv, const std::filesystem::path& output, int* signal) {
+  if (signal) *signal = 0;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -51,7 +52,10 @@ int run_process(const std::vector<std::string>& argv, const std::filesystem::pat
     running.erase(pid);
   }
   if (waited < 0) return -1;
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  if (WIFSIGNALED(status)) {
+    if (signal) *signal = WTERMSIG(status);
+    return 128 + WTERMSIG(status);
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
