@@ -103,20 +103,27 @@ check "the result is the new file" cmp -s "$work/stale.csv" "$work/good.csv"
 kill "$alive" 2>/dev/null
 rm -f "$work/.stale.csv."*
 
-# --- A full disk (ENOSPC), where root may mount a small tmpfs.
+# --- A full disk (ENOSPC) on every file output, where root may mount a small tmpfs: the previous versions are
+# written first, then the rest of the file system is filled, so that no new file fits.
 enospc="not tested (this machine refuses to mount a tmpfs)"
 mkdir -p "$work/small"
-if mount -t tmpfs -o size=64k tmpfs "$work/small" 2>/dev/null; then
+if mount -t tmpfs -o size=256k tmpfs "$work/small" 2>/dev/null; then
   mounted="$work/small"
-  printf 'previous version\n' >"$work/small/full.csv"
-  out=$("$trajan" generate "$default" --output "$work/small/full.csv" --rate 20000 2>&1)
-  rc=$?
-  check "ENOSPC: exit non-zero ($rc)" test "$rc" -ne 0
-  check "ENOSPC: names the file and the reason: $out" grep -q "full.csv.*No space left on device" <<<"$out"
-  check "ENOSPC: the previous version untouched" grep -qx "previous version" "$work/small/full.csv"
+  for ((k = 0; k < ${#runs[@]}; k++)); do printf 'previous version\n' >"$work/small/full_$k.out"; done
+  dd if=/dev/zero of="$work/small/filler" bs=1k 2>/dev/null
+  for ((k = 0; k < ${#runs[@]}; k++)); do
+    run=${runs[$k]}
+    target="$work/small/full_$k.out"
+    # shellcheck disable=SC2086
+    out=$("$trajan" ${run//@/$target} 2>&1)
+    rc=$?
+    check "ENOSPC: trajan ${run%% *} exits non-zero ($rc)" test "$rc" -ne 0
+    check "ENOSPC: trajan ${run%% *} names the file and the reason: $out" grep -q "full_$k.out.*No space left on device" <<<"$out"
+    check "ENOSPC: trajan ${run%% *} leaves the previous version" grep -qx "previous version" "$target"
+  done
   check "ENOSPC: no temporary left" no_temporaries "$work/small"
   umount "$work/small" && mounted=""
-  enospc="tested on a 64 KiB tmpfs"
+  enospc="injected on all ${#runs[@]} file outputs (a full 256 KiB tmpfs)"
 fi
 
 # --- Concurrent writers: two processes writing the same file leave one complete file of one of them.
