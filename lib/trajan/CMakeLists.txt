@@ -71,6 +71,7 @@ target_link_libraries(trajan_simulate PUBLIC trajan_control
 add_library(trajan_identify
   identify/base_parameters.cc
   identify/derivative_estimation.cc
+  identify/consistent_parameters.cc
   identify/identifier.cc
   identify/excitation.cc)
 target_link_libraries(trajan_identify PUBLIC trajan_dynamics PRIVATE Ceres::ceres NLopt::nlopt)

@@ -8,12 +8,10 @@
 //     Gauss-Newton covariance. A base parameter that this log does not excite (its column is dependent on the
 //     others in the log's regressor, e.g. a joint that never moves) is named and not estimated: it keeps the
 //     nominal robot's value.
-//  2. a physically consistent full parameter set: every link's pseudo-inertia J = [Sigma h; h^T m] positive definite
-//     by the log-Cholesky parametrisation J = U U^T (Rucker & Wensing 2022), friction and armature non-negative as
-//     squares, the nominal robot as a weak prior, fitted by Ceres to the base estimate in the metric of the log's
-//     information matrix: |Y_B (B pi - beta)|^2 over the log, i.e. the consistent set whose torques on this log are
-//     nearest the estimate's (equal where the estimate is physically realisable). In physically_consistent mode
-//     the reported estimate is then the consistent set's own, B pi.
+//  2. a physically consistent full parameter set fitted to that estimate in the log's information metric
+//     (consistent_parameters.h): the consistent set whose torques on this log are nearest the estimate's, equal
+//     where the estimate is physically realisable. In physically_consistent mode the reported estimate is then the
+//     consistent set's own, B pi.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -21,6 +19,7 @@
 
 #include "trajan/core/termination.h"
 #include "trajan/identify/base_parameters.h"
+#include "trajan/identify/consistent_parameters.h"
 #include "trajan/robot/robot_model.h"
 
 namespace trajan {
@@ -78,7 +77,5 @@ std::vector<std::string> unexcited_names(const IdentificationResult& result);
 Eigen::MatrixXd predicted_torques(const Robot& robot, const BaseParameters& base, const Eigen::VectorXd& beta,
                                   const IdentificationData& data, const Eigen::VectorXd& offset = {});
 
-// Is every link's pseudo-inertia positive definite (with tolerance relative to its size)?
-bool physically_consistent(const Eigen::VectorXd& pi, int num_joints);
 
 }  // namespace trajan
