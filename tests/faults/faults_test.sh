@@ -217,11 +217,18 @@ check "the first batch's summary intact" cmp -s "$work/reference/summary.csv" "$
 manifest "$load_problems" >"$work/load.txt"
 figures=""
 for jobs in 1 2 8; do
-  out=$("$trajan" batch "$work/load.txt" --jobs "$jobs" --out "$work/load_$jobs" 2>/dev/null)
+  out=$("$trajan" batch "$work/load.txt" --jobs "$jobs" --out "$work/load_$jobs" 2>"$work/progress_$jobs.txt")
   figures+="  --jobs $jobs: $(grep 'problems/s' <<<"$out" | sed 's/^batch: //')"$'\n'
   rss=$(sed -n 's/.*peak RSS \([0-9]*\) MB (batch).*/\1/p' <<<"$out")
   check "load, --jobs $jobs: batch peak RSS below 200 MB (${rss:-?} MB)" test "${rss:-999}" -lt 200
 done
+# Progress (stderr is not a terminal here): counts with an ETA while running, the final counts agreeing with the
+# summary.
+errors=$(grep -c ',error,' "$work/load_1/summary.csv")
+check "load: the last progress line counts every problem and failure" \
+  grep -qx "batch: $load_problems/$load_problems done, $errors failed in [0-9]* s" <(tail -1 "$work/progress_1.txt")
+check "load: every progress line while running has an ETA" \
+  bash -c "! sed '1d;\$d' '$work/progress_1.txt' | grep -v 'ETA [0-9]* s$' | grep -q ."
 check "load: summaries identical for --jobs 1 and 2" cmp -s "$work/load_1/summary.csv" "$work/load_2/summary.csv"
 check "load: summaries identical for --jobs 1 and 8" cmp -s "$work/load_1/summary.csv" "$work/load_8/summary.csv"
 check "load: every problem has its row" test "$(($(wc -l <"$work/load_1/summary.csv") - 1))" -eq "$load_problems"
