@@ -18,7 +18,7 @@ namespace {
 
 using detail::termination_of;
 
-constexpr int kTheta = kParametersPerLink;  // 10 log-Cholesky entries + 3 square roots (fv, fc, Ia) per link
+constexpr int kTheta = kParametersPerLink;  // 10 log-Cholesky entries + fv, fc, Ia (bounded below by 0) per link
 
 // pi of one link from theta: J = U U^T, U = e^alpha [e^d1 s12 s13 t1; 0 e^d2 s23 t2; 0 0 e^d3 t3; 0 0 0 1].
 template <typename T>
@@ -71,13 +71,6 @@ Eigen::VectorXd theta_of(const Eigen::VectorXd& pi, int n) {
     for (int k = 10; k < 13; ++k) th[k] = std::max(pi[kParametersPerLink * i + k], 0.0);
   }
   return theta;
-}
-
-template <typename T>
-std::vector<T> parameters_of(const T* theta, int n) {
-  std::vector<T> pi(kParametersPerLink * n);
-  for (int i = 0; i < n; ++i) link_parameters(theta + kTheta * i, pi.data() + kParametersPerLink * i);
-  return pi;
 }
 
 constexpr double kMaxExponent = 30.0;  // of the log-Cholesky exponents: e^60 in a pseudo-inertia is no real link
@@ -177,8 +170,9 @@ Eigen::VectorXd fit_consistent(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
 }
 
 Eigen::VectorXd pi_of(const Eigen::VectorXd& theta, int n) {
-  const std::vector<double> pi = parameters_of(theta.data(), n);
-  return Eigen::Map<const Eigen::VectorXd>(pi.data(), static_cast<int>(pi.size()));
+  Eigen::VectorXd pi(kParametersPerLink * n);
+  for (int i = 0; i < n; ++i) link_parameters(theta.data() + kTheta * i, pi.data() + kParametersPerLink * i);
+  return pi;
 }
 
 // From a consistent set theta near the estimate, Gauss-Newton steps of least norm in the log-Cholesky coordinates
