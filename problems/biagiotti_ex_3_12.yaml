@@ -1,6 +1,6 @@
 # Biagiotti & Melchiorri 2008, Ex 3.12: state to state, q0 = 0 -> q1 = 10 with v0 = 7.5, v1 = 0. The book's
-# double-S takes 2.6667 s; the time optimum under the same limits, without overshooting q1, is 1.7542 s
-# (`trajan optimise`; `trajan generate` gives the book's profile).
+# double-S takes 2.6667 s (`trajan generate --profile double-s-book`); the time optimum under the same limits is
+# 1.7542 s (`trajan generate`, profile double-s: the jerk-limited state-to-state solver).
 name: biagiotti-ex-3-12
 limits: {velocity: 10, acceleration: 10, jerk: 30}
 waypoints:

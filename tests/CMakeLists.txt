@@ -14,6 +14,7 @@ add_executable(trajan_tests
   profiles/lfpb_via_points_test.cc
   profiles/linear_quintic_test.cc
   profiles/linear_circular_test.cc
+  profiles/jerk_limited_motion_test.cc
   profiles/double_s_test.cc
   profiles/double_s_via_points_test.cc
   profiles/cubic_test.cc
@@ -51,7 +52,7 @@ if(EXISTS "${TRAJAN_PANDA_LOG_DIR}/panda_traj1_1khz.csv")
   target_compile_definitions(trajan_tests PRIVATE TRAJAN_PANDA_LOG_DIR="${TRAJAN_PANDA_LOG_DIR}")
 endif()
 target_include_directories(trajan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trajan_tests PRIVATE trajan_test_main trajan_io trajan_optimise Catch2::Catch2)
+target_link_libraries(trajan_tests PRIVATE trajan_test_main trajan_io trajan_optimise Catch2::Catch2 NLopt::nlopt)
 target_compile_definitions(trajan_tests PRIVATE TRAJAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(trajan_tests)
 

@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
@@ -10,6 +11,8 @@
 #include "trajan/profiles/cubic_spline.h"
 #include "trajan/profiles/double_s.h"
 #include "trajan/profiles/double_s_via_points.h"
+#include "trajan/profiles/jerk_limited_motion.h"
+#include "trajan/profiles/synchronised_motion.h"
 #include "trajan/profiles/lfpb_via_points.h"
 #include "trajan/profiles/linear_circular.h"
 #include "trajan/profiles/quintic_spline.h"
@@ -85,6 +88,74 @@ void BM_DoubleS_6Joint_Synchronised_SolveAndBuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DoubleS_6Joint_Synchronised_SolveAndBuild);
+
+// Jerk-limited state to state (issue 15; targets 0.3 us for one joint, 3 us for 6 joints synchronised, 1 us to build
+// the 6-joint piecewise polynomial): random start and goal states within the limits.
+struct StateToState {
+  MotionState from, to;
+  MotionLimits limits;
+};
+
+std::vector<StateToState> random_state_to_state(std::size_t count) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), v(0.5, 3.0), a(1.0, 20.0), j(10.0, 200.0);
+  std::vector<StateToState> cases;
+  while (cases.size() < count) {
+    StateToState c{{}, {}, {v(rng), a(rng), j(rng)}};
+    const double V = c.limits.velocity, A = c.limits.acceleration, J = c.limits.jerk;
+    c.from = {3.0 * u(rng), V * u(rng), A * u(rng)};
+    c.to = {3.0 * u(rng), V * u(rng), A * u(rng)};
+    const double w0 = c.from.velocity + c.from.acceleration * std::abs(c.from.acceleration) / (2.0 * J);
+    const double w1 = c.to.velocity - c.to.acceleration * std::abs(c.to.acceleration) / (2.0 * J);
+    if (std::abs(w0) <= V && std::abs(w1) <= V) cases.push_back(c);
+  }
+  return cases;
+}
+
+void BM_JerkLimited_1Joint_StateToState_Solve(benchmark::State& state) {
+  const std::vector<StateToState> cases = random_state_to_state(1024);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const StateToState& c = cases[k++ & 1023];
+    benchmark::DoNotOptimize(time_optimal_motion(c.from, c.to, c.limits));
+  }
+}
+BENCHMARK(BM_JerkLimited_1Joint_StateToState_Solve);
+
+struct SixJointStates {
+  std::vector<MotionState> from, to;
+  std::vector<MotionLimits> limits;
+};
+
+std::vector<SixJointStates> random_six_joint_states(std::size_t count) {
+  const std::vector<StateToState> cases = random_state_to_state(6 * count);
+  std::vector<SixJointStates> out(count);
+  for (std::size_t k = 0; k < 6 * count; ++k) {
+    out[k / 6].from.push_back(cases[k].from);
+    out[k / 6].to.push_back(cases[k].to);
+    out[k / 6].limits.push_back(cases[k].limits);
+  }
+  return out;
+}
+
+void BM_JerkLimited_6Joint_Synchronised_Solve(benchmark::State& state) {
+  const std::vector<SixJointStates> cases = random_six_joint_states(256);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const SixJointStates& c = cases[k++ & 255];
+    benchmark::DoNotOptimize(synchronise_motions(c.from, c.to, c.limits));
+  }
+}
+BENCHMARK(BM_JerkLimited_6Joint_Synchronised_Solve);
+
+void BM_JerkLimited_6Joint_BuildPolynomial(benchmark::State& state) {
+  const std::vector<SixJointStates> cases = random_six_joint_states(256);
+  std::vector<SynchronisedMotion> motions;
+  for (const SixJointStates& c : cases) motions.push_back(synchronise_motions(c.from, c.to, c.limits));
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(motion_polynomial(motions[k++ & 255]));
+}
+BENCHMARK(BM_JerkLimited_6Joint_BuildPolynomial);
 
 // Splines through N knots for 6 joints: the sparse (block-)tridiagonal solve and the segment coefficients.
 template <int kDerivatives>

@@ -130,7 +130,10 @@ bad rate.yaml 'sample_rate: 1e30
 waypoints: [{q: [0]}, {q: [1]}]' 'sample_rate: 1e+30 Hz must lie in (0, 1e6]'
 bad one.yaml 'waypoints: [{q: [0]}]' 'waypoints: must be a list of at least two waypoints'
 bad doubles.yaml 'limits: {velocity: 1, acceleration: 1, jerk: 1}
+profile: double-s-book
 waypoints: [{q: [0], qd: [5]}, {q: [1]}]' 'initial velocity 5 exceeds the velocity limit 1'
+bad doubles_goal.yaml 'limits: {velocity: 1, acceleration: 1, jerk: 1}
+waypoints: [{q: [0]}, {q: [1], qd: [5]}]' 'joint 1: goal velocity 5 exceeds the velocity limit 1'
 expect 2 "cannot open the problem file" -- generate "$work/missing.yaml"
 expect 2 "" -- generate "$good" --no-such-flag
 expect 2 "" -- generate "$good" --rate 0

@@ -83,3 +83,43 @@ TEST_CASE("profiles refuse what they cannot honour", "[registry]") {
   p.waypoints[1].t = 1.0;
   CHECK_THROWS_WITH(generate(p), Contains("waypoints[2] has no time t while waypoints[1] has one"));
 }
+
+TEST_CASE("double-s between two waypoints: any boundary states, joints synchronised; double-s-book is the book's",
+          "[registry]") {
+  Problem p = three_joint_problem();
+  p.waypoints.erase(p.waypoints.begin() + 1);
+  p.waypoints[0].qd = Eigen::Vector3d(0.5, -0.8, 0.0);
+  p.waypoints[0].qdd = Eigen::Vector3d(1.0, 0.0, -2.0);
+  p.waypoints[1].qd = Eigen::Vector3d(-0.3, 0.0, 0.4);
+  p.waypoints[1].qdd = Eigen::Vector3d(0.0, 1.0, 0.0);
+  p.profile = "double-s";
+  const PiecewisePolynomial q = generate(p);
+  const double T = q.end_time();
+  for (int i = 0; i < 3; ++i) {
+    CHECK_THAT(q.value(0.0)[i], Catch::Matchers::WithinAbs(p.waypoints[0].q[i], 1e-12));
+    CHECK_THAT(q.derivative(0.0, 1)[i], Catch::Matchers::WithinAbs((*p.waypoints[0].qd)[i], 1e-12));
+    CHECK_THAT(q.derivative(0.0, 2)[i], Catch::Matchers::WithinAbs((*p.waypoints[0].qdd)[i], 1e-12));
+    CHECK_THAT(q.value(T)[i], Catch::Matchers::WithinAbs(p.waypoints[1].q[i], 1e-9));
+    CHECK_THAT(q.derivative(T, 1)[i], Catch::Matchers::WithinAbs((*p.waypoints[1].qd)[i], 1e-9));
+    CHECK_THAT(q.derivative(T, 2)[i], Catch::Matchers::WithinAbs((*p.waypoints[1].qdd)[i], 1e-9));
+    CHECK(q.peak_abs(1)[i].value <= p.limits.velocity[i] * (1 + 1e-9));
+    CHECK(q.peak_abs(2)[i].value <= p.limits.acceleration[i] * (1 + 1e-9));
+    CHECK(q.peak_abs(3)[i].value <= p.limits.jerk[i] * (1 + 1e-9));
+  }
+  // With times: exactly that duration, or an error naming the waypoint when too short.
+  p.waypoints[0].t = 1.0;
+  p.waypoints[1].t = 1.0 + 2.0 * T;
+  CHECK_THAT(generate(p).end_time(), Catch::Matchers::WithinAbs(1.0 + 2.0 * T, 1e-9));
+  p.waypoints[1].t = 1.0 + 0.5 * T;
+  CHECK_THROWS_WITH(generate(p), Contains("waypoints[1].t = "));
+  // B&M Ex 3.11: the book's algorithm 1.9384 s, the time optimum 1.7804 s.
+  Problem ex;
+  ex.limits = {Eigen::VectorXd::Constant(1, 10.0), Eigen::VectorXd::Constant(1, 10.0),
+               Eigen::VectorXd::Constant(1, 30.0)};
+  ex.waypoints = {{Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 7.0), {}, {}},
+                  {Eigen::VectorXd::Constant(1, 10.0), Eigen::VectorXd::Constant(1, 0.0), {}, {}}};
+  ex.profile = "double-s-book";
+  CHECK_THAT(generate(ex).end_time(), Catch::Matchers::WithinAbs(1.9384, 5e-5));
+  ex.profile = "double-s";
+  CHECK_THAT(generate(ex).end_time(), Catch::Matchers::WithinAbs(1.7804, 5e-5));
+}

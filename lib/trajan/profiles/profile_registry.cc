@@ -14,6 +14,7 @@
 #include "trajan/profiles/linear_quintic.h"
 #include "trajan/profiles/quintic_spline.h"
 #include "trajan/profiles/synchronise.h"
+#include "trajan/profiles/synchronised_motion.h"
 #include "trajan/profiles/time_allocation.h"
 #include "trajan/profiles/trapezoid.h"
 
@@ -105,9 +106,36 @@ PiecewisePolynomial generate_double_s_stop(const Problem& p, const std::string& 
       p.positions(), [&](int i, double a, double b) { return plan(i, a, b, 0.0, 0.0); }, times_if_given(p));
 }
 
-// double-s: the closed-form move between two waypoints; through via points, lines with double-S blends.
+// double-s between two waypoints: the time-optimal jerk-limited motion of every joint from its start state (q, qd,
+// qdd) to its goal state, time-synchronised (jerk_limited_motion.h); with waypoint times, of exactly that duration.
+PiecewisePolynomial generate_double_s_motion(const Problem& p) {
+  const int n = p.num_joints();
+  const Eigen::VectorXd v0 = p.start_velocity(), a0 = p.start_acceleration(), v1 = p.goal_velocity(),
+                        a1 = p.goal_acceleration();
+  std::vector<MotionState> from, to;
+  std::vector<MotionLimits> limits;
+  for (int i = 0; i < n; ++i) {
+    from.push_back({p.waypoints[0].q[i], v0[i], a0[i]});
+    to.push_back({p.waypoints[1].q[i], v1[i], a1[i]});
+    limits.push_back({p.limits.velocity[i], p.limits.acceleration[i], p.limits.jerk[i]});
+  }
+  SynchronisationOptions options;
+  const double start = p.has_times() ? p.times()[0] : 0.0;
+  if (p.has_times()) options.minimum_duration = p.times()[1] - start;
+  const SynchronisedMotion motion = synchronise_motions(from, to, limits, options);
+  if (p.has_times() && motion.duration > options.minimum_duration * (1.0 + 1e-12)) {
+    std::ostringstream m;
+    m << "waypoints[1].t = " << p.times()[1] << " cannot be kept by profile double-s: the joints need at least "
+      << motion.duration << " s from waypoints[0].t = " << start << " (the fastest motion, or the first duration "
+      << "after a blocked interval)";
+    throw InvalidInput(m.str());
+  }
+  return motion_polynomial(motion).shifted_to(start);
+}
+
+// double-s: the state-to-state motion between two waypoints; through via points, lines with double-S blends.
 PiecewisePolynomial generate_double_s(const Problem& p) {
-  if (p.waypoints.size() == 2) return generate_double_s_stop(p, "double-s");
+  if (p.waypoints.size() == 2) return generate_double_s_motion(p);
   if (p.has_times()) {
     throw InvalidInput(
         "profile double-s through via points chooses its own times from the limits; remove the waypoint times, or "
@@ -260,9 +288,13 @@ const std::vector<ProfileInfo>& joint_profiles() {
                "acceleration from blend_acceleration or the acceleration limit", generate_lfpb, false},
       {"linear-quintic", "linear with quintic blends (5-1-5): LFPB's lines, acceleration continuous; peak |qdd| = "
                          "blend_acceleration or the acceleration limit", generate_linear_quintic, false},
-      {"double-s", "jerk-limited double-S (Biagiotti & Melchiorri 3.4), time-optimal rest to rest; through via "
-                   "points lines with double-S blends (3-2-3-1-3-2-3) that pass near them without stopping",
+      {"double-s", "jerk-limited, time-optimal from any start state (qd, qdd) to any goal state, joints "
+                   "time-synchronised; through via points lines with double-S blends (3-2-3-1-3-2-3) that pass near "
+                   "them without stopping",
        generate_double_s, false},
+      {"double-s-book", "the textbook double-S (Biagiotti & Melchiorri 3.4): rest to rest, or one joint with boundary "
+                        "velocities by the book's algorithm (not time-optimal there: B&M Ex 3.11 1.9384 s)",
+       [](const Problem& p) { return generate_double_s_stop(p, "double-s-book"); }},
       {"double-s-stop", "double-S moves stopping at every waypoint (at its time when times are given)",
        [](const Problem& p) { return generate_double_s_stop(p, "double-s-stop"); }},
       {"cubic", "cubic spline with continuous acceleration (approach 3), clamped end velocities",

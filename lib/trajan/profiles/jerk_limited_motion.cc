@@ -1,0 +1,735 @@
+#include "trajan/profiles/jerk_limited_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "trajan/core/error.h"
+#include "trajan/core/polynomial.h"
+
+namespace trajan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+MotionState advanced(const MotionState& s, double t, double jerk) {
+  return {s.position + t * (s.velocity + t * (s.acceleration / 2.0 + t * jerk / 6.0)),
+          s.velocity + t * (s.acceleration + t * jerk / 2.0), s.acceleration + t * jerk};
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// The problem in a frame where the first jerk is +J: dir = +1 is the problem itself, dir = -1 its mirror image
+// (every position, velocity and acceleration negated). Displacement h = q1 - q0.
+struct Frame {
+  double h, v0, a0, vf, af;
+  double V, A, J;
+  double dir;
+};
+
+Frame mirrored(const Frame& f) {
+  return {-f.h, -f.v0, -f.a0, -f.vf, -f.af, f.V, f.A, f.J, -f.dir};
+}
+
+// A candidate of up to seven constant-jerk phases in the frame.
+struct Candidate {
+  std::array<std::array<double, 2>, 7> phase{};  // duration, jerk
+  int count = 0;
+  double duration = 0.0;
+  void add(double t, double jerk) {
+    phase[count++] = {t, jerk};
+    duration += t;
+  }
+};
+
+// Tolerances of the verification, relative to the problem's own scales.
+struct Tolerance {
+  double time, position, velocity, acceleration;
+};
+
+Tolerance tolerance_of(const Frame& f) {
+  const double v_scale = std::max({std::isfinite(f.V) ? f.V : 0.0, std::abs(f.v0), std::abs(f.vf), 1e-300});
+  const double a_scale = std::max({std::isfinite(f.A) ? f.A : 0.0, std::abs(f.a0), std::abs(f.af), 1e-300});
+  const double t_scale = std::max(a_scale / f.J, v_scale / a_scale);
+  return {1e-12 * t_scale, 1e-9 * std::max(std::abs(f.h), v_scale * t_scale), 1e-9 * v_scale, 1e-9 * a_scale};
+}
+
+// Collects the valid candidates: the fastest, and every valid duration (the ends of the blocked intervals).
+struct Collector {
+  static constexpr int kMaxDurations = 16;
+  Candidate best;
+  double best_dir = 1.0;
+  bool found = false;
+  std::array<double, kMaxDurations> durations{};
+  int duration_count = 0;
+};
+
+// Integrates the candidate and keeps it when every duration is non-negative, the final state is the target and
+// |v| <= V, |a| <= A hold at every extremum (v at each zero of the acceleration inside a ramp, a at the phase ends).
+void consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out) {
+  for (int k = 0; k < c.count; ++k) {
+    auto& [t, jerk] = c.phase[k];
+    if (!(t >= -tol.time)) return;  // also rejects NaN
+    t = std::max(t, 0.0);
+  }
+  c.duration = 0.0;
+  MotionState s{0.0, f.v0, f.a0};
+  for (int k = 0; k < c.count; ++k) {
+    const auto [t, jerk] = c.phase[k];
+    c.duration += t;
+    if (jerk != 0.0) {
+      const double tz = -s.acceleration / jerk;  // the acceleration's zero, where the velocity peaks
+      if (tz > 0.0 && tz < t && std::abs(advanced(s, tz, jerk).velocity) > f.V + tol.velocity) return;
+    }
+    s = advanced(s, t, jerk);
+    if (std::abs(s.velocity) > f.V + tol.velocity || std::abs(s.acceleration) > f.A + tol.acceleration) return;
+  }
+  if (std::abs(s.position - f.h) > tol.position || std::abs(s.velocity - f.vf) > tol.velocity ||
+      std::abs(s.acceleration - f.af) > tol.acceleration) {
+    return;
+  }
+  if (out.duration_count < Collector::kMaxDurations) out.durations[out.duration_count++] = c.duration;
+  if (!out.found || c.duration < out.best.duration) {
+    out.best = c;
+    out.best_dir = f.dir;
+    out.found = true;
+  }
+}
+
+// Real roots in [lo, hi] of the monic quartic t^4 + c3 t^3 + c2 t^2 + c1 t + c0.
+std::vector<double> quartic_roots(double c0, double c1, double c2, double c3, double lo, double hi) {
+  const std::array<double, 5> c{c0, c1, c2, c3, 1.0};
+  return polynomial::real_roots(c, lo, hi);
+}
+
+// The upper end of a search for a ramp's duration: the whole acceleration range, or (A infinite) a bound on the
+// quartic's roots (Cauchy).
+double ramp_bound(const Frame& f, double c0, double c1, double c2, double c3) {
+  if (std::isfinite(f.A)) return 2.0 * f.A / f.J * (1.0 + 1e-12);
+  return 1.0 + std::max({std::abs(c0), std::abs(c1), std::abs(c2), std::abs(c3)});
+}
+
+// VEL: a pulse up to v = V at a = 0 (a0 -> p -> 0, p = A with a hold when A is reached), the cruise, a pulse down
+// (0 -> m -> af, m = -A with a hold): every phase in closed form, the cruise from the displacement.
+void velocity_limited(const Frame& f, const Tolerance& tol, Collector& out) {
+  if (!std::isfinite(f.V)) return;
+  const double p2 = f.J * (f.V - f.v0) + f.a0 * f.a0 / 2.0;
+  const double m2 = f.J * (f.V - f.vf) + f.af * f.af / 2.0;
+  if (p2 < 0.0 || m2 < 0.0) return;
+  double p = std::sqrt(p2), hold0 = 0.0;
+  if (p > f.A) {
+    p = f.A;
+    hold0 = (f.V - f.v0 - (2.0 * f.A * f.A - f.a0 * f.a0) / (2.0 * f.J)) / f.A;
+  }
+  double m = -std::sqrt(m2), hold1 = 0.0;
+  if (-m > f.A) {
+    m = -f.A;
+    hold1 = (f.V - f.vf - (2.0 * f.A * f.A - f.af * f.af) / (2.0 * f.J)) / f.A;
+  }
+  Candidate c;
+  c.add((p - f.a0) / f.J, f.J);
+  c.add(hold0, 0.0);
+  c.add(p / f.J, -f.J);
+  c.add(0.0, 0.0);  // the cruise, set below
+  c.add(-m / f.J, -f.J);
+  c.add(hold1, 0.0);
+  c.add((f.af - m) / f.J, f.J);
+  MotionState s{0.0, f.v0, f.a0};
+  for (int k = 0; k < c.count; ++k) s = advanced(s, std::max(c.phase[k][0], 0.0), c.phase[k][1]);
+  c.phase[3][0] = (f.h - s.position) / f.V;
+  consider(c, f, tol, out);
+}
+
+// ACC0_ACC1: a0 -> A (hold t1) -> -A (hold t5) -> af. The final velocity fixes t1 = (R + A t5) / A, and the
+// displacement is then a quadratic in t5.
+void both_acceleration_limits(const Frame& f, const Tolerance& tol, Collector& out) {
+  if (!std::isfinite(f.A)) return;
+  const double A = f.A, J = f.J, v0 = f.v0, a0 = f.a0, af = f.af, h = f.h;
+  const double R = f.vf - v0 + (a0 * a0 - af * af) / (2.0 * J);
+  const double b = (3.0 * A * A + 2.0 * J * R + 2.0 * J * v0 - a0 * a0) / J;
+  const double c0 = -(-12.0 * std::pow(A, 4) - 21.0 * A * A * J * R - 24.0 * A * A * J * v0 + 12.0 * A * A * a0 * a0 +
+                      6.0 * A * J * J * h - 6.0 * A * J * R * af + 6.0 * A * J * a0 * v0 - 6.0 * A * J * af * v0 -
+                      2.0 * A * a0 * a0 * a0 + 3.0 * A * a0 * a0 * af - A * af * af * af - 3.0 * J * J * R * R -
+                      6.0 * J * J * R * v0 + 3.0 * J * R * a0 * a0) /
+                    (6.0 * A * J * J);
+  const double disc = b * b - 4.0 * A * c0;
+  if (disc < 0.0) return;
+  const double root = std::sqrt(disc);
+  for (const double t5 : {(-b + root) / (2.0 * A), (-b - root) / (2.0 * A)}) {
+    Candidate c;
+    c.add((A - a0) / J, J);
+    c.add((R + A * t5) / A, 0.0);
+    c.add(2.0 * A / J, -J);
+    c.add(t5, 0.0);
+    c.add((af + A) / J, J);
+    consider(c, f, tol, out);
+  }
+}
+
+// ACC0: a0 -> A (hold t1) -> m -> af with the middle ramp t = (A - m) / J; the final velocity fixes t1, and the
+// displacement is the quartic below (times 12 J^4; derived by integrating the phases).
+void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
+  if (!std::isfinite(f.A)) return;
+  const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
+  const double e = 12 * A * A * J * v0 - 12 * A * A * J * vf - 6 * A * A * a0 * a0 + 6 * A * A * af * af -
+                   24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * std::pow(a0, 3) -
+                   8 * A * std::pow(af, 3) - 12 * J * J * v0 * v0 + 12 * J * J * vf * vf + 12 * J * a0 * a0 * v0 -
+                   12 * J * af * af * vf - 3 * std::pow(a0, 4) + 3 * std::pow(af, 4);
+  const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * vf - af * af) / (J * J), c0 = e / (12.0 * std::pow(J, 4));
+  const double lo = (A - af) / J;
+  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo - tol.time, ramp_bound(f, c0, 0.0, c2, c3))) {
+    const double m = A - J * t;
+    Candidate c;
+    c.add((A - a0) / J, J);
+    c.add((vf - v0 + (a0 * a0 - af * af) / (2.0 * J) + (m * m - A * A) / J) / A, 0.0);
+    c.add(t, -J);
+    c.add((af - m) / J, J);
+    consider(c, f, tol, out);
+  }
+}
+
+// ACC1: a0 -> p -> -A (hold t5) -> af with the middle ramp t = (p + A) / J; the mirror of ACC0.
+void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
+  if (!std::isfinite(f.A)) return;
+  const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
+  const double e = -12 * A * A * J * v0 + 12 * A * A * J * vf + 6 * A * A * a0 * a0 - 6 * A * A * af * af -
+                   24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * std::pow(a0, 3) -
+                   8 * A * std::pow(af, 3) + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a0 * a0 * v0 +
+                   12 * J * af * af * vf + 3 * std::pow(a0, 4) - 3 * std::pow(af, 4);
+  const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * v0 - a0 * a0) / (J * J), c0 = e / (12.0 * std::pow(J, 4));
+  const double lo = (a0 + A) / J;
+  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo - tol.time, ramp_bound(f, c0, 0.0, c2, c3))) {
+    const double p = J * t - A;
+    Candidate c;
+    c.add((p - a0) / J, J);
+    c.add(t, -J);
+    c.add((v0 - vf + (af * af - a0 * a0) / (2.0 * J) + (p * p - A * A) / J) / A, 0.0);
+    c.add((af + A) / J, J);
+    consider(c, f, tol, out);
+  }
+}
+
+// NONE: a0 -> p -> m -> af with no limit reached. With the middle ramp t = (p - m) / J the final velocity gives
+// p + m = K / (J t), K = J (vf - v0) + (a0^2 - af^2) / 2, and the displacement the quartic below (times 3 J^4).
+void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
+  const double J = f.J, v0 = f.v0, a0 = f.a0, af = f.af, h = f.h;
+  const double K = J * (f.vf - v0) + (a0 * a0 - af * af) / 2.0;
+  const double c2 = 4.0 * (2.0 * J * v0 + K - a0 * a0) / (J * J);
+  const double c1 = -2.0 *
+                    (6 * J * J * h + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af - 2 * std::pow(a0, 3) +
+                     3 * a0 * a0 * af - std::pow(af, 3)) /
+                    (3.0 * std::pow(J, 3));
+  const double c0 = -K * K / std::pow(J, 4);
+  const double lo = std::max(0.0, (a0 - af) / J);
+  for (const double t : quartic_roots(c0, c1, c2, 0.0, lo, ramp_bound(f, c0, c1, c2, 0.0))) {
+    if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
+    const double p = (J * t + K / (J * t)) / 2.0, m = (K / (J * t) - J * t) / 2.0;
+    Candidate c;
+    c.add((p - a0) / J, J);
+    c.add(t, -J);
+    c.add((af - m) / J, J);
+    consider(c, f, tol, out);
+  }
+  Candidate ramp;  // a0 -> af in one ramp (K = 0)
+  ramp.add((af - a0) / J, J);
+  consider(ramp, f, tol, out);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Infinite jerk: the time-optimal trapezoid from (q0, v0) to (q1, v1) (accelerations jump). In the frame: +A up to
+// the peak velocity u (u^2 = A h + (v0^2 + vf^2) / 2), a cruise at V when u > V, -A down to vf.
+void trapezoid(const Frame& f, const Tolerance& tol, Collector& out) {
+  const double A = f.A, V = f.V;
+  const double u2 = A * f.h + (f.v0 * f.v0 + f.vf * f.vf) / 2.0;
+  if (u2 < 0.0) return;
+  const double u = std::min(std::sqrt(u2), V);
+  Candidate c;
+  c.add((u - f.v0) / A, A);  // in this family the "jerk" slot holds the acceleration of the phase
+  const double d0 = (u * u - f.v0 * f.v0) / (2.0 * A), d1 = (u * u - f.vf * f.vf) / (2.0 * A);
+  c.add(u < V ? 0.0 : (f.h - d0 - d1) / V, 0.0);
+  c.add((u - f.vf) / A, -A);
+  double x = 0.0, v = f.v0;
+  for (int k = 0; k < c.count; ++k) {
+    const auto [t, a] = c.phase[k];
+    if (!(t >= -tol.time)) return;
+    const double dt = std::max(t, 0.0);
+    x += dt * (v + a * dt / 2.0);
+    v += a * dt;
+  }
+  if (std::abs(x - f.h) > tol.position || std::abs(v - f.vf) > tol.velocity) return;
+  if (out.duration_count < Collector::kMaxDurations) out.durations[out.duration_count++] = c.duration;
+  if (!out.found || c.duration < out.best.duration) {
+    out.best = c;
+    out.best_dir = f.dir;
+    out.found = true;
+  }
+}
+
+void collect(const Frame& f, Collector& out) {
+  const Tolerance tol = tolerance_of(f);
+  if (!std::isfinite(f.J)) {
+    trapezoid(f, tol, out);
+    return;
+  }
+  velocity_limited(f, tol, out);
+  both_acceleration_limits(f, tol, out);
+  first_acceleration_limit(f, tol, out);
+  second_acceleration_limit(f, tol, out);
+  no_limit(f, tol, out);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Limits and boundary states.
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+void check_limits(const MotionLimits& l) {
+  for (const auto& [name, value] : {std::pair{"velocity", l.velocity}, std::pair{"acceleration", l.acceleration},
+                                    std::pair{"jerk", l.jerk}}) {
+    if (!(value > 0.0)) throw InvalidInput(std::string(name) + " limit " + number(value) + " must be positive");
+  }
+  if (!std::isfinite(l.jerk) && !std::isfinite(l.acceleration)) {
+    throw InvalidInput("a motion needs a finite acceleration or jerk limit, got both infinite");
+  }
+}
+
+void check_state(const MotionState& s, const char* which) {
+  for (const auto& [name, value] : {std::pair{"position", s.position}, std::pair{"velocity", s.velocity},
+                                    std::pair{"acceleration", s.acceleration}}) {
+    if (!std::isfinite(value)) {
+      throw InvalidInput(std::string(which) + " " + name + " " + number(value) + " is not finite");
+    }
+  }
+}
+
+// A target must be reachable within the limits: |v1| <= V, |a1| <= A, and reaching a1 at full jerk from a = 0 must
+// not have needed a velocity beyond V (v1 - a1 |a1| / (2 J) within [-V, V]).
+void check_target(const MotionState& to, const MotionLimits& l) {
+  if (std::abs(to.velocity) > l.velocity) {
+    throw InvalidInput("goal velocity " + number(to.velocity) + " exceeds the velocity limit " + number(l.velocity));
+  }
+  if (std::isfinite(l.jerk) && std::abs(to.acceleration) > l.acceleration) {
+    throw InvalidInput("goal acceleration " + number(to.acceleration) + " exceeds the acceleration limit " +
+                       number(l.acceleration));
+  }
+  if (!std::isfinite(l.jerk)) return;
+  const double before = to.velocity - to.acceleration * std::abs(to.acceleration) / (2.0 * l.jerk);
+  if (std::abs(before) > l.velocity * (1.0 + 1e-12)) {
+    throw InvalidInput("goal acceleration " + number(to.acceleration) + " at velocity " + number(to.velocity) +
+                       " can only be reached from velocity " + number(before) + ", beyond the velocity limit " +
+                       number(l.velocity));
+  }
+}
+
+// The velocity the state runs on to while its acceleration is brought to zero at full jerk.
+double overshoot(const MotionState& s, double jerk) {
+  return std::isfinite(jerk) ? s.velocity + s.acceleration * std::abs(s.acceleration) / (2.0 * jerk) : s.velocity;
+}
+
+// Brakes a start state beyond the limits (sign +1: beyond on the positive side): full jerk -J until the velocity
+// is back at V, holding -A where the acceleration limit is reached. From a ramp from a to a' at jerk -J,
+// v' = v + (a^2 - a'^2) / (2 J), so v' = V at a' = -sqrt(a^2 + 2 J (v - V)).
+void brake_side(JointMotion& motion, double sign, const MotionLimits& l) {
+  const double V = l.velocity, A = l.acceleration, J = l.jerk;
+  const double v = sign * motion.end().velocity, a = sign * motion.end().acceleration;
+  if (!std::isfinite(J)) {
+    motion.append_from((v - V) / A, -sign * A, 0.0);
+    return;
+  }
+  const double target = std::sqrt(a * a + 2.0 * J * (v - V));
+  if (target <= A) {
+    motion.append((a + target) / J, -sign * J);
+    return;
+  }
+  motion.append((a + A) / J, -sign * J);
+  motion.append((sign * motion.end().velocity - V) / A, 0.0);
+}
+
+void brake(JointMotion& motion, const MotionLimits& l) {
+  const double A = l.acceleration, J = l.jerk, V = l.velocity;
+  const MotionState s = motion.start();
+  if (std::isfinite(J) && std::abs(s.acceleration) > A) {
+    const double sign = s.acceleration > 0.0 ? 1.0 : -1.0;
+    motion.append((std::abs(s.acceleration) - A) / J, -sign * J);
+  }
+  const MotionState e = motion.end();
+  const double w = overshoot(e, J);
+  if (e.velocity > V || (e.acceleration > 0.0 && w > V)) {
+    brake_side(motion, 1.0, l);
+  } else if (e.velocity < -V || (e.acceleration < 0.0 && w < -V)) {
+    brake_side(motion, -1.0, l);
+  }
+  if (!std::isfinite(J)) {
+    motion.mark_brake_end();
+    return;
+  }
+  const MotionState b = motion.end();
+  const double after = overshoot(b, J);
+  if (std::abs(after) > V * (1.0 + 1e-9)) {
+    throw InvalidInput("start velocity " + number(s.velocity) + " with acceleration " + number(s.acceleration) +
+                       " cannot be braked into the limits: braked to velocity " + number(b.velocity) +
+                       " at acceleration " + number(b.acceleration) + ", it still runs on to " + number(after) +
+                       " beyond the velocity limit " + number(V));
+  }
+  motion.mark_brake_end();
+}
+
+// The motion from a candidate of the collector, after the brake.
+JointMotion realised(JointMotion motion, const Collector& c, const MotionLimits& l) {
+  const double dir = c.best_dir;
+  for (int k = 0; k < c.best.count; ++k) {
+    const auto [t, jerk] = c.best.phase[k];
+    if (std::isfinite(l.jerk)) {
+      motion.append(t, dir * jerk);
+    } else {
+      motion.append_from(t, dir * jerk, 0.0);
+    }
+  }
+  return motion;
+}
+
+Frame frame_of(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+  return {to.position - from.position, from.velocity, from.acceleration, to.velocity, to.acceleration,
+          l.velocity, l.acceleration, l.jerk, 1.0};
+}
+
+struct Solved {
+  JointMotion braked;
+  Collector collector;
+};
+
+Solved solve(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+  check_limits(l);
+  check_state(from, "start");
+  check_state(to, "goal");
+  check_target(to, l);
+  Solved s{JointMotion(from), {}};
+  brake(s.braked, l);
+  const Frame f = frame_of(s.braked.end(), to, l);
+  collect(f, s.collector);
+  collect(mirrored(f), s.collector);
+  if (!s.collector.found) {
+    // Every family was tried; reaching here means a case the enumeration misses, which is a defect to report.
+    throw std::logic_error("jerk-limited motion: no profile found from (" + number(from.position) + ", " +
+                           number(from.velocity) + ", " + number(from.acceleration) + ") to (" +
+                           number(to.position) + ", " + number(to.velocity) + ", " + number(to.acceleration) +
+                           ") under V " + number(l.velocity) + ", A " + number(l.acceleration) + ", J " +
+                           number(l.jerk));
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Fixed duration.
+
+// The fastest change of velocity from (v, a) to (target, 0): a pulse of acceleration of sign s (s = +1 when the
+// target lies above the velocity reached by ramping a straight to zero) with peak alpha, alpha^2 =
+// J s (target - v) + a^2 / 2, capped at A with a hold that covers the rest (B&M 2008 §3.4).
+struct VelocityChange {
+  std::array<std::array<double, 2>, 3> phase{};  // duration, jerk (acceleration under an infinite jerk limit)
+  double duration = 0.0;
+  double displacement = 0.0;
+};
+
+VelocityChange velocity_change(double v, double a, double target, const MotionLimits& l) {
+  const double J = l.jerk, A = l.acceleration;
+  VelocityChange change;
+  if (!std::isfinite(J)) {
+    const double s = target >= v ? 1.0 : -1.0;
+    const double t = std::abs(target - v) / A;
+    change.phase[0] = {t, s * A};
+    change.duration = t;
+    change.displacement = t * (v + target) / 2.0;
+    return change;
+  }
+  const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
+  double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0)), hold = 0.0;
+  if (alpha > A) {
+    alpha = A;
+    hold = (s * (target - v) - (2.0 * A * A - a * a) / (2.0 * J)) / A;
+  }
+  change.phase = {{{(alpha - s * a) / J, s * J}, {hold, 0.0}, {alpha / J, -s * J}}};
+  MotionState st{0.0, v, a};
+  for (const auto& [t, jerk] : change.phase) {
+    st = advanced(st, t, jerk);
+    change.duration += t;
+  }
+  change.displacement = st.position;
+  return change;
+}
+
+// The cruise family at duration T: change to (vc, 0), cruise, change to (vf, af); the end change is the start
+// change of the time-reversed motion y(s) = -q(T - s), which starts at (vf, -af).
+struct CruiseMove {
+  VelocityChange start, end;
+  double cruise_time;
+  double miss;  // end position minus target
+};
+
+CruiseMove cruise_move(const MotionState& from, const MotionState& to, const MotionLimits& l, double T, double vc) {
+  CruiseMove m{velocity_change(from.velocity, from.acceleration, vc, l),
+               velocity_change(to.velocity, -to.acceleration, vc, l), 0.0, 0.0};
+  m.cruise_time = T - m.start.duration - m.end.duration;
+  m.miss = from.position + m.start.displacement + m.end.displacement + vc * m.cruise_time - to.position;
+  return m;
+}
+
+// The root of f on [lo, hi] given the signs at the ends differ, to the last bit.
+template <typename F>
+double bisect(F f, double lo, double hi) {
+  const bool rising = f(lo) < 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    ((f(mid) < 0.0) == rising ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The cruise velocities whose velocity changes fit in T form an interval about the vc of the quickest changes (the
+// change durations fall towards it from either side); it is found first, then the miss is scanned over it for a sign
+// change.
+std::optional<JointMotion> cruise_of_duration(const JointMotion& braked, const MotionState& to,
+                                              const MotionLimits& l, double T) {
+  const MotionState& from = braked.end();
+  const double v_bound = std::isfinite(l.velocity)
+                             ? l.velocity
+                             : std::max(std::abs(from.velocity), std::abs(to.velocity)) +
+                                   (std::isfinite(l.acceleration) ? l.acceleration : l.jerk * T) * T;
+  const auto changes = [&](double vc) { return T - cruise_move(from, to, l, T, vc).cruise_time; };
+  // The quickest changes lie between the velocities each change reaches by ramping its acceleration to zero.
+  double lo = std::clamp(std::min(overshoot(from, l.jerk), overshoot({0.0, to.velocity, -to.acceleration}, l.jerk)),
+                         -v_bound, v_bound);
+  double hi = std::clamp(std::max(overshoot(from, l.jerk), overshoot({0.0, to.velocity, -to.acceleration}, l.jerk)),
+                         -v_bound, v_bound);
+  for (int i = 0; i < 100 && hi - lo > 1e-15 * std::max(1.0, v_bound); ++i) {  // golden section
+    const double a = lo + 0.381966 * (hi - lo), b = hi - 0.381966 * (hi - lo);
+    if (changes(a) < changes(b)) {
+      hi = b;
+    } else {
+      lo = a;
+    }
+  }
+  const double quickest = 0.5 * (lo + hi);
+  if (changes(quickest) > T) return std::nullopt;
+  const auto fits = [&](double vc) { return changes(vc) - T; };
+  const double low_end = fits(-v_bound) <= 0.0 ? -v_bound : bisect(fits, -v_bound, quickest);
+  const double high_end = fits(v_bound) <= 0.0 ? v_bound : bisect(fits, quickest, v_bound);
+  const auto miss = [&](double vc) { return cruise_move(from, to, l, T, vc).miss; };
+  constexpr int kSamples = 32;
+  double previous_vc = low_end, previous_miss = miss(low_end);
+  for (int k = 0; k <= kSamples; ++k) {
+    const double vc = k == kSamples ? high_end : low_end + (high_end - low_end) * k / kSamples;
+    const double m = miss(vc);
+    if (m == 0.0 || (k > 0 && (m > 0.0) != (previous_miss > 0.0))) {
+      const double root = m == 0.0 ? vc : bisect(miss, previous_vc, vc);
+      const CruiseMove best = cruise_move(from, to, l, T, root);
+      JointMotion motion = braked;
+      const bool jumps = !std::isfinite(l.jerk);
+      const auto add = [&](double t, double j) { jumps ? motion.append_from(t, j, 0.0) : motion.append(t, j); };
+      for (const auto& [t, j] : best.start.phase) add(t, j);
+      add(std::max(best.cruise_time, 0.0), 0.0);
+      // y(s) = -q(T - s) has q's jerk and the opposite acceleration, its phases in reverse order.
+      for (int p = 2; p >= 0; --p) add(best.end.phase[p][0], (jumps ? -1.0 : 1.0) * best.end.phase[p][1]);
+      return motion;
+    }
+    previous_vc = vc;
+    previous_miss = m;
+  }
+  return std::nullopt;
+}
+
+// The convex combination (1 - lambda) a + lambda b of two motions from the same start of the same duration: on the
+// union of their breaks the jerk is the same combination, and so is the state at every time.
+JointMotion blend(const JointMotion& a, const JointMotion& b, double lambda) {
+  std::array<double, 2 * JointMotion::kMaxPhases + 2> breaks{};
+  int n = 0;
+  double t = 0.0;
+  for (const MotionPhase& p : a.phases()) breaks[n++] = (t += p.duration);
+  t = 0.0;
+  for (const MotionPhase& p : b.phases()) breaks[n++] = (t += p.duration);
+  std::sort(breaks.begin(), breaks.begin() + n);
+  const auto jerk_at = [](const JointMotion& m, double time) {
+    double start = 0.0;
+    for (const MotionPhase& p : m.phases()) {
+      if (time < start + p.duration) return p.jerk;
+      start += p.duration;
+    }
+    return 0.0;
+  };
+  JointMotion out(a.start());
+  double previous = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double length = breaks[k] - previous;
+    if (length <= 1e-15 * std::max(1.0, breaks[k])) continue;
+    const double mid = previous + length / 2.0;
+    if (out.phases().size() == JointMotion::kMaxPhases) break;
+    out.append(length, (1.0 - lambda) * jerk_at(a, mid) + lambda * jerk_at(b, mid));
+    previous = breaks[k];
+  }
+  return out;
+}
+
+// Where no cruise takes T: time optima to other end positions q' whose duration is exactly T, one below q1 and one
+// above (T*(q') rises past T on each side), blended to end at q1.
+std::optional<JointMotion> blend_of_duration(const MotionState& from, const MotionState& to, const MotionLimits& l,
+                                             double T) {
+  const auto fastest_to = [&](double q) {
+    MotionState target = to;
+    target.position = q;
+    return time_optimal_motion(from, target, l);
+  };
+  std::array<std::optional<JointMotion>, 2> side;
+  const double scale = std::max({std::abs(to.position - from.position), 1e-3,
+                                 (std::isfinite(l.velocity) ? l.velocity : std::abs(to.velocity) + 1.0) * T});
+  for (int k = 0; k < 2; ++k) {
+    const double sign = k == 0 ? -1.0 : 1.0;
+    double inner = to.position, outer = to.position + sign * scale;
+    int doubling = 0;
+    while (fastest_to(outer).duration() <= T && doubling++ < 60) outer = inner + 2.0 * (outer - inner);
+    if (doubling > 60) return std::nullopt;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (inner + outer);
+      if (mid == inner || mid == outer) break;
+      (fastest_to(mid).duration() <= T ? inner : outer) = mid;
+    }
+    JointMotion candidate = fastest_to(inner);
+    if (std::abs(candidate.duration() - T) > 1e-9 * std::max(1.0, T)) return std::nullopt;  // a jump of T*(q')
+    side[k] = candidate;
+  }
+  const double below = side[0]->end().position, above = side[1]->end().position;
+  const double lambda = above > below ? (to.position - below) / (above - below) : 0.0;
+  return blend(*side[0], *side[1], lambda);
+}
+
+// The motion ends at the goal, within the verification tolerances of the families.
+bool reaches(const JointMotion& m, const MotionState& to, const MotionLimits& l) {
+  const Frame f = frame_of(m.start(), to, l);
+  const Tolerance tol = tolerance_of(f);
+  const MotionState e = m.end();
+  return std::abs(e.position - to.position) <= tol.position && std::abs(e.velocity - to.velocity) <= tol.velocity &&
+         (!std::isfinite(l.jerk) || std::abs(e.acceleration - to.acceleration) <= tol.acceleration);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------------
+
+void JointMotion::append(double duration, double jerk) {
+  if (!(duration > 0.0)) return;
+  append_from(duration, end_.acceleration, jerk);
+}
+
+void JointMotion::append_from(double duration, double acceleration, double jerk) {
+  if (!(duration > 0.0)) return;
+  if (count_ == kMaxPhases) throw std::logic_error("JointMotion: more than kMaxPhases phases");
+  MotionState start = end_;
+  start.acceleration = acceleration;
+  phases_[count_++] = {duration, jerk, start};
+  end_ = advanced(start, duration, jerk);
+  duration_ += duration;
+}
+
+MotionState JointMotion::state_at(double t) const {
+  double begin = 0.0;
+  for (int k = 0; k < count_; ++k) {
+    const MotionPhase& p = phases_[k];
+    if (t <= begin + p.duration || k + 1 == count_) {
+      return advanced(p.start, std::clamp(t - begin, 0.0, p.duration), p.jerk);
+    }
+    begin += p.duration;
+  }
+  return end_;
+}
+
+PositionExtrema JointMotion::position_extrema() const {
+  PositionExtrema e{start_.position, 0.0, start_.position, 0.0};
+  const auto note = [&e](double q, double t) {
+    if (q < e.min) e = {q, t, e.max, e.max_time};
+    if (q > e.max) e = {e.min, e.min_time, q, t};
+  };
+  double begin = 0.0;
+  for (int k = 0; k < count_; ++k) {
+    const MotionPhase& p = phases_[k];
+    const std::array<double, 3> velocity{p.start.velocity, p.start.acceleration, p.jerk / 2.0};
+    for (const double r : polynomial::real_roots(velocity, 0.0, p.duration)) {
+      note(advanced(p.start, r, p.jerk).position, begin + r);
+    }
+    begin += p.duration;
+    note(advanced(p.start, p.duration, p.jerk).position, begin);
+  }
+  return e;
+}
+
+std::optional<double> JointMotion::first_time_at(double q) const {
+  if (start_.position == q) return 0.0;
+  double begin = 0.0;
+  for (int k = 0; k < count_; ++k) {
+    const MotionPhase& p = phases_[k];
+    const std::array<double, 4> offset{p.start.position - q, p.start.velocity, p.start.acceleration / 2.0,
+                                       p.jerk / 6.0};
+    const std::vector<double> roots = polynomial::real_roots(offset, 0.0, p.duration);
+    if (!roots.empty()) return begin + roots.front();
+    begin += p.duration;
+  }
+  return std::nullopt;
+}
+
+double BlockedIntervals::next_feasible(double t) const {
+  for (int k = 0; k < count; ++k) {
+    if (t > interval[k][0] && t < interval[k][1]) t = interval[k][1];
+  }
+  return t;
+}
+
+JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
+  const Solved s = solve(from, to, limits);
+  JointTiming timing{realised(s.braked, s.collector, limits), {}};
+  // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval.
+  std::array<double, Collector::kMaxDurations> d = s.collector.durations;
+  const int n = s.collector.duration_count;
+  std::sort(d.begin(), d.begin() + n);
+  int distinct = 0;
+  for (int k = 0; k < n; ++k) {
+    if (distinct == 0 || d[k] - d[distinct - 1] > 1e-9 * std::max(1.0, d[k])) d[distinct++] = d[k];
+  }
+  const double brake = s.braked.duration();
+  for (int k = 1; k + 1 < distinct && timing.blocked.count < 2; k += 2) {
+    timing.blocked.interval[timing.blocked.count++] = {brake + d[k], brake + d[k + 1]};
+  }
+  return timing;
+}
+
+JointMotion time_optimal_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
+  const Solved s = solve(from, to, limits);
+  return realised(s.braked, s.collector, limits);
+}
+
+std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
+                                              const MotionLimits& limits, double duration) {
+  const JointTiming timing = plan_joint_motion(from, to, limits);
+  const double T = duration, tol = 1e-9 * std::max(1.0, T);
+  if (T < timing.fastest.duration() - tol) return std::nullopt;
+  if (T <= timing.fastest.duration() + tol) return timing.fastest;
+  for (int k = 0; k < timing.blocked.count; ++k) {
+    const auto [lower, upper] = timing.blocked.interval[k];
+    if (std::abs(T - lower) <= tol || std::abs(T - upper) <= tol) break;  // an end: handled below
+    if (T > lower && T < upper) return std::nullopt;
+  }
+  JointMotion braked(from);
+  brake(braked, limits);
+  const double rest = T - braked.duration();
+  std::optional<JointMotion> m = cruise_of_duration(braked, to, limits, rest);
+  if (!m) m = blend_of_duration(from, to, limits, T);
+  // Only a motion that verifiably takes T and ends at the goal is returned.
+  if (m && (std::abs(m->duration() - T) > tol || !reaches(*m, to, limits))) return std::nullopt;
+  return m;
+}
+
+}  // namespace trajan

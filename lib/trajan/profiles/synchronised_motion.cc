@@ -1,0 +1,197 @@
+#include "trajan/profiles/synchronised_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <limits>
+#include <string>
+
+#include "trajan/core/error.h"
+
+namespace trajan {
+namespace {
+
+// Breaks of different joints closer than this fraction of the duration are one break.
+constexpr double kBreakMergeTolerance = 1e-12;
+
+std::string joint_prefix(std::size_t i) { return "joint " + std::to_string(i + 1) + ": "; }
+
+// The common factor k with x_i = k h_i for every joint, or NaN when there is none.
+double common_ratio(const std::vector<double>& x, const std::vector<double>& h) {
+  std::size_t ref = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (std::abs(h[i]) > std::abs(h[ref])) ref = i;
+  }
+  if (h[ref] == 0.0) return std::nan("");
+  const double k = x[ref] / h[ref];
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (std::abs(x[i] - k * h[i]) > 1e-12 * std::max(1.0, std::abs(x[i]))) return std::nan("");
+  }
+  return k;
+}
+
+// Phase synchronisation: one motion s(t) from 0 to 1 for all joints, q_i = q0_i + h_i s. Its limits are the
+// tightest of V_i / |h_i|, A_i / |h_i|, J_i / |h_i| over the moving joints. std::nullopt where the boundary states
+// do not lie along h or a joint would need braking.
+std::optional<SynchronisedMotion> phase_synchronised(const std::vector<MotionState>& from,
+                                                     const std::vector<MotionState>& to,
+                                                     const std::vector<MotionLimits>& limits, double minimum) {
+  const std::size_t n = from.size();
+  std::vector<double> h(n), v0(n), a0(n), v1(n), a1(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    h[i] = to[i].position - from[i].position;
+    v0[i] = from[i].velocity, a0[i] = from[i].acceleration, v1[i] = to[i].velocity, a1[i] = to[i].acceleration;
+  }
+  const double kv0 = common_ratio(v0, h), ka0 = common_ratio(a0, h), kv1 = common_ratio(v1, h),
+               ka1 = common_ratio(a1, h);
+  if (std::isnan(kv0) || std::isnan(ka0) || std::isnan(kv1) || std::isnan(ka1)) return std::nullopt;
+  MotionLimits path{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (h[i] == 0.0) continue;
+    const double scale = std::abs(h[i]);
+    path.velocity = std::min(path.velocity, limits[i].velocity / scale);
+    path.acceleration = std::min(path.acceleration, limits[i].acceleration / scale);
+    path.jerk = std::min(path.jerk, limits[i].jerk / scale);
+  }
+  const MotionState start{0.0, kv0, ka0}, goal{1.0, kv1, ka1};
+  JointTiming timing = plan_joint_motion(start, goal, path);
+  if (timing.fastest.brake_duration() > 0.0) return std::nullopt;
+  double T = std::max(timing.fastest.duration(), minimum);
+  T = timing.blocked.next_feasible(T);
+  const std::optional<JointMotion> s = motion_of_duration(start, goal, path, T);
+  if (!s) return std::nullopt;
+  SynchronisedMotion out;
+  out.duration = s->duration();
+  out.phase_synchronised = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    JointMotion joint(from[i]);
+    for (const MotionPhase& p : s->phases()) {
+      joint.append_from(p.duration, h[i] * p.start.acceleration, h[i] * p.jerk);
+    }
+    out.joints.push_back(joint);
+  }
+  return out;
+}
+
+}  // namespace
+
+SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                       const std::vector<MotionLimits>& limits,
+                                       const SynchronisationOptions& options) {
+  const std::size_t n = from.size();
+  if (to.size() != n || limits.size() != n || n == 0) {
+    std::ostringstream m;
+    m << "synchronised motion needs as many goals and limits as starts (at least one): got " << n << " starts, "
+      << to.size() << " goals, " << limits.size() << " limits";
+    throw InvalidInput(m.str());
+  }
+  if (!(options.minimum_duration >= 0.0) || !std::isfinite(options.minimum_duration)) {
+    throw InvalidInput("minimum duration " + std::to_string(options.minimum_duration) +
+                       " must be finite and non-negative");
+  }
+  std::vector<JointTiming> timing;
+  timing.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      timing.push_back(plan_joint_motion(from[i], to[i], limits[i]));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(joint_prefix(i) + e.what());
+    }
+  }
+  if (options.mode == Synchronisation::phase) {
+    if (std::optional<SynchronisedMotion> s = phase_synchronised(from, to, limits, options.minimum_duration)) {
+      return *s;
+    }
+  }
+  // The smallest duration in no joint's blocked intervals: moving T to the end of one interval may land it in
+  // another joint's, so repeat until no joint moves it.
+  double T = options.minimum_duration;
+  for (const JointTiming& t : timing) T = std::max(T, t.fastest.duration());
+  for (std::size_t pass = 0; pass <= 2 * n + 1; ++pass) {
+    double next = T;
+    for (const JointTiming& t : timing) next = t.blocked.next_feasible(next);
+    if (next == T) break;
+    T = next;
+  }
+  // Where a joint's fixed-duration search finds no motion at T although T is not blocked (the cruise family and
+  // the blend both miss it: a known gap, README "Known limits"), T is raised in growing steps until every joint has
+  // one.
+  SynchronisedMotion out;
+  double step = 1e-9 * std::max(1.0, T);
+  for (int attempt = 0; attempt < 64; ++attempt, T += step, step *= 2.0) {
+    out.joints.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T);
+      if (!m) break;
+      out.joints.push_back(*m);
+    }
+    if (out.joints.size() == n) {
+      out.duration = T;
+      return out;
+    }
+  }
+  std::ostringstream message;
+  message << joint_prefix(out.joints.size()) << "no jerk-limited motion of a common duration was found up to " << T
+          << " s";
+  throw std::runtime_error(message.str());
+}
+
+PiecewisePolynomial motion_polynomial(const JointMotion& motion) {
+  SynchronisedMotion one;
+  one.joints = {motion};
+  one.duration = motion.duration();
+  return motion_polynomial(one);
+}
+
+PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion) {
+  const int n = static_cast<int>(motion.joints.size());
+  if (n == 0) throw InvalidInput("a synchronised motion without joints has no trajectory");
+  const double T = motion.duration;
+  if (!(T > 0.0)) throw InvalidInput("the motion takes no time (every joint starts at its goal, at rest)");
+  // Union of the joints' breaks.
+  std::vector<double> breaks{0.0};
+  for (const JointMotion& j : motion.joints) {
+    double t = 0.0;
+    for (const MotionPhase& p : j.phases()) breaks.push_back(t += p.duration);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  const double tolerance = kBreakMergeTolerance * std::max(1.0, T);
+  std::size_t kept = 1;
+  for (std::size_t k = 1; k < breaks.size(); ++k) {
+    if (breaks[k] > breaks[kept - 1] + tolerance && breaks[k] < T - tolerance) breaks[kept++] = breaks[k];
+  }
+  breaks.resize(kept);
+  breaks.push_back(T);
+  const std::size_t segments = breaks.size() - 1;
+  std::vector<double> c(segments * n * 4);
+  for (int i = 0; i < n; ++i) {
+    const std::span<const MotionPhase> phases = motion.joints[i].phases();
+    std::size_t phase = 0;
+    double phase_start = 0.0;
+    for (std::size_t k = 0; k < segments; ++k) {
+      const double mid = 0.5 * (breaks[k] + breaks[k + 1]);
+      while (phase + 1 < phases.size() && mid > phase_start + phases[phase].duration) {
+        phase_start += phases[phase].duration;
+        ++phase;
+      }
+      double* out = &c[(k * n + i) * 4];
+      if (phases.empty()) {
+        const MotionState& s = motion.joints[i].start();
+        out[0] = s.position, out[1] = 0.0, out[2] = 0.0, out[3] = 0.0;
+        continue;
+      }
+      const MotionPhase& p = phases[phase];
+      const double tau = breaks[k] - phase_start, j = p.jerk;
+      const MotionState& s = p.start;
+      out[0] = s.position + tau * (s.velocity + tau * (s.acceleration / 2.0 + tau * j / 6.0));
+      out[1] = s.velocity + tau * (s.acceleration + tau * j / 2.0);
+      out[2] = (s.acceleration + tau * j) / 2.0;
+      out[3] = j / 6.0;
+    }
+  }
+  return PiecewisePolynomial(std::move(breaks), n, 3, std::move(c));
+}
+
+}  // namespace trajan

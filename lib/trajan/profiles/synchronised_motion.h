@@ -1,0 +1,43 @@
+#pragma once
+
+// Several joints moved state to state by the jerk-limited solver (jerk_limited_motion.h), finishing together.
+//
+// Time synchronisation: the common duration is the smallest T >= max_i T_i* (and >= a given minimum) that lies in no
+// joint's blocked intervals; each joint then takes the motion that reaches its target exactly at T. Phase
+// synchronisation (every joint on the straight line q0 + (q1 - q0) s(t) of joint space) is possible when every
+// boundary velocity and acceleration lies along q1 - q0 with the same ratios and no joint needs braking: one motion
+// s(t) from 0 to 1 under the tightest of the scaled limits (V_i / |h_i|, ...) serves all joints. Where it is not
+// possible, `phase` falls back to time synchronisation and says so in `phase_synchronised`.
+
+#include <vector>
+
+#include "trajan/core/piecewise_polynomial.h"
+#include "trajan/profiles/jerk_limited_motion.h"
+
+namespace trajan {
+
+enum class Synchronisation { time, phase };
+
+struct SynchronisationOptions {
+  Synchronisation mode = Synchronisation::time;
+  double minimum_duration = 0.0;  // [s]
+};
+
+struct SynchronisedMotion {
+  std::vector<JointMotion> joints;  // each of `duration`
+  double duration = 0.0;            // [s]
+  bool phase_synchronised = false;
+};
+
+// Throws InvalidInput naming the joint (from 1) for any bad limit or boundary state (jerk_limited_motion.h), or a
+// mismatch of sizes.
+SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                       const std::vector<MotionLimits>& limits,
+                                       const SynchronisationOptions& options = {});
+
+// The motions as one piecewise cubic from t = 0: each joint's phases, on the union of the joints' breaks.
+PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion);
+// One joint's motion as a one-joint piecewise cubic from t = 0. Both throw InvalidInput for a motion of zero duration.
+PiecewisePolynomial motion_polynomial(const JointMotion& motion);
+
+}  // namespace trajan

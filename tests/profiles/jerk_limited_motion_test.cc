@@ -1,0 +1,486 @@
+#include "trajan/profiles/jerk_limited_motion.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <nlopt.hpp>
+#include <random>
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/profiles/double_s.h"
+#include "trajan/profiles/synchronised_motion.h"
+
+namespace trajan {
+namespace {
+
+using Catch::Matchers::WithinAbs;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The number of random cases: the CI size unless TRAJAN_RANDOM_SCALE asks for more (10 gives the full 1,000,000).
+int random_cases(int ci_size) {
+  const char* scale = std::getenv("TRAJAN_RANDOM_SCALE");
+  return scale ? ci_size * std::max(1, std::atoi(scale)) : ci_size;
+}
+
+std::string describe(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+  std::ostringstream m;
+  m.precision(17);
+  m << "from (" << from.position << ", " << from.velocity << ", " << from.acceleration << ") to (" << to.position
+    << ", " << to.velocity << ", " << to.acceleration << ") under V " << l.velocity << " A " << l.acceleration
+    << " J " << l.jerk;
+  return m.str();
+}
+
+// Empty when the motion ends at `to` (within 1e-8, relative to the scale of each quantity) and keeps every limit at
+// the exact extrema of its piecewise polynomial after `from` (the braked part may lie beyond them).
+std::string check_motion(const JointMotion& m, const MotionState& to, const MotionLimits& l) {
+  std::ostringstream out;
+  const MotionState e = m.end();
+  if (std::abs(e.position - to.position) > 1e-8 * std::max(1.0, std::abs(to.position)))
+    out << "ends at " << e.position << "; ";
+  if (std::abs(e.velocity - to.velocity) > 1e-8 * std::max(1.0, l.velocity)) out << "end velocity " << e.velocity << "; ";
+  if (std::isfinite(l.jerk) && std::abs(e.acceleration - to.acceleration) > 1e-8 * std::max(1.0, l.acceleration))
+    out << "end acceleration " << e.acceleration << "; ";
+  if (m.duration() - m.brake_duration() <= 0.0) return out.str();
+  JointMotion after(m.state_at(m.brake_duration()));
+  double t = 0.0;
+  for (const MotionPhase& p : m.phases()) {
+    if (t >= m.brake_duration() - 1e-15) after.append_from(p.duration, p.start.acceleration, p.jerk);
+    t += p.duration;
+  }
+  if (after.duration() <= 0.0) return out.str();
+  const PiecewisePolynomial q = motion_polynomial(after);
+  const double v = q.peak_abs(1)[0].value, a = q.peak_abs(2)[0].value, j = q.peak_abs(3)[0].value;
+  if (v > l.velocity * (1 + 1e-9)) out << "peak velocity " << v << "; ";
+  if (std::isfinite(l.jerk) && a > l.acceleration * (1 + 1e-9)) out << "peak acceleration " << a << "; ";
+  if (j > l.jerk * (1 + 1e-9)) out << "peak jerk " << j << "; ";
+  return out.str();
+}
+
+// A random case whose start needs no braking and whose goal is reachable within the limits.
+struct Case {
+  MotionState from, to;
+  MotionLimits limits;
+};
+
+Case random_case(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.2, 4.0);
+  for (;;) {
+    Case c;
+    c.limits = {pos(rng), pos(rng) * 2.0, pos(rng) * 10.0};
+    const double V = c.limits.velocity, A = c.limits.acceleration, J = c.limits.jerk;
+    c.from = {2.0 * u(rng), V * u(rng), A * u(rng)};
+    c.to = {2.0 * u(rng), V * u(rng), A * u(rng)};
+    // a fifth of the cases start or end at rest, zero displacement, or at the velocity limit
+    switch (rng() % 10) {
+      case 0: c.from.velocity = c.from.acceleration = 0.0; break;
+      case 1: c.to.velocity = c.to.acceleration = 0.0; break;
+      case 2: c.to.position = c.from.position; break;
+      case 3: c.from.velocity = V, c.from.acceleration = 0.0; break;
+      default: break;
+    }
+    const double w0 = c.from.velocity + c.from.acceleration * std::abs(c.from.acceleration) / (2.0 * J);
+    const double w1 = c.to.velocity - c.to.acceleration * std::abs(c.to.acceleration) / (2.0 * J);
+    if (std::abs(w0) <= V && std::abs(w1) <= V) return c;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// The independent check: a generic optimiser (NLopt SLSQP, several random starts) over the durations of the seven
+// phases of each jerk pattern (j, 0, -j, 0, +-j, 0, -+j), j = +-J, in which the zero-jerk phases may hold any
+// acceleration, not only the limits. It knows nothing of the families or their algebra; whatever it finds and passes
+// an exact check is an upper bound on the optimum.
+struct BruteForce {
+  MotionState from, to;
+  MotionLimits l;
+  std::array<double, 7> jerk{};
+
+  MotionState end_of(const double* t) const {
+    JointMotion m(from);
+    for (int k = 0; k < 7; ++k) m.append(std::max(t[k], 0.0), jerk[k]);
+    return m.end();
+  }
+  // Velocity at the ends and at four points inside each phase (the optimiser's smooth stand-in for the extrema).
+  std::array<double, 36> velocities(const double* t) const {
+    std::array<double, 36> v{};
+    MotionState s = from;
+    int n = 0;
+    for (int k = 0; k < 7; ++k) {
+      const double d = std::max(t[k], 0.0);
+      for (int q = 1; q <= 5; ++q) {
+        const double tau = d * q / 5.0;
+        v[n++] = s.velocity + tau * (s.acceleration + tau * jerk[k] / 2.0);
+      }
+      JointMotion step(s);
+      step.append(d, jerk[k]);
+      s = step.end();
+    }
+    v[35] = from.velocity;
+    return v;
+  }
+};
+
+// f(x, r) and, when g is given, its forward-difference Jacobian (m rows, 7 columns, row-major as NLopt wants it).
+template <typename F>
+void with_gradient(unsigned m, double* r, const double* x, double* g, F f) {
+  f(x, r);
+  if (!g) return;
+  std::array<double, 7> y;
+  std::copy(x, x + 7, y.begin());
+  std::vector<double> r2(m);
+  for (int k = 0; k < 7; ++k) {
+    const double h = 1e-7 * std::max(1.0, x[k]);
+    y[k] = x[k] + h;
+    f(y.data(), r2.data());
+    for (unsigned i = 0; i < m; ++i) g[i * 7 + k] = (r2[i] - r[i]) / h;
+    y[k] = x[k];
+  }
+}
+
+double brute_force_duration(const MotionState& from, const MotionState& to, const MotionLimits& l, double seed_time,
+                            std::mt19937& rng) {
+  double best = kInf;
+  for (const double j : {l.jerk, -l.jerk}) {
+    for (const double sigma : {-1.0, 1.0}) {
+      BruteForce bf{from, to, l, {j, 0.0, -j, 0.0, sigma * j, 0.0, -sigma * j}};
+      for (int start = 0; start < 4; ++start) {
+        nlopt::opt opt(nlopt::LD_SLSQP, 7);
+        opt.set_lower_bounds(std::vector<double>(7, 0.0));
+        opt.set_min_objective(
+            [](unsigned, const double* x, double* g, void*) {
+              if (g) std::fill(g, g + 7, 1.0);
+              double s = 0.0;
+              for (int k = 0; k < 7; ++k) s += x[k];
+              return s;
+            },
+            nullptr);
+        opt.add_equality_mconstraint(
+            [](unsigned m, double* r, unsigned, const double* x, double* g, void* p) {
+              const auto* d = static_cast<const BruteForce*>(p);
+              with_gradient(m, r, x, g, [d](const double* y, double* out) {
+                const MotionState e = d->end_of(y);
+                out[0] = e.position - d->to.position;
+                out[1] = e.velocity - d->to.velocity;
+                out[2] = e.acceleration - d->to.acceleration;
+              });
+            },
+            &bf, std::vector<double>(3, 1e-10));
+        opt.add_inequality_mconstraint(
+            [](unsigned m, double* r, unsigned, const double* x, double* g, void* p) {
+              const auto* d = static_cast<const BruteForce*>(p);
+              with_gradient(m, r, x, g, [d](const double* y, double* out) {
+                const std::array<double, 36> v = d->velocities(y);
+                for (int i = 0; i < 36; ++i) out[i] = std::abs(v[i]) - d->l.velocity;
+                MotionState s = d->from;
+                for (int k = 0; k < 7; ++k) {
+                  JointMotion step(s);
+                  step.append(std::max(y[k], 0.0), d->jerk[k]);
+                  s = step.end();
+                  out[36 + k] = std::abs(s.acceleration) - d->l.acceleration;
+                }
+              });
+            },
+            &bf, std::vector<double>(43, 1e-10));
+        opt.set_xtol_rel(1e-12);
+        opt.set_maxeval(400);
+        std::uniform_real_distribution<double> u(0.0, 2.0 * seed_time / 7.0);
+        std::vector<double> x(7);
+        for (double& t : x) t = u(rng);
+        double value = 0.0;
+        try {
+          opt.optimize(x, value);
+        } catch (const std::exception&) {
+          continue;
+        }
+        JointMotion m(from);
+        for (int k = 0; k < 7; ++k) m.append(std::max(x[k], 0.0), bf.jerk[k]);
+        if (check_motion(m, to, l).empty()) best = std::min(best, m.duration());
+      }
+    }
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+TEST_CASE("jerk-limited motion: B&M Ex 3.9-3.13 at the time optimum (Ex 3.11 1.7804 s, Ex 3.12 1.7542 s)",
+          "[profiles][jerk]") {
+  // q0 = 0, q1 = 10, v1 = 0, a0 = a1 = 0 (reference/README.md). The book's own algorithm gives 1.9384 s
+  // for Ex 3.11 and 2.6667 s for Ex 3.12 (double-s-book); the others it solves optimally.
+  struct Example {
+    double v0, vmax, amax, jmax, optimum;
+  };
+  const Example examples[] = {{1, 5, 10, 30, 2.7100}, {1, 10, 10, 30, 2.2494}, {7, 10, 10, 30, 1.7804},
+                              {7.5, 10, 10, 30, 1.7542}, {0, 10, 20, 30, 2.2013}};
+  for (const Example& e : examples) {
+    const MotionLimits l{e.vmax, e.amax, e.jmax};
+    const JointMotion m = time_optimal_motion({0.0, e.v0, 0.0}, {10.0, 0.0, 0.0}, l);
+    INFO("v0 " << e.v0 << " vmax " << e.vmax << " amax " << e.amax);
+    CHECK_THAT(m.duration(), WithinAbs(e.optimum, 5e-5));
+    CHECK(check_motion(m, {10.0, 0.0, 0.0}, l).empty());
+  }
+}
+
+TEST_CASE("jerk-limited motion: rest to rest equals the closed-form double-S on 2,000 random cases",
+          "[profiles][jerk]") {
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> u(0.1, 5.0);
+  for (int k = 0; k < 2000; ++k) {
+    const double h = (rng() % 2 ? 1.0 : -1.0) * u(rng), V = u(rng), A = u(rng), J = 10.0 * u(rng);
+    const JointMotion m = time_optimal_motion({0.0, 0.0, 0.0}, {h, 0.0, 0.0}, {V, A, J});
+    const DoubleSProfile d = plan_double_s({.q0 = 0.0, .q1 = h, .vmax = V, .amax = A, .jmax = J});
+    INFO(describe({}, {h, 0.0, 0.0}, {V, A, J}));
+    REQUIRE(std::abs(m.duration() - d.duration()) <= 1e-9 * d.duration());
+  }
+}
+
+TEST_CASE("jerk-limited motion: random states to random states reach the goal within the limits, symmetric in time",
+          "[profiles][jerk][random]") {
+  // 100,000 cases in CI; TRAJAN_RANDOM_SCALE=10 runs the full 1,000,000. The time-reversed problem
+  // (q1, -v1, a1) -> (q0, -v0, a0) has the same optimum and is solved by other families (ACC0 <-> ACC1).
+  std::mt19937 rng(20261215);
+  const int n = random_cases(100000);
+  for (int k = 0; k < n; ++k) {
+    const Case c = random_case(rng);
+    const JointMotion m = time_optimal_motion(c.from, c.to, c.limits);
+    const std::string failure = check_motion(m, c.to, c.limits);
+    if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << failure);
+    const MotionState rf{c.to.position, -c.to.velocity, c.to.acceleration};
+    const MotionState rt{c.from.position, -c.from.velocity, c.from.acceleration};
+    const double reversed = time_optimal_motion(rf, rt, c.limits).duration();
+    if (std::abs(reversed - m.duration()) > 1e-9 * std::max(1.0, m.duration())) {
+      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << m.duration() << " s, reversed "
+                   << reversed << " s");
+    }
+  }
+  SUCCEED(n << " cases");
+}
+
+TEST_CASE("jerk-limited motion: never slower than an independent generic optimiser over seven-phase patterns",
+          "[profiles][jerk][random]") {
+  std::mt19937 rng(20261216);
+  const int n = random_cases(300);
+  int matched = 0;
+  for (int k = 0; k < n; ++k) {
+    const Case c = random_case(rng);
+    const double ours = time_optimal_motion(c.from, c.to, c.limits).duration();
+    const double brute = brute_force_duration(c.from, c.to, c.limits, ours, rng);
+    if (brute < ours * (1.0 - 1e-7)) {
+      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << ours << " s, the generic optimiser "
+                   << brute << " s");
+    }
+    if (brute <= ours * (1.0 + 1e-6)) ++matched;
+  }
+  // The check has teeth only if the generic optimiser usually finds the optimum itself.
+  INFO(matched << " of " << n << " matched");
+  CHECK(matched >= n / 2);
+}
+
+TEST_CASE("jerk-limited motion: a start beyond the limits is braked into them first", "[profiles][jerk]") {
+  const MotionLimits l{1.0, 2.0, 10.0};
+  struct Start {
+    MotionState state;
+    const char* what;
+  };
+  const Start starts[] = {{{0.0, 1.5, 0.0}, "velocity beyond"},
+                          {{0.0, 0.5, 3.0}, "acceleration beyond"},
+                          {{0.0, 0.9, 1.5}, "acceleration carrying the velocity beyond"},
+                          {{0.0, -1.4, -2.6}, "both beyond, negative"}};
+  for (const Start& s : starts) {
+    INFO(s.what);
+    const MotionState goal{0.3, 0.0, 0.0};
+    const JointMotion m = time_optimal_motion(s.state, goal, l);
+    CHECK(m.brake_duration() > 0.0);
+    CHECK(check_motion(m, goal, l).empty());
+    const MotionState braked = m.state_at(m.brake_duration());
+    CHECK(std::abs(braked.velocity) <= l.velocity * (1 + 1e-12));
+    CHECK(std::abs(braked.acceleration) <= l.acceleration * (1 + 1e-12));
+  }
+  // Full acceleration needs a velocity range of A^2 / (2 J) each way: with A^2 > 4 J V, a state that ramps into the
+  // limit cannot then be held within the velocity range.
+  CHECK_THROWS_WITH(time_optimal_motion({0.0, 1.0, 3.0}, {1.0, 0.0, 0.0}, {0.1, 2.0, 1.0}),
+                    Catch::Contains("cannot be braked into the limits"));
+}
+
+TEST_CASE("jerk-limited motion: bad input is named", "[profiles][jerk]") {
+  CHECK_THROWS_WITH(time_optimal_motion({}, {1.0, 2.0, 0.0}, {1.0, 1.0, 1.0}),
+                    Catch::Contains("goal velocity 2 exceeds the velocity limit 1"));
+  CHECK_THROWS_WITH(time_optimal_motion({}, {1.0, 0.0, 3.0}, {1.0, 1.0, 1.0}),
+                    Catch::Contains("goal acceleration 3 exceeds the acceleration limit 1"));
+  CHECK_THROWS_WITH(time_optimal_motion({}, {1.0, 0.9, -0.9}, {1.0, 1.0, 1.0}),
+                    Catch::Contains("beyond the velocity limit"));
+  CHECK_THROWS_WITH(time_optimal_motion({}, {1.0, 0.0, 0.0}, {1.0, -1.0, 1.0}),
+                    Catch::Contains("acceleration limit -1 must be positive"));
+  CHECK_THROWS_WITH(time_optimal_motion({std::nan(""), 0.0, 0.0}, {1.0, 0.0, 0.0}, {1.0, 1.0, 1.0}),
+                    Catch::Contains("start position nan is not finite"));
+  CHECK_THROWS_WITH(synchronise_motions({{}, {}}, {{1.0, 0.0, 0.0}, {1.0, 5.0, 0.0}}, {{1, 1, 1}, {1, 1, 1}}),
+                    Catch::Contains("joint 2: goal velocity 5"));
+}
+
+TEST_CASE("jerk-limited motion: an infinite jerk limit gives the time-optimal trapezoid", "[profiles][jerk]") {
+  const MotionLimits l{2.0, 4.0, kInf};
+  // Rest to rest reaching V: T = h / V + V / A.
+  CHECK_THAT(time_optimal_motion({}, {5.0, 0.0, 0.0}, l).duration(), WithinAbs(5.0 / 2.0 + 2.0 / 4.0, 1e-12));
+  // Short: a triangle, T = 2 sqrt(h / A).
+  CHECK_THAT(time_optimal_motion({}, {0.25, 0.0, 0.0}, l).duration(), WithinAbs(2.0 * std::sqrt(0.25 / 4.0), 1e-12));
+  // Boundary velocity against the motion: brake, reverse.
+  const JointMotion m = time_optimal_motion({0.0, -1.0, 0.0}, {1.0, 1.0, 0.0}, l);
+  CHECK(check_motion(m, {1.0, 1.0, 0.0}, l).empty());
+  // The jerk-limited optimum approaches it as J grows.
+  const double large_j = time_optimal_motion({0.0, -1.0, 0.0}, {1.0, 1.0, 0.0}, {2.0, 4.0, 1e7}).duration();
+  CHECK_THAT(large_j, WithinAbs(m.duration(), 1e-5));
+}
+
+TEST_CASE("jerk-limited motion: position extrema and the first passage of a position", "[profiles][jerk]") {
+  // Moving away at 0.9 V to a goal behind: overshoot, reverse, arrive at rest.
+  const MotionLimits l{1.0, 2.0, 8.0};
+  const JointMotion m = time_optimal_motion({0.0, 0.9, 0.0}, {-0.5, 0.0, 0.0}, l);
+  const PositionExtrema e = m.position_extrema();
+  double max = -kInf, max_t = 0.0, min = kInf, min_t = 0.0;
+  for (int k = 0; k <= 200000; ++k) {
+    const double t = m.duration() * k / 200000.0, q = m.state_at(t).position;
+    if (q > max) max = q, max_t = t;
+    if (q < min) min = q, min_t = t;
+  }
+  CHECK_THAT(e.max, WithinAbs(max, 1e-9));
+  CHECK_THAT(e.max_time, WithinAbs(max_t, 1e-4));
+  CHECK_THAT(e.min, WithinAbs(-0.5, 1e-12));
+  CHECK_THAT(e.min_time, WithinAbs(m.duration(), 1e-6));  // v -> 0 at the end: a flat minimum
+  CHECK(e.max > 0.0);
+  // q = 0 is passed at the start, then again on the way back.
+  CHECK(*m.first_time_at(0.0) == 0.0);
+  const double back = *m.first_time_at(-0.25);
+  CHECK_THAT(m.state_at(back).position, WithinAbs(-0.25, 1e-12));
+  CHECK(m.state_at(back).velocity < 0.0);
+  CHECK(!m.first_time_at(5.0).has_value());
+  (void)min_t;
+}
+
+TEST_CASE("jerk-limited motion: durations from the optimum on, except the blocked intervals", "[profiles][jerk]") {
+  // Cruising at V towards a goal at the start, to arrive cruising at V: the optimum is the cruise itself. A little
+  // longer is a shallow dip of the velocity, which can lose only so much distance in so short a time (0.004 here);
+  // beyond that the joint must slow down further, which takes a good deal longer: a blocked interval.
+  const MotionLimits l{1.0, 1.0, 1.0};
+  const MotionState from{0.0, 1.0, 0.0}, to{0.5, 1.0, 0.0};
+  const JointTiming timing = plan_joint_motion(from, to, l);
+  CHECK_THAT(timing.fastest.duration(), WithinAbs(0.5, 1e-12));
+  REQUIRE(timing.blocked.count >= 1);
+  const auto [lower, upper] = timing.blocked.interval[0];
+  CHECK(lower > 0.5);
+  CHECK(lower < 0.51);
+  CHECK(motion_of_duration(from, to, l, 0.5 + 0.5 * (lower - 0.5)).has_value());
+  CHECK(!motion_of_duration(from, to, l, 0.5 * (lower + upper)).has_value());
+  for (const double T : {upper, upper * 1.01, upper * 2.0, upper * 10.0}) {
+    const std::optional<JointMotion> m = motion_of_duration(from, to, l, T);
+    REQUIRE(m.has_value());
+    CHECK_THAT(m->duration(), WithinAbs(T, 1e-9 * T));
+    CHECK(check_motion(*m, to, l).empty());
+  }
+}
+
+TEST_CASE("jerk-limited motion: every duration outside the blocked intervals is taken exactly, on random cases",
+          "[profiles][jerk][random]") {
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> stretch(0.0, 1.0);
+  const int n = random_cases(5000);
+  int missed = 0;
+  for (int k = 0; k < n; ++k) {
+    const Case c = random_case(rng);
+    const JointTiming timing = plan_joint_motion(c.from, c.to, c.limits);
+    const double T0 = timing.fastest.duration();
+    const double T = timing.blocked.next_feasible(T0 + (k % 3 == 0 ? 0.01 : 2.0) * stretch(rng) * std::max(T0, 0.1));
+    const std::optional<JointMotion> m = motion_of_duration(c.from, c.to, c.limits, T);
+    if (!m) {  // the known gap of the fixed-duration search (README "Known limits"): counted, bounded below
+      ++missed;
+      UNSCOPED_INFO("missed: case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s");
+      continue;
+    }
+    if (std::abs(m->duration() - T) > 1e-9 * std::max(1.0, T)) FAIL("case " << k << ": took " << m->duration());
+    const std::string failure = check_motion(*m, c.to, c.limits);
+    if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: " << failure);
+  }
+  INFO(missed << " of " << n << " durations found no motion");
+  CHECK(missed <= n / 100);
+}
+
+TEST_CASE("synchronised motion: random 6-joint cases finish together at the smallest common duration",
+          "[profiles][jerk][random]") {
+  // 10,000 cases in CI (TRAJAN_RANDOM_SCALE=10: 100,000). No shorter common duration is feasible: below the result,
+  // on a grid of 200 durations from the slowest joint's optimum, some joint has no motion of that duration.
+  std::mt19937 rng(20261219);
+  const int n = random_cases(10000);
+  for (int k = 0; k < n; ++k) {
+    std::vector<MotionState> from, to;
+    std::vector<MotionLimits> limits;
+    for (int i = 0; i < 6; ++i) {
+      const Case c = random_case(rng);
+      from.push_back(c.from), to.push_back(c.to), limits.push_back(c.limits);
+    }
+    const SynchronisedMotion s = synchronise_motions(from, to, limits);
+    double slowest = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      const double own = time_optimal_motion(from[i], to[i], limits[i]).duration();
+      slowest = std::max(slowest, own);
+      if (std::abs(s.joints[i].duration() - s.duration) > 1e-9 * std::max(1.0, s.duration))
+        FAIL("case " << k << " joint " << i + 1 << " takes " << s.joints[i].duration() << " not " << s.duration);
+      const std::string failure = check_motion(s.joints[i], to[i], limits[i]);
+      if (!failure.empty()) FAIL("case " << k << " joint " << i + 1 << " " << describe(from[i], to[i], limits[i]) << ": " << failure);
+    }
+    if (s.duration < slowest * (1 - 1e-12)) FAIL("case " << k << ": " << s.duration << " below a joint's optimum");
+    if (s.duration > slowest * (1 + 1e-9) && k < n / 10) {
+      for (int g = 0; g < 200; ++g) {
+        const double T = slowest + (s.duration - slowest) * g / 200.0;
+        bool all = true;
+        for (int i = 0; i < 6 && all; ++i) all = motion_of_duration(from[i], to[i], limits[i], T).has_value();
+        if (all) FAIL("case " << k << ": common duration " << T << " s is feasible, below " << s.duration << " s");
+      }
+    }
+  }
+}
+
+TEST_CASE("synchronised motion: phase synchronisation keeps the joints on the straight line", "[profiles][jerk]") {
+  const std::vector<MotionState> from{{0.0, 0.2, 0.0}, {1.0, -0.4, 0.0}, {2.0, 0.0, 0.0}};
+  const std::vector<MotionState> to{{1.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, {2.0, 0.0, 0.0}};
+  const std::vector<MotionLimits> limits{{1.0, 2.0, 10.0}, {1.5, 1.0, 10.0}, {1.0, 1.0, 1.0}};
+  const SynchronisedMotion s = synchronise_motions(from, to, limits, {.mode = Synchronisation::phase});
+  REQUIRE(s.phase_synchronised);
+  const PiecewisePolynomial q = motion_polynomial(s);
+  for (int k = 0; k <= 100; ++k) {
+    const Eigen::VectorXd x = q.value(s.duration * k / 100.0);
+    CHECK_THAT(x[1] - 1.0, WithinAbs(-2.0 * x[0], 1e-12));
+    CHECK_THAT(x[2], WithinAbs(2.0, 1e-15));
+  }
+  for (int i = 0; i < 3; ++i) CHECK(check_motion(s.joints[i], to[i], limits[i]).empty());
+  // Not along the line: time synchronised instead, and said so.
+  std::vector<MotionState> off = from;
+  off[2].velocity = 0.1;
+  CHECK(!synchronise_motions(off, to, limits, {.mode = Synchronisation::phase}).phase_synchronised);
+  // A given minimum duration.
+  CHECK_THAT(synchronise_motions(from, to, limits, {.minimum_duration = 9.0}).duration, WithinAbs(9.0, 1e-12));
+}
+
+TEST_CASE("synchronised motion: the piecewise polynomial keeps each joint's motion", "[profiles][jerk]") {
+  std::mt19937 rng(7);
+  std::vector<MotionState> from, to;
+  std::vector<MotionLimits> limits;
+  for (int i = 0; i < 6; ++i) {
+    const Case c = random_case(rng);
+    from.push_back(c.from), to.push_back(c.to), limits.push_back(c.limits);
+  }
+  const SynchronisedMotion s = synchronise_motions(from, to, limits);
+  const PiecewisePolynomial q = motion_polynomial(s);
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = s.duration * k / 1000.0;
+    for (int i = 0; i < 6; ++i) {
+      const MotionState x = s.joints[i].state_at(t);
+      CHECK_THAT(q.value(t)[i], WithinAbs(x.position, 1e-12));
+      CHECK_THAT(q.derivative(t, 1)[i], WithinAbs(x.velocity, 1e-12));
+      CHECK_THAT(q.derivative(t, 2)[i], WithinAbs(x.acceleration, 1e-11));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace trajan
