@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,7 +11,6 @@
 namespace trajan {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 MotionState advanced(const MotionState& s, double t, double jerk) {
   return {s.position + t * (s.velocity + t * (s.acceleration / 2.0 + t * jerk / 6.0)),
