@@ -283,11 +283,24 @@ ConsistentSet consistent_parameters(const Robot& nominal, const Eigen::MatrixXd&
     set.pi = exact_pi;
     set.iterations = static_cast<int>(first_stage.iterations.size());
   } else {
+    // Levenberg-Marquardt creeps towards that boundary and stops where its steps fall below the tolerance, which
+    // depends on the path: it starts from stage 1's set and from the nominal robot, and the nearer set is kept.
     const Eigen::MatrixXd U = Eigen::LLT<Eigen::MatrixXd>(G_bb).matrixU();
-    set.pi = pi_of(fit_consistent(U * B_e, U * beta_e, pi_nominal, theta1, 0.0, n, o, consistent, 1e-6), n);
-    set.iterations = static_cast<int>(first_stage.iterations.size() + consistent.iterations.size());
+    const Eigen::MatrixXd UB = U * B_e;
+    const Eigen::VectorXd Ub = U * beta_e;
+    ceres::Solver::Summary from_nominal;
+    const Eigen::VectorXd via_stage1 = fit_consistent(UB, Ub, pi_nominal, theta1, 0.0, n, o, consistent, 1e-6);
+    const Eigen::VectorXd via_nominal =
+        fit_consistent(UB, Ub, pi_nominal, theta_of(pi_nominal, n), 0.0, n, o, from_nominal, 1e-6);
+    const bool nominal_nearer = from_nominal.final_cost < consistent.final_cost;
+    set.pi = pi_of(nominal_nearer ? via_nominal : via_stage1, n);
+    set.iterations = static_cast<int>(first_stage.iterations.size() + consistent.iterations.size() +
+                                      from_nominal.iterations.size());
+    if (nominal_nearer) std::swap(consistent, from_nominal);
     set.termination = termination_of(consistent);
-    set.message = "the nearest consistent set: Ceres " + consistent.BriefReport();
+    set.message = std::string("the nearest consistent set (from the ") +
+                  (nominal_nearer ? "nominal robot" : "prior-weighted fit") + "): Ceres " + consistent.BriefReport() +
+                  " (the prior-weighted fit: Ceres " + first_stage.BriefReport() + ")";
   }
   return set;
 }
