@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace trajan::polynomial {
 namespace {
@@ -38,7 +39,87 @@ double bisect(std::span<const double> c, double a, double b, double pa) {
   return 0.5 * (a + b);
 }
 
+// Value and first derivative of p (degree <= 4, ascending) at x.
+inline void value_and_slope(const std::array<double, 5>& c, int degree, double x, double& p, double& dp) {
+  p = c[degree];
+  dp = 0.0;
+  for (int i = degree - 1; i >= 0; --i) {
+    dp = dp * x + p;
+    p = p * x + c[i];
+  }
+}
+
+// The root of p in [a, b], where p is monotone and pa, pb have opposite signs: Newton steps that stay inside the
+// bracket and halve it at least as fast as bisection, else a bisection step.
+double safeguarded_newton(const std::array<double, 5>& c, int degree, double a, double b, double pa) {
+  double x = 0.5 * (a + b), previous_step = b - a;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    double p, dp;
+    value_and_slope(c, degree, x, p, dp);
+    if (p == 0.0) return x;
+    if ((p < 0.0) == (pa < 0.0)) {
+      a = x;
+    } else {
+      b = x;
+    }
+    const double newton = dp != 0.0 ? x - p / dp : a - 1.0;
+    double next;
+    if (newton > a && newton < b && std::abs(newton - x) < 0.5 * previous_step) {
+      next = newton;
+    } else {
+      next = 0.5 * (a + b);
+    }
+    previous_step = std::abs(next - x);
+    if (next == x || b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b))) {
+      return next;
+    }
+    x = next;
+  }
+  return x;
+}
+
+int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, double hi, std::array<double, 4>& roots) {
+  if (degree <= 0) return 0;
+  if (degree == 1) {
+    const double x = -c[0] / c[1];
+    if (!(x >= lo && x <= hi)) return 0;
+    roots[0] = x;
+    return 1;
+  }
+  std::array<double, 5> d{};
+  for (int i = 1; i <= degree; ++i) d[i - 1] = c[i] * i;
+  std::array<double, 4> critical{};
+  const int nc = roots_of_degree(d, degree - 1, lo, hi, critical);
+  std::array<double, 6> points{};
+  int np = 0;
+  points[np++] = lo;
+  for (int k = 0; k < nc; ++k) points[np++] = critical[k];
+  points[np++] = hi;
+  int count = 0;
+  double pa, unused;
+  value_and_slope(c, degree, lo, pa, unused);
+  for (int k = 0; k + 1 < np; ++k) {
+    double pb;
+    value_and_slope(c, degree, points[k + 1], pb, unused);
+    if (pa == 0.0) {
+      if (count == 0 || roots[count - 1] != points[k]) roots[count++] = points[k];
+    } else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) {
+      roots[count++] = safeguarded_newton(c, degree, points[k], points[k + 1], pa);
+    }
+    pa = pb;
+  }
+  if (pa == 0.0 && (count == 0 || roots[count - 1] != hi) && count < 4) roots[count++] = hi;
+  return count;
+}
+
 }  // namespace
+
+int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
+  int degree = 4;
+  while (degree >= 0 && c[degree] == 0.0) --degree;
+  if (!(lo <= hi)) return 0;
+  return roots_of_degree(c, degree, lo, hi, roots);
+}
 
 double evaluate(std::span<const double> c, double x, int order) {
   double acc = 0.0;

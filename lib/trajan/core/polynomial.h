@@ -3,6 +3,7 @@
 // Scalar polynomials in ascending coefficient order, p(x) = c[0] + c[1] x + ... + c[d] x^d.
 // The few operations the piecewise polynomial and the generators need, kept free of allocation where it matters.
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -22,5 +23,10 @@ std::vector<double> shifted(std::span<const double> c, double shift);
 // of even multiplicity (no sign change) is reported only where p evaluates to exactly zero; for extremum search this
 // is harmless, since p' keeps its sign there. The zero polynomial has no isolated roots: none are returned.
 std::vector<double> real_roots(std::span<const double> c, double lo, double hi);
+
+// The same for a polynomial of degree at most 4, without allocation (the jerk-limited solver's inner loop): the roots
+// in [lo, hi], ascending, written to `roots`; returns how many. Monotone pieces between the roots of p' (found the
+// same way, recursively), each root by Newton's method safeguarded with bisection, to machine precision.
+int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots);
 
 }  // namespace trajan::polynomial

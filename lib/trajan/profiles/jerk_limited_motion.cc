@@ -96,9 +96,17 @@ void consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out)
 }
 
 // Real roots in [lo, hi] of the monic quartic t^4 + c3 t^3 + c2 t^2 + c1 t + c0.
-std::vector<double> quartic_roots(double c0, double c1, double c2, double c3, double lo, double hi) {
-  const std::array<double, 5> c{c0, c1, c2, c3, 1.0};
-  return polynomial::real_roots(c, lo, hi);
+struct Roots {
+  std::array<double, 4> value{};
+  int count = 0;
+  const double* begin() const { return value.data(); }
+  const double* end() const { return value.data() + count; }
+};
+
+Roots quartic_roots(double c0, double c1, double c2, double c3, double lo, double hi) {
+  Roots r;
+  r.count = polynomial::real_roots_quartic({c0, c1, c2, c3, 1.0}, lo, hi, r.value);
+  return r;
 }
 
 // The upper end of a search for a ramp's duration: the whole acceleration range, or (A infinite) a bound on the
