@@ -59,8 +59,23 @@ struct Collector {
   Candidate best;
   double best_dir = 1.0;
   bool found = false;
-  std::array<double, kMaxDurations> durations{};
+  std::array<double, kMaxDurations> durations{};  // of every valid candidate, with its candidate and frame
+  std::array<Candidate, kMaxDurations> candidates{};
+  std::array<double, kMaxDurations> dirs{};
   int duration_count = 0;
+
+  void record(const Candidate& c, double dir) {
+    if (duration_count < kMaxDurations) {
+      durations[duration_count] = c.duration;
+      candidates[duration_count] = c;
+      dirs[duration_count++] = dir;
+    }
+    if (!found || c.duration < best.duration) {
+      best = c;
+      best_dir = dir;
+      found = true;
+    }
+  }
 };
 
 // Integrates the candidate and keeps it when every duration is non-negative, the final state is the target and
@@ -87,12 +102,7 @@ void consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out)
       std::abs(s.acceleration - f.af) > tol.acceleration) {
     return;
   }
-  if (out.duration_count < Collector::kMaxDurations) out.durations[out.duration_count++] = c.duration;
-  if (!out.found || c.duration < out.best.duration) {
-    out.best = c;
-    out.best_dir = f.dir;
-    out.found = true;
-  }
+  out.record(c, f.dir);
 }
 
 // Real roots in [lo, hi] of the monic quartic t^4 + c3 t^3 + c2 t^2 + c1 t + c0.
@@ -154,7 +164,7 @@ void both_acceleration_limits(const Frame& f, const Tolerance& tol, Collector& o
   const double A = f.A, J = f.J, v0 = f.v0, a0 = f.a0, af = f.af, h = f.h;
   const double R = f.vf - v0 + (a0 * a0 - af * af) / (2.0 * J);
   const double b = (3.0 * A * A + 2.0 * J * R + 2.0 * J * v0 - a0 * a0) / J;
-  const double c0 = -(-12.0 * std::pow(A, 4) - 21.0 * A * A * J * R - 24.0 * A * A * J * v0 + 12.0 * A * A * a0 * a0 +
+  const double c0 = -(-12.0 * (A * A * A * A) - 21.0 * A * A * J * R - 24.0 * A * A * J * v0 + 12.0 * A * A * a0 * a0 +
                       6.0 * A * J * J * h - 6.0 * A * J * R * af + 6.0 * A * J * a0 * v0 - 6.0 * A * J * af * v0 -
                       2.0 * A * a0 * a0 * a0 + 3.0 * A * a0 * a0 * af - A * af * af * af - 3.0 * J * J * R * R -
                       6.0 * J * J * R * v0 + 3.0 * J * R * a0 * a0) /
@@ -179,10 +189,10 @@ void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& o
   if (!std::isfinite(f.A)) return;
   const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
   const double e = 12 * A * A * J * v0 - 12 * A * A * J * vf - 6 * A * A * a0 * a0 + 6 * A * A * af * af -
-                   24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * std::pow(a0, 3) -
-                   8 * A * std::pow(af, 3) - 12 * J * J * v0 * v0 + 12 * J * J * vf * vf + 12 * J * a0 * a0 * v0 -
-                   12 * J * af * af * vf - 3 * std::pow(a0, 4) + 3 * std::pow(af, 4);
-  const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * vf - af * af) / (J * J), c0 = e / (12.0 * std::pow(J, 4));
+                   24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * (a0 * a0 * a0) -
+                   8 * A * (af * af * af) - 12 * J * J * v0 * v0 + 12 * J * J * vf * vf + 12 * J * a0 * a0 * v0 -
+                   12 * J * af * af * vf - 3 * (a0 * a0 * a0 * a0) + 3 * (af * af * af * af);
+  const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * vf - af * af) / (J * J), c0 = e / (12.0 * (J * J * J * J));
   const double lo = (A - af) / J;
   for (const double t : quartic_roots(c0, 0.0, c2, c3, lo - tol.time, ramp_bound(f, c0, 0.0, c2, c3))) {
     const double m = A - J * t;
@@ -200,10 +210,10 @@ void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& 
   if (!std::isfinite(f.A)) return;
   const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
   const double e = -12 * A * A * J * v0 + 12 * A * A * J * vf + 6 * A * A * a0 * a0 - 6 * A * A * af * af -
-                   24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * std::pow(a0, 3) -
-                   8 * A * std::pow(af, 3) + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a0 * a0 * v0 +
-                   12 * J * af * af * vf + 3 * std::pow(a0, 4) - 3 * std::pow(af, 4);
-  const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * v0 - a0 * a0) / (J * J), c0 = e / (12.0 * std::pow(J, 4));
+                   24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * (a0 * a0 * a0) -
+                   8 * A * (af * af * af) + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a0 * a0 * v0 +
+                   12 * J * af * af * vf + 3 * (a0 * a0 * a0 * a0) - 3 * (af * af * af * af);
+  const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * v0 - a0 * a0) / (J * J), c0 = e / (12.0 * (J * J * J * J));
   const double lo = (a0 + A) / J;
   for (const double t : quartic_roots(c0, 0.0, c2, c3, lo - tol.time, ramp_bound(f, c0, 0.0, c2, c3))) {
     const double p = J * t - A;
@@ -223,10 +233,10 @@ void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
   const double K = J * (f.vf - v0) + (a0 * a0 - af * af) / 2.0;
   const double c2 = 4.0 * (2.0 * J * v0 + K - a0 * a0) / (J * J);
   const double c1 = -2.0 *
-                    (6 * J * J * h + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af - 2 * std::pow(a0, 3) +
-                     3 * a0 * a0 * af - std::pow(af, 3)) /
-                    (3.0 * std::pow(J, 3));
-  const double c0 = -K * K / std::pow(J, 4);
+                    (6 * J * J * h + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af - 2 * (a0 * a0 * a0) +
+                     3 * a0 * a0 * af - (af * af * af)) /
+                    (3.0 * (J * J * J));
+  const double c0 = -K * K / (J * J * J * J);
   const double lo = std::max(0.0, (a0 - af) / J);
   for (const double t : quartic_roots(c0, c1, c2, 0.0, lo, ramp_bound(f, c0, c1, c2, 0.0))) {
     if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
@@ -264,12 +274,7 @@ void trapezoid(const Frame& f, const Tolerance& tol, Collector& out) {
     v += a * dt;
   }
   if (std::abs(x - f.h) > tol.position || std::abs(v - f.vf) > tol.velocity) return;
-  if (out.duration_count < Collector::kMaxDurations) out.durations[out.duration_count++] = c.duration;
-  if (!out.found || c.duration < out.best.duration) {
-    out.best = c;
-    out.best_dir = f.dir;
-    out.found = true;
-  }
+  out.record(c, f.dir);
 }
 
 void collect(const Frame& f, Collector& out) {
@@ -551,6 +556,119 @@ std::optional<JointMotion> cruise_of_duration(const JointMotion& braked, const M
   return std::nullopt;
 }
 
+// Four ramps of total duration T, the acceleration a0 -> p -> m -> n -> af at jerks +J, -J, +J, -J (in the frame),
+// with no cruise: near the optimum, where the motion cannot pass through a = 0 to cruise (a dip of the acceleration,
+// a reversal ending on a falling acceleration). Either no hold (T fixes n = S - p + m, S = (J T + a0 + af) / 2, and
+// the final velocity p^2 - m^2 + n^2 = Q = J (vf - v0) + (a0^2 + af^2) / 2 makes p a root of a quadratic for each
+// trough m), or the trough held at m = -A for t_m (T fixes t_m, and the final velocity makes n a root of a
+// quadratic for each peak p). The displacement is matched by scanning the free level and bisecting its sign changes.
+struct FourRamps {
+  const Frame& f;
+  double T;
+  Tolerance tol;
+  bool held;  // the trough held at -A
+
+  // The candidate for the free level x (m without a hold, p with one) on the root branch, or false.
+  bool build(double x, double branch, Candidate& c) const {
+    const double J = f.J, a0 = f.a0, af = f.af, A = f.A;
+    const double Q = J * (f.vf - f.v0) + (a0 * a0 + af * af) / 2.0;
+    double p, m, n, hold = 0.0;
+    if (!held) {
+      m = x;
+      const double S = (J * T + a0 + af) / 2.0;
+      const double disc = 2.0 * m * m + 2.0 * Q - (S + m) * (S + m);
+      if (disc < 0.0) return false;
+      p = ((S + m) + branch * std::sqrt(disc)) / 2.0;
+      n = S - p + m;
+    } else {
+      // t_m = T - (2 p + 2 n + 2 A - a0 - af) / J and p^2 + n^2 - A^2 - 2 A J t_m... = Q: with W = J T + a0 + af - 2 A,
+      // n^2 + 2 A n + (p^2 + 2 A p - A W - A^2 - Q) = 0.
+      m = -A;
+      p = x;
+      const double W = J * T + a0 + af - 2.0 * A;
+      const double c0 = p * p + 2.0 * A * p - A * W - A * A - Q;
+      const double disc = A * A - c0;
+      if (disc < 0.0) return false;
+      n = -A + branch * std::sqrt(disc);
+      hold = (W - 2.0 * p - 2.0 * n) / J;
+    }
+    if (std::abs(p) > A + tol.acceleration || std::abs(n) > A + tol.acceleration || m < -A - tol.acceleration) {
+      return false;
+    }
+    c = Candidate{};
+    c.add((p - a0) / J, J);
+    c.add((p - m) / J, -J);
+    c.add(hold, 0.0);
+    c.add((n - m) / J, J);
+    c.add((n - af) / J, -J);
+    for (int k = 0; k < c.count; ++k) {
+      if (c.phase[k][0] < -tol.time) return false;
+    }
+    return true;
+  }
+
+  double miss(const Candidate& c) const {
+    MotionState s{0.0, f.v0, f.a0};
+    for (int k = 0; k < c.count; ++k) s = advanced(s, std::max(c.phase[k][0], 0.0), c.phase[k][1]);
+    return s.position - f.h;
+  }
+
+  std::optional<Candidate> solve() const {
+    const double A = f.A;
+    const double low = held ? std::max(f.a0, -A) : (std::isfinite(A) ? -A : std::min(f.a0, f.af) - f.J * T);
+    const double high = held ? A : std::min(f.a0, f.af);
+    if (!(low <= high)) return std::nullopt;
+    constexpr int kSamples = 64;
+    for (const double branch : {1.0, -1.0}) {
+      double previous_x = 0.0, previous_miss = 0.0;
+      bool have_previous = false;
+      for (int k = 0; k <= kSamples; ++k) {
+        const double x = low + (high - low) * k / kSamples;
+        Candidate c;
+        if (!build(x, branch, c)) {
+          have_previous = false;
+          continue;
+        }
+        const double e = miss(c);
+        if (have_previous && (e == 0.0 || (e > 0.0) != (previous_miss > 0.0))) {
+          double lo = previous_x, hi = x;
+          const bool rising = previous_miss < 0.0;
+          for (int i = 0; i < 200; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            if (mid == lo || mid == hi) break;
+            Candidate cm;
+            if (!build(mid, branch, cm)) break;
+            ((miss(cm) < 0.0) == rising ? lo : hi) = mid;
+          }
+          Candidate root;
+          if (build(0.5 * (lo + hi), branch, root)) return root;
+        }
+        previous_x = x;
+        previous_miss = e;
+        have_previous = true;
+      }
+    }
+    return std::nullopt;
+  }
+};
+
+std::optional<JointMotion> four_ramps_of_duration(const JointMotion& braked, const MotionState& to,
+                                                  const MotionLimits& l, double T) {
+  const Frame f = frame_of(braked.end(), to, l);
+  if (!std::isfinite(l.jerk)) return std::nullopt;
+  for (const Frame& frame : {f, mirrored(f)}) {
+    for (const bool held : {false, true}) {
+      if (held && !std::isfinite(l.acceleration)) continue;
+      const std::optional<Candidate> c = FourRamps{frame, T, tolerance_of(frame), held}.solve();
+      if (!c) continue;
+      Collector check;
+      consider(*c, frame, tolerance_of(frame), check);
+      if (check.found) return realised(braked, check, l);
+    }
+  }
+  return std::nullopt;
+}
+
 // The convex combination (1 - lambda) a + lambda b of two motions from the same start of the same duration: on the
 // union of their breaks the jerk is the same combination, and so is the state at every time.
 JointMotion blend(const JointMotion& a, const JointMotion& b, double lambda) {
@@ -696,7 +814,7 @@ double BlockedIntervals::next_feasible(double t) const {
 
 JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
   const Solved s = solve(from, to, limits);
-  JointTiming timing{realised(s.braked, s.collector, limits), {}};
+  JointTiming timing{realised(s.braked, s.collector, limits), {}, {}, 0};
   // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval.
   std::array<double, Collector::kMaxDurations> d = s.collector.durations;
   const int n = s.collector.duration_count;
@@ -706,6 +824,7 @@ JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, co
     if (distinct == 0 || d[k] - d[distinct - 1] > 1e-9 * std::max(1.0, d[k])) d[distinct++] = d[k];
   }
   const double brake = s.braked.duration();
+  for (int k = 0; k < distinct; ++k) timing.solutions[timing.solution_count++] = brake + d[k];
   for (int k = 1; k + 1 < distinct && timing.blocked.count < 2; k += 2) {
     timing.blocked.interval[timing.blocked.count++] = {brake + d[k], brake + d[k + 1]};
   }
@@ -728,10 +847,21 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
     if (std::abs(T - lower) <= tol || std::abs(T - upper) <= tol) break;  // an end: handled below
     if (T > lower && T < upper) return std::nullopt;
   }
+  for (int k = 1; k < timing.solution_count; ++k) {  // another family's solution takes exactly T
+    if (std::abs(T - timing.solutions[k]) > tol) continue;
+    const Solved s = solve(from, to, limits);
+    for (int c = 0; c < s.collector.duration_count; ++c) {
+      if (std::abs(s.braked.duration() + s.collector.durations[c] - T) > tol) continue;
+      Collector one;
+      one.record(s.collector.candidates[c], s.collector.dirs[c]);
+      return realised(s.braked, one, limits);
+    }
+  }
   JointMotion braked(from);
   brake(braked, limits);
   const double rest = T - braked.duration();
   std::optional<JointMotion> m = cruise_of_duration(braked, to, limits, rest);
+  if (!m) m = four_ramps_of_duration(braked, to, limits, rest);
   if (!m) m = blend_of_duration(from, to, limits, T);
   // Only a motion that verifiably takes T and ends at the goal is returned.
   if (m && (std::abs(m->duration() - T) > tol || !reaches(*m, to, limits))) return std::nullopt;

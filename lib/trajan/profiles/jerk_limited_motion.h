@@ -93,10 +93,14 @@ struct BlockedIntervals {
   double next_feasible(double t) const;
 };
 
-// The time optimum and the blocked durations of one joint.
+// The time optimum and the blocked durations of one joint, and the durations of every valid family solution
+// (ascending, the optimum first, the brake included): each is feasible exactly, the ends of blocked intervals among
+// them.
 struct JointTiming {
   JointMotion fastest;
   BlockedIntervals blocked;
+  std::array<double, 16> solutions{};
+  int solution_count = 0;
 };
 
 // Throws InvalidInput naming the quantity and value when a limit is not positive, the target lies beyond the limits

@@ -115,22 +115,43 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
     if (next == T) break;
     T = next;
   }
-  // Where a joint's fixed-duration search finds no motion at T although T is not blocked (the cruise family and
-  // the blend both miss it: a known gap, README "Known limits"), T is raised in growing steps until every joint has
-  // one.
+  // Where a joint's fixed-duration search finds no motion at T although T is not blocked (the searches miss motions
+  // that hold the acceleration at a level below the limit: README "Known limits"), T moves on to the next duration
+  // that joint is known to take (another family solution, or the end of a blocked interval), or, beyond them all,
+  // grows in doubling steps, until every joint has a verified motion.
   SynchronisedMotion out;
   double step = 1e-9 * std::max(1.0, T);
-  for (int attempt = 0; attempt < 64; ++attempt, T += step, step *= 2.0) {
+  for (int attempt = 0; attempt < 64; ++attempt) {
     out.joints.clear();
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t failed = n;
+    for (std::size_t i = 0; i < n && failed == n; ++i) {
       std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T);
-      if (!m) break;
-      out.joints.push_back(*m);
+      if (m) {
+        out.joints.push_back(*m);
+      } else {
+        failed = i;
+      }
     }
-    if (out.joints.size() == n) {
+    if (failed == n) {
       out.duration = T;
       return out;
     }
+    const JointTiming& t = timing[failed];
+    double next = std::numeric_limits<double>::infinity();
+    const double tol = 1e-9 * std::max(1.0, T);
+    for (int k = 0; k < t.solution_count; ++k) {
+      if (t.solutions[k] > T + tol) next = std::min(next, t.solutions[k]);
+    }
+    for (int k = 0; k < t.blocked.count; ++k) {
+      if (t.blocked.interval[k][1] > T + tol) next = std::min(next, t.blocked.interval[k][1]);
+    }
+    if (std::isfinite(next)) {
+      T = next;
+    } else {
+      T += step;
+      step *= 2.0;
+    }
+    for (const JointTiming& other : timing) T = other.blocked.next_feasible(T);
   }
   std::ostringstream message;
   message << joint_prefix(out.joints.size()) << "no jerk-limited motion of a common duration was found up to " << T
