@@ -503,6 +503,29 @@ double bisect(F f, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
+// The root of f on [a, b] given fa = f(a), fb = f(b) of opposite signs: regula falsi with the Illinois correction
+// (superlinear, the bracket kept), to 1e-15 of the bracket.
+template <typename F>
+double illinois(F f, double a, double b, double fa, double fb) {
+  const double tolerance = 1e-15 * std::max({1.0, std::abs(a), std::abs(b)});
+  int side = 0;
+  for (int i = 0; i < 100 && std::abs(b - a) > tolerance; ++i) {
+    const double c = (a * fb - b * fa) / (fb - fa);
+    const double fc = f(c);
+    if (fc == 0.0) return c;
+    if ((fc > 0.0) == (fb > 0.0)) {
+      b = c, fb = fc;
+      if (side == -1) fa /= 2.0;
+      side = -1;
+    } else {
+      a = c, fa = fc;
+      if (side == 1) fb /= 2.0;
+      side = 1;
+    }
+  }
+  return std::abs(fa) < std::abs(fb) ? a : b;
+}
+
 // The cruise velocities whose velocity changes fit in T form an interval about the vc of the quickest changes (the
 // change durations fall towards it from either side); it is found first, then the miss is scanned over it for a sign
 // change.
@@ -519,15 +542,20 @@ std::optional<JointMotion> cruise_of_duration(const JointMotion& braked, const M
                          -v_bound, v_bound);
   double hi = std::clamp(std::max(overshoot(from, l.jerk), overshoot({0.0, to.velocity, -to.acceleration}, l.jerk)),
                          -v_bound, v_bound);
-  for (int i = 0; i < 100 && hi - lo > 1e-15 * std::max(1.0, v_bound); ++i) {  // golden section
+  // Golden section towards the quickest changes, stopping at the first cruise velocity whose changes fit in T.
+  double quickest = 0.5 * (lo + hi);
+  for (int i = 0; i < 100 && changes(quickest) > T && hi - lo > 1e-15 * std::max(1.0, v_bound); ++i) {
     const double a = lo + 0.381966 * (hi - lo), b = hi - 0.381966 * (hi - lo);
-    if (changes(a) < changes(b)) {
+    const double ca = changes(a), cb = changes(b);
+    if (ca < cb) {
       hi = b;
+      quickest = a;
     } else {
       lo = a;
+      quickest = b;
     }
+    if (std::min(ca, cb) <= T) break;
   }
-  const double quickest = 0.5 * (lo + hi);
   if (changes(quickest) > T) return std::nullopt;
   const auto fits = [&](double vc) { return changes(vc) - T; };
   const double low_end = fits(-v_bound) <= 0.0 ? -v_bound : bisect(fits, -v_bound, quickest);
@@ -539,7 +567,7 @@ std::optional<JointMotion> cruise_of_duration(const JointMotion& braked, const M
     const double vc = k == kSamples ? high_end : low_end + (high_end - low_end) * k / kSamples;
     const double m = miss(vc);
     if (m == 0.0 || (k > 0 && (m > 0.0) != (previous_miss > 0.0))) {
-      const double root = m == 0.0 ? vc : bisect(miss, previous_vc, vc);
+      const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
       const CruiseMove best = cruise_move(from, to, l, T, root);
       JointMotion motion = braked;
       const bool jumps = !std::isfinite(l.jerk);
@@ -838,7 +866,11 @@ JointMotion time_optimal_motion(const MotionState& from, const MotionState& to, 
 
 std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
                                               const MotionLimits& limits, double duration) {
-  const JointTiming timing = plan_joint_motion(from, to, limits);
+  return motion_of_duration(from, to, limits, duration, plan_joint_motion(from, to, limits));
+}
+
+std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
+                                              const MotionLimits& limits, double duration, const JointTiming& timing) {
   const double T = duration, tol = 1e-9 * std::max(1.0, T);
   if (T < timing.fastest.duration() - tol) return std::nullopt;
   if (T <= timing.fastest.duration() + tol) return timing.fastest;

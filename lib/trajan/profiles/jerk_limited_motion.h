@@ -115,5 +115,8 @@ JointMotion time_optimal_motion(const MotionState& from, const MotionState& to, 
 // std::nullopt when the duration is below the minimum or blocked.
 std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
                                               const MotionLimits& limits, double duration);
+// The same with the joint's timing already planned (plan_joint_motion of the same states and limits).
+std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
+                                              const MotionLimits& limits, double duration, const JointTiming& timing);
 
 }  // namespace trajan

@@ -125,7 +125,7 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
     out.joints.clear();
     std::size_t failed = n;
     for (std::size_t i = 0; i < n && failed == n; ++i) {
-      std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T);
+      std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T, timing[i]);
       if (m) {
         out.joints.push_back(*m);
       } else {
