@@ -41,7 +41,6 @@ add_executable(trajan_tests
   dynamics/dynamics_test.cc
   simulate/simulator_test.cc
   identify/identify_test.cc
-  optimise/jerk_limited_move_test.cc
   optimise/optimiser_test.cc
   optimise/transcription_test.cc)
 # The real Panda log (Gaz et al. 2019) is GPL-3.0: it is never copied into the project; its test reads it by path

@@ -105,7 +105,6 @@ target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(trajan_optimise
-  optimise/jerk_limited_move.cc
   optimise/waypoint_states.cc
   optimise/min_time.cc
   optimise/nlp.cc

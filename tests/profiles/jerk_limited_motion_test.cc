@@ -223,7 +223,8 @@ TEST_CASE("jerk-limited motion: B&M Ex 3.9-3.13 at the time optimum (Ex 3.11 1.7
   }
 }
 
-TEST_CASE("jerk-limited motion: rest to rest equals the closed-form double-S on 2,000 random cases",
+TEST_CASE("jerk-limited motion: rest to rest equals the closed-form double-S on 2,000 random cases (and so does the "
+          "cruise family's fastest member)",
           "[profiles][jerk]") {
   std::mt19937 rng(20261217);
   std::uniform_real_distribution<double> u(0.1, 5.0);
@@ -233,6 +234,8 @@ TEST_CASE("jerk-limited motion: rest to rest equals the closed-form double-S on 
     const DoubleSProfile d = plan_double_s({.q0 = 0.0, .q1 = h, .vmax = V, .amax = A, .jmax = J});
     INFO(describe({}, {h, 0.0, 0.0}, {V, A, J}));
     REQUIRE(std::abs(m.duration() - d.duration()) <= 1e-9 * d.duration());
+    // The cruise family's fastest member too (the min-time transcription's family).
+    REQUIRE(std::abs(fastest_cruise({}, {h, 0.0, 0.0}, {V, A, J}).duration() - d.duration()) <= 1e-9 * d.duration());
   }
 }
 
@@ -403,6 +406,35 @@ TEST_CASE("jerk-limited motion: every duration outside the blocked intervals is 
   }
   INFO(missed << " of " << n << " durations found no motion");
   CHECK(missed <= n / 100);
+}
+
+TEST_CASE("cruise family: its fastest member and members of longer durations reach the goal within every limit",
+          "[profiles][jerk][random]") {
+  // The min-time transcription's family (fastest changes of velocity around a cruise): from any states its fastest
+  // member is never faster than the time optimum.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), stretch(0.0, 1.0);
+  int slowed = 0;
+  const int n = random_cases(2000);
+  for (int k = 0; k < n; ++k) {
+    const Case c = random_case(rng);
+    const CruiseMotion fastest = fastest_cruise(c.from, c.to, c.limits);
+    const JointMotion m = cruise_motion(JointMotion(c.from), fastest, c.limits);
+    const std::string failure = check_motion(m, c.to, c.limits);
+    if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << failure);
+    const double optimum = time_optimal_motion(c.from, c.to, c.limits).duration();
+    if (m.duration() < optimum * (1.0 - 1e-9)) FAIL("case " << k << ": faster than the optimum");
+    const double T = fastest.duration() * (1.0 + stretch(rng));
+    if (const std::optional<CruiseMotion> longer =
+            cruise_of_duration(c.from, c.to, c.limits, T, fastest.cruise_velocity)) {
+      const JointMotion l = cruise_motion(JointMotion(c.from), *longer, c.limits);
+      if (std::abs(l.duration() - T) > 1e-9 * T) FAIL("case " << k << ": takes " << l.duration() << " not " << T);
+      const std::string f = check_motion(l, c.to, c.limits);
+      if (!f.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: " << f);
+      ++slowed;
+    }
+  }
+  CHECK(slowed > n / 2);
 }
 
 TEST_CASE("synchronised motion: random 6-joint cases finish together at the smallest common duration",

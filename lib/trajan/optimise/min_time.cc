@@ -10,15 +10,16 @@
 #include "trajan/core/error.h"
 #include "trajan/core/segment_builder.h"
 #include "trajan/optimise/block_hessian.h"
-#include "trajan/optimise/jerk_limited_move.h"
 #include "trajan/optimise/second_order.h"
+#include "trajan/profiles/jerk_limited_motion.h"
+#include "trajan/profiles/synchronised_motion.h"
 
 namespace trajan::optimise {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-JointBounds bounds_of(const Problem& p, int joint) {
+MotionLimits limits_of(const Problem& p, int joint) {
   return {p.limits.velocity[joint], p.limits.acceleration[joint], p.limits.jerk[joint]};
 }
 
@@ -394,8 +395,8 @@ class MinTimeNlp final : public Nlp {
     return block;
   }
 
-  // The seed's durations (raised to what its states need) and via velocities, with every joint's move the
-  // analytic one of jerk_limited_move.h: fastest for the segment's slowest joint, slowed for the others.
+  // The seed's durations (raised to what its states need) and via velocities, with every joint's move in the cruise
+  // family of profiles/jerk_limited_motion.h: fastest for the segment's slowest joint, slowed for the others.
   Eigen::VectorXd seed_point(const WaypointStates& seed) const {
     WaypointStates states = seed;
     states.acceleration.setZero();
@@ -411,22 +412,20 @@ class MinTimeNlp final : public Nlp {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(num_variables());
     for (int k = 0; k < segments_; ++k) {
       double T = std::max(states.durations[static_cast<std::size_t>(k)], lo[k]);
-      if (!p_.has_times()) {
-        for (int i = 0; i < n_; ++i) {
-          const Move fastest = minimum_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i));
-          T = std::max(T, fastest.duration());
-        }
+      std::vector<CruiseMotion> fastest;
+      for (int i = 0; i < n_; ++i) {
+        fastest.push_back(fastest_cruise(from(states, k, i), to(states, k, i), limits_of(p_, i)));
+        if (!p_.has_times()) T = std::max(T, fastest.back().duration());
       }
       x[k] = T;
       for (int i = 0; i < n_; ++i) {
         if (k > 0) x[velocity_index(k, i)] = states.velocity(k, i);
-        const std::optional<Move> move =
-            fixed_time_move(step(k, i), from(states, k, i), to(states, k, i), bounds_of(p_, i), T);
+        const std::optional<CruiseMotion> move = cruise_of_duration(
+            from(states, k, i), to(states, k, i), limits_of(p_, i), T, fastest[static_cast<std::size_t>(i)].cruise_velocity);
         if (!move) continue;  // the solver starts from an infeasible point for this joint
-        const double J = p_.limits.jerk[i], vc = move->cruise_velocity;
-        const MoveParts parts = move_parts(from(states, k, i), to(states, k, i), vc, bounds_of(p_, i));
-        const std::array<double, 4> start = pulses_of(parts.start, from(states, k, i).acceleration, J);
-        const std::array<double, 4> finish = pulses_of(parts.end, -to(states, k, i).acceleration, J);
+        const double J = p_.limits.jerk[i];
+        const std::array<double, 4> start = pulses_of(move->start, from(states, k, i).acceleration, J);
+        const std::array<double, 4> finish = pulses_of(move->end, -to(states, k, i).acceleration, J);
         const int m = move_index(k, i);
         for (int q = 0; q < 4; ++q) {
           x[m + q] = start[static_cast<std::size_t>(q)];
@@ -441,9 +440,10 @@ class MinTimeNlp final : public Nlp {
   double step(int k, int i) const {
     return p_.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p_.waypoints[static_cast<std::size_t>(k)].q[i];
   }
-  static MotionState from(const WaypointStates& s, int k, int i) { return {s.velocity(k, i), s.acceleration(k, i)}; }
-  static MotionState to(const WaypointStates& s, int k, int i) {
-    return {s.velocity(k + 1, i), s.acceleration(k + 1, i)};
+  // Segment k's boundary states of joint i, from position 0 to its step.
+  static MotionState from(const WaypointStates& s, int k, int i) { return {0.0, s.velocity(k, i), s.acceleration(k, i)}; }
+  MotionState to(const WaypointStates& s, int k, int i) const {
+    return {step(k, i), s.velocity(k + 1, i), s.acceleration(k + 1, i)};
   }
 
   const Problem& p_;
@@ -507,7 +507,7 @@ void check_jerk_limited_problem(const Problem& problem) {
       // after the waypoint (unless it is the goal) and, looking back, before it (unless it is the start).
       for (const double ahead : {1.0, -1.0}) {
         if ((ahead > 0.0 && k + 1 == problem.waypoints.size()) || (ahead < 0.0 && k == 0)) continue;
-        const double overshoot = velocity_overshoot({v, ahead * a}, J);
+        const double overshoot = velocity_overshoot(v, ahead * a, J);
         if (std::abs(overshoot) <= V * (1.0 + 1e-12)) continue;
         std::ostringstream m;
         m << joint_message("qdd", index, i, a) << " with qd = " << v << " forces a velocity of " << overshoot
@@ -545,8 +545,9 @@ WaypointStates stopping_states(const Problem& problem) {
     for (int i = 0; i < n; ++i) {
       const double h = problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] -
                        problem.waypoints[static_cast<std::size_t>(k)].q[i];
-      const Move m = minimum_time_move(h, {s.velocity(k, i), s.acceleration(k, i)},
-                                       {s.velocity(k + 1, i), s.acceleration(k + 1, i)}, bounds_of(problem, i));
+      const JointMotion m = time_optimal_motion({0.0, s.velocity(k, i), s.acceleration(k, i)},
+                                                {h, s.velocity(k + 1, i), s.acceleration(k + 1, i)},
+                                                limits_of(problem, i));
       T = std::max(T, m.duration());
     }
   }
@@ -555,43 +556,33 @@ WaypointStates stopping_states(const Problem& problem) {
 
 PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const WaypointStates& states) {
   const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
-  std::vector<Move> moves(static_cast<std::size_t>(segments * n));
-  std::vector<double> durations = states.durations;
+  std::optional<PiecewisePolynomial> trajectory;
   for (int k = 0; k < segments; ++k) {
+    std::vector<MotionState> from, to;
+    std::vector<MotionLimits> limits;
     for (int i = 0; i < n; ++i) {
-      const double h = problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] -
-                       problem.waypoints[static_cast<std::size_t>(k)].q[i];
-      const Move fastest = minimum_time_move(h, {states.velocity(k, i), states.acceleration(k, i)},
-                                             {states.velocity(k + 1, i), states.acceleration(k + 1, i)},
-                                             bounds_of(problem, i));
-      durations[static_cast<std::size_t>(k)] = std::max(durations[static_cast<std::size_t>(k)], fastest.duration());
-    }
-  }
-  std::vector<PiecewisePolynomial> joints;
-  for (int i = 0; i < n; ++i) {
-    SegmentBuilder builder(0.0);
-    double start = 0.0;
-    for (int k = 0; k < segments; ++k) {
       const double q0 = problem.waypoints[static_cast<std::size_t>(k)].q[i];
-      const double h = problem.waypoints[static_cast<std::size_t>(k) + 1].q[i] - q0;
-      const double T = durations[static_cast<std::size_t>(k)];
-      const std::optional<Move> move =
-          fixed_time_move(h, {states.velocity(k, i), states.acceleration(k, i)},
-                          {states.velocity(k + 1, i), states.acceleration(k + 1, i)}, bounds_of(problem, i), T);
-      if (!move) {
-        std::ostringstream m;
-        m << "segment " << k << " (waypoints[" << k << "] to [" << k + 1 << "]), joint " << i + 1
-          << ": no jerk-limited move of " << h << " from qd = " << states.velocity(k, i) << " to qd = "
-          << states.velocity(k + 1, i) << " takes exactly " << T
-          << " s within the velocity limit (it would have to reverse past it)";
-        throw InvalidInput(m.str());
-      }
-      start += T;
-      append_phases(builder, move->phases, {q0, states.velocity(k, i), states.acceleration(k, i)}, start);
+      from.push_back({q0, states.velocity(k, i), states.acceleration(k, i)});
+      to.push_back({problem.waypoints[static_cast<std::size_t>(k) + 1].q[i], states.velocity(k + 1, i),
+                    states.acceleration(k + 1, i)});
+      limits.push_back(limits_of(problem, i));
     }
-    joints.push_back(builder.build());
+    // The segment's time-synchronised jerk-limited motion (profiles/synchronised_motion.h) of the segment's
+    // duration, raised to the slowest joint's optimum; a longer one (past a blocked interval) would change the
+    // states' timing.
+    double T = states.durations[static_cast<std::size_t>(k)];
+    for (int i = 0; i < n; ++i) T = std::max(T, time_optimal_motion(from[i], to[i], limits[i]).duration());
+    const SynchronisedMotion motion = synchronise_motions(from, to, limits, {.minimum_duration = T});
+    if (motion.duration > T * (1.0 + 1e-9)) {
+      std::ostringstream m;
+      m << "segment " << k << " (waypoints[" << k << "] to [" << k + 1 << "]): no jerk-limited motion of every joint "
+        << "takes exactly " << T << " s (the first common duration is " << motion.duration << " s)";
+      throw InvalidInput(m.str());
+    }
+    PiecewisePolynomial segment = motion_polynomial(motion);
+    trajectory = trajectory ? trajectory->followed_by(segment) : segment;
   }
-  return PiecewisePolynomial::stack(joints);
+  return *trajectory;
 }
 
 }  // namespace trajan::optimise

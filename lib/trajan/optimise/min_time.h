@@ -2,7 +2,7 @@
 
 // Minimum time through via points under per-joint |v|, |a|, |j| limits (issue 3). Jerk-limited time optima are
 // bang-bang in jerk, so each joint's motion over each segment is written as constant-jerk phases of jerk +-J whose
-// durations are the NLP variables (jerk_limited_move.h explains the pattern):
+// durations are the NLP variables (the cruise family of profiles/jerk_limited_motion.h):
 //
 //   start part: pulse of acceleration (ramp u1, hold w1, ramp back), opposite pulse (u2, w2)  -> cruise velocity
 //   cruise for tc at zero acceleration
@@ -15,9 +15,9 @@
 //
 // Every function is a polynomial in the variables (no root finding, no kinks), with exact derivatives by ceres::Jet.
 // Limits hold on the continuous trajectory by construction, and the time-optimal structure is represented exactly:
-// the single-segment optimum is the analytic one of jerk_limited_move.h (B&M Ex 3.11, 3.12). Via points are
-// passed at zero acceleration (the pulse order would otherwise be a discrete choice); the seed is the analytic
-// stopping move, fastest for the slowest joint of each segment and slowed for the others.
+// the single-segment optimum is the solver's (profiles/jerk_limited_motion.h; B&M Ex 3.11, 3.12). Via points are
+// passed at zero acceleration (the pulse order would otherwise be a discrete choice); the seed is the cruise
+// family's fastest member for the slowest joint of each segment, the others slowed to it.
 
 #include <memory>
 
@@ -40,9 +40,9 @@ std::unique_ptr<Nlp> min_time_nlp(const Problem& problem, const WaypointStates& 
 // The trajectory of a point x of that NLP (each segment started exactly on its waypoint).
 PiecewisePolynomial min_time_trajectory(const Nlp& nlp, const Eigen::VectorXd& x);
 
-// The seven-phase trajectory through the waypoints with these states; durations shorter than a joint's minimum
-// (by the solver's tolerance) are raised to it first. Throws InvalidInput naming the segment and joint when a joint
-// cannot be slowed to its segment's duration.
+// The jerk-limited trajectory through the waypoints with these states: per segment the joints' time-synchronised
+// motions of profiles/synchronised_motion.h, of the segment's duration raised to the slowest joint's optimum. Throws
+// InvalidInput naming the segment when that duration is blocked for a joint (it would have to take longer).
 PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const WaypointStates& states);
 
 // Zero velocity and acceleration at every via point and each segment as long as its slowest joint needs: the

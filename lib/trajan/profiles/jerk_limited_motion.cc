@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +11,8 @@
 
 namespace trajan {
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 
 MotionState advanced(const MotionState& s, double t, double jerk) {
@@ -338,10 +341,7 @@ void check_target(const MotionState& to, const MotionLimits& l) {
   }
 }
 
-// The velocity the state runs on to while its acceleration is brought to zero at full jerk.
-double overshoot(const MotionState& s, double jerk) {
-  return std::isfinite(jerk) ? s.velocity + s.acceleration * std::abs(s.acceleration) / (2.0 * jerk) : s.velocity;
-}
+double overshoot(const MotionState& s, double jerk) { return velocity_overshoot(s.velocity, s.acceleration, jerk); }
 
 // Brakes a start state beyond the limits (sign +1: beyond on the positive side): full jerk -J until the velocity
 // is back at V, holding -A where the acceleration limit is reached. From a ramp from a to a' at jerk -J,
@@ -439,56 +439,26 @@ Solved solve(const MotionState& from, const MotionState& to, const MotionLimits&
 // ---------------------------------------------------------------------------------------------------------------
 // Fixed duration.
 
-// The fastest change of velocity from (v, a) to (target, 0): a pulse of acceleration of sign s (s = +1 when the
-// target lies above the velocity reached by ramping a straight to zero) with peak alpha, alpha^2 =
-// J s (target - v) + a^2 / 2, capped at A with a hold that covers the rest (B&M 2008 §3.4).
-struct VelocityChange {
-  std::array<std::array<double, 2>, 3> phase{};  // duration, jerk (acceleration under an infinite jerk limit)
-  double duration = 0.0;
-  double displacement = 0.0;
-};
-
-VelocityChange velocity_change(double v, double a, double target, const MotionLimits& l) {
-  const double J = l.jerk, A = l.acceleration;
-  VelocityChange change;
-  if (!std::isfinite(J)) {
-    const double s = target >= v ? 1.0 : -1.0;
-    const double t = std::abs(target - v) / A;
-    change.phase[0] = {t, s * A};
-    change.duration = t;
-    change.displacement = t * (v + target) / 2.0;
-    return change;
-  }
-  const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
-  double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0)), hold = 0.0;
-  if (alpha > A) {
-    alpha = A;
-    hold = (s * (target - v) - (2.0 * A * A - a * a) / (2.0 * J)) / A;
-  }
-  change.phase = {{{(alpha - s * a) / J, s * J}, {hold, 0.0}, {alpha / J, -s * J}}};
-  MotionState st{0.0, v, a};
-  for (const auto& [t, jerk] : change.phase) {
-    st = advanced(st, t, jerk);
-    change.duration += t;
-  }
-  change.displacement = st.position;
-  return change;
-}
-
-// The cruise family at duration T: change to (vc, 0), cruise, change to (vf, af); the end change is the start
-// change of the time-reversed motion y(s) = -q(T - s), which starts at (vf, -af).
+// The cruise family at duration T for the cruise velocity vc, and how far it ends from the goal.
 struct CruiseMove {
-  VelocityChange start, end;
-  double cruise_time;
-  double miss;  // end position minus target
+  CruiseMotion motion;
+  double miss;  // end position minus goal position
 };
 
 CruiseMove cruise_move(const MotionState& from, const MotionState& to, const MotionLimits& l, double T, double vc) {
-  CruiseMove m{velocity_change(from.velocity, from.acceleration, vc, l),
-               velocity_change(to.velocity, -to.acceleration, vc, l), 0.0, 0.0};
-  m.cruise_time = T - m.start.duration - m.end.duration;
-  m.miss = from.position + m.start.displacement + m.end.displacement + vc * m.cruise_time - to.position;
+  CruiseMove m{{velocity_change(from.velocity, from.acceleration, vc, l),
+                velocity_change(to.velocity, -to.acceleration, vc, l), vc, 0.0},
+               0.0};
+  m.motion.cruise_time = T - m.motion.start.duration - m.motion.end.duration;
+  m.miss = from.position + m.motion.displacement() - to.position;
   return m;
+}
+
+// The largest cruise velocity the search considers: V, or where V is infinite one beyond any reachable in T.
+double cruise_bound(const MotionState& from, const MotionState& to, const MotionLimits& l, double T) {
+  if (std::isfinite(l.velocity)) return l.velocity;
+  return std::max(std::abs(from.velocity), std::abs(to.velocity)) +
+         (std::isfinite(l.acceleration) ? l.acceleration : l.jerk * T) * T;
 }
 
 // The root of f on [lo, hi] given the signs at the ends differ, to the last bit.
@@ -528,20 +498,14 @@ double illinois(F f, double a, double b, double fa, double fb) {
 
 // The cruise velocities whose velocity changes fit in T form an interval about the vc of the quickest changes (the
 // change durations fall towards it from either side); it is found first, then the miss is scanned over it for a sign
-// change.
-std::optional<JointMotion> cruise_of_duration(const JointMotion& braked, const MotionState& to,
-                                              const MotionLimits& l, double T) {
-  const MotionState& from = braked.end();
-  const double v_bound = std::isfinite(l.velocity)
-                             ? l.velocity
-                             : std::max(std::abs(from.velocity), std::abs(to.velocity)) +
-                                   (std::isfinite(l.acceleration) ? l.acceleration : l.jerk * T) * T;
-  const auto changes = [&](double vc) { return T - cruise_move(from, to, l, T, vc).cruise_time; };
+// change, from the end nearer `preferred`.
+std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionState& to, const MotionLimits& l,
+                                          double T, double preferred) {
+  const double v_bound = cruise_bound(from, to, l, T);
+  const auto changes = [&](double vc) { return T - cruise_move(from, to, l, T, vc).motion.cruise_time; };
   // The quickest changes lie between the velocities each change reaches by ramping its acceleration to zero.
-  double lo = std::clamp(std::min(overshoot(from, l.jerk), overshoot({0.0, to.velocity, -to.acceleration}, l.jerk)),
-                         -v_bound, v_bound);
-  double hi = std::clamp(std::max(overshoot(from, l.jerk), overshoot({0.0, to.velocity, -to.acceleration}, l.jerk)),
-                         -v_bound, v_bound);
+  const double w0 = overshoot(from, l.jerk), w1 = overshoot({0.0, to.velocity, -to.acceleration}, l.jerk);
+  double lo = std::clamp(std::min(w0, w1), -v_bound, v_bound), hi = std::clamp(std::max(w0, w1), -v_bound, v_bound);
   // Golden section towards the quickest changes, stopping at the first cruise velocity whose changes fit in T.
   double quickest = 0.5 * (lo + hi);
   for (int i = 0; i < 100 && changes(quickest) > T && hi - lo > 1e-15 * std::max(1.0, v_bound); ++i) {
@@ -560,26 +524,26 @@ std::optional<JointMotion> cruise_of_duration(const JointMotion& braked, const M
   const auto fits = [&](double vc) { return changes(vc) - T; };
   const double low_end = fits(-v_bound) <= 0.0 ? -v_bound : bisect(fits, -v_bound, quickest);
   const double high_end = fits(v_bound) <= 0.0 ? v_bound : bisect(fits, quickest, v_bound);
+  // From `preferred` (clamped into the interval) towards the far side of zero first (slowing down), then the rest.
+  const double start = std::clamp(preferred, low_end, high_end);
+  const double towards = preferred > 0.0 ? low_end : high_end, away = towards == low_end ? high_end : low_end;
   const auto miss = [&](double vc) { return cruise_move(from, to, l, T, vc).miss; };
   constexpr int kSamples = 32;
-  double previous_vc = low_end, previous_miss = miss(low_end);
-  for (int k = 0; k <= kSamples; ++k) {
-    const double vc = k == kSamples ? high_end : low_end + (high_end - low_end) * k / kSamples;
-    const double m = miss(vc);
-    if (m == 0.0 || (k > 0 && (m > 0.0) != (previous_miss > 0.0))) {
-      const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
-      const CruiseMove best = cruise_move(from, to, l, T, root);
-      JointMotion motion = braked;
-      const bool jumps = !std::isfinite(l.jerk);
-      const auto add = [&](double t, double j) { jumps ? motion.append_from(t, j, 0.0) : motion.append(t, j); };
-      for (const auto& [t, j] : best.start.phase) add(t, j);
-      add(std::max(best.cruise_time, 0.0), 0.0);
-      // y(s) = -q(T - s) has q's jerk and the opposite acceleration, its phases in reverse order.
-      for (int p = 2; p >= 0; --p) add(best.end.phase[p][0], (jumps ? -1.0 : 1.0) * best.end.phase[p][1]);
-      return motion;
+  for (const auto& [first, last] : {std::pair{start, towards}, std::pair{start, away}}) {
+    if (first == last) continue;
+    double previous_vc = first, previous_miss = miss(first);
+    for (int k = 0; k <= kSamples; ++k) {
+      const double vc = k == kSamples ? last : first + (last - first) * k / kSamples;
+      const double m = miss(vc);
+      if (m == 0.0 || (k > 0 && (m > 0.0) != (previous_miss > 0.0))) {
+        const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
+        CruiseMotion best = cruise_move(from, to, l, T, root).motion;
+        best.cruise_time = std::max(best.cruise_time, 0.0);
+        return best;
+      }
+      previous_vc = vc;
+      previous_miss = m;
     }
-    previous_vc = vc;
-    previous_miss = m;
   }
   return std::nullopt;
 }
@@ -892,12 +856,100 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
   JointMotion braked(from);
   brake(braked, limits);
   const double rest = T - braked.duration();
-  std::optional<JointMotion> m = cruise_of_duration(braked, to, limits, rest);
+  std::optional<JointMotion> m;
+  if (const std::optional<CruiseMotion> c = cruise_search(braked.end(), to, limits, rest, -kInfinity)) {
+    m = cruise_motion(braked, *c, limits);
+  }
   if (!m) m = four_ramps_of_duration(braked, to, limits, rest);
   if (!m) m = blend_of_duration(from, to, limits, T);
   // Only a motion that verifiably takes T and ends at the goal is returned.
   if (m && (std::abs(m->duration() - T) > tol || !reaches(*m, to, limits))) return std::nullopt;
   return m;
+}
+
+// The fastest change of velocity from (v, a) to (target, 0): a pulse of acceleration of sign s (s = +1 when the
+// target lies above the velocity reached by ramping a straight to zero) with peak alpha, alpha^2 =
+// J s (target - v) + a^2 / 2, capped at A with a hold that covers the rest (B&M 2008 §3.4).
+VelocityChange velocity_change(double v, double a, double target, const MotionLimits& l) {
+  const double J = l.jerk, A = l.acceleration;
+  VelocityChange change;
+  if (!std::isfinite(J)) {
+    const double s = target >= v ? 1.0 : -1.0;
+    const double t = std::abs(target - v) / A;
+    change.phases[0] = {t, s * A};
+    change.duration = t;
+    change.displacement = t * (v + target) / 2.0;
+    return change;
+  }
+  const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
+  double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0)), hold = 0.0;
+  if (alpha > A) {
+    alpha = A;
+    hold = (s * (target - v) - (2.0 * A * A - a * a) / (2.0 * J)) / A;
+  }
+  change.phases = {{{(alpha - s * a) / J, s * J}, {hold, 0.0}, {alpha / J, -s * J}}};
+  MotionState st{0.0, v, a};
+  for (const ConstantJerkPhase<double>& p : change.phases) {
+    st = advanced(st, p.duration, p.jerk);
+    change.duration += p.duration;
+  }
+  change.displacement = st.position;
+  return change;
+}
+
+
+double CruiseMotion::duration() const { return start.duration + cruise_time + end.duration; }
+double CruiseMotion::displacement() const {
+  return start.displacement + cruise_velocity * cruise_time + end.displacement;
+}
+
+JointMotion cruise_motion(const JointMotion& before, const CruiseMotion& c, const MotionLimits& limits) {
+  JointMotion motion = before;
+  const bool jumps = !std::isfinite(limits.jerk);
+  const auto add = [&](double t, double j) { jumps ? motion.append_from(t, j, 0.0) : motion.append(t, j); };
+  for (const ConstantJerkPhase<double>& p : c.start.phases) add(p.duration, p.jerk);
+  add(c.cruise_time, 0.0);
+  // y(s) = -q(T - s) has q's jerk and the opposite acceleration, its phases in reverse order.
+  for (int k = 2; k >= 0; --k) add(c.end.phases[k].duration, (jumps ? -1.0 : 1.0) * c.end.phases[k].jerk);
+  return motion;
+}
+
+CruiseMotion fastest_cruise(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
+  const double v_bound = cruise_bound(from, to, limits, 1.0);
+  const auto excess = [&](double vc) { return cruise_move(from, to, limits, 0.0, vc).motion; };
+  const double h = to.position - from.position;
+  // With no cruise, the displacement of the two changes grows with vc (B&M 2008 §3.4): at +-V a cruise covers the
+  // rest, in between the vc whose changes alone cover h.
+  CruiseMotion top = excess(v_bound);
+  top.cruise_time = 0.0;
+  const double at_top = top.start.displacement + top.end.displacement - h;
+  if (at_top <= 0.0) return {top.start, top.end, v_bound, -at_top / v_bound};
+  CruiseMotion bottom = excess(-v_bound);
+  const double at_bottom = bottom.start.displacement + bottom.end.displacement - h;
+  if (at_bottom >= 0.0) return {bottom.start, bottom.end, -v_bound, at_bottom / v_bound};
+  const double vc = bisect(
+      [&](double v) {
+        const CruiseMotion c = excess(v);
+        return c.start.displacement + c.end.displacement - h;
+      },
+      -v_bound, v_bound);
+  CruiseMotion c = excess(vc);
+  c.cruise_time = 0.0;
+  return c;
+}
+
+std::optional<CruiseMotion> cruise_of_duration(const MotionState& from, const MotionState& to,
+                                               const MotionLimits& limits, double duration, double preferred) {
+  // At the fastest member's own duration the feasible cruise velocities shrink to one, where a scan finds no sign
+  // change: the fastest member itself, its cruise lengthened by what rounding leaves (or, at vc = 0, any wait).
+  CruiseMotion fastest = fastest_cruise(from, to, limits);
+  const double spare = duration - fastest.duration();
+  if (spare < -1e-9 * std::max(1.0, duration)) return std::nullopt;
+  if (spare <= 1e-12 * std::max(1.0, duration) || fastest.cruise_velocity == 0.0) {
+    fastest.cruise_time += std::max(spare, 0.0);
+    return fastest;
+  }
+  return cruise_search(from, to, limits, duration, preferred);
 }
 
 }  // namespace trajan
