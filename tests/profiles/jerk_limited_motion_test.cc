@@ -405,7 +405,7 @@ TEST_CASE("jerk-limited motion: every duration outside the blocked intervals is 
     if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: " << failure);
   }
   INFO(missed << " of " << n << " durations found no motion");
-  CHECK(missed <= n / 100);
+  CHECK(missed <= n / 200);  // measured: 6 of 5,000
 }
 
 TEST_CASE("cruise family: its fastest member and members of longer durations reach the goal within every limit",

@@ -548,53 +548,102 @@ std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionS
   return std::nullopt;
 }
 
-// Four ramps of total duration T, the acceleration a0 -> p -> m -> n -> af at jerks +J, -J, +J, -J (in the frame),
-// with no cruise: near the optimum, where the motion cannot pass through a = 0 to cruise (a dip of the acceleration,
-// a reversal ending on a falling acceleration). Either no hold (T fixes n = S - p + m, S = (J T + a0 + af) / 2, and
-// the final velocity p^2 - m^2 + n^2 = Q = J (vf - v0) + (a0^2 + af^2) / 2 makes p a root of a quadratic for each
-// trough m), or the trough held at m = -A for t_m (T fixes t_m, and the final velocity makes n a root of a
-// quadratic for each peak p). The displacement is matched by scanning the free level and bisecting its sign changes.
-struct FourRamps {
+// ---------------------------------------------------------------------------------------------------------------
+// Fixed-duration families beyond the cruise family, for durations just above the optimum where the motion cannot
+// pass through a = 0 to cruise at a lower speed: each has one free level x (an acceleration) once T and the final
+// velocity fix the rest in closed form (a root of a quadratic, on either branch); the displacement is matched by
+// scanning x and bisecting the sign changes of the miss. In the frame (first jerk +J):
+//
+//   four ramps        a0 -> p -> m -> n -> af at +J, -J, +J, -J; x = m; T fixes n = S - p + m (S = (J T + a0 + af)
+//                     / 2), the velocity p^2 - m^2 + n^2 = Q = J (vf - v0) + (a0^2 + af^2) / 2
+//   four ramps, held  the same with the trough held at m = -A; x = p; n^2 + 2 A n + p^2 + 2 A p - A W - A^2 - Q = 0,
+//                     W = J T + a0 + af - 2 A, the hold (W - 2 p - 2 n) / J
+//   trough hold       a0 -> p -> m, held at m, -> af at +J, -J, +J; x = m; hold h = T - (2 p - a0 - 2 m + af) / J,
+//                     p = m +- sqrt(a0^2 / 2 - af^2 / 2 - J m T - m (a0 - af) + J (vf - v0))
+//   peak hold         a0 -> p, held at p, -> m -> af; x = p; the same h, m = p +- sqrt(p^2 + D),
+//                     D = -p^2 - a0^2 / 2 + af^2 / 2 + J p T + p (a0 - af) - J (vf - v0)
+//   cruise, end hold  the fastest change to (V, 0), a cruise, 0 -> m, held at m, -> af; x = m;
+//                     h = (vf - V + m^2 / J - af^2 / (2 J)) / m, the cruise what T leaves
+//   cruise, start     a0 -> p, held at p, -> 0 reaching V, a cruise, the fastest change to (vf, af); x = p;
+//     hold            h = (V - v0 - (2 p^2 - a0^2) / (2 J)) / p
+//
+// The holds at a free level are what a duration between the optimum and a cruise needs (a gentler deceleration
+// after cruising at V, say). consider() verifies every result.
+enum class Family { four_ramps, four_ramps_held, trough_hold, peak_hold, cruise_end_hold, cruise_start_hold };
+
+struct FixedDuration {
   const Frame& f;
   double T;
   Tolerance tol;
-  bool held;  // the trough held at -A
+  Family family;
 
-  // The candidate for the free level x (m without a hold, p with one) on the root branch, or false.
+  // The candidate for level x on root branch `branch`, or false where it has no real or non-negative phases.
   bool build(double x, double branch, Candidate& c) const {
-    const double J = f.J, a0 = f.a0, af = f.af, A = f.A;
-    const double Q = J * (f.vf - f.v0) + (a0 * a0 + af * af) / 2.0;
-    double p, m, n, hold = 0.0;
-    if (!held) {
-      m = x;
-      const double S = (J * T + a0 + af) / 2.0;
-      const double disc = 2.0 * m * m + 2.0 * Q - (S + m) * (S + m);
-      if (disc < 0.0) return false;
-      p = ((S + m) + branch * std::sqrt(disc)) / 2.0;
-      n = S - p + m;
-    } else {
-      // t_m = T - (2 p + 2 n + 2 A - a0 - af) / J and p^2 + n^2 - A^2 - 2 A J t_m... = Q: with W = J T + a0 + af - 2 A,
-      // n^2 + 2 A n + (p^2 + 2 A p - A W - A^2 - Q) = 0.
-      m = -A;
-      p = x;
-      const double W = J * T + a0 + af - 2.0 * A;
-      const double c0 = p * p + 2.0 * A * p - A * W - A * A - Q;
-      const double disc = A * A - c0;
-      if (disc < 0.0) return false;
-      n = -A + branch * std::sqrt(disc);
-      hold = (W - 2.0 * p - 2.0 * n) / J;
-    }
-    if (std::abs(p) > A + tol.acceleration || std::abs(n) > A + tol.acceleration || m < -A - tol.acceleration) {
-      return false;
-    }
+    const double J = f.J, a0 = f.a0, af = f.af, A = f.A, V = f.V, dv = f.vf - f.v0;
     c = Candidate{};
-    c.add((p - a0) / J, J);
-    c.add((p - m) / J, -J);
-    c.add(hold, 0.0);
-    c.add((n - m) / J, J);
-    c.add((n - af) / J, -J);
+    const auto root = [&](double disc, double& out, double centre) {
+      if (disc < 0.0) return false;
+      out = centre + branch * std::sqrt(disc);
+      return true;
+    };
+    switch (family) {
+      case Family::four_ramps: {
+        const double m = x, S = (J * T + a0 + af) / 2.0, Q = J * dv + (a0 * a0 + af * af) / 2.0;
+        double twice_p;
+        if (!root(2.0 * m * m + 2.0 * Q - (S + m) * (S + m), twice_p, S + m)) return false;
+        const double p = twice_p / 2.0, n = S - p + m;
+        c.add((p - a0) / J, J), c.add((p - m) / J, -J), c.add((n - m) / J, J), c.add((n - af) / J, -J);
+        break;
+      }
+      case Family::four_ramps_held: {
+        const double p = x, m = -A, Q = J * dv + (a0 * a0 + af * af) / 2.0, W = J * T + a0 + af - 2.0 * A;
+        double n;
+        if (!root(A * A - (p * p + 2.0 * A * p - A * W - A * A - Q), n, -A)) return false;
+        c.add((p - a0) / J, J), c.add((p - m) / J, -J), c.add((W - 2.0 * p - 2.0 * n) / J, 0.0);
+        c.add((n - m) / J, J), c.add((n - af) / J, -J);
+        break;
+      }
+      case Family::trough_hold: {
+        const double m = x;
+        double p;
+        if (!root(a0 * a0 / 2.0 - af * af / 2.0 - J * m * T - m * (a0 - af) + J * dv, p, m)) return false;
+        c.add((p - a0) / J, J), c.add((p - m) / J, -J), c.add(T - (2.0 * p - a0 - 2.0 * m + af) / J, 0.0);
+        c.add((af - m) / J, J);
+        break;
+      }
+      case Family::peak_hold: {
+        const double p = x;
+        double m;
+        if (!root(-a0 * a0 / 2.0 + af * af / 2.0 + J * p * T + p * (a0 - af) - J * dv, m, p)) return false;
+        c.add((p - a0) / J, J), c.add(T - (2.0 * p - a0 - 2.0 * m + af) / J, 0.0), c.add((p - m) / J, -J);
+        c.add((af - m) / J, J);
+        break;
+      }
+      case Family::cruise_end_hold:
+      case Family::cruise_start_hold: {
+        if (!std::isfinite(V) || branch < 0.0) return false;  // closed form: one branch
+        const bool end_hold = family == Family::cruise_end_hold;
+        // The part without a free hold: the fastest change between (V, 0) and its boundary state.
+        const VelocityChange fixed = end_hold ? velocity_change(f.v0, a0, V, {V, A, J})
+                                              : velocity_change(f.vf, -af, V, {V, A, J});
+        const double level = x;
+        if (end_hold ? !(level < 0.0) : !(level > 0.0)) return false;
+        const double hold = end_hold ? (f.vf - V + level * level / J - af * af / (2.0 * J)) / level
+                                     : (V - f.v0 - (2.0 * level * level - a0 * a0) / (2.0 * J)) / level;
+        const double free_part = end_hold ? -level / J + hold + (af - level) / J : (level - a0) / J + hold + level / J;
+        const double cruise = T - fixed.duration - free_part;
+        if (end_hold) {
+          for (const ConstantJerkPhase<double>& p : fixed.phases) c.add(p.duration, p.jerk);
+          c.add(cruise, 0.0), c.add(-level / J, -J), c.add(hold, 0.0), c.add((af - level) / J, J);
+        } else {
+          c.add((level - a0) / J, J), c.add(hold, 0.0), c.add(level / J, -J), c.add(cruise, 0.0);
+          for (int k = 2; k >= 0; --k) c.add(fixed.phases[k].duration, fixed.phases[k].jerk);
+        }
+        break;
+      }
+    }
     for (int k = 0; k < c.count; ++k) {
-      if (c.phase[k][0] < -tol.time) return false;
+      if (!(c.phase[k][0] >= -tol.time)) return false;
     }
     return true;
   }
@@ -605,10 +654,22 @@ struct FourRamps {
     return s.position - f.h;
   }
 
+  // The range of the free level.
+  std::array<double, 2> range() const {
+    const double A = std::isfinite(f.A) ? f.A : std::abs(f.a0) + std::abs(f.af) + f.J * T;
+    switch (family) {
+      case Family::four_ramps: return {-A, std::min(f.a0, f.af)};
+      case Family::four_ramps_held: return {std::max(f.a0, -A), A};
+      case Family::trough_hold: return {-A, std::min(f.a0, f.af)};
+      case Family::peak_hold: return {std::max(f.a0, f.af), A};
+      case Family::cruise_end_hold: return {-A, std::min(0.0, f.af)};
+      case Family::cruise_start_hold: return {std::max(0.0, f.a0), A};
+    }
+    return {0.0, -1.0};
+  }
+
   std::optional<Candidate> solve() const {
-    const double A = f.A;
-    const double low = held ? std::max(f.a0, -A) : (std::isfinite(A) ? -A : std::min(f.a0, f.af) - f.J * T);
-    const double high = held ? A : std::min(f.a0, f.af);
+    const auto [low, high] = range();
     if (!(low <= high)) return std::nullopt;
     constexpr int kSamples = 64;
     for (const double branch : {1.0, -1.0}) {
@@ -644,14 +705,15 @@ struct FourRamps {
   }
 };
 
-std::optional<JointMotion> four_ramps_of_duration(const JointMotion& braked, const MotionState& to,
-                                                  const MotionLimits& l, double T) {
-  const Frame f = frame_of(braked.end(), to, l);
+std::optional<JointMotion> family_of_duration(const JointMotion& braked, const MotionState& to,
+                                              const MotionLimits& l, double T) {
   if (!std::isfinite(l.jerk)) return std::nullopt;
-  for (const Frame& frame : {f, mirrored(f)}) {
-    for (const bool held : {false, true}) {
-      if (held && !std::isfinite(l.acceleration)) continue;
-      const std::optional<Candidate> c = FourRamps{frame, T, tolerance_of(frame), held}.solve();
+  const Frame f = frame_of(braked.end(), to, l);
+  for (const Family family : {Family::four_ramps, Family::four_ramps_held, Family::trough_hold, Family::peak_hold,
+                              Family::cruise_end_hold, Family::cruise_start_hold}) {
+    if (family == Family::four_ramps_held && !std::isfinite(l.acceleration)) continue;
+    for (const Frame& frame : {f, mirrored(f)}) {
+      const std::optional<Candidate> c = FixedDuration{frame, T, tolerance_of(frame), family}.solve();
       if (!c) continue;
       Collector check;
       consider(*c, frame, tolerance_of(frame), check);
@@ -860,7 +922,7 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
   if (const std::optional<CruiseMotion> c = cruise_search(braked.end(), to, limits, rest, -kInfinity)) {
     m = cruise_motion(braked, *c, limits);
   }
-  if (!m) m = four_ramps_of_duration(braked, to, limits, rest);
+  if (!m) m = family_of_duration(braked, to, limits, rest);
   if (!m) m = blend_of_duration(from, to, limits, T);
   // Only a motion that verifiably takes T and ends at the goal is returned.
   if (m && (std::abs(m->duration() - T) > tol || !reaches(*m, to, limits))) return std::nullopt;
