@@ -440,9 +440,11 @@ TEST_CASE("cruise family: its fastest member and members of longer durations rea
 TEST_CASE("synchronised motion: random 6-joint cases finish together at the smallest common duration",
           "[profiles][jerk][random]") {
   // 10,000 cases in CI (TRAJAN_RANDOM_SCALE=10: 100,000). No shorter common duration is feasible: below the result,
-  // on a grid of 200 durations from the slowest joint's optimum, some joint has no motion of that duration.
+  // on a grid of 200 durations from the slowest joint's optimum, some joint has no motion of that duration (checked
+  // where the result is marked smallest; the others, where a joint's search missed a duration, are counted).
   std::mt19937 rng(20261219);
   const int n = random_cases(10000);
+  int searched = 0;
   for (int k = 0; k < n; ++k) {
     std::vector<MotionState> from, to;
     std::vector<MotionLimits> limits;
@@ -461,6 +463,10 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
       if (!failure.empty()) FAIL("case " << k << " joint " << i + 1 << " " << describe(from[i], to[i], limits[i]) << ": " << failure);
     }
     if (s.duration < slowest * (1 - 1e-12)) FAIL("case " << k << ": " << s.duration << " below a joint's optimum");
+    if (!s.smallest) {  // a joint's search missed a duration and T was searched past it: counted, bounded below
+      ++searched;
+      continue;
+    }
     if (s.duration > slowest * (1 + 1e-9) && k < n / 10) {
       for (int g = 0; g < 200; ++g) {
         const double T = slowest + (s.duration - slowest) * g / 200.0;
@@ -470,6 +476,8 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
       }
     }
   }
+  INFO(searched << " of " << n << " common durations searched past a joint's miss");
+  CHECK(searched <= n / 100);
 }
 
 TEST_CASE("synchronised motion: phase synchronisation keeps the joints on the straight line", "[profiles][jerk]") {

@@ -86,6 +86,18 @@ int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, doubl
     roots[0] = x;
     return 1;
   }
+  if (degree == 2) {  // closed form, the root of larger magnitude first to avoid cancellation
+    const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+    if (disc < 0.0) return 0;
+    const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
+    std::array<double, 2> r{q / c[2], q != 0.0 ? c[0] / q : q / c[2]};
+    if (r[0] > r[1]) std::swap(r[0], r[1]);
+    int count = 0;
+    for (int k = 0; k < 2; ++k) {
+      if (r[k] >= lo && r[k] <= hi && (count == 0 || roots[count - 1] != r[k])) roots[count++] = r[k];
+    }
+    return count;
+  }
   std::array<double, 5> d{};
   for (int i = 1; i <= degree; ++i) d[i - 1] = c[i] * i;
   std::array<double, 4> critical{};
@@ -112,7 +124,96 @@ int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, doubl
   return count;
 }
 
+// The largest real root of the monic cubic x^3 + a x^2 + b x + c (trigonometric form when three are real, Cardano
+// otherwise), polished by Newton's method.
+double largest_cubic_root(double a, double b, double c) {
+  const double a3 = a / 3.0;
+  const double p = b - a * a3, q = 2.0 * a3 * a3 * a3 - a3 * b + c;  // y^3 + p y + q, x = y - a/3
+  double y;
+  if (p < 0.0 && 27.0 * q * q + 4.0 * p * p * p <= 0.0) {
+    const double r = std::sqrt(-p / 3.0);
+    const double cosine = std::clamp(3.0 * q / (2.0 * p * r), -1.0, 1.0);
+    y = 2.0 * r * std::cos(std::acos(cosine) / 3.0);
+  } else {
+    const double d = std::sqrt(q * q / 4.0 + p * p * p / 27.0);
+    y = std::cbrt(-q / 2.0 + d) + std::cbrt(-q / 2.0 - d);
+  }
+  double x = y - a3;
+  for (int i = 0; i < 2; ++i) {
+    const double f = ((x + a) * x + b) * x + c, df = (3.0 * x + 2.0 * a) * x + b;
+    if (df == 0.0) break;
+    x -= f / df;
+  }
+  return x;
+}
+
+// Real roots of x^2 + s x + t, a negative discriminant of rounding size counted as a double root.
+int quadratic_roots(double s, double t, double scale, std::array<double, 2>& r) {
+  double disc = s * s - 4.0 * t;
+  if (disc < 0.0) {
+    if (disc < -1e-12 * scale) return 0;
+    disc = 0.0;
+  }
+  const double q = -0.5 * (s + std::copysign(std::sqrt(disc), s));
+  r = {q, q != 0.0 ? t / q : 0.0};
+  return 2;
+}
+
 }  // namespace
+
+int real_roots_quartic_closed(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
+  if (c[4] == 0.0 || !(lo <= hi)) return real_roots_quartic(c, lo, hi, roots);
+  const double b = c[3] / c[4], cc = c[2] / c[4], d = c[1] / c[4], e = c[0] / c[4];
+  // Ferrari: x = y - b/4 gives y^4 + p y^2 + q y + r.
+  const double b4 = b / 4.0, b2 = b * b;
+  const double p = cc - 3.0 * b2 / 8.0, q = d - b * cc / 2.0 + b2 * b / 8.0,
+               r = e - b * d / 4.0 + b2 * cc / 16.0 - 3.0 * b2 * b2 / 256.0;
+  const double scale = 1.0 + p * p + std::abs(q) + std::abs(r);
+  std::array<double, 4> y{};
+  int n = 0;
+  std::array<double, 2> z{};
+  if (std::abs(q) <= 1e-14 * scale) {  // biquadratic
+    if (quadratic_roots(p, r, p * p + std::abs(r), z) == 2) {
+      for (const double zk : z) {
+        if (zk < -1e-12 * scale) continue;
+        const double root = std::sqrt(std::max(zk, 0.0));
+        y[n++] = root;
+        y[n++] = -root;
+      }
+    }
+  } else {
+    // (y^2 + p/2 + m)^2 = 2 m (y - q / (4 m))^2 for the resolvent's root m > 0:
+    // m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0.
+    const double m = largest_cubic_root(p, p * p / 4.0 - r, -q * q / 8.0);
+    if (m > 0.0) {
+      const double sq = std::sqrt(2.0 * m);
+      for (const double sign : {1.0, -1.0}) {
+        const double t = p / 2.0 + m - sign * q / (2.0 * sq);
+        if (quadratic_roots(sign * sq, t, 2.0 * m + std::abs(t), z) == 2) y[n++] = z[0], y[n++] = z[1];
+      }
+    }
+  }
+  int count = 0;
+  std::array<double, 4> found{};
+  for (int k = 0; k < n; ++k) {
+    double x = y[k] - b4;
+    for (int i = 0; i < 2; ++i) {  // Newton on the original quartic
+      double f, df;
+      value_and_slope(c, 4, x, f, df);
+      if (df == 0.0 || f == 0.0) break;
+      x -= f / df;
+    }
+    if (x >= lo && x <= hi) found[count++] = x;
+  }
+  for (int k = 1; k < count; ++k) {  // insertion sort of at most four
+    for (int j = k; j > 0 && found[j] < found[j - 1]; --j) std::swap(found[j], found[j - 1]);
+  }
+  int distinct = 0;
+  for (int k = 0; k < count; ++k) {
+    if (distinct == 0 || found[k] != roots[distinct - 1]) roots[distinct++] = found[k];
+  }
+  return distinct;
+}
 
 int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
   int degree = 4;

@@ -28,5 +28,9 @@ std::vector<double> real_roots(std::span<const double> c, double lo, double hi);
 // in [lo, hi], ascending, written to `roots`; returns how many. Monotone pieces between the roots of p' (found the
 // same way, recursively), each root by Newton's method safeguarded with bisection, to machine precision.
 int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots);
+// The same by Ferrari's closed form (the resolvent cubic's largest root, two quadratic factors), each root polished
+// by two Newton steps: several times faster; a double root may come out as two close roots or, where rounding makes
+// its factor's discriminant slightly negative, as one.
+int real_roots_quartic_closed(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots);
 
 }  // namespace trajan::polynomial

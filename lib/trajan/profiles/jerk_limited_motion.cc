@@ -35,7 +35,7 @@ Frame mirrored(const Frame& f) {
 
 // A candidate of up to seven constant-jerk phases in the frame.
 struct Candidate {
-  std::array<std::array<double, 2>, 7> phase{};  // duration, jerk
+  std::array<std::array<double, 2>, 7> phase;  // duration, jerk (the first `count` set)
   int count = 0;
   double duration = 0.0;
   void add(double t, double jerk) {
@@ -59,12 +59,13 @@ Tolerance tolerance_of(const Frame& f) {
 // Collects the valid candidates: the fastest, and every valid duration (the ends of the blocked intervals).
 struct Collector {
   static constexpr int kMaxDurations = 16;
+  Collector() {}  // not an aggregate: the arrays below stay uninitialised (only the first duration_count are read)
   Candidate best;
   double best_dir = 1.0;
   bool found = false;
-  std::array<double, kMaxDurations> durations{};  // of every valid candidate, with its candidate and frame
-  std::array<Candidate, kMaxDurations> candidates{};
-  std::array<double, kMaxDurations> dirs{};
+  std::array<double, kMaxDurations> durations;  // of every valid candidate, with its candidate and frame
+  std::array<Candidate, kMaxDurations> candidates;
+  std::array<double, kMaxDurations> dirs;
   int duration_count = 0;
 
   void record(const Candidate& c, double dir) {
@@ -118,7 +119,7 @@ struct Roots {
 
 Roots quartic_roots(double c0, double c1, double c2, double c3, double lo, double hi) {
   Roots r;
-  r.count = polynomial::real_roots_quartic({c0, c1, c2, c3, 1.0}, lo, hi, r.value);
+  r.count = polynomial::real_roots_quartic_closed({c0, c1, c2, c3, 1.0}, lo, hi, r.value);
   return r;
 }
 
@@ -522,27 +523,39 @@ std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionS
   }
   if (changes(quickest) > T) return std::nullopt;
   const auto fits = [&](double vc) { return changes(vc) - T; };
-  const double low_end = fits(-v_bound) <= 0.0 ? -v_bound : bisect(fits, -v_bound, quickest);
-  const double high_end = fits(v_bound) <= 0.0 ? v_bound : bisect(fits, quickest, v_bound);
+  const double at_quickest = fits(quickest), at_low = fits(-v_bound), at_high = fits(v_bound);
+  const double low_end = at_low <= 0.0 ? -v_bound : illinois(fits, -v_bound, quickest, at_low, at_quickest);
+  const double high_end = at_high <= 0.0 ? v_bound : illinois(fits, quickest, v_bound, at_quickest, at_high);
   // From `preferred` (clamped into the interval) towards the far side of zero first (slowing down), then the rest.
   const double start = std::clamp(preferred, low_end, high_end);
   const double towards = preferred > 0.0 ? low_end : high_end, away = towards == low_end ? high_end : low_end;
+  // The change durations need not be unimodal in vc: samples (and roots) whose cruise would be negative are skipped.
   const auto miss = [&](double vc) { return cruise_move(from, to, l, T, vc).miss; };
+  const double t_tol = 1e-12 * std::max(1.0, T);
   constexpr int kSamples = 32;
   for (const auto& [first, last] : {std::pair{start, towards}, std::pair{start, away}}) {
     if (first == last) continue;
-    double previous_vc = first, previous_miss = miss(first);
+    double previous_vc = first, previous_miss = 0.0;
+    bool have_previous = false;
     for (int k = 0; k <= kSamples; ++k) {
       const double vc = k == kSamples ? last : first + (last - first) * k / kSamples;
-      const double m = miss(vc);
-      if (m == 0.0 || (k > 0 && (m > 0.0) != (previous_miss > 0.0))) {
+      const CruiseMove sample = cruise_move(from, to, l, T, vc);
+      if (sample.motion.cruise_time < -t_tol) {
+        have_previous = false;
+        continue;
+      }
+      const double m = sample.miss;
+      if (m == 0.0 || (have_previous && (m > 0.0) != (previous_miss > 0.0))) {
         const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
         CruiseMotion best = cruise_move(from, to, l, T, root).motion;
-        best.cruise_time = std::max(best.cruise_time, 0.0);
-        return best;
+        if (best.cruise_time >= -t_tol) {
+          best.cruise_time = std::max(best.cruise_time, 0.0);
+          return best;
+        }
       }
       previous_vc = vc;
       previous_miss = m;
+      have_previous = true;
     }
   }
   return std::nullopt;

@@ -122,7 +122,7 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
   SynchronisedMotion out;
   double step = 1e-9 * std::max(1.0, T);
   for (int attempt = 0; attempt < 64; ++attempt) {
-    out.joints.clear();
+    out.joints.clear();  // (out.smallest survives the retries)
     std::size_t failed = n;
     for (std::size_t i = 0; i < n && failed == n; ++i) {
       std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T, timing[i]);
@@ -136,6 +136,7 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
       out.duration = T;
       return out;
     }
+    out.smallest = false;
     const JointTiming& t = timing[failed];
     double next = std::numeric_limits<double>::infinity();
     const double tol = 1e-9 * std::max(1.0, T);
@@ -146,7 +147,18 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
       if (t.blocked.interval[k][1] > T + tol) next = std::min(next, t.blocked.interval[k][1]);
     }
     if (std::isfinite(next)) {
-      T = next;
+      // The first of 256 durations up to that known one at which the failing joint has a motion.
+      constexpr int kSteps = 256;
+      double found = next;
+      for (int k = 1; k < kSteps; ++k) {
+        const double candidate = T + (next - T) * k / kSteps;
+        if (t.blocked.next_feasible(candidate) != candidate) continue;
+        if (motion_of_duration(from[failed], to[failed], limits[failed], candidate, t)) {
+          found = candidate;
+          break;
+        }
+      }
+      T = found;
     } else {
       T += step;
       step *= 2.0;

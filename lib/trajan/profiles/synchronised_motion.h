@@ -27,6 +27,9 @@ struct SynchronisedMotion {
   std::vector<JointMotion> joints;  // each of `duration`
   double duration = 0.0;            // [s]
   bool phase_synchronised = false;
+  // False where a joint's fixed-duration search missed the smallest common duration and T was raised past it by a
+  // search (README "Known limits"): the duration is then feasible but may not be the smallest.
+  bool smallest = true;
 };
 
 // Throws InvalidInput naming the joint (from 1) for any bad limit or boundary state (jerk_limited_motion.h), or a
