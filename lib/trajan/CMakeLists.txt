@@ -18,6 +18,8 @@ add_library(trajan_profiles
   profiles/lfpb_via_points.cc
   profiles/linear_quintic.cc
   profiles/linear_circular.cc
+  profiles/joint_motion.cc
+  profiles/cruise_motion.cc
   profiles/jerk_limited_motion.cc
   profiles/synchronised_motion.cc
   profiles/double_s.cc

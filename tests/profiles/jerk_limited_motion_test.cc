@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "trajan/core/error.h"
+#include "trajan/profiles/cruise_motion.h"
 #include "trajan/profiles/double_s.h"
 #include "trajan/profiles/synchronised_motion.h"
 

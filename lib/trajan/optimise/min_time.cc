@@ -11,6 +11,7 @@
 #include "trajan/core/segment_builder.h"
 #include "trajan/optimise/block_hessian.h"
 #include "trajan/optimise/second_order.h"
+#include "trajan/profiles/cruise_motion.h"
 #include "trajan/profiles/jerk_limited_motion.h"
 #include "trajan/profiles/synchronised_motion.h"
 

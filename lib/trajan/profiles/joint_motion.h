@@ -1,0 +1,88 @@
+#pragma once
+
+// One joint's motion as constant-jerk phases (what the jerk-limited solver returns), with the queries on it: the state
+// at a time, the position's extrema, the first passage of a position.
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <span>
+
+namespace trajan {
+
+// Per-joint limits of one motion: V, A > 0, J > 0 or +infinity (V or A may be +infinity when J is finite).
+struct MotionLimits {
+  double velocity = 0.0;      // [/s]
+  double acceleration = 0.0;  // [/s^2]
+  double jerk = 0.0;          // [/s^3]
+};
+
+struct MotionState {
+  double position = 0.0;      // [rad | m]
+  double velocity = 0.0;      // [/s]
+  double acceleration = 0.0;  // [/s^2]
+};
+
+// One phase of constant jerk and the state it starts from (a phase's start acceleration may differ from the
+// previous phase's end only under an infinite jerk limit).
+struct MotionPhase {
+  double duration = 0.0;  // [s]
+  double jerk = 0.0;      // [/s^3]
+  MotionState start;
+};
+
+// The state after a phase of constant jerk of duration t.
+inline MotionState advanced(const MotionState& s, double t, double jerk) {
+  return {s.position + t * (s.velocity + t * (s.acceleration / 2.0 + t * jerk / 6.0)),
+          s.velocity + t * (s.acceleration + t * jerk / 2.0), s.acceleration + t * jerk};
+}
+
+// Where a joint's position is smallest and largest, and when.
+struct PositionExtrema {
+  double min = 0.0, min_time = 0.0;  // [rad | m], [s]
+  double max = 0.0, max_time = 0.0;
+};
+
+// One joint's motion: a brake (possibly empty) followed by at most seven phases, or a blend of two such motions.
+class JointMotion {
+ public:
+  static constexpr int kMaxPhases = 20;
+
+  explicit JointMotion(const MotionState& start = {}) : start_(start), end_(start) {}
+
+  // Appends a phase of constant jerk starting from the current end state (phases of zero length are skipped).
+  void append(double duration, double jerk);
+  // Appends a phase starting from a given acceleration (the jump of an infinite jerk limit).
+  void append_from(double duration, double acceleration, double jerk);
+
+  std::span<const MotionPhase> phases() const { return {phases_.data(), static_cast<std::size_t>(count_)}; }
+  const MotionState& start() const { return start_; }
+  const MotionState& end() const { return end_; }
+  double duration() const { return duration_; }
+  double brake_duration() const { return brake_duration_; }
+  void mark_brake_end() { brake_duration_ = duration_; }
+
+  // The state at time t in [0, duration()] (clamped).
+  MotionState state_at(double t) const;
+  // The position's extrema over the motion (at the ends or where the velocity crosses zero).
+  PositionExtrema position_extrema() const;
+  // The first time the position equals q, or std::nullopt when it never does.
+  std::optional<double> first_time_at(double q) const;
+
+ private:
+  std::array<MotionPhase, kMaxPhases> phases_{};
+  int count_ = 0;
+  MotionState start_, end_;
+  double duration_ = 0.0;
+  double brake_duration_ = 0.0;
+};
+
+// The velocity a state runs on to while its acceleration is brought to zero at full jerk, v + a|a| / (2J) (v under an
+// infinite jerk limit): beyond the velocity limit, the state cannot be held within it.
+inline double velocity_overshoot(double velocity, double acceleration, double jerk) {
+  return jerk < std::numeric_limits<double>::infinity()
+             ? velocity + acceleration * (acceleration < 0.0 ? -acceleration : acceleration) / (2.0 * jerk)
+             : velocity;
+}
+
+}  // namespace trajan
