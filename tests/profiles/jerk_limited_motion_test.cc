@@ -88,6 +88,21 @@ Case random_case(std::mt19937& rng) {
   }
 }
 
+// Random cases for several joints.
+struct Joints {
+  std::vector<MotionState> from, to;
+  std::vector<MotionLimits> limits;
+};
+
+Joints random_joints(std::mt19937& rng, int n) {
+  Joints j;
+  for (int i = 0; i < n; ++i) {
+    const Case c = random_case(rng);
+    j.from.push_back(c.from), j.to.push_back(c.to), j.limits.push_back(c.limits);
+  }
+  return j;
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // The independent check: a generic optimiser (NLopt SLSQP, several random starts) over the durations of the seven
 // phases of each jerk pattern (j, 0, -j, 0, +-j, 0, -+j), j = +-J, in which the zero-jerk phases may hold any
@@ -447,12 +462,9 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
   const int n = random_cases(10000);
   int searched = 0;
   for (int k = 0; k < n; ++k) {
-    std::vector<MotionState> from, to;
-    std::vector<MotionLimits> limits;
-    for (int i = 0; i < 6; ++i) {
-      const Case c = random_case(rng);
-      from.push_back(c.from), to.push_back(c.to), limits.push_back(c.limits);
-    }
+    const Joints j = random_joints(rng, 6);
+    const std::vector<MotionState>&from = j.from, &to = j.to;
+    const std::vector<MotionLimits>& limits = j.limits;
     const SynchronisedMotion s = synchronise_motions(from, to, limits);
     double slowest = 0.0;
     for (int i = 0; i < 6; ++i) {
@@ -504,13 +516,8 @@ TEST_CASE("synchronised motion: phase synchronisation keeps the joints on the st
 
 TEST_CASE("synchronised motion: the piecewise polynomial keeps each joint's motion", "[profiles][jerk]") {
   std::mt19937 rng(7);
-  std::vector<MotionState> from, to;
-  std::vector<MotionLimits> limits;
-  for (int i = 0; i < 6; ++i) {
-    const Case c = random_case(rng);
-    from.push_back(c.from), to.push_back(c.to), limits.push_back(c.limits);
-  }
-  const SynchronisedMotion s = synchronise_motions(from, to, limits);
+  const Joints j = random_joints(rng, 6);
+  const SynchronisedMotion s = synchronise_motions(j.from, j.to, j.limits);
   const PiecewisePolynomial q = motion_polynomial(s);
   for (int k = 0; k <= 1000; ++k) {
     const double t = s.duration * k / 1000.0;
