@@ -277,6 +277,32 @@ TEST_CASE("jerk-limited motion: random states to random states reach the goal wi
   SUCCEED(n << " cases");
 }
 
+TEST_CASE("jerk-limited motion: an infinite velocity or acceleration limit, on random cases", "[profiles][jerk][random]") {
+  // The fuzzer found a problem with no acceleration limit whose motion missed its goal (the verification's scales
+  // came from the infinite limit); every limit left out, one at a time.
+  std::mt19937 rng(20261220);
+  const int n = random_cases(5000);
+  for (int k = 0; k < n; ++k) {
+    Case c = random_case(rng);
+    (k % 2 ? c.limits.velocity : c.limits.acceleration) = kInf;
+    const JointMotion m = time_optimal_motion(c.from, c.to, c.limits);
+    const std::string failure = check_motion(m, c.to, c.limits);
+    if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << failure);
+    const MotionState rf{c.to.position, -c.to.velocity, c.to.acceleration};
+    const MotionState rt{c.from.position, -c.from.velocity, c.from.acceleration};
+    const double reversed = time_optimal_motion(rf, rt, c.limits).duration();
+    if (std::abs(reversed - m.duration()) > 1e-9 * std::max(1.0, m.duration())) {
+      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << m.duration() << " s, reversed "
+                   << reversed << " s");
+    }
+    const double T = plan_joint_motion(c.from, c.to, c.limits).blocked.next_feasible(1.5 * m.duration());
+    if (const std::optional<JointMotion> slower = motion_of_duration(c.from, c.to, c.limits, T)) {
+      const std::string f = check_motion(*slower, c.to, c.limits);
+      if (!f.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: " << f);
+    }
+  }
+}
+
 TEST_CASE("jerk-limited motion: never slower than an independent generic optimiser over seven-phase patterns",
           "[profiles][jerk][random]") {
   std::mt19937 rng(20261216);

@@ -46,8 +46,11 @@ struct Tolerance {
 };
 
 Tolerance tolerance_of(const Frame& f) {
-  const double v_scale = std::max({std::isfinite(f.V) ? f.V : 0.0, std::abs(f.v0), std::abs(f.vf), 1e-300});
-  const double a_scale = std::max({std::isfinite(f.A) ? f.A : 0.0, std::abs(f.a0), std::abs(f.af), 1e-300});
+  // Scales of the problem: the limits, or where one is infinite, what the others and the boundary states imply.
+  const double v_scale =
+      std::max({std::isfinite(f.V) ? f.V : std::cbrt(f.J * f.h * f.h), std::abs(f.v0), std::abs(f.vf), 1e-300});
+  const double a_scale = std::max(
+      {std::isfinite(f.A) ? f.A : std::sqrt(f.J * v_scale), std::abs(f.a0), std::abs(f.af), 1e-300});
   const double t_scale = std::max(a_scale / f.J, v_scale / a_scale);
   return {1e-12 * t_scale, 1e-9 * std::max(std::abs(f.h), v_scale * t_scale), 1e-9 * v_scale, 1e-9 * a_scale};
 }
