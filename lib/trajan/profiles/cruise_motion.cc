@@ -100,33 +100,39 @@ std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionS
   // The change durations need not be unimodal in vc: samples (and roots) whose cruise would be negative are skipped.
   const auto miss = [&](double vc) { return cruise_move(from, to, l, T, vc).miss; };
   const double t_tol = 1e-12 * std::max(1.0, T);
-  constexpr int kSamples = 32;
-  for (const auto& [first, last] : {std::pair{start, towards}, std::pair{start, away}}) {
-    if (first == last) continue;
-    double previous_vc = first, previous_miss = 0.0;
-    bool have_previous = false;
-    for (int k = 0; k <= kSamples; ++k) {
-      const double vc = k == kSamples ? last : first + (last - first) * k / kSamples;
-      const CruiseMove sample = cruise_move(from, to, l, T, vc);
-      if (sample.motion.cruise_time < -t_tol) {
-        have_previous = false;
-        continue;
-      }
-      const double m = sample.miss;
-      if (m == 0.0 || (have_previous && (m > 0.0) != (previous_miss > 0.0))) {
-        const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
-        CruiseMotion best = cruise_move(from, to, l, T, root).motion;
-        if (best.cruise_time >= -t_tol) {
-          best.cruise_time = std::max(best.cruise_time, 0.0);
-          return best;
+  // From `start` towards each end: the first sign change of the miss between samples whose cruise is not negative,
+  // its root by Illinois.
+  const auto scan = [&](int samples) -> std::optional<CruiseMotion> {
+    for (const auto& [first, last] : {std::pair{start, towards}, std::pair{start, away}}) {
+      if (first == last) continue;
+      double previous_vc = first, previous_miss = 0.0;
+      bool have_previous = false;
+      for (int k = 0; k <= samples; ++k) {
+        const double vc = k == samples ? last : first + (last - first) * k / samples;
+        const CruiseMove sample = cruise_move(from, to, l, T, vc);
+        if (sample.motion.cruise_time < -t_tol) {
+          have_previous = false;
+          continue;
         }
+        const double m = sample.miss;
+        if (m == 0.0 || (have_previous && (m > 0.0) != (previous_miss > 0.0))) {
+          const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
+          CruiseMotion best = cruise_move(from, to, l, T, root).motion;
+          if (best.cruise_time >= -t_tol) {
+            best.cruise_time = std::max(best.cruise_time, 0.0);
+            return best;
+          }
+        }
+        previous_vc = vc;
+        previous_miss = m;
+        have_previous = true;
       }
-      previous_vc = vc;
-      previous_miss = m;
-      have_previous = true;
     }
-  }
-  return std::nullopt;
+    return std::nullopt;
+  };
+  // A coarse scan first (the miss is mostly monotone there), a fine one where it finds no sign change.
+  if (std::optional<CruiseMotion> found = scan(4)) return found;
+  return scan(32);
 }
 
 }  // namespace
@@ -204,6 +210,7 @@ CruiseMotion fastest_cruise(const MotionState& from, const MotionState& to, cons
 
 std::optional<CruiseMotion> cruise_of_duration(const MotionState& from, const MotionState& to,
                                                const MotionLimits& limits, double duration, double preferred) {
+  if (std::optional<CruiseMotion> found = cruise_search(from, to, limits, duration, preferred)) return found;
   // At the fastest member's own duration the feasible cruise velocities shrink to one, where a scan finds no sign
   // change: the fastest member itself, its cruise lengthened by what rounding leaves (or, at vc = 0, any wait).
   CruiseMotion fastest = fastest_cruise(from, to, limits);
@@ -213,7 +220,7 @@ std::optional<CruiseMotion> cruise_of_duration(const MotionState& from, const Mo
     fastest.cruise_time += std::max(spare, 0.0);
     return fastest;
   }
-  return cruise_search(from, to, limits, duration, preferred);
+  return std::nullopt;
 }
 
 }  // namespace trajan
