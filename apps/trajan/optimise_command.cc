@@ -50,7 +50,9 @@ std::string improvement(const optimise::OptimisationResult& r, const std::string
 }
 
 void print_solver_summary(const Problem& p, const optimise::OptimisationResult& r) {
-  std::cout << "optimise " << p.optimise.objective << " with " << p.optimise.solver << ": " << r.solver.status << " ("
+  std::cout << "optimise " << p.optimise.objective << " with "
+            << (r.analytic ? "the jerk-limited state-to-state solver" : p.optimise.solver) << ": " << r.solver.status
+            << " ("
             << to_string(r.solver.termination) << "), " << r.solver.iterations << " iterations, "
             << std::setprecision(4) << 1e3 * r.solver.seconds << " ms";
   if (r.refinements > 0) std::cout << ", " << r.refinements << " limit refinements";

@@ -7,8 +7,11 @@
 #include "support/trajectory_checks.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
+#include "trajan/optimise/min_time.h"
+#include "trajan/optimise/nlp.h"
 #include "trajan/optimise/waypoint_states.h"
 #include "trajan/profiles/double_s.h"
+#include "trajan/profiles/jerk_limited_motion.h"
 
 namespace trajan::optimise {
 namespace {
@@ -66,7 +69,16 @@ std::string check_promises(const PiecewisePolynomial& t, const Problem& p) {
   return m;
 }
 
-TEST_CASE("min-time, one joint rest to rest: the closed-form double-S duration within 1e-6", "[optimise]") {
+// The min-time NLP itself on one segment (optimise() takes the analytic optimum there), from the stopping seed.
+double nlp_min_time(const Problem& p, const char* solver) {
+  const std::unique_ptr<Nlp> nlp = min_time_nlp(p, stopping_states(p));
+  const NlpResult r = solve(*nlp, solver_options(solver));
+  REQUIRE(r.termination == Termination::kSuccess);
+  return min_time_trajectory(*nlp, r.x).duration();
+}
+
+TEST_CASE("min-time, one joint rest to rest: the closed-form double-S duration within 1e-6, analytic and by the NLP",
+          "[optimise]") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.2, 5.0);
   for (int n = 0; n < 20; ++n) {
@@ -75,13 +87,52 @@ TEST_CASE("min-time, one joint rest to rest: the closed-form double-S duration w
     const OptimisationResult r = optimise(p, solver_options("ipopt"));
     INFO("h = " << h << " V = " << V << " A = " << A << " J = " << J << ": " << r.solver.status);
     REQUIRE(r.solver.termination == Termination::kSuccess);
-    CHECK_THAT(r.trajectory.duration(), WithinRel(plan_double_s({0.0, h, 0.0, 0.0, V, A, J}).duration(), 1e-6));
+    CHECK(r.analytic);
+    const double closed_form = plan_double_s({0.0, h, 0.0, 0.0, V, A, J}).duration();
+    CHECK_THAT(r.trajectory.duration(), WithinRel(closed_form, 1e-9));
+    CHECK_THAT(nlp_min_time(p, "ipopt"), WithinRel(closed_form, 1e-6));
     CHECK(check_promises(r.trajectory, p).empty());
   }
 }
 
-TEST_CASE("min-time, Biagiotti Ex 3.11 and 3.12: seeded by the book's double-S, the time optimum within 1e-4 s",
+TEST_CASE("min-time between two waypoints: every joint's state-to-state optimum, synchronised (issue 14's cases)",
           "[optimise]") {
+  // One joint with nonzero qd and qdd at both ends, where the NLP's cruise-family transcription stopped 1.07 to 10.5
+  // times above the optimum; and three joints, finishing together at the slowest joint's optimum.
+  Problem p = make_problem({Eigen::VectorXd::Constant(1, 0.0910409828044), Eigen::VectorXd::Constant(1, 3.83508906507)},
+                           2.74663859644, 0.475415692059, 33.1821397544);
+  p.waypoints[0].qd = Eigen::VectorXd::Constant(1, 2.43292048954);
+  p.waypoints[1].qd = Eigen::VectorXd::Constant(1, 1.9947263604);
+  OptimisationResult r = optimise(p, solver_options("ipopt"));
+  CHECK(r.analytic);
+  CHECK_THAT(r.trajectory.duration(), WithinAbs(1.60158, 5e-6));
+  p.waypoints[0].qdd = Eigen::VectorXd::Constant(1, 0.3);
+  p.waypoints[1].qdd = Eigen::VectorXd::Constant(1, -0.2);
+  r = optimise(p, solver_options("ipopt"));
+  CHECK(check_promises(r.trajectory, p).empty());
+  CHECK_THAT(r.trajectory.duration(),
+             WithinRel(time_optimal_motion({0.0910409828044, 2.43292048954, 0.3}, {3.83508906507, 1.9947263604, -0.2},
+                                           {2.74663859644, 0.475415692059, 33.1821397544})
+                           .duration(),
+                       1e-12));
+  Problem three = make_problem({Eigen::Vector3d(0.0, 0.5, -0.2), Eigen::Vector3d(1.0, -0.4, 0.3)}, 1.0, 2.0, 10.0);
+  three.waypoints[0].qd = Eigen::Vector3d(0.3, -0.2, 0.0);
+  three.waypoints[1].qdd = Eigen::Vector3d(0.0, 0.5, -0.5);
+  r = optimise(three, solver_options("nlopt"));
+  CHECK(check_promises(r.trajectory, three).empty());
+  double slowest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    slowest = std::max(slowest, time_optimal_motion({three.waypoints[0].q[i], (*three.waypoints[0].qd)[i], 0.0},
+                                                    {three.waypoints[1].q[i], 0.0, (*three.waypoints[1].qdd)[i]},
+                                                    {1.0, 2.0, 10.0})
+                                    .duration());
+  }
+  CHECK(r.trajectory.duration() >= slowest * (1 - 1e-12));
+  CHECK(r.trajectory.duration() <= r.seed_objective * (1 + 1e-12));
+}
+
+TEST_CASE("min-time, Biagiotti Ex 3.11 and 3.12: the time optimum within 1e-4 s, analytic (the seed: the book's "
+          "double-S) and by the NLP", "[optimise]") {
   struct Case {
     double v0, book, optimum;
   };
@@ -94,6 +145,7 @@ TEST_CASE("min-time, Biagiotti Ex 3.11 and 3.12: seeded by the book's double-S, 
       REQUIRE(r.solver.termination == Termination::kSuccess);
       CHECK_THAT(r.seed_objective, WithinAbs(c.book, 1e-4));
       CHECK_THAT(r.trajectory.duration(), WithinAbs(c.optimum, 1e-4));
+      CHECK_THAT(nlp_min_time(p, solver), WithinAbs(c.optimum, 1e-4));
       CHECK(check_promises(r.trajectory, p).empty());
       // No overshoot of q1 (the optimum quoted is the one without).
       CHECK(r.trajectory.peak_abs(0)[0].value <= 10.0 + 1e-9);

@@ -239,6 +239,30 @@ TEST_CASE("jerk-limited motion: B&M Ex 3.9-3.13 at the time optimum (Ex 3.11 1.7
   }
 }
 
+TEST_CASE("jerk-limited motion: issue 14's state-to-state cases at their independently computed optima",
+          "[profiles][jerk]") {
+  // The issue's figures come from a fine-grid optimum written apart from trajan (6 digits given); the old min-time NLP
+  // stopped at 16.834 s, 5.6055 s and 0.30560 s.
+  struct Example {
+    double q0, q1, v0, v1, V, A, J, optimum;
+  };
+  const Example examples[] = {
+      {0.0910409828044, 3.83508906507, 2.43292048954, 1.9947263604, 2.74663859644, 0.475415692059, 33.1821397544,
+       1.60158},
+      {-1.29594162843, -0.551386098808, 1.13241681957, 1.13281043564, 2.84865416697, 18.9051478453, 1.01817475868,
+       0.649675},
+      {2.62332316194, 1.77667078776, -3.45025835952, -2.09072422192, 4.3853945914, 8.40947265425, 143.292541023,
+       0.286900}};
+  for (const Example& e : examples) {
+    const MotionState from{e.q0, e.v0, 0.0}, to{e.q1, e.v1, 0.0};
+    const MotionLimits l{e.V, e.A, e.J};
+    const JointMotion m = time_optimal_motion(from, to, l);
+    INFO(describe(from, to, l));
+    CHECK_THAT(m.duration(), WithinAbs(e.optimum, 5e-6));
+    CHECK(check_motion(m, to, l).empty());
+  }
+}
+
 TEST_CASE("jerk-limited motion: rest to rest equals the closed-form double-S on 2,000 random cases (and so does the "
           "cruise family's fastest member)",
           "[profiles][jerk]") {

@@ -1,5 +1,6 @@
 #include "trajan/optimise/optimiser.h"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include "trajan/optimise/min_time.h"
 #include "trajan/optimise/smooth_transcription.h"
 #include "trajan/profiles/profile_registry.h"
+#include "trajan/profiles/synchronised_motion.h"
 
 namespace trajan::optimise {
 namespace {
@@ -86,10 +88,39 @@ void verify(const PiecewisePolynomial& t, const Problem& problem) {
   }
 }
 
+// One segment without times: every joint's time-optimal motion, time-synchronised at the smallest common duration.
+NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& trajectory) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<MotionState> from, to;
+  std::vector<MotionLimits> limits;
+  const Eigen::VectorXd v0 = problem.start_velocity(), a0 = problem.start_acceleration(),
+                        v1 = problem.goal_velocity(), a1 = problem.goal_acceleration();
+  for (int i = 0; i < problem.num_joints(); ++i) {
+    from.push_back({problem.waypoints[0].q[i], v0[i], a0[i]});
+    to.push_back({problem.waypoints[1].q[i], v1[i], a1[i]});
+    limits.push_back({problem.limits.velocity[i], problem.limits.acceleration[i], problem.limits.jerk[i]});
+  }
+  const SynchronisedMotion motion = synchronise_motions(from, to, limits);
+  trajectory = motion_polynomial(motion);
+  NlpResult r;
+  r.termination = Termination::kSuccess;
+  r.status = motion.smallest ? "time optimum of every joint, synchronised"
+                             : "time optimum of every joint, synchronised past a duration the search missed (the "
+                               "common duration may not be the smallest)";
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.objective = trajectory.duration();
+  return r;
+}
+
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   Seed seed = make_seed(problem);
   OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0};
+  if (problem.waypoints.size() == 2 && !problem.has_times()) {
+    r.solver = analytic_min_time(problem, r.trajectory);
+    r.analytic = true;
+    return r;
+  }
   const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
   r.solver = solve(*nlp, options);
   r.trajectory = min_time_trajectory(*nlp, r.solver.x);

@@ -22,6 +22,10 @@ struct OptimisationResult {
   double seed_objective = 0.0;     // the objective at the seed (min-time: its duration)
   NlpResult solver;                // termination, status, iterations, time, objective, violation
   int refinements = 0;             // smooth objectives: re-solves after adding the points where a limit was exceeded
+  // min-time between two waypoints without times: the jerk-limited state-to-state solver's time-synchronised optimum
+  // (profiles/synchronised_motion.h), exact, where the NLP's transcription (the cruise family) cannot represent every
+  // optimum (nonzero boundary accelerations); no NLP is solved.
+  bool analytic = false;
 };
 
 // The solver string "ipopt", "nlopt" or "nlopt:ALGORITHM" as options (throws InvalidInput for anything else).
