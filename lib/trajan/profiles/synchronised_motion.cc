@@ -184,7 +184,11 @@ PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion) {
   const double T = motion.duration;
   if (!(T > 0.0)) throw InvalidInput("the motion takes no time (every joint starts at its goal, at rest)");
   // Union of the joints' breaks.
-  std::vector<double> breaks{0.0};
+  std::size_t phases = 0;
+  for (const JointMotion& j : motion.joints) phases += j.phases().size();
+  std::vector<double> breaks;
+  breaks.reserve(phases + 2);
+  breaks.push_back(0.0);
   for (const JointMotion& j : motion.joints) {
     double t = 0.0;
     for (const MotionPhase& p : j.phases()) breaks.push_back(t += p.duration);
