@@ -28,7 +28,8 @@ struct SynchronisedMotion {
   double duration = 0.0;            // [s]
   bool phase_synchronised = false;
   // False where a joint's fixed-duration search missed the smallest common duration and T was raised past it by a
-  // search (README "Known limits"): the duration is then feasible but may not be the smallest.
+  // search (README "Known limits"): the duration is then feasible but may not be the smallest. (Phase synchronised:
+  // the smallest along the straight line, which can exceed the smallest time-synchronised duration.)
   bool smallest = true;
 };
 
