@@ -103,6 +103,21 @@ Joints random_joints(std::mt19937& rng, int n) {
   return j;
 }
 
+// Empty when the case's optimum m reaches the goal within the limits and the time-reversed problem
+// (q1, -v1, a1) -> (q0, -v0, a0), which other families solve (ACC0 <-> ACC1), has the same duration.
+std::string check_optimum(const JointMotion& m, const Case& c) {
+  const std::string failure = check_motion(m, c.to, c.limits);
+  if (!failure.empty()) return failure;
+  const MotionState rf{c.to.position, -c.to.velocity, c.to.acceleration};
+  const MotionState rt{c.from.position, -c.from.velocity, c.from.acceleration};
+  const double reversed = time_optimal_motion(rf, rt, c.limits).duration();
+  if (std::abs(reversed - m.duration()) <= 1e-9 * std::max(1.0, m.duration())) return {};
+  std::ostringstream out;
+  out.precision(12);
+  out << m.duration() << " s, reversed " << reversed << " s";
+  return out.str();
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // The independent check: a generic optimiser (NLopt SLSQP, several random starts) over the durations of the seven
 // phases of each jerk pattern (j, 0, -j, 0, +-j, 0, -+j), j = +-J, in which the zero-jerk phases may hold any
@@ -281,22 +296,14 @@ TEST_CASE("jerk-limited motion: rest to rest equals the closed-form double-S on 
 
 TEST_CASE("jerk-limited motion: random states to random states reach the goal within the limits, symmetric in time",
           "[profiles][jerk][random]") {
-  // 100,000 cases in CI; TRAJAN_RANDOM_SCALE=10 runs the full 1,000,000. The time-reversed problem
-  // (q1, -v1, a1) -> (q0, -v0, a0) has the same optimum and is solved by other families (ACC0 <-> ACC1).
+  // 100,000 cases in CI; TRAJAN_RANDOM_SCALE=10 runs the full 1,000,000.
   std::mt19937 rng(20261215);
   const int n = random_cases(100000);
   for (int k = 0; k < n; ++k) {
     const Case c = random_case(rng);
     const JointMotion m = time_optimal_motion(c.from, c.to, c.limits);
-    const std::string failure = check_motion(m, c.to, c.limits);
+    const std::string failure = check_optimum(m, c);
     if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << failure);
-    const MotionState rf{c.to.position, -c.to.velocity, c.to.acceleration};
-    const MotionState rt{c.from.position, -c.from.velocity, c.from.acceleration};
-    const double reversed = time_optimal_motion(rf, rt, c.limits).duration();
-    if (std::abs(reversed - m.duration()) > 1e-9 * std::max(1.0, m.duration())) {
-      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << m.duration() << " s, reversed "
-                   << reversed << " s");
-    }
   }
   SUCCEED(n << " cases");
 }
@@ -310,15 +317,8 @@ TEST_CASE("jerk-limited motion: an infinite velocity or acceleration limit, on r
     Case c = random_case(rng);
     (k % 2 ? c.limits.velocity : c.limits.acceleration) = kInf;
     const JointMotion m = time_optimal_motion(c.from, c.to, c.limits);
-    const std::string failure = check_motion(m, c.to, c.limits);
+    const std::string failure = check_optimum(m, c);
     if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << failure);
-    const MotionState rf{c.to.position, -c.to.velocity, c.to.acceleration};
-    const MotionState rt{c.from.position, -c.from.velocity, c.from.acceleration};
-    const double reversed = time_optimal_motion(rf, rt, c.limits).duration();
-    if (std::abs(reversed - m.duration()) > 1e-9 * std::max(1.0, m.duration())) {
-      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << m.duration() << " s, reversed "
-                   << reversed << " s");
-    }
     const double T = plan_joint_motion(c.from, c.to, c.limits).blocked.next_feasible(1.5 * m.duration());
     if (const std::optional<JointMotion> slower = motion_of_duration(c.from, c.to, c.limits, T)) {
       const std::string f = check_motion(*slower, c.to, c.limits);

@@ -161,8 +161,13 @@ int quadratic_roots(double s, double t, double scale, std::array<double, 2>& r) 
 
 }  // namespace
 
-int real_roots_quartic_closed(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
-  if (c[4] == 0.0 || !(lo <= hi)) return real_roots_quartic(c, lo, hi, roots);
+int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
+  if (!(lo <= hi)) return 0;
+  if (c[4] == 0.0) {
+    int degree = 3;
+    while (degree >= 0 && c[degree] == 0.0) --degree;
+    return roots_of_degree(c, degree, lo, hi, roots);
+  }
   const double b = c[3] / c[4], cc = c[2] / c[4], d = c[1] / c[4], e = c[0] / c[4];
   // Ferrari: x = y - b/4 gives y^4 + p y^2 + q y + r.
   const double b4 = b / 4.0, b2 = b * b;
@@ -215,12 +220,6 @@ int real_roots_quartic_closed(const std::array<double, 5>& c, double lo, double 
   return distinct;
 }
 
-int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
-  int degree = 4;
-  while (degree >= 0 && c[degree] == 0.0) --degree;
-  if (!(lo <= hi)) return 0;
-  return roots_of_degree(c, degree, lo, hi, roots);
-}
 
 double evaluate(std::span<const double> c, double x, int order) {
   double acc = 0.0;

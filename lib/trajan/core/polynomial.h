@@ -25,12 +25,10 @@ std::vector<double> shifted(std::span<const double> c, double shift);
 std::vector<double> real_roots(std::span<const double> c, double lo, double hi);
 
 // The same for a polynomial of degree at most 4, without allocation (the jerk-limited solver's inner loop): the roots
-// in [lo, hi], ascending, written to `roots`; returns how many. Monotone pieces between the roots of p' (found the
-// same way, recursively), each root by Newton's method safeguarded with bisection, to machine precision.
+// in [lo, hi], ascending, written to `roots`; returns how many. Degree 4 by Ferrari's closed form (the resolvent
+// cubic's largest root, two quadratic factors), each root polished by two Newton steps; a double root may come out as
+// two close roots or, where rounding makes its factor's discriminant slightly negative, as one. Lower degrees on the
+// monotone pieces between the roots of p', each root by Newton's method safeguarded with bisection.
 int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots);
-// The same by Ferrari's closed form (the resolvent cubic's largest root, two quadratic factors), each root polished
-// by two Newton steps: several times faster; a double root may come out as two close roots or, where rounding makes
-// its factor's discriminant slightly negative, as one.
-int real_roots_quartic_closed(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots);
 
 }  // namespace trajan::polynomial

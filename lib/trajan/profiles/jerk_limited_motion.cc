@@ -40,6 +40,13 @@ struct Candidate {
   }
 };
 
+// The state a candidate ends in from (0, v0, a0), negative durations of rounding size taken as zero.
+MotionState end_of(const Candidate& c, double v0, double a0) {
+  MotionState s{0.0, v0, a0};
+  for (int k = 0; k < c.count; ++k) s = advanced(s, std::max(c.phase[k][0], 0.0), c.phase[k][1]);
+  return s;
+}
+
 // Tolerances of the verification, relative to the problem's own scales.
 struct Tolerance {
   double time, position, velocity, acceleration;
@@ -57,7 +64,7 @@ Tolerance tolerance_of(const Frame& f) {
 
 // Collects the valid candidates: the fastest, and every valid duration (the ends of the blocked intervals).
 struct Collector {
-  static constexpr int kMaxDurations = 16;
+  static constexpr int kMaxDurations = JointTiming::kMaxSolutions;
   Collector() {}  // not an aggregate: the arrays below stay uninitialised (only the first duration_count are read)
   Candidate best;
   double best_dir = 1.0;
@@ -118,7 +125,7 @@ struct Roots {
 
 Roots quartic_roots(double c0, double c1, double c2, double c3, double lo, double hi) {
   Roots r;
-  r.count = polynomial::real_roots_quartic_closed({c0, c1, c2, c3, 1.0}, lo, hi, r.value);
+  r.count = polynomial::real_roots_quartic({c0, c1, c2, c3, 1.0}, lo, hi, r.value);
   return r;
 }
 
@@ -154,9 +161,7 @@ void velocity_limited(const Frame& f, const Tolerance& tol, Collector& out) {
   c.add(-m / f.J, -f.J);
   c.add(hold1, 0.0);
   c.add((f.af - m) / f.J, f.J);
-  MotionState s{0.0, f.v0, f.a0};
-  for (int k = 0; k < c.count; ++k) s = advanced(s, std::max(c.phase[k][0], 0.0), c.phase[k][1]);
-  c.phase[3][0] = (f.h - s.position) / f.V;
+  c.phase[3][0] = (f.h - end_of(c, f.v0, f.a0).position) / f.V;
   consider(c, f, tol, out);
 }
 
@@ -437,9 +442,6 @@ Solved solve(const MotionState& from, const MotionState& to, const MotionLimits&
 }
 
 // ---------------------------------------------------------------------------------------------------------------
-// Fixed duration.
-
-// ---------------------------------------------------------------------------------------------------------------
 // Fixed-duration families beyond the cruise family, for durations just above the optimum where the motion cannot
 // pass through a = 0 to cruise at a lower speed: each has one free level x (an acceleration) once T and the final
 // velocity fix the rest in closed form (a root of a quadratic, on either branch); the displacement is matched by
@@ -539,11 +541,7 @@ struct FixedDuration {
     return true;
   }
 
-  double miss(const Candidate& c) const {
-    MotionState s{0.0, f.v0, f.a0};
-    for (int k = 0; k < c.count; ++k) s = advanced(s, std::max(c.phase[k][0], 0.0), c.phase[k][1]);
-    return s.position - f.h;
-  }
+  double miss(const Candidate& c) const { return end_of(c, f.v0, f.a0).position - f.h; }
 
   // The range of the free level.
   std::array<double, 2> range() const {

@@ -37,9 +37,10 @@ struct BlockedIntervals {
 // (ascending, the optimum first, the brake included): each is feasible exactly, the ends of blocked intervals among
 // them.
 struct JointTiming {
+  static constexpr int kMaxSolutions = 16;
   JointMotion fastest;
   BlockedIntervals blocked;
-  std::array<double, 16> solutions{};
+  std::array<double, kMaxSolutions> solutions{};
   int solution_count = 0;
 };
 

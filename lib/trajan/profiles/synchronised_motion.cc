@@ -56,11 +56,11 @@ std::optional<SynchronisedMotion> phase_synchronised(const std::vector<MotionSta
     path.jerk = std::min(path.jerk, limits[i].jerk / scale);
   }
   const MotionState start{0.0, kv0, ka0}, goal{1.0, kv1, ka1};
-  JointTiming timing = plan_joint_motion(start, goal, path);
+  const JointTiming timing = plan_joint_motion(start, goal, path);
   if (timing.fastest.brake_duration() > 0.0) return std::nullopt;
   double T = std::max(timing.fastest.duration(), minimum);
   T = timing.blocked.next_feasible(T);
-  const std::optional<JointMotion> s = motion_of_duration(start, goal, path, T);
+  const std::optional<JointMotion> s = motion_of_duration(start, goal, path, T, timing);
   if (!s) return std::nullopt;
   SynchronisedMotion out;
   out.duration = s->duration();
