@@ -16,6 +16,8 @@
 #include "trajan/io/problem_yaml.h"
 #include "trajan/io/summary_csv.h"
 #include "trajan/io/trajectory_csv.h"
+#include "trajan/optimise/active_limits.h"
+#include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/optimiser.h"
 #include "trajan/optimise/smooth_transcription.h"
 #include "trajan/optimise/waypoint_states.h"
@@ -32,6 +34,8 @@ struct OptimiseOptions {
   std::string output, summary;
   double rate = 0.0;
   bool quiet = false;
+  bool verify = false;     // min-time: compute the grid bound and the gap
+  int grid_steps = optimise::kDefaultGridSteps;
   WaypointInputs inputs;  // --waypoints, --gcode, --robot
 };
 
@@ -58,6 +62,55 @@ void print_solver_summary(const Problem& p, const optimise::OptimisationResult& 
   if (r.refinements > 0) std::cout << ", " << r.refinements << " limit refinements";
   std::cout << "\nobjective " << improvement(r, p.optimise.objective) << ", max constraint violation "
             << std::setprecision(3) << r.solver.max_violation << "\n";
+  if (r.nlp_duration) {
+    std::cout << "exact search over the via states: " << std::setprecision(9) << r.trajectory.duration()
+              << " s from the NLP's " << *r.nlp_duration << " s (" << r.search_evaluations << " evaluations)\n";
+  }
+}
+
+// Per segment: its duration, the slowest joint, and the limits each joint reaches (v, a, j; '.' where not).
+void print_structure(const Problem& p, const PiecewisePolynomial& t) {
+  std::cout << "structure: per segment the slowest joint and the limits each joint reaches (v a j)\n"
+            << std::left << std::setw(9) << "segment" << std::setw(14) << "duration [s]" << std::setw(9) << "slowest";
+  for (int i = 0; i < p.num_joints(); ++i) std::cout << std::setw(8) << ("joint " + std::to_string(i + 1));
+  std::cout << "\n";
+  const std::vector<optimise::SegmentLimits> segments = optimise::active_limits(t, p);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const optimise::SegmentLimits& s = segments[k];
+    std::ostringstream duration;
+    duration << std::setprecision(6) << s.duration;
+    std::cout << std::setw(9) << k << std::setw(14) << duration.str() << std::setw(9) << s.slowest_joint + 1;
+    for (const std::array<bool, 3>& reached : s.reached) {
+      std::string flags;
+      for (int q = 0; q < 3; ++q) flags += std::string(q ? " " : "") + (reached[static_cast<std::size_t>(q)] ? "vaj"[q] : '.');
+      std::cout << std::setw(8) << flags;
+    }
+    std::cout << "\n";
+  }
+  std::cout << std::right;
+}
+
+// The grid bound (grid_bound.h) from the stopping seed and from the optimum, the smaller kept, and the gap.
+optimise::GridBound print_bound(const Problem& p, const PiecewisePolynomial& optimum, int steps,
+                                const optimise::NlpOptions& options) {
+  optimise::NlpOptions quiet = options;
+  quiet.on_iteration = nullptr;
+  const optimise::GridBound from_seed = optimise::grid_bound(p, steps, quiet);
+  const optimise::GridBound from_optimum = optimise::grid_bound(p, steps, quiet, optimum);
+  for (const optimise::GridBound* b : {&from_seed, &from_optimum}) {
+    if (!b->feasible) std::cout << "grid bound not usable: " << b->infeasibility << "\n";
+  }
+  const bool seed_better = from_seed.feasible && (!from_optimum.feasible || from_seed.duration <= from_optimum.duration);
+  const optimise::GridBound& bound = seed_better ? from_seed : from_optimum;
+  if (!bound.feasible) return bound;
+  const double gap = 100.0 * (optimum.duration() - bound.duration) / bound.duration;
+  std::cout << "grid bound, " << steps << " constant-jerk steps per segment: " << std::setprecision(9)
+            << from_seed.duration << " s from the stopping seed, " << from_optimum.duration
+            << " s from the optimum\noptimum " << optimum.duration() << " s is " << std::setprecision(3)
+            << std::abs(gap) << (gap <= 0.0 ? " % below" : " % above") << " the bound";
+  if (gap > 1e-4) std::cout << ": a shorter trajectory exists (the search ended in a local minimum)";
+  std::cout << "\n";
+  return bound;
 }
 
 optimise::NlpOptions nlp_options(const Problem& p, bool quiet) {
@@ -158,15 +211,25 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   const TrajectorySummary seed =
       summarise(r.seed, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = r.trajectory.sample(problem.sample_rate);
-  if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
-  if (!o.summary.empty()) {
-    outputs.add(o.summary, io::summary_csv({{r.seed_profile, seed}, {spec.objective, summary}}));
+  if (o.verify && spec.objective != "min-time") {
+    throw InvalidInput("--verify bounds the minimum time; the objective is " + spec.objective);
   }
-  outputs.commit();
+  std::vector<io::SummaryRow> rows{{r.seed_profile, seed}, {spec.objective, summary}};
   print_solver_summary(problem, r);
+  if (o.verify) {
+    const optimise::GridBound bound = print_bound(problem, r.trajectory, o.grid_steps, nlp_options(problem, true));
+    if (bound.feasible) {
+      rows.push_back({"grid-bound", summarise(bound.trajectory, problem.limits, problem.start_acceleration(),
+                                              problem.goal_acceleration())});
+    }
+  }
+  if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv(rows));
+  outputs.commit();
   Problem shown = problem;
   shown.profile = spec.objective;
   print_joint_summary(shown, summary, static_cast<std::size_t>(samples.t.size()));
+  if (spec.objective == "min-time" && !gcode) print_structure(problem, r.trajectory);
   return kSuccess;
 }
 
@@ -190,6 +253,11 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-s,--summary", options->summary, "Summary CSV: the seed's row and the optimum's");
   cmd->add_option("--rate", options->rate, "Sample rate in Hz of the trajectory CSV")->check(CLI::Range(1e-6, 1e6));
   cmd->add_flag("-q,--quiet", options->quiet, "No per-iteration progress on stderr");
+  cmd->add_flag("--verify", options->verify,
+                "min-time: an independent upper bound on the minimum time (piecewise-constant jerk on a fine grid, "
+                "Ipopt) and the optimum's gap to it; adds a grid-bound row to --summary");
+  cmd->add_option("--grid-steps", options->grid_steps, "Steps per segment of the --verify grid (default 100)")
+      ->check(CLI::Range(1, 100000));
   add_waypoint_input_options(cmd, options->inputs);
   cmd->callback([options, &exit_code] {
     exit_code = run_reporting_errors([&] {

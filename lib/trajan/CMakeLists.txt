@@ -109,6 +109,9 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(trajan_optimise
   optimise/waypoint_states.cc
   optimise/min_time.cc
+  optimise/via_state_search.cc
+  optimise/grid_bound.cc
+  optimise/active_limits.cc
   optimise/nlp.cc
   optimise/ipopt_backend.cc
   optimise/nlopt_backend.cc

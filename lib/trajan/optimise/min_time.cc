@@ -20,10 +20,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-MotionLimits limits_of(const Problem& p, int joint) {
-  return {p.limits.velocity[joint], p.limits.acceleration[joint], p.limits.jerk[joint]};
-}
-
 // One part of a joint's move over a segment, in the phase durations: a pulse of acceleration of sign sigma from the
 // part's initial acceleration a_s back to zero (ramp u1 at sigma J, hold w1, ramp back), then a pulse of the other
 // sign from zero to zero (u2, w2). sigma = sign(a_s), so the acceleration is zero exactly between the pulses and at
@@ -415,14 +411,14 @@ class MinTimeNlp final : public Nlp {
       double T = std::max(states.durations[static_cast<std::size_t>(k)], lo[k]);
       std::vector<CruiseMotion> fastest;
       for (int i = 0; i < n_; ++i) {
-        fastest.push_back(fastest_cruise(from(states, k, i), to(states, k, i), limits_of(p_, i)));
+        fastest.push_back(fastest_cruise(from(states, k, i), to(states, k, i), joint_motion_limits(p_, i)));
         if (!p_.has_times()) T = std::max(T, fastest.back().duration());
       }
       x[k] = T;
       for (int i = 0; i < n_; ++i) {
         if (k > 0) x[velocity_index(k, i)] = states.velocity(k, i);
         const std::optional<CruiseMotion> move = cruise_of_duration(
-            from(states, k, i), to(states, k, i), limits_of(p_, i), T, fastest[static_cast<std::size_t>(i)].cruise_velocity);
+            from(states, k, i), to(states, k, i), joint_motion_limits(p_, i), T, fastest[static_cast<std::size_t>(i)].cruise_velocity);
         if (!move) continue;  // the solver starts from an infeasible point for this joint
         const double J = p_.limits.jerk[i];
         const std::array<double, 4> start = pulses_of(move->start, from(states, k, i).acceleration, J);
@@ -548,7 +544,7 @@ WaypointStates stopping_states(const Problem& problem) {
                        problem.waypoints[static_cast<std::size_t>(k)].q[i];
       const JointMotion m = time_optimal_motion({0.0, s.velocity(k, i), s.acceleration(k, i)},
                                                 {h, s.velocity(k + 1, i), s.acceleration(k + 1, i)},
-                                                limits_of(problem, i));
+                                                joint_motion_limits(problem, i));
       T = std::max(T, m.duration());
     }
   }
@@ -566,7 +562,7 @@ PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const Waypoi
       from.push_back({q0, states.velocity(k, i), states.acceleration(k, i)});
       to.push_back({problem.waypoints[static_cast<std::size_t>(k) + 1].q[i], states.velocity(k + 1, i),
                     states.acceleration(k + 1, i)});
-      limits.push_back(limits_of(problem, i));
+      limits.push_back(joint_motion_limits(problem, i));
     }
     // The segment's time-synchronised jerk-limited motion (profiles/synchronised_motion.h) of the segment's
     // duration, raised to the slowest joint's optimum; a longer one (past a blocked interval) would change the
@@ -574,7 +570,7 @@ PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const Waypoi
     double T = states.durations[static_cast<std::size_t>(k)];
     for (int i = 0; i < n; ++i) T = std::max(T, time_optimal_motion(from[i], to[i], limits[i]).duration());
     const SynchronisedMotion motion = synchronise_motions(from, to, limits, {.minimum_duration = T});
-    if (motion.duration > T * (1.0 + 1e-9)) {
+    if (problem.has_times() && motion.duration > T * (1.0 + 1e-9)) {
       std::ostringstream m;
       m << "segment " << k << " (waypoints[" << k << "] to [" << k + 1 << "]): no jerk-limited motion of every joint "
         << "takes exactly " << T << " s (the first common duration is " << motion.duration << " s)";

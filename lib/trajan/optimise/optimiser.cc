@@ -10,6 +10,7 @@
 #include "trajan/core/trajectory_summary.h"
 #include "trajan/optimise/min_time.h"
 #include "trajan/optimise/smooth_transcription.h"
+#include "trajan/optimise/via_state_search.h"
 #include "trajan/profiles/profile_registry.h"
 #include "trajan/profiles/synchronised_motion.h"
 
@@ -115,7 +116,7 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   Seed seed = make_seed(problem);
-  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0};
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0, false, {}, 0};
   if (problem.waypoints.size() == 2 && !problem.has_times()) {
     r.solver = analytic_min_time(problem, r.trajectory);
     r.analytic = true;
@@ -124,6 +125,15 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
   r.solver = solve(*nlp, options);
   r.trajectory = min_time_trajectory(*nlp, r.solver.x);
+  if (!problem.has_times()) {
+    // The NLP passes the via points at zero acceleration in its seed's phase structure; the exact search frees both.
+    r.nlp_duration = r.trajectory.duration();
+    const ViaStateSearch search =
+        search_via_states(problem, {states_along(r.trajectory, problem), stopping_states(problem)}, options);
+    r.search_evaluations = search.evaluations;
+    PiecewisePolynomial searched = jerk_limited_trajectory(problem, search.states);
+    if (searched.duration() < r.trajectory.duration()) r.trajectory = std::move(searched);
+  }
   r.solver.objective = r.trajectory.duration();
   return r;
 }
@@ -173,7 +183,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
   const PiecewisePolynomial seed_at_duration =
       objective.duration ? seed.trajectory.time_scaled(*objective.duration / seed_duration) : seed.trajectory;
   OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile,
-                       smooth_objective_value(seed_at_duration, problem, objective), {}, 0};
+                       smooth_objective_value(seed_at_duration, problem, objective), {}, 0, false, {}, 0};
   constexpr int kMaxRefinements = 8;
   for (;;) {
     const std::unique_ptr<Nlp> nlp = smooth_nlp(problem, objective, checkpoints, start);

@@ -10,6 +10,10 @@ int num_state_variables(const Problem& problem) {
   return segments + 2 * problem.num_joints() * (segments - 1);
 }
 
+MotionLimits joint_motion_limits(const Problem& problem, int joint) {
+  return {problem.limits.velocity[joint], problem.limits.acceleration[joint], problem.limits.jerk[joint]};
+}
+
 Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states) {
   const int n = problem.num_joints(), segments = static_cast<int>(problem.waypoints.size()) - 1;
   Eigen::VectorXd x(num_state_variables(problem));

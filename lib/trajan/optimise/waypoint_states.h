@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "trajan/core/piecewise_polynomial.h"
+#include "trajan/profiles/joint_motion.h"
 #include "trajan/profiles/problem.h"
 
 namespace trajan::optimise {
@@ -24,6 +25,8 @@ inline int via_state_index(int segments, int joints, int waypoint, int joint) {
   return segments + ((waypoint - 1) * joints + joint) * 2;
 }
 int num_state_variables(const Problem& problem);
+// Joint i's velocity, acceleration and jerk limits as the jerk-limited solver takes them.
+MotionLimits joint_motion_limits(const Problem& problem, int joint);
 Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states);
 // The variables as states; the start's and goal's come from the problem (default rest).
 WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x);

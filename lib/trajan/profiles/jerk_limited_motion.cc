@@ -143,12 +143,13 @@ void velocity_limited(const Frame& f, const Tolerance& tol, Collector& out) {
   const double p2 = f.J * (f.V - f.v0) + f.a0 * f.a0 / 2.0;
   const double m2 = f.J * (f.V - f.vf) + f.af * f.af / 2.0;
   if (p2 < 0.0 || m2 < 0.0) return;
-  double p = std::sqrt(p2), hold0 = 0.0;
+  // A boundary state on the limit (its velocity runs on to V within rounding) keeps its acceleration: p >= a0.
+  double p = std::max(std::sqrt(p2), f.a0), hold0 = 0.0;
   if (p > f.A) {
     p = f.A;
     hold0 = (f.V - f.v0 - (2.0 * f.A * f.A - f.a0 * f.a0) / (2.0 * f.J)) / f.A;
   }
-  double m = -std::sqrt(m2), hold1 = 0.0;
+  double m = std::min(-std::sqrt(m2), f.af), hold1 = 0.0;
   if (-m > f.A) {
     m = -f.A;
     hold1 = (f.V - f.vf - (2.0 * f.A * f.A - f.af * f.af) / (2.0 * f.J)) / f.A;
@@ -328,7 +329,7 @@ void check_state(const MotionState& s, const char* which) {
 }
 
 // A target must be reachable within the limits: |v1| <= V, |a1| <= A, and reaching a1 at full jerk from a = 0 must
-// not have needed a velocity beyond V (v1 - a1 |a1| / (2 J) within [-V, V]).
+// not have needed a velocity beyond V (v1 - a1 |a1| / (2 J) within [-V, V], up to 1e-12 relative).
 void check_target(const MotionState& to, const MotionLimits& l) {
   if (std::abs(to.velocity) > l.velocity) {
     throw InvalidInput("goal velocity " + number(to.velocity) + " exceeds the velocity limit " + number(l.velocity));

@@ -181,7 +181,10 @@ PiecewisePolynomial motion_polynomial(const JointMotion& motion) {
 PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion) {
   const int n = static_cast<int>(motion.joints.size());
   if (n == 0) throw InvalidInput("a synchronised motion without joints has no trajectory");
-  const double T = motion.duration;
+  // The joints' durations agree with the common one within the fixed-duration search's tolerance (1e-9 T); the
+  // polynomial lasts as long as the longest, so that no joint is cut short of its goal state.
+  double T = motion.duration;
+  for (const JointMotion& j : motion.joints) T = std::max(T, j.duration());
   if (!(T > 0.0)) throw InvalidInput("the motion takes no time (every joint starts at its goal, at rest)");
   // Union of the joints' breaks.
   std::size_t phases = 0;
@@ -219,9 +222,13 @@ PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion) {
         out[0] = s.position, out[1] = 0.0, out[2] = 0.0, out[3] = 0.0;
         continue;
       }
+      // Past its own end (shorter than T by the fixed-duration search's tolerance) a joint holds its end
+      // acceleration: zero jerk, so the acceleration stays continuous into whatever follows.
       const MotionPhase& p = phases[phase];
-      const double tau = breaks[k] - phase_start, j = p.jerk;
-      const MotionState& s = p.start;
+      const bool past_end = mid > phase_start + p.duration;
+      const MotionState& s = past_end ? motion.joints[i].end() : p.start;
+      const double tau = breaks[k] - (past_end ? motion.joints[i].duration() : phase_start);
+      const double j = past_end ? 0.0 : p.jerk;
       out[0] = s.position + tau * (s.velocity + tau * (s.acceleration / 2.0 + tau * j / 6.0));
       out[1] = s.velocity + tau * (s.acceleration + tau * j / 2.0);
       out[2] = (s.acceleration + tau * j) / 2.0;

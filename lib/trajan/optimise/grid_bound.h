@@ -1,0 +1,49 @@
+#pragma once
+
+// An upper bound on the minimum time through the waypoints, written apart from the optimiser (issue 14): a direct
+// transcription with piecewise-constant jerk on a uniform grid of N steps per segment,
+//
+//   minimise sum_k T_k  over T_k, every node's (q, v, a) and every step's jerk j, with h_k = T_k / N:
+//     q' = q + h v + h^2 a / 2 + h^3 j / 6,   v' = v + h a + h^2 j / 2,   a' = a + h j    (exact integration)
+//     |j| <= J, |a| <= A at the nodes (a is piecewise linear: exact), |v| <= V - J h_k^2 / 8 at the nodes,
+//     positions at the waypoint nodes, boundary (and given via) states.
+//
+// Within a step the velocity can rise above its larger node value only where the acceleration changes sign, by at
+// most J h^2 / 8, so every feasible point of the grid problem is a trajectory within the limits: the grid optimum
+// is an upper bound on the true minimum time, and it approaches it as N grows (the switching instants are then
+// resolved ever finer). For fixed T_k the problem is a linear program; with T_k free Ipopt solves it with the exact
+// Hessian, by default from the stopping seed (every segment's jerk-limited moves stopping at each waypoint), so it
+// shares nothing with the optimiser's search. Its trajectory is checked at exact extrema before the bound is
+// reported.
+
+#include <string>
+#include <vector>
+
+#include "trajan/core/piecewise_polynomial.h"
+#include "trajan/optimise/nlp.h"
+#include "trajan/optimise/waypoint_states.h"
+#include "trajan/profiles/problem.h"
+
+namespace trajan::optimise {
+
+constexpr int kDefaultGridSteps = 100;  // per segment
+
+struct GridBound {
+  double duration;                        // sum T_k of the grid optimum [s]
+  WaypointStates states;                  // segment durations, velocities and accelerations at the waypoints
+  PiecewisePolynomial trajectory;         // the grid optimum, piecewise cubic
+  NlpResult solver;
+  // The trajectory keeps every limit at its exact extrema (within 1e-8 relative), passes every waypoint and meets
+  // the boundary states: only then is `duration` an upper bound on the minimum time.
+  bool feasible;
+  std::string infeasibility;  // why not, when !feasible
+};
+
+// Throws InvalidInput for problems min-time refuses (check_jerk_limited_problem) and for steps_per_segment < 1.
+GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOptions& options);
+// The same started from `start` (sampled at the grid's nodes), which must pass the waypoints at breaks: from an
+// optimiser's result, a grid optimum below it shows a descent the optimiser missed.
+GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOptions& options,
+                     const PiecewisePolynomial& start);
+
+}  // namespace trajan::optimise

@@ -1,0 +1,229 @@
+#include "trajan/optimise/via_state_search.h"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "trajan/core/error.h"
+#include "trajan/core/interruption.h"
+#include "trajan/profiles/jerk_limited_motion.h"
+
+namespace trajan::optimise {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kUnreachable = 1e30;  // F where a via state cannot be reached or left within the limits
+constexpr int kEvaluationsPerVariable = 400;
+constexpr double kInitialStep = 0.1;   // of each variable's limit
+constexpr double kTolerance = 1e-10;   // on each variable, relative to its limit
+constexpr int kMaxRestarts = 8;
+constexpr double kRestartGain = 1e-6;  // a restart that gains less (relative) ends the search from that start
+
+// Joint i's least duration over segment k, or infinity where a state cannot be reached or left within the limits
+// (the solver would brake a start beyond them, which a via state must not need).
+double joint_least_duration(const Problem& p, const WaypointStates& s, int k, int i) {
+  const double h = p.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p.waypoints[static_cast<std::size_t>(k)].q[i];
+  const double v = s.velocity(k, i), a = s.acceleration(k, i), V = p.limits.velocity[i];
+  if (std::abs(velocity_overshoot(v, a, p.limits.jerk[i])) > V * (1.0 + 1e-12) || std::abs(v) > V ||
+      std::abs(a) > p.limits.acceleration[i]) {
+    return kInfinity;
+  }
+  try {
+    return time_optimal_motion({0.0, s.velocity(k, i), s.acceleration(k, i)},
+                               {h, s.velocity(k + 1, i), s.acceleration(k + 1, i)}, joint_motion_limits(p, i))
+        .duration();
+  } catch (const InvalidInput&) {
+    return kInfinity;
+  }
+}
+
+double lower_bound(const Problem& p, int k) {
+  const auto u = static_cast<std::size_t>(k);
+  return u < p.optimise.min_segment_durations.size() ? p.optimise.min_segment_durations[u] : 0.0;
+}
+
+double segment_least_duration(const Problem& p, const WaypointStates& s, int k) {
+  double T = lower_bound(p, k);
+  for (int i = 0; i < p.num_joints(); ++i) T = std::max(T, joint_least_duration(p, s, k, i));
+  return T;
+}
+
+// The tool-speed rows of optimise.via_speed_limits: |J_w v_w| <= limit at via point w.
+bool within_tool_speeds(const Problem& p, const WaypointStates& s) {
+  for (const OptimiseSpec::ViaSpeedLimit& tool : p.optimise.via_speed_limits) {
+    if ((tool.jacobian * s.velocity.row(tool.waypoint).transpose()).norm() > tool.limit) return false;
+  }
+  return true;
+}
+
+// F over the free via variables, recomputing only the segments whose via states changed since the last call.
+class Objective {
+ public:
+  Objective(const Problem& p, const WaypointStates& start) : p_(p), states_(start) {
+    const int n = p.num_joints(), segments = static_cast<int>(p.waypoints.size()) - 1;
+    for (int w = 1; w < segments; ++w) {
+      const Waypoint& via = p.waypoints[static_cast<std::size_t>(w)];
+      for (int i = 0; i < n; ++i) {
+        if (!via.qd) free_.push_back({w, i, 0, p.limits.velocity[i]});
+        if (!via.qdd) free_.push_back({w, i, 1, p.limits.acceleration[i]});
+      }
+    }
+    for (const Variable& v : free_) value(v) = std::clamp(value(v), -v.limit, v.limit);
+    durations_.resize(static_cast<std::size_t>(segments));
+    for (int k = 0; k < segments; ++k) durations_[static_cast<std::size_t>(k)] = segment_least_duration(p_, states_, k);
+    stale_.assign(static_cast<std::size_t>(segments), false);
+  }
+
+  int size() const { return static_cast<int>(free_.size()); }
+  std::vector<double> point() const {
+    std::vector<double> y;
+    for (const Variable& v : free_) y.push_back(states_of(v));
+    return y;
+  }
+  std::vector<double> limits() const {
+    std::vector<double> l;
+    for (const Variable& v : free_) l.push_back(v.limit);
+    return l;
+  }
+
+  double operator()(const double* y) {
+    ++evaluations_;
+    for (std::size_t j = 0; j < free_.size(); ++j) {
+      if (value(free_[j]) == y[j]) continue;
+      value(free_[j]) = y[j];
+      stale_[static_cast<std::size_t>(free_[j].waypoint) - 1] = true;
+      stale_[static_cast<std::size_t>(free_[j].waypoint)] = true;
+    }
+    double f = 0.0;
+    for (std::size_t k = 0; k < durations_.size(); ++k) {
+      if (stale_[k]) durations_[k] = segment_least_duration(p_, states_, static_cast<int>(k));
+      stale_[k] = false;
+      f += durations_[k];
+    }
+    return std::isfinite(f) && within_tool_speeds(p_, states_) ? f : kUnreachable;
+  }
+
+  WaypointStates states() const {
+    WaypointStates s = states_;
+    s.durations = durations_;
+    return s;
+  }
+  int evaluations() const { return evaluations_; }
+
+ private:
+  struct Variable {
+    int waypoint, joint, which;  // which: 0 velocity, 1 acceleration
+    double limit;
+  };
+  double& value(const Variable& v) {
+    return v.which == 0 ? states_.velocity(v.waypoint, v.joint) : states_.acceleration(v.waypoint, v.joint);
+  }
+  double states_of(const Variable& v) const {
+    return v.which == 0 ? states_.velocity(v.waypoint, v.joint) : states_.acceleration(v.waypoint, v.joint);
+  }
+
+  const Problem& p_;
+  WaypointStates states_;
+  std::vector<Variable> free_;
+  std::vector<double> durations_;
+  std::vector<bool> stale_;
+  int evaluations_ = 0;
+};
+
+double total(const WaypointStates& s) {
+  double sum = 0.0;
+  for (const double T : s.durations) sum += T;
+  return sum;
+}
+
+double call_objective(unsigned, const double* y, double*, void* data) {
+  if (stop_requested()) nlopt_force_stop(static_cast<std::pair<Objective*, nlopt_opt>*>(data)->second);
+  return (*static_cast<std::pair<Objective*, nlopt_opt>*>(data)->first)(y);
+}
+
+// One local search; returns the best states it reached (a failed run keeps the start).
+WaypointStates local_search(const Problem& p, const WaypointStates& start, double seconds, int& evaluations) {
+  Objective f(p, start);
+  const auto m = static_cast<unsigned>(f.size());
+  std::vector<double> y = f.point();
+  const double start_value = f(y.data());
+  if (m > 0 && seconds > 0.0) {
+    const std::vector<double> limits = f.limits();
+    std::vector<double> lo(m), hi(m), step(m), tolerance(m);
+    for (unsigned j = 0; j < m; ++j) {
+      lo[j] = -limits[j], hi[j] = limits[j];
+      step[j] = kInitialStep * limits[j];
+      tolerance[j] = kTolerance * limits[j];
+    }
+    nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, m);
+    std::pair<Objective*, nlopt_opt> context{&f, opt};
+    nlopt_set_lower_bounds(opt, lo.data());
+    nlopt_set_upper_bounds(opt, hi.data());
+    nlopt_set_initial_step(opt, step.data());
+    nlopt_set_xtol_abs(opt, tolerance.data());
+    nlopt_set_maxeval(opt, kEvaluationsPerVariable * static_cast<int>(m));
+    nlopt_set_maxtime(opt, seconds);
+    nlopt_set_min_objective(opt, call_objective, &context);
+    double best = start_value;
+    const nlopt_result status = nlopt_optimize(opt, y.data(), &best);
+    nlopt_destroy(opt);
+    // NLopt returns its best point; a failure (negative status) may leave y anywhere, so the start is kept then.
+    if (status < 0 || !(best <= start_value)) y = Objective(p, start).point();
+    f(y.data());
+  }
+  evaluations += f.evaluations();
+  return f.states();
+}
+
+}  // namespace
+
+Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStates& states) {
+  Eigen::MatrixXd T(static_cast<Eigen::Index>(problem.waypoints.size()) - 1, problem.num_joints());
+  for (int k = 0; k < T.rows(); ++k) {
+    for (int i = 0; i < T.cols(); ++i) T(k, i) = joint_least_duration(problem, states, k, i);
+  }
+  return T;
+}
+
+std::vector<double> least_durations(const Problem& problem, const WaypointStates& states) {
+  std::vector<double> T(problem.waypoints.size() - 1);
+  for (std::size_t k = 0; k < T.size(); ++k) T[k] = segment_least_duration(problem, states, static_cast<int>(k));
+  return T;
+}
+
+ViaStateSearch search_via_states(const Problem& problem, const std::vector<WaypointStates>& starts,
+                                 const NlpOptions& options) {
+  const auto began = std::chrono::steady_clock::now();
+  ViaStateSearch best{starts.front(), kInfinity, 0, 0};
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    // Every start gets an equal share of what is left of the time bound.
+    const double share = (options.max_seconds - elapsed) / static_cast<double>(starts.size() - s);
+    // Restarted from its own result with a fresh simplex until a restart gains nothing: the simplex collapses onto
+    // kinks, and a new one often finds a way on.
+    WaypointStates reached = starts[s];
+    const auto start_began = std::chrono::steady_clock::now();
+    const auto used = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_began).count();
+    };
+    double previous = kInfinity;
+    for (int restart = 0; restart < kMaxRestarts; ++restart) {
+      reached = local_search(problem, reached, share - used(), best.evaluations);
+      const double now = total(reached);
+      if (!(now < previous * (1.0 - kRestartGain))) break;
+      previous = now;
+    }
+    const double duration = total(reached);
+    if (duration < best.duration) {
+      best.states = reached;
+      best.duration = duration;
+      best.best_start = static_cast<int>(s);
+    }
+  }
+  return best;
+}
+
+}  // namespace trajan::optimise
