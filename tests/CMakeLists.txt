@@ -42,6 +42,7 @@ add_executable(trajan_tests
   simulate/simulator_test.cc
   identify/identify_test.cc
   optimise/optimiser_test.cc
+  optimise/min_time_bound_test.cc
   optimise/transcription_test.cc)
 # The real Panda log (Gaz et al. 2019) is GPL-3.0: it is never copied into the project; its test reads it by path
 # from ../shared and exists only where that folder does.

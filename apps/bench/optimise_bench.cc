@@ -1,11 +1,13 @@
-// Optimisation speed. Target (issue 3): minimum time for 6 joints through 10 via points with Ipopt in under 100 ms;
-// iterations and time for 2, 5, 10 and 20 via points with Ipopt; NLopt's SLSQP works on dense matrices (its time
-// grows with the cube of ~60 variables per via point): 1 and 2 via points only.
+// Optimisation speed. Targets (issue 14): minimum time for 6 joints through 2 via points < 100 ms, 10 < 300 ms, 50 < 5 s
+// (the NLP, then the exact via-state search), each with the gap to the grid bound (grid_bound.h, computed once, not
+// timed). NLopt's SLSQP works on dense matrices (its time grows with the cube of ~60 variables per via point): 1 and 2
+// via points only.
 
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/optimiser.h"
 
 namespace {
@@ -39,10 +41,16 @@ void run(benchmark::State& state, const char* solver) {
   state.counters["iterations"] = r.solver.iterations;
   state.counters["duration_s"] = r.trajectory.duration();
   state.counters["seed_s"] = r.seed_objective;
+  if (r.nlp_duration) state.counters["nlp_s"] = *r.nlp_duration;
+  state.counters["evaluations"] = r.search_evaluations;
+  if (state.range(0) <= 10) {  // the 50-via grid (30,600 steps) takes minutes: its gap is in the README, measured apart
+    const optimise::GridBound bound = optimise::grid_bound(p, optimise::kDefaultGridSteps, options, r.trajectory);
+    if (bound.feasible) state.counters["gap_to_bound_pct"] = 100.0 * (r.trajectory.duration() / bound.duration - 1.0);
+  }
 }
 
 void BM_MinTime_6Joints_Ipopt(benchmark::State& state) { run(state, "ipopt"); }
-BENCHMARK(BM_MinTime_6Joints_Ipopt)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MinTime_6Joints_Ipopt)->Arg(2)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 
 void BM_MinTime_6Joints_Nlopt(benchmark::State& state) { run(state, "nlopt"); }
 BENCHMARK(BM_MinTime_6Joints_Nlopt)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -373,6 +373,23 @@ TEST_CASE("jerk-limited motion: a start beyond the limits is braked into them fi
                     Catch::Contains("cannot be braked into the limits"));
 }
 
+TEST_CASE("jerk-limited motion: boundary states on the velocity limit within rounding keep their acceleration",
+          "[profiles][jerk]") {
+  // Found by the via-state search (issue 14): a start at -V with an acceleration of rounding size pushing further, a
+  // goal at V reached with a small deceleration (from V + 1e-12). Both overshoot V by less than a double resolves;
+  // the solver threw "no profile found" until the velocity-limited family kept the boundary accelerations.
+  const MotionLimits l{1.48834518717, 3.80397836759, 23.1426283785};
+  const MotionState start{0.0, -1.48834518717, -5.59968331914e-09}, goal{-0.255786069242, 1.39738645841, 3.77863869466};
+  const JointMotion m = time_optimal_motion(start, goal, l);
+  CHECK(check_motion(m, goal, l).empty());
+  CHECK_THAT(m.duration(), WithinAbs(time_optimal_motion({0.0, -1.48834518717, 0.0}, goal, l).duration(), 1e-9));
+  const MotionLimits l2{2.61799387799, 6.98131700798, 52.3598775598};
+  const MotionState on_limit{0.785398163397, 2.61799387799, -1.03454157e-05};
+  const JointMotion arrive = time_optimal_motion({0.0, 0.0, 0.0}, on_limit, l2);
+  CHECK(check_motion(arrive, on_limit, l2).empty());
+  CHECK_THAT(arrive.duration(), WithinAbs(0.554166667, 1e-9));
+}
+
 TEST_CASE("jerk-limited motion: bad input is named", "[profiles][jerk]") {
   CHECK_THROWS_WITH(time_optimal_motion({}, {1.0, 2.0, 0.0}, {1.0, 1.0, 1.0}),
                     Catch::Contains("goal velocity 2 exceeds the velocity limit 1"));
@@ -578,6 +595,24 @@ TEST_CASE("synchronised motion: the piecewise polynomial keeps each joint's moti
       CHECK_THAT(q.derivative(t, 2)[i], WithinAbs(x.acceleration, 1e-11));
     }
   }
+}
+
+TEST_CASE("synchronised motion: a joint shorter than the common duration by rounding holds its end acceleration",
+          "[profiles][jerk]") {
+  // motion_polynomial runs every joint to the longest duration; one that ends 5e-10 s early (the fixed-duration
+  // search's tolerance) must not run on with its last jerk, or the acceleration steps into the next segment.
+  JointMotion early({0.0, 0.0, 0.0});
+  early.append(0.2, 20.0);
+  early.append(0.2 - 5e-10, -20.0);
+  JointMotion full({0.0, 0.0, 0.0});
+  full.append(0.2, 20.0);
+  full.append(0.2, -20.0);
+  SynchronisedMotion s;
+  s.joints = {early, full};
+  s.duration = 0.4;
+  const PiecewisePolynomial q = motion_polynomial(s);
+  CHECK_THAT(q.derivative_on_segment(q.num_segments() - 1, q.end_time(), 2)[0],
+             WithinAbs(early.end().acceleration, 1e-15));
 }
 
 }  // namespace

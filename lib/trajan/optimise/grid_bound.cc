@@ -361,7 +361,8 @@ GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOpt
   std::vector<double> seed_breaks{start.start_time()};
   for (const double T : states_along(start, problem).durations) seed_breaks.push_back(seed_breaks.back() + T);
   const GridNlp nlp(problem, steps_per_segment, start, seed_breaks);
-  NlpResult solved = solve(nlp, options);
+  // Ipopt whatever the backend asked: the grid NLP is large and sparse, and NLopt's SLSQP works on dense matrices.
+  NlpResult solved = solve_with_ipopt(nlp, options);
   GridBound b{nlp.objective(solved.x), nlp.waypoint_states(solved.x), nlp.trajectory(solved.x), solved, false, {}};
   if (b.solver.max_violation > 1e-7) {
     std::ostringstream why;

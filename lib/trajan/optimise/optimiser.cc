@@ -8,6 +8,7 @@
 #include "trajan/core/error.h"
 #include "trajan/core/polynomial.h"
 #include "trajan/core/trajectory_summary.h"
+#include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/min_time.h"
 #include "trajan/optimise/smooth_transcription.h"
 #include "trajan/optimise/via_state_search.h"
@@ -19,6 +20,8 @@ namespace {
 
 // Relative tolerance of the verification at exact extrema (issue 3).
 constexpr double kLimitTolerance = 1e-6;
+// Steps per segment of the coarse grid optimum that starts the second via-state search.
+constexpr int kSeedGridSteps = 8;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -125,11 +128,21 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
   r.solver = solve(*nlp, options);
   r.trajectory = min_time_trajectory(*nlp, r.solver.x);
-  if (!problem.has_times()) {
-    // The NLP passes the via points at zero acceleration in its seed's phase structure; the exact search frees both.
+  // The NLP passes the via points at zero acceleration in its seed's phase structure; the exact search frees both.
+  // Not with task-space rows (G-code): the feed inside a move is met by the caller's rounds of segment duration
+  // bounds, which converge on the NLP's cruise-family moves and not on the search's time-optimal ones (measured:
+  // eight rounds, each longer).
+  if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
     r.nlp_duration = r.trajectory.duration();
-    const ViaStateSearch search =
-        search_via_states(problem, {states_along(r.trajectory, problem), stopping_states(problem)}, options);
+    // Two starts: the NLP's via states, and a coarse grid optimum's (grid_bound.h, 8 steps per segment), which
+    // finds the basin of the global optimum where the NLP's structure does not (measured: 1.6 % lower on a random
+    // 2-joint, 3-via problem). The stopping states as a start gained nothing on 25 random problems.
+    std::vector<WaypointStates> starts{states_along(r.trajectory, problem)};
+    NlpOptions quiet = options;
+    quiet.on_iteration = nullptr;
+    const GridBound coarse = grid_bound(problem, kSeedGridSteps, quiet);
+    if (coarse.solver.termination == Termination::kSuccess) starts.push_back(coarse.states);
+    const ViaStateSearch search = search_via_states(problem, starts, options);
     r.search_evaluations = search.evaluations;
     PiecewisePolynomial searched = jerk_limited_trajectory(problem, search.states);
     if (searched.duration() < r.trajectory.duration()) r.trajectory = std::move(searched);

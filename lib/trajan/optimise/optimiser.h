@@ -2,7 +2,8 @@
 
 // `trajan optimise` as a library call: seed, transcribe, solve, rebuild, verify (issue 3). Three objectives:
 //  - min-time: the jerk-limited transcription of min_time.h (the cruise family, via points at zero acceleration),
-//    then, without waypoint times, the exact search over the via states of via_state_search.h (issue 14);
+//    then, without waypoint times, the exact search over the via states of via_state_search.h (issue 14), started
+//    from the NLP's via states and from a coarse grid optimum's (grid_bound.h);
 //  - min-jerk: quintic segments through the waypoints, total time fixed, time allocation and via states free
 //    (smooth_transcription.h), minimising sum_i integral (qddd_i / jmax_i)^2 dt;
 //  - time-jerk: the same segments minimising w_t T + w_j sum_i integral (qddd_i / jmax_i)^2 dt (Gasparetto &
@@ -29,7 +30,7 @@ struct OptimisationResult {
   // optimum (nonzero boundary accelerations); no NLP is solved.
   bool analytic = false;
   // min-time through via points without waypoint times: the NLP's duration, before the exact via-state search
-  // (via_state_search.h) that starts from its via states and from the stopping states; the search's evaluations.
+  // (via_state_search.h) that starts from its via states and from a coarse grid optimum's; the search's evaluations.
   std::optional<double> nlp_duration;
   int search_evaluations = 0;
 };

@@ -6,35 +6,42 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "trajan/core/error.h"
 #include "trajan/core/interruption.h"
 #include "trajan/profiles/jerk_limited_motion.h"
+#include "trajan/profiles/synchronised_motion.h"
 
 namespace trajan::optimise {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kUnreachable = 1e30;  // F where a via state cannot be reached or left within the limits
-constexpr int kEvaluationsPerVariable = 400;
+// Budgets, measured on 25 random 2-6-joint problems with 1-5 via points: 400 evaluations per variable and 8
+// restarts end 0.1-0.2 % lower than 100 and 3, in 3-8 times the time.
+constexpr int kEvaluationsPerVariable = 100;
 constexpr double kInitialStep = 0.1;   // of each variable's limit
 constexpr double kTolerance = 1e-10;   // on each variable, relative to its limit
-constexpr int kMaxRestarts = 8;
+constexpr int kMaxRestarts = 3;
 constexpr double kRestartGain = 1e-6;  // a restart that gains less (relative) ends the search from that start
 
-// Joint i's least duration over segment k, or infinity where a state cannot be reached or left within the limits
-// (the solver would brake a start beyond them, which a via state must not need).
+// A via state must be reachable and leavable within the limits (the solver would brake a start beyond them).
+bool admissible(const Problem& p, const WaypointStates& s, int w, int i) {
+  const double v = s.velocity(w, i), a = s.acceleration(w, i), V = p.limits.velocity[i];
+  return std::abs(velocity_overshoot(v, a, p.limits.jerk[i])) <= V * (1.0 + 1e-12) && std::abs(v) <= V &&
+         std::abs(a) <= p.limits.acceleration[i];
+}
+
+MotionState state(const Problem& p, const WaypointStates& s, int w, int i) {
+  return {p.waypoints[static_cast<std::size_t>(w)].q[i], s.velocity(w, i), s.acceleration(w, i)};
+}
+
+// Joint i's least duration over segment k, or infinity where a state cannot be reached or left within the limits.
 double joint_least_duration(const Problem& p, const WaypointStates& s, int k, int i) {
-  const double h = p.waypoints[static_cast<std::size_t>(k) + 1].q[i] - p.waypoints[static_cast<std::size_t>(k)].q[i];
-  const double v = s.velocity(k, i), a = s.acceleration(k, i), V = p.limits.velocity[i];
-  if (std::abs(velocity_overshoot(v, a, p.limits.jerk[i])) > V * (1.0 + 1e-12) || std::abs(v) > V ||
-      std::abs(a) > p.limits.acceleration[i]) {
-    return kInfinity;
-  }
+  if (!admissible(p, s, k, i)) return kInfinity;
   try {
-    return time_optimal_motion({0.0, s.velocity(k, i), s.acceleration(k, i)},
-                               {h, s.velocity(k + 1, i), s.acceleration(k + 1, i)}, joint_motion_limits(p, i))
-        .duration();
+    return time_optimal_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i)).duration();
   } catch (const InvalidInput&) {
     return kInfinity;
   }
@@ -45,18 +52,23 @@ double lower_bound(const Problem& p, int k) {
   return u < p.optimise.min_segment_durations.size() ? p.optimise.min_segment_durations[u] : 0.0;
 }
 
+// The segment's least common duration, as time synchronisation realises it (profiles/synchronised_motion.h): at
+// least every joint's optimum, past every joint's blocked durations and any duration a joint's fixed-duration search
+// misses, so that F is what the trajectory will take.
 double segment_least_duration(const Problem& p, const WaypointStates& s, int k) {
-  double T = lower_bound(p, k);
-  for (int i = 0; i < p.num_joints(); ++i) T = std::max(T, joint_least_duration(p, s, k, i));
-  return T;
-}
-
-// The tool-speed rows of optimise.via_speed_limits: |J_w v_w| <= limit at via point w.
-bool within_tool_speeds(const Problem& p, const WaypointStates& s) {
-  for (const OptimiseSpec::ViaSpeedLimit& tool : p.optimise.via_speed_limits) {
-    if ((tool.jacobian * s.velocity.row(tool.waypoint).transpose()).norm() > tool.limit) return false;
+  std::vector<MotionState> from, to;
+  std::vector<MotionLimits> limits;
+  for (int i = 0; i < p.num_joints(); ++i) {
+    if (!admissible(p, s, k, i)) return kInfinity;
+    from.push_back(state(p, s, k, i));
+    to.push_back(state(p, s, k + 1, i));
+    limits.push_back(joint_motion_limits(p, i));
   }
-  return true;
+  try {
+    return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration;
+  } catch (const InvalidInput&) {
+    return kInfinity;
+  }
 }
 
 // F over the free via variables, recomputing only the segments whose via states changed since the last call.
@@ -103,7 +115,7 @@ class Objective {
       stale_[k] = false;
       f += durations_[k];
     }
-    return std::isfinite(f) && within_tool_speeds(p_, states_) ? f : kUnreachable;
+    return std::isfinite(f) ? f : kUnreachable;
   }
 
   WaypointStates states() const {

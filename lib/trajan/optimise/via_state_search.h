@@ -6,6 +6,7 @@
 //
 //   minimise F(s) = sum_k max(lower bound of T_k, max_i T*_i(s_k, s_k+1))   over the via states s = (v, a),
 //
+// (each T_k raised past any joint's blocked durations, as time synchronisation does),
 // with no phase structure fixed: at every s the solver picks each segment's fastest family, so the search cannot
 // stall in a seed's structure, and every point it visits is a feasible trajectory (limits held exactly). F is
 // piecewise smooth with kinks (where the slowest joint or a family changes) and jumps (where a joint's short
@@ -43,7 +44,7 @@ std::vector<double> least_durations(const Problem& problem, const WaypointStates
 Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStates& states);
 
 // The search from each of `starts` (via states clamped into the limits), within options.max_seconds overall. The
-// problem has no waypoint times and at least one via point.
+// problem has no waypoint times, no task-space rows (optimise.via_speed_limits) and at least one via point.
 ViaStateSearch search_via_states(const Problem& problem, const std::vector<WaypointStates>& starts,
                                  const NlpOptions& options);
 

@@ -1,0 +1,163 @@
+// Issue 14: min-time through via points with the via states free, checked against the independent grid bound.
+
+#include <catch2/catch.hpp>
+#include <random>
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/core/trajectory_summary.h"
+#include "trajan/optimise/active_limits.h"
+#include "trajan/optimise/grid_bound.h"
+#include "trajan/optimise/optimiser.h"
+#include "trajan/optimise/via_state_search.h"
+#include "trajan/profiles/jerk_limited_motion.h"
+
+namespace trajan::optimise {
+namespace {
+
+using Catch::Matchers::WithinRel;
+
+Problem problem_through(const std::vector<Eigen::VectorXd>& q, const Eigen::VectorXd& V, const Eigen::VectorXd& A,
+                        const Eigen::VectorXd& J) {
+  Problem p;
+  p.limits.velocity = V;
+  p.limits.acceleration = A;
+  p.limits.jerk = J;
+  for (const Eigen::VectorXd& qk : q) p.waypoints.push_back({qk, std::nullopt, std::nullopt, std::nullopt});
+  return p;
+}
+
+// Seeded: joints x (vias + 2) waypoints uniform in [-2, 2], limits V 2, A 4, J 20 each scaled by [0.7, 1.3].
+Problem random_problem(int joints, int vias, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), scale(0.7, 1.3);
+  std::vector<Eigen::VectorXd> q;
+  for (int k = 0; k < vias + 2; ++k) q.push_back(Eigen::VectorXd::NullaryExpr(joints, [&] { return u(rng); }));
+  Eigen::VectorXd V(joints), A(joints), J(joints);
+  for (int i = 0; i < joints; ++i) V[i] = 2.0 * scale(rng), A[i] = 4.0 * scale(rng), J[i] = 20.0 * scale(rng);
+  return problem_through(q, V, A, J);
+}
+
+std::string describe(const Problem& p) {
+  std::ostringstream m;
+  m.precision(12);
+  for (const Waypoint& w : p.waypoints) m << "[" << w.q.transpose() << "] ";
+  m << "V " << p.limits.velocity.transpose() << " A " << p.limits.acceleration.transpose() << " J "
+    << p.limits.jerk.transpose();
+  return m.str();
+}
+
+double limit_violation(const PiecewisePolynomial& t, const Problem& p) {
+  return summarise(t, p.limits, p.start_acceleration(), p.goal_acceleration()).max_violation;
+}
+
+TEST_CASE("grid bound, one segment: never below the analytic time optimum, within 0.1 % of it at 100 steps",
+          "[optimise][grid_bound]") {
+  // Any state to any state (nonzero qd and qdd at both ends): the grid trajectory is feasible, so it cannot be
+  // faster than the exact optimum; and it resolves the optimum's switching times finely enough to come within 0.1 %.
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int c = 0; c < 8; ++c) {
+    const double V = 2.0, A = 4.0, J = 20.0;
+    Problem p = problem_through({Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 2.0 * u(rng))},
+                                Eigen::VectorXd::Constant(1, V), Eigen::VectorXd::Constant(1, A),
+                                Eigen::VectorXd::Constant(1, J));
+    // Boundary states that can be held within the limits: |v + a|a|/(2J)| <= V.
+    const double v0 = 0.6 * V * u(rng), a0 = 0.6 * A * u(rng), v1 = 0.6 * V * u(rng), a1 = 0.6 * A * u(rng);
+    p.waypoints[0].qd = Eigen::VectorXd::Constant(1, v0);
+    p.waypoints[0].qdd = Eigen::VectorXd::Constant(1, a0);
+    p.waypoints[1].qd = Eigen::VectorXd::Constant(1, v1);
+    p.waypoints[1].qdd = Eigen::VectorXd::Constant(1, a1);
+    const double exact = time_optimal_motion({0.0, v0, a0}, {p.waypoints[1].q[0], v1, a1}, {V, A, J}).duration();
+    const GridBound b = grid_bound(p, kDefaultGridSteps, solver_options("ipopt"));
+    INFO(describe(p) << " qd " << v0 << " -> " << v1 << " qdd " << a0 << " -> " << a1 << ": exact " << exact
+                     << " s, grid " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
+    REQUIRE(b.feasible);
+    CHECK(b.duration >= exact * (1.0 - 1e-9));
+    CHECK(b.duration <= exact * (1.0 + 1e-3));
+    CHECK(limit_violation(b.trajectory, p) <= 1e-8);
+  }
+}
+
+TEST_CASE("min-time through via points: never above the NLP alone, within 2 % above and 1 % below the grid bound "
+          "on 20 random problems", "[optimise][grid_bound]") {
+  // 2-6 joints, 1-5 via points. The grid bound (30 steps per segment here, to keep CI short; the README's figures
+  // use 100) is started from the optimum: a grid optimum below it shows a descent the via-state search missed, one
+  // above it the grid's own discretisation (about 0.5 % at 30 steps). Measured: from 0.38 % below to 1.7 % above
+  // (a local minimum of the via-state search: issue 14 stays open for it); the NLP alone (via points at zero
+  // acceleration) ended 0.7-12 % above the bound.
+  double worst_above = 0.0, worst_below = 0.0;
+  for (int c = 0; c < 20; ++c) {
+    const int joints = 2 + c % 5, vias = 1 + (c / 4) % 5;
+    const Problem p = random_problem(joints, vias, 700 + static_cast<unsigned>(c));
+    const OptimisationResult r = optimise(p, solver_options("ipopt"));
+    INFO(joints << " joints, " << vias << " vias: " << describe(p));
+    REQUIRE(r.nlp_duration.has_value());
+    const GridBound b = grid_bound(p, 30, solver_options("ipopt"), r.trajectory);
+    INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, grid " << b.duration << " s ("
+                    << b.solver.status << ") " << b.infeasibility);
+    REQUIRE(b.feasible);
+    const double gap = r.trajectory.duration() / b.duration - 1.0;
+    worst_above = std::max(worst_above, gap);
+    worst_below = std::min(worst_below, gap);
+    CHECK(gap <= 2e-2);
+    CHECK(gap >= -1e-2);
+    CHECK(r.trajectory.duration() <= *r.nlp_duration);
+    CHECK(limit_violation(r.trajectory, p) <= 1e-6);
+  }
+  WARN("optimum against the grid bound: from " << 100.0 * worst_below << " % to " << 100.0 * worst_above << " %");
+}
+
+TEST_CASE("min-time between two waypoints: 10,000 random single-joint state-to-state problems at the analytic "
+          "optimum", "[optimise]") {
+  // Nonzero qd and qdd at both ends; optimise() takes the jerk-limited solver's synchronised optimum there.
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), positive(0.5, 2.0);
+  int cases = 0;
+  while (cases < 10000) {
+    const double V = 2.0 * positive(rng), A = 4.0 * positive(rng), J = 20.0 * positive(rng);
+    const MotionState from{0.0, V * u(rng), A * u(rng)}, to{3.0 * u(rng), V * u(rng), A * u(rng)};
+    if (std::abs(velocity_overshoot(from.velocity, from.acceleration, J)) > V ||
+        std::abs(velocity_overshoot(to.velocity, -to.acceleration, J)) > V) {
+      continue;
+    }
+    Problem p = problem_through({Eigen::VectorXd::Constant(1, from.position), Eigen::VectorXd::Constant(1, to.position)},
+                                Eigen::VectorXd::Constant(1, V), Eigen::VectorXd::Constant(1, A),
+                                Eigen::VectorXd::Constant(1, J));
+    p.waypoints[0].qd = Eigen::VectorXd::Constant(1, from.velocity);
+    p.waypoints[0].qdd = Eigen::VectorXd::Constant(1, from.acceleration);
+    p.waypoints[1].qd = Eigen::VectorXd::Constant(1, to.velocity);
+    p.waypoints[1].qdd = Eigen::VectorXd::Constant(1, to.acceleration);
+    const double optimum = time_optimal_motion(from, to, {V, A, J}).duration();
+    const OptimisationResult r = optimise(p, solver_options("ipopt"));
+    INFO(describe(p) << " qd " << from.velocity << " -> " << to.velocity << " qdd " << from.acceleration << " -> "
+                     << to.acceleration);
+    REQUIRE(r.analytic);
+    REQUIRE_THAT(r.trajectory.duration(), WithinRel(optimum, 1e-6));
+    ++cases;
+  }
+}
+
+TEST_CASE("structure of the optimum: the slowest joint and the limits each joint reaches", "[optimise]") {
+  // Joint 1 moves 3 rad from rest to rest: its time optimum cruises at V, so it reaches all three limits and is the
+  // slowest; joint 2 moves 0.01 rad in the same time, far from the velocity and acceleration limits (its slowed
+  // profile still changes its velocity at full jerk).
+  const Problem p = problem_through({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 0.01)}, Eigen::Vector2d(1.0, 1.0),
+                                    Eigen::Vector2d(2.0, 2.0), Eigen::Vector2d(10.0, 10.0));
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  const std::vector<SegmentLimits> s = active_limits(r.trajectory, p);
+  REQUIRE(s.size() == 1);
+  CHECK_THAT(s[0].duration, WithinRel(r.trajectory.duration(), 1e-12));
+  CHECK(s[0].slowest_joint == 0);
+  CHECK(s[0].reached[0] == std::array<bool, 3>{true, true, true});
+  CHECK_FALSE(s[0].reached[1][0]);
+  CHECK_FALSE(s[0].reached[1][1]);
+}
+
+TEST_CASE("grid bound: bad input", "[optimise][grid_bound]") {
+  const Problem p = random_problem(2, 1, 3);
+  CHECK_THROWS_AS(grid_bound(p, 0, solver_options("ipopt")), InvalidInput);
+}
+
+}  // namespace
+}  // namespace trajan::optimise
