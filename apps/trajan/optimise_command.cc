@@ -64,7 +64,8 @@ void print_solver_summary(const Problem& p, const optimise::OptimisationResult& 
             << std::setprecision(3) << r.solver.max_violation << "\n";
   if (r.nlp_duration) {
     std::cout << "exact search over the via states: " << std::setprecision(9) << r.trajectory.duration()
-              << " s from the NLP's " << *r.nlp_duration << " s (" << r.search_evaluations << " evaluations)\n";
+              << " s from the NLP's " << *r.nlp_duration << " s (" << r.search_evaluations << " evaluations, "
+              << std::setprecision(4) << 1e3 * r.search_seconds << " ms)\n";
   }
 }
 

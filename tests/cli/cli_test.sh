@@ -303,6 +303,12 @@ expect 2 "limits.jerk[0] (joint 1) is not given" -- optimise "$nolimit"
 expect 3 "nothing written" -- optimise "$via" --objective min-jerk --duration 0.05 --output "$work/never.csv" --summary "$work/never_s.csv" --quiet
 check "solver failure wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/never_s.csv"
 expect 0 "Solve_Succeeded" -- optimise "$source_dir/problems/default.yaml" --quiet
+# Issue 14: the exact via-state search, the structure of the optimum, the independent grid bound.
+expect 0 "structure: per segment the slowest joint" -- optimise "$source_dir/problems/default.yaml" --quiet
+expect 0 "grid bound, 20 constant-jerk steps per segment" -- optimise "$source_dir/problems/default.yaml" --quiet --verify --grid-steps 20 --summary "$work/verify.csv"
+check "--verify adds the grid-bound row, at least the optimum's duration" awk -F, '$1 == "min-time" { t = $2 } $1 == "grid-bound" { b = $2 } END { exit !(b > 0 && b >= t * (1 - 1e-2)) }' "$work/verify.csv"
+expect 2 "--verify bounds the minimum time; the objective is min-jerk" -- optimise "$source_dir/problems/default.yaml" --objective min-jerk --duration 3 --verify --quiet
+expect 2 "--grid-steps" -- optimise "$source_dir/problems/default.yaml" --verify --grid-steps 0 --quiet
 expect 0 "1.7542" -- optimise "$source_dir/problems/biagiotti_ex_3_12.yaml" --quiet
 
 # compare (issue 6): every promised file, report values recomputed from the written trajectories, index.html

@@ -119,7 +119,7 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   Seed seed = make_seed(problem);
-  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0, false, {}, 0};
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0, false, {}, 0, 0.0};
   if (problem.waypoints.size() == 2 && !problem.has_times()) {
     r.solver = analytic_min_time(problem, r.trajectory);
     r.analytic = true;
@@ -137,6 +137,7 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     // Two starts: the NLP's via states, and a coarse grid optimum's (grid_bound.h, 8 steps per segment), which
     // finds the basin of the global optimum where the NLP's structure does not (measured: 1.6 % lower on a random
     // 2-joint, 3-via problem). The stopping states as a start gained nothing on 25 random problems.
+    const auto began = std::chrono::steady_clock::now();
     std::vector<WaypointStates> starts{states_along(r.trajectory, problem)};
     NlpOptions quiet = options;
     quiet.on_iteration = nullptr;
@@ -144,6 +145,7 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     if (coarse.solver.termination == Termination::kSuccess) starts.push_back(coarse.states);
     const ViaStateSearch search = search_via_states(problem, starts, options);
     r.search_evaluations = search.evaluations;
+    r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     PiecewisePolynomial searched = jerk_limited_trajectory(problem, search.states);
     if (searched.duration() < r.trajectory.duration()) r.trajectory = std::move(searched);
   }
@@ -196,7 +198,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
   const PiecewisePolynomial seed_at_duration =
       objective.duration ? seed.trajectory.time_scaled(*objective.duration / seed_duration) : seed.trajectory;
   OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile,
-                       smooth_objective_value(seed_at_duration, problem, objective), {}, 0, false, {}, 0};
+                       smooth_objective_value(seed_at_duration, problem, objective), {}, 0, false, {}, 0, 0.0};
   constexpr int kMaxRefinements = 8;
   for (;;) {
     const std::unique_ptr<Nlp> nlp = smooth_nlp(problem, objective, checkpoints, start);

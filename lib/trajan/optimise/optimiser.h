@@ -33,6 +33,7 @@ struct OptimisationResult {
   // (via_state_search.h) that starts from its via states and from a coarse grid optimum's; the search's evaluations.
   std::optional<double> nlp_duration;
   int search_evaluations = 0;
+  double search_seconds = 0.0;  // the coarse grid and the search, wall clock [s]
 };
 
 // The solver string "ipopt", "nlopt" or "nlopt:ALGORITHM" as options (throws InvalidInput for anything else).
