@@ -4,6 +4,7 @@
 #include <random>
 #include <sstream>
 
+#include "support/random_problems.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
 #include "trajan/optimise/active_limits.h"
@@ -17,34 +18,11 @@ namespace {
 
 using Catch::Matchers::WithinRel;
 
-Problem problem_through(const std::vector<Eigen::VectorXd>& q, const Eigen::VectorXd& V, const Eigen::VectorXd& A,
-                        const Eigen::VectorXd& J) {
-  Problem p;
-  p.limits.velocity = V;
-  p.limits.acceleration = A;
-  p.limits.jerk = J;
-  for (const Eigen::VectorXd& qk : q) p.waypoints.push_back({qk, std::nullopt, std::nullopt, std::nullopt});
-  return p;
-}
+using test::describe;
+using test::random_via_problem;
 
-// Seeded: joints x (vias + 2) waypoints uniform in [-2, 2], limits V 2, A 4, J 20 each scaled by [0.7, 1.3].
-Problem random_problem(int joints, int vias, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-2.0, 2.0), scale(0.7, 1.3);
-  std::vector<Eigen::VectorXd> q;
-  for (int k = 0; k < vias + 2; ++k) q.push_back(Eigen::VectorXd::NullaryExpr(joints, [&] { return u(rng); }));
-  Eigen::VectorXd V(joints), A(joints), J(joints);
-  for (int i = 0; i < joints; ++i) V[i] = 2.0 * scale(rng), A[i] = 4.0 * scale(rng), J[i] = 20.0 * scale(rng);
-  return problem_through(q, V, A, J);
-}
-
-std::string describe(const Problem& p) {
-  std::ostringstream m;
-  m.precision(12);
-  for (const Waypoint& w : p.waypoints) m << "[" << w.q.transpose() << "] ";
-  m << "V " << p.limits.velocity.transpose() << " A " << p.limits.acceleration.transpose() << " J "
-    << p.limits.jerk.transpose();
-  return m.str();
+Problem one_joint(double q0, double q1, double V, double A, double J) {
+  return test::problem_through({Eigen::VectorXd::Constant(1, q0), Eigen::VectorXd::Constant(1, q1)}, V, A, J);
 }
 
 double limit_violation(const PiecewisePolynomial& t, const Problem& p) {
@@ -59,9 +37,7 @@ TEST_CASE("grid bound, one segment: never below the analytic time optimum, withi
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int c = 0; c < 8; ++c) {
     const double V = 2.0, A = 4.0, J = 20.0;
-    Problem p = problem_through({Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 2.0 * u(rng))},
-                                Eigen::VectorXd::Constant(1, V), Eigen::VectorXd::Constant(1, A),
-                                Eigen::VectorXd::Constant(1, J));
+    Problem p = one_joint(0.0, 2.0 * u(rng), V, A, J);
     // Boundary states that can be held within the limits: |v + a|a|/(2J)| <= V.
     const double v0 = 0.6 * V * u(rng), a0 = 0.6 * A * u(rng), v1 = 0.6 * V * u(rng), a1 = 0.6 * A * u(rng);
     p.waypoints[0].qd = Eigen::VectorXd::Constant(1, v0);
@@ -89,7 +65,7 @@ TEST_CASE("min-time through via points: never above the NLP alone, within 2 % ab
   double worst_above = 0.0, worst_below = 0.0;
   for (int c = 0; c < 20; ++c) {
     const int joints = 2 + c % 5, vias = 1 + (c / 4) % 5;
-    const Problem p = random_problem(joints, vias, 700 + static_cast<unsigned>(c));
+    const Problem p = random_via_problem(joints, vias, 700 + static_cast<unsigned>(c));
     const OptimisationResult r = optimise(p, solver_options("ipopt"));
     INFO(joints << " joints, " << vias << " vias: " << describe(p));
     REQUIRE(r.nlp_duration.has_value());
@@ -121,9 +97,7 @@ TEST_CASE("min-time between two waypoints: 10,000 random single-joint state-to-s
         std::abs(velocity_overshoot(to.velocity, -to.acceleration, J)) > V) {
       continue;
     }
-    Problem p = problem_through({Eigen::VectorXd::Constant(1, from.position), Eigen::VectorXd::Constant(1, to.position)},
-                                Eigen::VectorXd::Constant(1, V), Eigen::VectorXd::Constant(1, A),
-                                Eigen::VectorXd::Constant(1, J));
+    Problem p = one_joint(from.position, to.position, V, A, J);
     p.waypoints[0].qd = Eigen::VectorXd::Constant(1, from.velocity);
     p.waypoints[0].qdd = Eigen::VectorXd::Constant(1, from.acceleration);
     p.waypoints[1].qd = Eigen::VectorXd::Constant(1, to.velocity);
@@ -142,8 +116,7 @@ TEST_CASE("structure of the optimum: the slowest joint and the limits each joint
   // Joint 1 moves 3 rad from rest to rest: its time optimum cruises at V, so it reaches all three limits and is the
   // slowest; joint 2 moves 0.01 rad in the same time, far from the velocity and acceleration limits (its slowed
   // profile still changes its velocity at full jerk).
-  const Problem p = problem_through({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 0.01)}, Eigen::Vector2d(1.0, 1.0),
-                                    Eigen::Vector2d(2.0, 2.0), Eigen::Vector2d(10.0, 10.0));
+  const Problem p = test::problem_through({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 0.01)}, 1.0, 2.0, 10.0);
   const OptimisationResult r = optimise(p, solver_options("ipopt"));
   const std::vector<SegmentLimits> s = active_limits(r.trajectory, p);
   REQUIRE(s.size() == 1);
@@ -155,7 +128,7 @@ TEST_CASE("structure of the optimum: the slowest joint and the limits each joint
 }
 
 TEST_CASE("grid bound: bad input", "[optimise][grid_bound]") {
-  const Problem p = random_problem(2, 1, 3);
+  const Problem p = random_via_problem(2, 1, 3);
   CHECK_THROWS_AS(grid_bound(p, 0, solver_options("ipopt")), InvalidInput);
 }
 

@@ -4,6 +4,7 @@
 #include <random>
 #include <sstream>
 
+#include "support/random_problems.h"
 #include "support/trajectory_checks.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
@@ -20,37 +21,12 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 Problem make_problem(const std::vector<Eigen::VectorXd>& q, double vmax, double amax, double jmax) {
-  Problem p;
-  const int n = static_cast<int>(q.front().size());
-  p.limits.velocity = Eigen::VectorXd::Constant(n, vmax);
-  p.limits.acceleration = Eigen::VectorXd::Constant(n, amax);
-  p.limits.jerk = Eigen::VectorXd::Constant(n, jmax);
-  for (const Eigen::VectorXd& qk : q) p.waypoints.push_back({qk, std::nullopt, std::nullopt, std::nullopt});
-  return p;
+  return test::problem_through(q, vmax, amax, jmax);
 }
 
-// A seeded random via-point problem: joints x (vias + 2) waypoints in [-2, 2], per-joint limits varied.
-Problem random_problem(int joints, int vias, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-2.0, 2.0), scale(0.7, 1.3);
-  std::vector<Eigen::VectorXd> q;
-  for (int k = 0; k < vias + 2; ++k) q.push_back(Eigen::VectorXd::NullaryExpr(joints, [&] { return u(rng); }));
-  Problem p = make_problem(q, 2.0, 4.0, 20.0);
-  for (int i = 0; i < joints; ++i) {
-    p.limits.velocity[i] *= scale(rng);
-    p.limits.acceleration[i] *= scale(rng);
-    p.limits.jerk[i] *= scale(rng);
-  }
-  return p;
-}
+Problem random_problem(int joints, int vias, unsigned seed) { return test::random_via_problem(joints, vias, seed); }
 
-std::string describe(const Problem& p) {
-  std::ostringstream m;
-  for (const Waypoint& w : p.waypoints) m << "[" << w.q.transpose() << "] ";
-  m << "v " << p.limits.velocity.transpose() << " a " << p.limits.acceleration.transpose() << " j "
-    << p.limits.jerk.transpose();
-  return m.str();
-}
+using test::describe;
 
 // Empty when t meets what every optimised trajectory promises: limits at exact extrema within 1e-6 relative,
 // waypoints at breaks in order, boundary states.
