@@ -83,7 +83,9 @@ void print_structure(const Problem& p, const PiecewisePolynomial& t) {
     std::cout << std::setw(9) << k << std::setw(14) << duration.str() << std::setw(9) << s.slowest_joint + 1;
     for (const std::array<bool, 3>& reached : s.reached) {
       std::string flags;
-      for (int q = 0; q < 3; ++q) flags += std::string(q ? " " : "") + (reached[static_cast<std::size_t>(q)] ? "vaj"[q] : '.');
+      for (int q = 0; q < 3; ++q) {
+        flags += std::string(q ? " " : "") + (reached[static_cast<std::size_t>(q)] ? "vaj"[q] : '.');
+      }
       std::cout << std::setw(8) << flags;
     }
     std::cout << "\n";

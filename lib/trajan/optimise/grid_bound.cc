@@ -152,7 +152,8 @@ class GridNlp final : public Nlp {
       if (m % N_ != N_ - 1) g[equal_row_ + m - m / N_] = x[m + 1] - x[m];
     }
     for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
-      g[tool_row_ + static_cast<int>(r)] = (p_.optimise.via_speed_limits[r].jacobian * via_velocity(x, r)).squaredNorm();
+      g[tool_row_ + static_cast<int>(r)] =
+          (p_.optimise.via_speed_limits[r].jacobian * via_velocity(x, r)).squaredNorm();
     }
     return g;
   }
@@ -307,7 +308,8 @@ class GridNlp final : public Nlp {
     }
     tool_row_ = row;
     for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r, ++row) {
-      for (int i = 0; i < n_; ++i) jacobian_.push_back({row, q_index(p_.optimise.via_speed_limits[r].waypoint * N_, i) + 1});
+      const int node = p_.optimise.via_speed_limits[r].waypoint * N_;
+      for (int i = 0; i < n_; ++i) jacobian_.push_back({row, q_index(node, i) + 1});
     }
     rows_ = row;
     for (int m = 0; m < steps_; ++m) hessian_.push_back({m, m});

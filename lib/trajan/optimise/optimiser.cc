@@ -119,7 +119,8 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   Seed seed = make_seed(problem);
-  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0, false, {}, 0, 0.0};
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0, false, {}, 0,
+                       0.0};
   if (problem.waypoints.size() == 2 && !problem.has_times()) {
     r.solver = analytic_min_time(problem, r.trajectory);
     r.analytic = true;

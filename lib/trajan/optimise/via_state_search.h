@@ -4,12 +4,12 @@
 // every waypoint each segment's least duration is exact and analytic: every joint's time-optimal state-to-state
 // motion (profiles/jerk_limited_motion.h), the segment as long as its slowest joint. So the problem is
 //
-//   minimise F(s) = sum_k max(lower bound of T_k, max_i T*_i(s_k, s_k+1))   over the via states s = (v, a),
+//   minimise F(s) = sum_k T_k(s),  T_k = the segment's time-synchronised duration (at least max_i T*_i(s_k, s_k+1)
+//   and the segment's lower bound, past every joint's blocked durations: what the trajectory will take),
 //
-// (each T_k raised past any joint's blocked durations, as time synchronisation does),
-// with no phase structure fixed: at every s the solver picks each segment's fastest family, so the search cannot
-// stall in a seed's structure, and every point it visits is a feasible trajectory (limits held exactly). F is
-// piecewise smooth with kinks (where the slowest joint or a family changes) and jumps (where a joint's short
+// over the via states s = (v, a), with no phase structure fixed: at every s the solver picks each segment's fastest
+// family, so the search cannot stall in a seed's structure, and every point it visits is a feasible trajectory
+// (limits held exactly). F is piecewise smooth with kinks (where the slowest joint or a family changes) and jumps (where a joint's short
 // durations vanish into a blocked interval), so gradient methods mislead: tried and measured, an Ipopt epigraph NLP
 // with difference slopes crossed the jumps into infeasible points, a trust-region SLP converged linearly (300
 // iterations for 0.5 %), L-BFGS on a smoothed maximum stalled at kinks. Subplex (NLopt's LN_SBPLX: Nelder-Mead on
