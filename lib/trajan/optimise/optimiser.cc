@@ -102,7 +102,7 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
   for (int i = 0; i < problem.num_joints(); ++i) {
     from.push_back({problem.waypoints[0].q[i], v0[i], a0[i]});
     to.push_back({problem.waypoints[1].q[i], v1[i], a1[i]});
-    limits.push_back({problem.limits.velocity[i], problem.limits.acceleration[i], problem.limits.jerk[i]});
+    limits.push_back(joint_motion_limits(problem, i));
   }
   const SynchronisedMotion motion = synchronise_motions(from, to, limits);
   trajectory = motion_polynomial(motion);

@@ -91,7 +91,7 @@ class Objective {
   int size() const { return static_cast<int>(free_.size()); }
   std::vector<double> point() const {
     std::vector<double> y;
-    for (const Variable& v : free_) y.push_back(states_of(v));
+    for (const Variable& v : free_) y.push_back(value(v));
     return y;
   }
   std::vector<double> limits() const {
@@ -129,12 +129,13 @@ class Objective {
     int waypoint, joint, which;  // which: 0 velocity, 1 acceleration
     double limit;
   };
-  double& value(const Variable& v) {
-    return v.which == 0 ? states_.velocity(v.waypoint, v.joint) : states_.acceleration(v.waypoint, v.joint);
+  // The entry of `states` (mutable or not) that variable v is.
+  template <typename States>
+  static auto& entry(States& states, const Variable& v) {
+    return v.which == 0 ? states.velocity(v.waypoint, v.joint) : states.acceleration(v.waypoint, v.joint);
   }
-  double states_of(const Variable& v) const {
-    return v.which == 0 ? states_.velocity(v.waypoint, v.joint) : states_.acceleration(v.waypoint, v.joint);
-  }
+  double& value(const Variable& v) { return entry(states_, v); }
+  double value(const Variable& v) const { return entry(states_, v); }
 
   const Problem& p_;
   WaypointStates states_;
