@@ -10,6 +10,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(TRAJAN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRAJAN_BUILD_BENCH "Build the Google Benchmark executable" ON)

@@ -61,3 +61,11 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_F
 # Faults and load (issue 18): full disks, file-size limits, killed workers and batches, concurrent writers, and a
 # load test (TRAJAN_LOAD_PROBLEMS, 300 by default here; the README's figures are from 10,000).
 add_test(NAME faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/faults_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR})
+# The installed CMake package and CLI, used from an out-of-tree consumer (examples/consumer). Not in the sanitizer
+# and fuzzing build (scripts/harden): its libraries need instrumented consumers, and the package is the same.
+if(NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
+  add_test(NAME install_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_package -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+endif()

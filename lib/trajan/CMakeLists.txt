@@ -7,7 +7,8 @@ add_library(trajan_core
   core/joint_limits.cc
   core/trajectory_summary.cc
   core/interruption.cc)
-target_include_directories(trajan_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_include_directories(trajan_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(trajan_core PUBLIC Eigen3::Eigen)
 
 add_library(trajan_profiles
@@ -100,8 +101,8 @@ add_library(trajan_io
   io/gcode.cc
   io/task_space.cc
   io/waypoint_csv.cc)
-target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify PRIVATE yaml-cpp ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY})
-target_include_directories(trajan_io PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify
+                                PRIVATE yaml-cpp urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # Ipopt has no CMake package on Debian 12: pkg-config (coinor-libipopt-dev).
 find_package(PkgConfig REQUIRED)
@@ -118,3 +119,25 @@ add_library(trajan_optimise
   optimise/smooth_transcription.cc
   optimise/optimiser.cc)
 target_link_libraries(trajan_optimise PUBLIC trajan_profiles PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt)
+
+# The installed package (cmake/trajanConfig.cmake.in): every library as trajan::<layer>, trajan::trajan for all.
+add_library(trajan_package INTERFACE)
+target_link_libraries(trajan_package INTERFACE trajan_io trajan_optimise)
+set(TRAJAN_LAYERS core profiles lie robot dynamics control simulate identify io optimise)
+foreach(layer ${TRAJAN_LAYERS})
+  set_target_properties(trajan_${layer} PROPERTIES EXPORT_NAME ${layer})
+  list(APPEND TRAJAN_LIBRARIES trajan_${layer})
+endforeach()
+set_target_properties(trajan_package PROPERTIES EXPORT_NAME trajan)
+install(TARGETS ${TRAJAN_LIBRARIES} trajan_package EXPORT trajanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/trajan
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT trajanTargets NAMESPACE trajan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajan)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/trajanConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/trajanConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajan)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/trajanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/trajanConfig.cmake ${PROJECT_BINARY_DIR}/trajanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajan)
