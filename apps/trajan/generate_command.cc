@@ -21,6 +21,7 @@
 #include "trajan/lie/se3_screw.h"
 #include "trajan/lie/tool_axis.h"
 #include "trajan/profiles/linear_circular.h"
+#include "trajan/profiles/linear_circular_summary.h"
 #include "trajan/profiles/profile_registry.h"
 
 namespace trajan::cli {
@@ -59,20 +60,6 @@ void list_profiles() {
   for (const io::PoseProfileInfo& p : io::pose_profiles()) line(p.name, p.description);
 }
 
-// Peaks over the samples of trajectories that are not polynomials (their exact extrema are not computed), with the
-// limits' ratios; a sample beyond a limit is a bug in trajan, never a file.
-void report_sampled_peaks(const TrajectorySamples& samples, const JointLimits& limits) {
-  std::cout << "peaks over the samples, and as % of the limit\naxis            |v|       v%         |a|       a%\n";
-  for (int i = 0; i < samples.derivative[1].cols(); ++i) {
-    const double v = samples.derivative[1].col(i).cwiseAbs().maxCoeff();
-    const double a = samples.derivative[2].col(i).cwiseAbs().maxCoeff();
-    std::cout << std::left << std::setw(6) << i + 1 << std::right << std::setw(13) << v << std::setw(8)
-              << std::fixed << std::setprecision(1) << 100 * v / limits.velocity[i] << "%" << std::defaultfloat
-              << std::setprecision(6) << std::setw(12) << a << std::setw(8) << std::fixed << std::setprecision(1)
-              << 100 * a / limits.acceleration[i] << "%" << std::defaultfloat << std::setprecision(6) << "\n";
-  }
-}
-
 // A sampled trajectory that breaks its profile's promises is a bug in trajan: an error, never a file.
 [[noreturn]] void sampled_bug(const std::string& profile, const std::string& what) {
   throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
@@ -96,17 +83,15 @@ void verify_sampled(const TrajectorySamples& samples, const Problem& problem, co
   }
 }
 
-// Linear with circular blends: a task-space path sampled at the rate (positions are not polynomials in t, so there
-// is no summary CSV row, whose columns are exact extrema).
+// Linear with circular blends: a task-space path sampled at the rate, summarised from exact extrema of its lines
+// and arcs (profiles/linear_circular_summary.h).
 int generate_linear_circular(Problem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
-  if (!o.summary.empty()) {
-    throw InvalidInput("--summary reports exact extrema of polynomial trajectories; linear-circular has arcs (its "
-                       "peaks over the samples are printed)");
-  }
   const LinearCircularTrajectory trajectory = linear_circular(problem);
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
   verify_sampled(samples, problem, "linear-circular");
+  const TrajectorySummary summary = summarise(trajectory, problem.limits);
   if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{problem.profile, summary}}));
   outputs.commit();
   double largest_deviation = 0.0, smallest_radius = std::numeric_limits<double>::infinity();
   int arcs = 0;
@@ -116,14 +101,10 @@ int generate_linear_circular(Problem problem, const GenerateOptions& o, io::Atom
     smallest_radius = std::min(smallest_radius, p.radius);
     largest_deviation = std::max(largest_deviation, trajectory.path().deviation(p.via_point));
   }
-  std::cout << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << ", profile linear-circular, "
-            << problem.num_joints() << " axes, " << problem.waypoints.size() << " waypoints\n"
-            << "path length " << trajectory.path().length() << ", " << arcs << " arcs";
+  print_joint_summary(problem, summary, static_cast<std::size_t>(samples.t.size()), true);
+  std::cout << "path length " << std::setprecision(6) << trajectory.path().length() << ", " << arcs << " arcs";
   if (arcs > 0) std::cout << " (smallest radius " << smallest_radius << ", via points passed within " << largest_deviation << ")";
-  std::cout << "\nduration " << std::setprecision(9) << trajectory.duration() << " s, " << samples.t.size()
-            << " samples at " << problem.sample_rate << " Hz\n" << std::setprecision(6);
-  report_sampled_peaks(samples, problem.limits);
-  std::cout << "jerk is not bounded: the curvature steps where a line meets an arc\n";
+  std::cout << "\njerk is not bounded: the curvature steps where a line meets an arc\n";
   return kSuccess;
 }
 

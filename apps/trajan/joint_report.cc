@@ -26,15 +26,19 @@ std::string quantity(double x) {
 
 }  // namespace
 
-void print_joint_summary(const Problem& p, const TrajectorySummary& s, std::size_t samples) {
+void print_joint_summary(const Problem& p, const TrajectorySummary& s, std::size_t samples, bool task_space) {
   const double scale = p.units == "deg" ? 180.0 / M_PI : 1.0;
   std::cout << "problem " << (p.name.empty() ? "(unnamed)" : p.name) << ", profile " << p.profile << ", "
-            << p.num_joints() << " joints, " << p.waypoints.size() << " waypoints\n";
+            << p.num_joints() << (task_space ? " axes, " : " joints, ") << p.waypoints.size() << " waypoints\n";
   std::cout << "duration " << std::setprecision(9) << s.duration << " s, " << samples << " samples at "
             << p.sample_rate << " Hz\n";
-  std::cout << "peaks in " << p.units << "/s, " << p.units << "/s^2, " << p.units
-            << "/s^3 and as % of the limit (jerk inf: the acceleration steps)\n";
-  std::cout << std::left << std::setw(7) << "joint" << std::right << std::setw(12) << "|v|" << std::setw(9) << "v%"
+  if (task_space) {
+    std::cout << "peaks in the waypoints' units per s, s^2, s^3";
+  } else {
+    std::cout << "peaks in " << p.units << "/s, " << p.units << "/s^2, " << p.units << "/s^3";
+  }
+  std::cout << " and as % of the limit (jerk inf: the acceleration steps)\n";
+  std::cout << std::left << std::setw(7) << (task_space ? "axis" : "joint") << std::right << std::setw(12) << "|v|" << std::setw(9) << "v%"
             << std::setw(12) << "|a|" << std::setw(9) << "a%" << std::setw(12) << "|j|" << std::setw(9) << "j%"
             << "\n";
   for (int i = 0; i < p.num_joints(); ++i) {

@@ -24,17 +24,21 @@ void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs) {
       ->check(CLI::PositiveNumber);
 }
 
-std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& in) {
-  if (!in.waypoints_csv.empty() && !in.gcode.empty()) throw InvalidInput("give --waypoints or --gcode, not both");
+std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& given) {
+  if (!given.waypoints_csv.empty() && !given.gcode.empty()) throw InvalidInput("give --waypoints or --gcode, not both");
   const double scale = problem.units == "deg" ? M_PI / 180.0 : 1.0;
-  if (!in.waypoints_csv.empty()) {
-    problem.waypoints = io::waypoints_from_csv(io::load_csv(in.waypoints_csv, "the waypoint CSV", io::kMaxDescriptionBytes), scale);
+  if (!given.waypoints_csv.empty()) {
+    problem.waypoints = io::waypoints_from_csv(io::load_csv(given.waypoints_csv, "the waypoint CSV", io::kMaxDescriptionBytes), scale);
     return std::nullopt;
   }
-  if (in.gcode.empty()) {
-    if (!in.robot.empty()) throw InvalidInput("--robot is for --gcode (IK of the program's points)");
-    return std::nullopt;
+  if (given.gcode.empty() && problem.gcode_program.empty() && !given.robot.empty()) {
+    throw InvalidInput("--robot is for --gcode (IK of the program's points)");
   }
+  // The problem's own gcode: and robot: where the command line names none.
+  WaypointInputs in = given;
+  if (in.gcode.empty()) in.gcode = problem.gcode_program;
+  if (in.gcode.empty()) return std::nullopt;
+  if (in.robot.empty()) in.robot = problem.robot_file;
   if (in.robot.empty()) throw InvalidInput("--gcode needs --robot: the points are solved by its inverse kinematics");
   GcodeRun run{io::load_robot(in.robot), io::load_gcode(in.gcode)};
   const int n = run.robot.num_joints();

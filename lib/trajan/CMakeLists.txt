@@ -19,6 +19,7 @@ add_library(trajan_profiles
   profiles/lfpb_via_points.cc
   profiles/linear_quintic.cc
   profiles/linear_circular.cc
+  profiles/linear_circular_summary.cc
   profiles/joint_motion.cc
   profiles/cruise_motion.cc
   profiles/jerk_limited_motion.cc

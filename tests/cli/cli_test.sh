@@ -70,15 +70,20 @@ check "a 0.3 s quintic blend ends at t = 0.3: acceleration zero from there" awk 
 expect 0 "" -- generate "$timed_blend" --profile lfpb
 expect 2 "blend.duration applies to profiles lfpb and linear-quintic only, not cubic" -- generate "$timed_blend" --profile cubic
 
-# Linear with circular blends: task-space samples within the axis limits, arcs reported, exact-extrema summary refused.
+# Linear with circular blends: task-space samples within the axis limits, arcs reported, a summary row from the exact
+# extrema (profiles/linear_circular_summary.h) that agrees with the samples.
 square="$source_dir/problems/linear_circular_square.yaml"
 expect 0 "3 arcs (smallest radius 0.05" -- generate "$square" --output "$work/lc.csv"
 check "linear-circular keeps 0.25 m/s and 1 m/s^2 on every axis" awk -F, 'NR > 1 {
   for (i = 5; i <= 7; ++i) if ($i > 0.25 + 1e-9 || -$i > 0.25 + 1e-9) exit 1
   for (i = 8; i <= 10; ++i) if ($i > 1 + 1e-9 || -$i > 1 + 1e-9) exit 1 }' "$work/lc.csv"
 check "linear-circular ends on the last waypoint" awk -F, 'END { exit !(($2 - 0.4)^2 + ($3 + 0.2)^2 + ($4 - 0.3)^2 < 1e-18) }' "$work/lc.csv"
-expect 2 "linear-circular has arcs" -- generate "$square" --summary "$work/lc_s.csv"
-check "no summary written" test ! -e "$work/lc_s.csv"
+expect 0 "1              0.25   100.0%           1   100.0%         inf        -" -- \
+  generate "$square" --summary "$work/lc_s.csv" --output "$work/lc.csv"
+check "the linear-circular summary row: duration as sampled, peaks at the limits, jerk an impulse" awk -F, '
+  NR == FNR { if (FNR > 1) last = $1; next }
+  FNR == 2 { exit !($1 == "linear-circular" && ($2 - last)^2 < 1e-12 && ($3 - 0.25)^2 < 1e-24 && $5 == "inf" &&
+                    $21 < 1e-12) }' "$work/lc.csv" "$work/lc_s.csv"
 big=$(problem big_radius.yaml "$(sed 's/radius: 0.05/radius: 0.3/' "$square")")
 expect 2 "blend radius 0.3 does not fit at waypoints[1]" -- generate "$big" --output "$work/big.csv"
 check "nothing written for a radius that does not fit" test ! -e "$work/big.csv"
@@ -358,6 +363,11 @@ expect 2 "bad_manifest.txt:1: subcommand 'compare' cannot run in a batch" -- bat
 printf '%s generate --output x.csv\n' "$via" >"$work/bad_manifest2.txt"
 expect 2 "option '--output' is set by the batch itself" -- batch "$work/bad_manifest2.txt" --out "$work/b6"
 expect 0 "2 problems (0 failed)" -- batch "$source_dir/problems/biagiotti_ex_3_*.yaml" --out "$work/b7" --jobs 2
+# Every shipped problem runs in a batch: each file names what it needs (G-code program, robot), and batch asks no
+# profile for what it cannot give (linear-circular's summary row is from exact extrema too).
+expect 0 "problems (0 failed)" -- batch "$source_dir/problems/*.yaml" --out "$work/shipped" --jobs 2
+check "every shipped problem has an ok row" awk -F, 'NR > 1 { n++; if ($4 != "ok") bad = 1 } END { exit bad || n < 9 }' \
+  "$work/shipped/summary.csv"
 
 # Interruption (issue 8): SIGTERM during a long optimisation ends it with 143 and a message, nothing written; a batch
 # stopped midway keeps its finished rows, writes no summary, and --resume runs only the rest.
@@ -426,7 +436,12 @@ check "optimise --gcode: every G1 move within its feed rate" awk '/^move/ { tabl
   table && $3 != "rapid" { if ($4 > $3 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 5 }' "$work/gcode_opt.txt"
 check "optimise --gcode: shorter than generate's uniform time scaling" awk '/^duration/ { d[++n] = $2 } END { exit !(n == 2 && d[2] < d[1]) }' \
   <("$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot"; cat "$work/gcode_opt.txt")
-expect 2 "--gcode needs --robot" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc"
+expect 2 "--gcode needs --robot" -- generate "$good" --gcode "$work/far.nc"
+# A problem names its own program and robot (relative to its folder): the same trajectory as the flags give.
+expect 0 "time-scaled by" -- generate "$source_dir/problems/puma560_gcode.yaml" --output "$work/gcode_own.csv"
+check "gcode: and robot: in the problem equal --gcode and --robot" cmp -s "$work/gcode.csv" "$work/gcode_own.csv"
+no_robot=$(problem no_robot.yaml "$(grep -v '^robot:' "$source_dir/problems/puma560_gcode.yaml")")
+expect 2 "no_robot.yaml:7:8: gcode: needs robot:" -- generate "$no_robot"
 check "task-space errors wrote nothing" test ! -e "$work/never.csv"
 poses=$(problem poses.yaml 'poses:
   - {t: 0, position: [0.5963, -0.15005, -0.01435], quaternion: [0.70710678, 0, 0.70710678, 0]}

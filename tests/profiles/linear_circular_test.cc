@@ -1,4 +1,5 @@
 #include "trajan/profiles/linear_circular.h"
+#include "trajan/profiles/linear_circular_summary.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -152,19 +153,28 @@ TEST_CASE("linear-circular: a deviation bound, a radius that does not fit, strai
                     Contains("axis 2 has 1 and inf"));
 }
 
+// A random path: 3 to 8 points uniform in [-1, 1]^axes, per-axis velocity and acceleration limits in [0.3, 3].
+struct RandomPath {
+  Eigen::MatrixXd points;
+  Eigen::VectorXd velocity, acceleration;
+};
+RandomPath random_path(std::mt19937& rng, int axes) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), limit(0.3, 3.0);
+  RandomPath r{Eigen::MatrixXd(3 + static_cast<int>(rng() % 6), axes), Eigen::VectorXd(axes), Eigen::VectorXd(axes)};
+  for (int k = 0; k < r.points.rows(); ++k)
+    for (int i = 0; i < axes; ++i) r.points(k, i) = u(rng);
+  for (int i = 0; i < axes; ++i) {
+    r.velocity[i] = limit(rng);
+    r.acceleration[i] = limit(rng);
+  }
+  return r;
+}
+
 TEST_CASE("linear-circular: random paths in R^2 .. R^6 keep every promise (300 cases)", "[profiles][linear-circular]") {
   std::mt19937 rng(1512);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), limit(0.3, 3.0), blend(0.001, 0.2);
+  std::uniform_real_distribution<double> blend(0.001, 0.2);
   for (int c = 0; c < 300; ++c) {
-    const int axes = 2 + c % 5, points_count = 3 + static_cast<int>(rng() % 6);
-    Eigen::MatrixXd points(points_count, axes);
-    for (int k = 0; k < points_count; ++k)
-      for (int i = 0; i < axes; ++i) points(k, i) = u(rng);
-    Eigen::VectorXd v(axes), a(axes);
-    for (int i = 0; i < axes; ++i) {
-      v[i] = limit(rng);
-      a[i] = limit(rng);
-    }
+    const auto [points, v, a] = random_path(rng, 2 + c % 5);
     const CircularBlendSize size = c % 2 ? CircularBlendSize{.radius = {}, .deviation = blend(rng)}
                                          : CircularBlendSize{.radius = blend(rng) / 4.0, .deviation = {}};
     std::ostringstream input;
@@ -182,6 +192,92 @@ TEST_CASE("linear-circular: random paths in R^2 .. R^6 keep every promise (300 c
     const JointLimits limits = axis_limits(v, a);
     const LinearCircularTrajectory t(*path, limits);
     REQUIRE(check_trajectory(points, size, t, limits) == "");
+  }
+}
+
+// The exact summary against dense sampling of every speed-law segment on its own (inside it, so that a step at a
+// break is not smeared): no sampled peak above the exact one, the exact one within the sampling's reach of the
+// samples (an arc's crest between two samples is missed by at most (dtheta)^2 / 2 of the peak), the RMS acceleration
+// equal to Simpson's rule, and the jerk infinite exactly on the axes whose acceleration steps.
+std::string check_summary(const LinearCircularTrajectory& t, const JointLimits& limits) {
+  const TrajectorySummary s = summarise(t, limits);
+  const PiecewisePolynomial& law = t.arc_length();
+  const int axes = static_cast<int>(limits.velocity.size()), steps = 2000;
+  Eigen::VectorXd peak_v = Eigen::VectorXd::Zero(axes), peak_a = peak_v, peak_j = peak_v, squared_a = peak_v;
+  Eigen::VectorXd step = peak_v, previous = peak_v;
+  for (int k = 0; k < law.num_segments(); ++k) {
+    const double t0 = law.breaks()[static_cast<std::size_t>(k)], t1 = law.breaks()[static_cast<std::size_t>(k) + 1];
+    const double inset = 1e-12 * t.duration(), h = (t1 - t0 - 2.0 * inset) / steps;
+    for (int m = 0; m <= steps; ++m) {
+      const std::array<Eigen::VectorXd, 4> x = t.derivatives(t0 + inset + m * h);
+      peak_v = peak_v.cwiseMax(x[1].cwiseAbs());
+      peak_a = peak_a.cwiseMax(x[2].cwiseAbs());
+      peak_j = peak_j.cwiseMax(x[3].cwiseAbs());
+      const double weight = (m == 0 || m == steps) ? 1.0 : (m % 2 ? 4.0 : 2.0);
+      squared_a += weight * h / 3.0 * x[2].cwiseAbs2();
+      if (m == 0) step = step.cwiseMax((x[2] - previous).cwiseAbs());
+      if (m == steps) previous = x[2];
+    }
+  }
+  step = step.cwiseMax(previous.cwiseAbs());
+  std::ostringstream m;
+  for (int i = 0; i < axes; ++i) {
+    const auto compare = [&](const char* what, double exact, double sampled) {
+      if (sampled > exact * (1 + 1e-9) + 1e-12 || exact > sampled * (1 + 1e-5) + 1e-12) {
+        m << "axis " << i + 1 << " " << what << ": exact " << exact << ", sampled " << sampled << "\n";
+      }
+    };
+    compare("peak |v|", s.peak_velocity[i], peak_v[i]);
+    compare("peak |a|", s.peak_acceleration[i], peak_a[i]);
+    const double rms = std::sqrt(squared_a[i] / t.duration());
+    if (std::abs(s.rms_acceleration[i] - rms) > 1e-7 * std::max(1.0, rms)) {
+      m << "axis " << i + 1 << " rms acceleration " << s.rms_acceleration[i] << ", Simpson " << rms << "\n";
+    }
+    const bool steps_here = step[i] > 1e-6 * std::max(1.0, peak_a[i]);
+    if (steps_here != std::isinf(s.peak_jerk[i]) || steps_here != std::isinf(s.jerk_integral[i])) {
+      m << "axis " << i + 1 << " acceleration step " << step[i] << " but peak jerk " << s.peak_jerk[i] << "\n";
+    }
+    if (!steps_here) compare("peak |j|", s.peak_jerk[i], peak_j[i]);
+    if (std::abs(s.ratio_velocity[i] - s.peak_velocity[i] / limits.velocity[i]) > 1e-15) m << "ratio_v wrong\n";
+  }
+  return m.str();
+}
+
+TEST_CASE("linear-circular summary: exact extrema and integrals on the square and 100 random paths",
+          "[profiles][linear-circular]") {
+  // The square at z = 0.3 with a rise (problems/linear_circular_square.yaml): the lines reach 0.25 m/s and 1 m/s^2
+  // on x and y; z stays still on the first two lines and the arc between them, so its acceleration steps only where
+  // the rise begins.
+  Eigen::MatrixXd square(5, 3);
+  square << 0.4, -0.2, 0.3, 0.6, -0.2, 0.3, 0.6, 0.2, 0.3, 0.4, 0.2, 0.4, 0.4, -0.2, 0.3;
+  const JointLimits limits = axis_limits(Eigen::Vector3d::Constant(0.25), Eigen::Vector3d::Constant(1.0));
+  const LinearCircularTrajectory t(LinearCircularPath(square, {.radius = 0.05, .deviation = {}}), limits);
+  const TrajectorySummary s = summarise(t, limits);
+  CHECK_THAT(s.peak_velocity[0], WithinRel(0.25, 1e-12));
+  CHECK_THAT(s.peak_acceleration[1], WithinRel(1.0, 1e-12));
+  CHECK(s.max_violation < 1e-12);
+  CHECK(check_summary(t, limits) == "");
+  // A path in the plane z = 0: the z axis never moves, so its peaks and integrals are 0, not an impulse.
+  Eigen::MatrixXd flat(4, 3);
+  flat << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  const LinearCircularTrajectory f(LinearCircularPath(flat, {.radius = 0.2, .deviation = {}}), limits);
+  const TrajectorySummary fs = summarise(f, limits);
+  CHECK(fs.peak_jerk[2] == 0.0);
+  CHECK(fs.jerk_integral[2] == 0.0);
+  CHECK(std::isinf(fs.peak_jerk[0]));
+  CHECK(check_summary(f, limits) == "");
+
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> deviation(0.001, 0.2);
+  for (int c = 0; c < 100; ++c) {
+    const auto [points, v, a] = random_path(rng, 2 + c % 5);
+    std::ostringstream input;
+    input << "points\n" << points << "\nvmax " << v.transpose() << "\namax " << a.transpose();
+    INFO(input.str());
+    const JointLimits random_limits = axis_limits(v, a);
+    const LinearCircularTrajectory r(LinearCircularPath(points, {.radius = {}, .deviation = deviation(rng)}),
+                                     random_limits);
+    REQUIRE(check_summary(r, random_limits) == "");
   }
 }
 

@@ -47,13 +47,17 @@ TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLi
     }
   }
 
+  set_limit_ratios(s, limits);
+  return s;
+}
+
+void set_limit_ratios(TrajectorySummary& s, const JointLimits& limits) {
   s.ratio_velocity = ratio(s.peak_velocity, limits.velocity);
   s.ratio_acceleration = ratio(s.peak_acceleration, limits.acceleration);
   s.ratio_jerk = ratio(s.peak_jerk, limits.jerk);
   const double worst = std::max({s.ratio_velocity.maxCoeff(), s.ratio_acceleration.maxCoeff(),
                                  s.ratio_jerk.maxCoeff()});
   s.max_violation = std::max(0.0, worst - 1.0);
-  return s;
 }
 
 }  // namespace trajan

@@ -32,6 +32,10 @@ struct TrajectorySummary {
 TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLimits& limits,
                             const Eigen::VectorXd& start_acceleration, const Eigen::VectorXd& goal_acceleration);
 
+// Fills the ratios (peak / limit) and max_violation from the peaks: the summary of a trajectory that is not a
+// piecewise polynomial (profiles/linear_circular_summary.h) ends the same way.
+void set_limit_ratios(TrajectorySummary& summary, const JointLimits& limits);
+
 // Relative tolerance under which a jump in acceleration counts as continuity (rounding in the generators).
 inline constexpr double kContinuityTolerance = 1e-9;
 

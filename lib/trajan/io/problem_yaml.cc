@@ -4,7 +4,6 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -65,7 +64,8 @@ OptimiseSpec parse_optimise(const YamlReader& r, const YAML::Node& node) {
 Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
-                                 "blend_acceleration", "blend", "robot", "simulate", "optimise", "waypoints_csv"});
+                                 "blend_acceleration", "blend", "robot", "simulate", "optimise", "waypoints_csv",
+                                 "gcode"});
   Problem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
   double scale = 1.0;
@@ -78,14 +78,17 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
       r.fail(root["units"], "units", "'" + units + "' is not rad or deg");
     }
   }
+  if (root["gcode"]) p.gcode_program = r.file(root["gcode"], "gcode");
+  if (root["robot"]) p.robot_file = r.file(root["robot"], "robot");
+  if (!p.gcode_program.empty() && p.robot_file.empty()) {
+    r.fail(root["gcode"], "gcode", "needs robot: the program's points are solved by its inverse kinematics");
+  }
   const YAML::Node waypoints = root["waypoints"];
   int joints = -1;
   if (root["waypoints_csv"]) {
     if (waypoints) r.fail(root["waypoints_csv"], "waypoints_csv", "give waypoints or waypoints_csv, not both");
-    const std::filesystem::path csv = r.text(root["waypoints_csv"], "waypoints_csv");
-    const std::filesystem::path resolved =
-        csv.is_absolute() ? csv : std::filesystem::path(r.source()).parent_path() / csv;
-    p.waypoints = waypoints_from_csv(load_csv(resolved.string(), "the waypoint CSV", kMaxDescriptionBytes), scale);
+    const std::string csv = r.file(root["waypoints_csv"], "waypoints_csv");
+    p.waypoints = waypoints_from_csv(load_csv(csv, "the waypoint CSV", kMaxDescriptionBytes), scale);
     joints = static_cast<int>(p.waypoints.front().q.size());
   } else if (!waypoints.IsSequence() || waypoints.size() < 2) {
     r.fail(waypoints.IsDefined() ? waypoints : root, "waypoints", "must be a list of at least two waypoints");

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -14,16 +13,6 @@
 #include "trajan/io/yaml_reader.h"
 
 namespace trajan::io {
-namespace {
-
-std::string resolve(const std::string& problem_path, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return relative;
-  return (std::filesystem::path(problem_path).parent_path() / p).lexically_normal().string();
-}
-
-}  // namespace
-
 namespace {
 
 YAML::Node load_root(const std::string& problem_path) {
@@ -45,7 +34,7 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   if (!robot_override.empty()) {
     s.plant = load_robot(robot_override);
   } else if (root["robot"]) {
-    s.plant = load_robot(resolve(problem_path, root["robot"].as<std::string>()));
+    s.plant = load_robot(r.file(root["robot"], "robot"));
   } else {
     throw InvalidInput(problem_path + ": robot: is missing (give the robot file in the problem or with --robot)");
   }
@@ -84,7 +73,7 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   if (sim["adaptation_gain"]) s.controller.adaptation_gain = r.finite(sim["adaptation_gain"], "simulate.adaptation_gain");
   if (sim["model_error"] && sim["model"]) r.fail(sim["model"], "simulate.model", "give model or model_error, not both");
   if (sim["model"]) {
-    s.model = load_robot(resolve(problem_path, sim["model"].as<std::string>()));
+    s.model = load_robot(r.file(sim["model"], "simulate.model"));
     if (s.model.num_joints() != n) r.fail(sim["model"], "simulate.model", "has a different number of joints");
   }
   if (sim["model_error"]) {

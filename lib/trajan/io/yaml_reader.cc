@@ -1,6 +1,7 @@
 #include "trajan/io/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "trajan/core/error.h"
@@ -67,6 +68,12 @@ double YamlReader::finite(const YAML::Node& node, const std::string& field) cons
 std::string YamlReader::text(const YAML::Node& node, const std::string& field) const {
   if (!node.IsScalar()) fail(node, field, "must be a string");
   return node.Scalar();
+}
+
+std::string YamlReader::file(const YAML::Node& node, const std::string& field) const {
+  const std::filesystem::path path = text(node, field);
+  if (path.is_absolute()) return path.string();
+  return (std::filesystem::path(source_).parent_path() / path).lexically_normal().string();
 }
 
 Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& field, int size, bool per_joint) const {

@@ -27,6 +27,8 @@ class YamlReader {
   double number_or(const YAML::Node& node, const std::string& field, double fallback) const;  // absent: fallback
   double finite(const YAML::Node& node, const std::string& field) const;
   std::string text(const YAML::Node& node, const std::string& field) const;
+  // A file the document names: relative to the source's folder unless absolute.
+  std::string file(const YAML::Node& node, const std::string& field) const;
   // A list of finite numbers of the given length (any length when `size` < 0); entries of per-joint lists are named
   // with their joint in messages.
   Eigen::VectorXd vector(const YAML::Node& node, const std::string& field, int size, bool per_joint = true) const;

@@ -84,6 +84,7 @@ class LinearCircularTrajectory {
 
   const LinearCircularPath& path() const { return path_; }
   const PiecewisePolynomial& arc_length() const { return law_.arc_length; }
+  const PathSpeedLaw& speed_law() const { return law_; }
   double duration() const { return law_.arc_length.duration(); }
   // Position to jerk along every axis at t, from the path's derivatives and the chain rule:
   //   x' = p' w, x'' = p'' w^2 + p' w', x''' = p''' w^3 + 3 p'' w w' (w' piecewise constant).

@@ -50,6 +50,10 @@ struct Problem {
   std::optional<double> blend_radius;                 // linear-circular: the arc radius at every via point
   std::optional<double> blend_deviation;              // linear-circular: the largest distance from a via point
   OptimiseSpec optimise;                              // read by `trajan optimise` only
+  // The files the problem names, resolved against its own folder (empty: none). `gcode:` is a G-code program whose
+  // points, by the inverse kinematics of `robot:`, replace the waypoints (generate, optimise); `robot:` is also the
+  // simulated plant (io/simulation_setup.h).
+  std::string gcode_program, robot_file;
 
   int num_joints() const { return waypoints.empty() ? 0 : static_cast<int>(waypoints.front().q.size()); }
   // True when every waypoint after the first has a time (false when none has; mixed input is rejected on load).
