@@ -69,3 +69,10 @@ if(NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_package -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
 endif()
+# scripts/batch.sbatch on a one-node Slurm started by the test itself (issue 17), where Debian's slurmctld, slurmd
+# and munge are installed (scripts/install-deps installs them).
+find_program(TRAJAN_SLURMCTLD slurmctld PATHS /usr/sbin)
+find_program(TRAJAN_MUNGED munged PATHS /usr/sbin)
+if(TRAJAN_SLURMCTLD AND TRAJAN_MUNGED AND NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
+  add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR})
+endif()

@@ -18,6 +18,8 @@
 #include <sstream>
 #include <thread>
 
+#include "batch_merge.h"
+#include "batch_rows.h"
 #include "exit_codes.h"
 #include "progress.h"
 #include "trajan/core/error.h"
@@ -35,7 +37,7 @@ namespace fs = std::filesystem;
 struct BatchOptions {
   std::string input, shard, out;
   int jobs = 1;
-  bool resume = false;
+  bool resume = false, merge = false;
 };
 
 struct Shard {
@@ -135,10 +137,6 @@ Result run_entry(const fs::path& self, const fs::path& dir, const io::BatchEntry
   return r;
 }
 
-constexpr const char* kSummaryHeader =
-    "index,problem,command,status,exit_code,profile,duration,max_violation,worst_ratio_v,worst_ratio_a,"
-    "worst_ratio_j,message\n";
-
 std::string summary_row(int index, const io::BatchEntry& e, const Result& r) {
   return std::to_string(index) + "," + e.problem + "," + e.command + "," + (r.exit_code == 0 ? "ok" : "error") + "," +
          std::to_string(r.exit_code) + "," + r.profile + "," + r.duration + "," + r.max_violation + "," + r.worst_v +
@@ -151,42 +149,53 @@ std::optional<std::string> finished_row(const fs::path& dir, int index, const io
   std::ifstream in(dir / "row.csv");
   std::string row;
   if (!std::getline(in, row)) return std::nullopt;
-  const std::string key = std::to_string(index) + "," + e.problem + "," + e.command + ",";
-  if (row.rfind(key, 0) != 0) return std::nullopt;
+  if (row.rfind(batch_row_key(index, e), 0) != 0) return std::nullopt;
   return row + "\n";
 }
 
-bool failed_row(const std::string& row) {
-  const std::vector<std::string> cells = split(row);
-  return cells.size() < 4 || cells[3] != "ok";
-}
-
-// Held for a batch's run: a second batch into the same --out refuses to start instead of interleaving its files.
-// flock is released by the kernel when the process ends, however it ends (a SIGKILL leaves no stale lock).
-class OutLock {
+// flock on a file in --out, released by the kernel when the process ends, however it ends (a SIGKILL leaves no stale
+// lock). `shared`: held by many at once, but not while anyone holds it exclusively.
+class FolderLock {
  public:
-  explicit OutLock(const fs::path& out) {
-    const fs::path path = out / ".trajan-batch.lock";
+  FolderLock(const fs::path& out, const std::string& name, bool shared) {
+    const fs::path path = out / name;
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw io::OutputError("cannot create " + path.string() + ": " + std::strerror(errno));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (::flock(fd_, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
       ::close(fd_);
       throw io::OutputError(out.string() + ": another trajan batch is running into this folder (it holds " +
                             path.string() + "); wait for it, or give another --out");
     }
   }
-  ~OutLock() { ::close(fd_); }
-  OutLock(const OutLock&) = delete;
-  OutLock& operator=(const OutLock&) = delete;
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
 
  private:
   int fd_ = -1;
+};
+
+// Held for a batch's run, so that two batches into one --out refuse to interleave their files: a whole batch (or a
+// merge) holds the folder alone; the shards of a job array share it, each holding its own shard alone.
+struct OutLock {
+  OutLock(const fs::path& out, const std::optional<Shard>& shard)
+      : folder(out, ".trajan-batch.lock", shard.has_value()) {
+    if (shard) own.emplace(out, ".trajan-batch-shard-" + std::to_string(shard->index) + "-of-" +
+                                    std::to_string(shard->count) + ".lock", false);
+  }
+  FolderLock folder;
+  std::optional<FolderLock> own;
 };
 
 int run(const BatchOptions& o) {
   const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
   if (o.jobs < 1) throw InvalidInput("--jobs " + std::to_string(o.jobs) + " must be at least 1");
   const std::vector<io::BatchEntry> all = io::load_batch(o.input);
+  if (o.merge) {
+    if (!fs::is_directory(o.out)) throw InvalidInput("--out " + o.out + ": no such folder to merge");
+    const OutLock lock(o.out, std::nullopt);  // not while a batch still writes into it
+    return merge_shards(all, o.out);
+  }
   std::vector<int> mine;  // indices into all
   for (int k = 0; k < static_cast<int>(all.size()); ++k) {
     if (k % shard.count == shard.index) mine.push_back(k);
@@ -194,7 +203,7 @@ int run(const BatchOptions& o) {
   std::error_code error;
   fs::create_directories(o.out, error);
   if (error) throw io::OutputError(o.out + ": cannot create the directory: " + error.message());
-  const OutLock lock(o.out);
+  const OutLock lock(o.out, o.shard.empty() ? std::nullopt : std::optional<Shard>(shard));
   const auto started = std::chrono::steady_clock::now();
   const fs::path self = fs::read_symlink("/proc/self/exe");
   const auto folder = [&](std::size_t j) {
@@ -253,15 +262,13 @@ int run(const BatchOptions& o) {
 
   // Rows in manifest order, nothing that depends on --jobs or timing; shard 0 (or an unsharded batch) writes the
   // header, so that the shards' files concatenate into one CSV.
-  std::string csv = shard.index == 0 ? kSummaryHeader : "";
+  std::string csv = shard.index == 0 ? kBatchSummaryHeader : "";
   for (const std::optional<std::string>& row : rows) csv += *row;
-  const std::string name = o.shard.empty() ? "summary.csv"
-                                           : "summary-" + std::to_string(shard.index) + "-of-" +
-                                                 std::to_string(shard.count) + ".csv";
+  const std::string name = o.shard.empty() ? "summary.csv" : shard_summary_name(shard.index, shard.count);
   io::AtomicOutputs outputs;
   outputs.add(fs::path(o.out) / name, csv);
   outputs.commit();
-  const auto failures = std::count_if(rows.begin(), rows.end(), [](const auto& row) { return failed_row(*row); });
+  const auto failures = std::count_if(rows.begin(), rows.end(), [](const auto& row) { return batch_row_failed(*row); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   rusage self_usage{}, children{};
   getrusage(RUSAGE_SELF, &self_usage);
@@ -285,8 +292,14 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-j,--jobs", o->jobs, "Problems run at once (default 1)");
   cmd->add_option("--shard", o->shard, "I/N: only every N-th problem, starting at the I-th (0-based), for job arrays");
   cmd->add_option("--out", o->out, "Output directory: summary CSV and one folder per problem")->required();
-  cmd->add_flag("--resume", o->resume,
-                "Keep the problems an earlier (interrupted) run into the same --out finished, and run the rest");
+  CLI::Option* resume = cmd->add_flag(
+      "--resume", o->resume, "Keep the problems an earlier (interrupted) run into the same --out finished, and run the rest");
+  cmd->add_flag("--merge", o->merge,
+                "Run nothing: merge the shards' summaries in --out (summary-I-of-N.csv) into summary.csv in manifest "
+                "order, refusing an incomplete set or one from another run")
+      ->excludes("--shard")
+      ->excludes("--jobs")
+      ->excludes(resume);
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run(*o); }); });
 }
 

@@ -358,6 +358,19 @@ for i in 0 1; do "$trajan" batch "$work/manifest.txt" --out "$work/b3" --shard "
 check "the shards' union equals the whole" cmp -s <(sort "$work/b1/summary.csv") <(cat "$work/b3"/summary-*-of-2.csv | sort)
 check "only shard 0 writes the header" test "$(grep -c '^index,' "$work/b3/summary-1-of-2.csv")" -eq 0
 expect 2 "--shard '3/2' must be I/N" -- batch "$work/manifest.txt" --out "$work/b4" --shard 3/2
+# --merge: the shards in manifest order, exactly the unsharded summary; refused when incomplete, mixed or another
+# run's, with nothing written.
+expect 1 "2 shards merged, 5 problems (2 failed)" -- batch "$work/manifest.txt" --out "$work/b3" --merge
+check "the merge equals the unsharded batch" cmp -s "$work/b1/summary.csv" "$work/b3/summary.csv"
+mkdir -p "$work/b8" && cp "$work/b3/summary-0-of-2.csv" "$work/b8/"
+expect 2 "incomplete: summary-1-of-2.csv is missing" -- batch "$work/manifest.txt" --out "$work/b8" --merge
+"$trajan" batch "$work/manifest.txt" --out "$work/b8" --shard 0/3 >/dev/null 2>&1
+expect 2 "shard summaries of more than one run (of-2, of-3)" -- batch "$work/manifest.txt" --out "$work/b8" --merge
+printf '%s\n' "$good" "$via" >"$work/other_manifest.txt"
+expect 2 "summary-0-of-2.csv:2: row 0 is not the manifest's problem 0" -- \
+  batch "$work/other_manifest.txt" --out "$work/b3" --merge
+check "a refused merge writes nothing" test ! -e "$work/b8/summary.csv"
+expect 2 "--shard excludes --merge" -- batch "$work/manifest.txt" --out "$work/b3" --merge --shard 0/2
 printf '%s compare\n' "$via" >"$work/bad_manifest.txt"
 expect 2 "bad_manifest.txt:1: subcommand 'compare' cannot run in a batch" -- batch "$work/bad_manifest.txt" --out "$work/b5"
 printf '%s generate --output x.csv\n' "$via" >"$work/bad_manifest2.txt"
