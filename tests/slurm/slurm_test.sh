@@ -36,9 +36,10 @@ pids+=("$(cat "$work/munge/munged.pid")")
 port=$((20000 + RANDOM % 20000))
 host=$(hostname -s)
 # 12 CPUs declared on a smaller machine (config_overrides), so that a 12-task array runs at once: the tasks are light.
+# Addresses are given, so the host name need not resolve.
 cat >"$work/slurm.conf" <<EOF
 ClusterName=trajan-ci
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 SlurmctldPort=$port
@@ -61,7 +62,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
 MpiDefault=none
-NodeName=$host CPUs=12 State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=12 State=UNKNOWN
 PartitionName=ci Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF=$work/slurm.conf
