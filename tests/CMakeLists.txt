@@ -76,3 +76,10 @@ find_program(TRAJAN_MUNGED munged PATHS /usr/sbin)
 if(TRAJAN_SLURMCTLD AND TRAJAN_MUNGED AND NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
   add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR})
 endif()
+# The compare page rendered by a headless browser (Debian's chromium, installed by scripts/install-deps).
+find_program(TRAJAN_CHROMIUM chromium)
+if(TRAJAN_CHROMIUM AND NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
+  add_test(NAME report_page
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/page_test.sh $<TARGET_FILE:trajan> ${PROJECT_SOURCE_DIR}
+                   ${TRAJAN_CHROMIUM})
+endif()

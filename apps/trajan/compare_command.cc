@@ -12,6 +12,7 @@
 #include "trajan/core/error.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/io/atomic_file.h"
+#include "trajan/io/comparison_page.h"
 #include "trajan/io/comparison_report.h"
 #include "trajan/io/log_csv.h"
 #include "trajan/io/plots.h"
@@ -62,15 +63,15 @@ Outcome run_profile(const Problem& problem, const std::string& name) {
 
 io::TorqueFigures torque_figures(const Robot& robot, const TrajectorySamples& s) {
   const int n = robot.num_joints();
-  io::TorqueFigures f{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  io::TorqueFigures f{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
   for (Eigen::Index k = 0; k < s.t.size(); ++k) {
     const Eigen::VectorXd tau = inverse_dynamics(robot, s.derivative[0].row(k).transpose(),
                                                  s.derivative[1].row(k).transpose(), s.derivative[2].row(k).transpose());
     f.peak = f.peak.cwiseMax(tau.cwiseAbs());
   }
   for (int i = 0; i < n; ++i) {
-    const double limit = robot.links[static_cast<std::size_t>(i)].torque_limit;
-    f.ratio[i] = std::isfinite(limit) ? f.peak[i] / limit : 0.0;
+    f.limit[i] = robot.links[static_cast<std::size_t>(i)].torque_limit;
+    f.ratio[i] = std::isfinite(f.limit[i]) ? f.peak[i] / f.limit[i] : 0.0;
   }
   return f;
 }
@@ -150,7 +151,7 @@ int run(const CompareOptions& o) {
   report.add(fs::path(o.out) / "report.csv", io::comparison_csv(rows, problem.limits, setup.has_value(), simulate_profiles));
   report.add(fs::path(o.out) / "index.html",
              io::comparison_html("trajan compare: " + (problem.name.empty() ? o.problem : problem.name), rows,
-                                 problem.limits, setup.has_value(), simulate_profiles, plots));
+                                 problem.limits, problem.units, setup.has_value(), simulate_profiles, plots));
   report.commit();
 
   std::cout << std::left << std::setw(18) << "profile" << std::setw(9) << "status" << std::right << std::setw(13)

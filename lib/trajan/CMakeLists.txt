@@ -96,6 +96,7 @@ add_library(trajan_io
   io/simulation_setup.cc
   io/log_csv.cc
   io/comparison_report.cc
+  io/comparison_page.cc
   io/plots.cc
   io/child_process.cc
   io/manifest.cc

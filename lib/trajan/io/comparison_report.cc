@@ -16,20 +16,6 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // The table as header names and rows of cells (empty cells where a row has no figures).
 struct Table {
   std::vector<std::string> header;
@@ -107,35 +93,6 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows, const JointLi
   line(t.header);
   for (const std::vector<std::string>& r : t.rows) line(r);
   return out;
-}
-
-std::string comparison_html(const std::string& title, const std::vector<ComparisonRow>& rows, const JointLimits& limits,
-                            bool with_torque, bool with_tracking, const std::vector<std::string>& plots) {
-  const Table t = table_of(rows, limits, with_torque, with_tracking);
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escaped(title)
-    << "</title>\n<style>\nbody { font-family: sans-serif; margin: 1em; }\n"
-       "table { border-collapse: collapse; font-size: 80%; }\n"
-       "td, th { border: 1px solid #ccc; padding: 2px 6px; text-align: right; white-space: nowrap; }\n"
-       "td:first-child, th:first-child, td:last-child { text-align: left; }\n"
-       ".scroll { overflow-x: auto; }\nimg { max-width: 100%; }\n</style>\n</head>\n<body>\n<h1>"
-    << html_escaped(title) << "</h1>\n<p>Peaks at exact extrema; ratios are peak / limit; the full table is "
-    << "<a href=\"report.csv\">report.csv</a>.</p>\n<div class=\"scroll\">\n<table>\n<tr>";
-  for (const std::string& name : t.header) h << "<th>" << html_escaped(name) << "</th>";
-  h << "</tr>\n";
-  for (const std::vector<std::string>& r : t.rows) {
-    h << "<tr>";
-    for (const std::string& cell : r) h << "<td>" << html_escaped(cell) << "</td>";
-    h << "</tr>\n";
-  }
-  h << "</table>\n</div>\n";
-  if (plots.empty()) h << "<p>No plots (gnuplot was not found or failed; see the command's messages).</p>\n";
-  for (const std::string& plot : plots) {
-    h << "<h2>" << html_escaped(plot.substr(0, plot.rfind('.'))) << "</h2>\n<img src=\"" << html_escaped(plot)
-      << "\" alt=\"" << html_escaped(plot) << "\">\n";
-  }
-  h << "</body>\n</html>\n";
-  return h.str();
 }
 
 }  // namespace trajan::io

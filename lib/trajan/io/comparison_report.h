@@ -1,8 +1,7 @@
 #pragma once
 
 // The `trajan compare` report (issue 6): one row per profile with the report columns of DESIGN.md and, where a robot
-// and a controller are given, torque and tracking figures; as CSV, and as one self-contained HTML page with the
-// plots.
+// and a controller are given, torque and tracking figures, as CSV (the page beside it: comparison_page.h).
 
 #include <Eigen/Core>
 #include <optional>
@@ -17,6 +16,7 @@ namespace trajan::io {
 struct TorqueFigures {
   Eigen::VectorXd peak;   // per joint, max |tau| over the samples [N m | N]
   Eigen::VectorXd ratio;  // peak / torque limit (0 without a limit)
+  Eigen::VectorXd limit;  // the torque limit (infinity: none)
 };
 
 struct TrackingFigures {
@@ -39,9 +39,5 @@ struct ComparisonRow {
 // the figures empty.
 std::string comparison_csv(const std::vector<ComparisonRow>& rows, const JointLimits& limits, bool with_torque,
                            bool with_tracking);
-
-// index.html: the title, the report table, and each plot (SVG files, by name, relative to the page).
-std::string comparison_html(const std::string& title, const std::vector<ComparisonRow>& rows, const JointLimits& limits,
-                            bool with_torque, bool with_tracking, const std::vector<std::string>& plots);
 
 }  // namespace trajan::io
