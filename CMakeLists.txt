@@ -15,6 +15,7 @@ include(GNUInstallDirs)
 option(TRAJAN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRAJAN_BUILD_BENCH "Build the Google Benchmark executable" ON)
 option(TRAJAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(TRAJAN_BUILD_PYTHON "Build the Python module (pybind11), when pybind11 and Python are found" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (a false positive, GCC bug 105651).
@@ -51,8 +52,32 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
 
+if(TRAJAN_BUILD_TESTS)
+  enable_testing()  # before every subdirectory that adds tests (tests/, python/)
+endif()
+
+# The Python module links the static libraries into a shared object: position-independent code throughout.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 add_subdirectory(lib/trajan)
 add_subdirectory(apps/trajan)
+
+# Python (issue 17): Debian's python3-numpy, -pytest and -matplotlib belong to /usr/bin/python3, so it is preferred
+# to an interpreter earlier on PATH (pyenv, a venv), which would not have them; -DPython_EXECUTABLE=... overrides.
+# Not in the sanitizer and fuzzing builds (an instrumented module needs an instrumented interpreter).
+if(TRAJAN_BUILD_PYTHON AND NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "trajan: no Python module (pybind11-dev and python3-dev are needed)")
+  endif()
+endif()
 
 if(TRAJAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
@@ -64,7 +89,6 @@ if(TRAJAN_FUZZ)
 endif()
 
 if(TRAJAN_BUILD_TESTS)
-  enable_testing()
   find_package(Catch2 REQUIRED)
   add_subdirectory(tests)
 endif()
