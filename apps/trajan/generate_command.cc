@@ -17,9 +17,7 @@
 #include "trajan/io/problem_yaml.h"
 #include "trajan/io/summary_csv.h"
 #include "trajan/io/trajectory_csv.h"
-#include "trajan/lie/frenet_frame.h"
-#include "trajan/lie/se3_screw.h"
-#include "trajan/lie/tool_axis.h"
+#include "trajan/io/pose_generation.h"
 #include "trajan/profiles/linear_circular.h"
 #include "trajan/profiles/linear_circular_summary.h"
 #include "trajan/profiles/profile_registry.h"
@@ -146,49 +144,8 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
   return kSuccess;
 }
 
-// What every pose trajectory promises, checked on its samples before they are written: finite numbers, unit
-// quaternions, the first and last poses' positions.
-void verify_pose_samples(const PoseSamples& s, const io::PoseProblem& problem) {
-  const auto bug = [&](const std::string& what) { sampled_bug(problem.profile, what); };
-  if (!s.position.allFinite() || !s.quaternion.allFinite() || !s.body_velocity.allFinite() ||
-      !s.body_acceleration.allFinite()) {
-    bug("are not finite");
-  }
-  if (((s.quaternion.rowwise().norm().array() - 1.0).abs() > 1e-9).any()) bug("have quaternions that are not unit");
-  const Eigen::Index last = s.t.size() - 1;
-  if ((s.position.row(0).transpose() - problem.positions.front()).norm() > 1e-9 ||
-      (s.position.row(last).transpose() - problem.positions.back()).norm() > 1e-9) {
-    bug("miss the first or last position");
-  }
-}
-
-// The screw-motion pose trajectory: its positions are not polynomials, so its peaks are over the samples and it has
-// no summary CSV row (whose columns are exact extrema).
-int generate_screw(const io::PoseProblem& problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
-  if (!o.summary.empty()) {
-    throw InvalidInput("--summary reports exact extrema of polynomial positions; se3-screw has none "
-                       "(use se3-cubic or se3-quintic for a summary row)");
-  }
-  const ScrewTrajectory screw = ScrewTrajectory::cubic_through(problem.times, problem.positions, problem.rotations);
-  const PoseSamples samples = screw.sample(problem.sample_rate);
-  verify_pose_samples(samples, problem);
-  if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
-  outputs.commit();
-  double speed = 0.0, omega = 0.0, alpha = 0.0;
-  for (int n = 0; n < samples.t.size(); ++n) {
-    speed = std::max(speed, screw.linear_velocity(samples.t[n]).norm());
-    omega = std::max(omega, samples.body_velocity.row(n).norm());
-    alpha = std::max(alpha, samples.body_acceleration.row(n).norm());
-  }
-  std::cout << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << ", profile se3-screw, "
-            << problem.times.size() << " poses\n"
-            << "duration " << std::setprecision(9) << screw.end_time() - screw.start_time() << " s, "
-            << samples.t.size() << " samples at " << problem.sample_rate << " Hz\n"
-            << std::setprecision(6) << "peak tool speed " << speed << " m/s, peak |omega| " << omega
-            << " rad/s, peak |alpha| " << alpha << " rad/s^2 (over the samples)\n";
-  return kSuccess;
-}
-
+// A pose problem (io/pose_generation.h): the samples, the position's summary row (not for se3-screw, whose positions
+// are not polynomials), and the peaks.
 int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::AtomicOutputs& outputs) {
   if (!o.profile.empty()) problem.profile = o.profile;
   if (o.rate > 0.0) problem.sample_rate = o.rate;
@@ -196,36 +153,15 @@ int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::Atomic
   if (!o.velocity.empty() || !o.acceleration.empty() || !o.jerk.empty()) {
     throw InvalidInput("joint limit overrides do not apply to a pose problem");
   }
-  const bool frenet = problem.profile == "frenet", tool_axis = problem.profile == "tool-axis";
-  std::vector<Eigen::Matrix3d> rotations = problem.rotations;
-  if (tool_axis) {
-    // The axes only: frames by parallel transport from the first pose's (tool_axis.h).
-    rotations = tool_axis_frames(problem.axes, problem.rotations.empty() ? std::nullopt
-                                                                         : std::optional(problem.rotations.front()));
-    std::cout << "orientation: the tool axis through every pose's, the rotation about it free (parallel transport "
-              << (problem.rotations.empty() ? "from a stated first frame" : "from the first pose's frame") << ")\n";
-  } else if (frenet) {
-    rotations.assign(problem.times.size(), Eigen::Matrix3d::Identity());  // not used: the frame rides on the path
-  } else if (problem.first_pose_without_quaternion >= 0) {
-    throw InvalidInput("poses[" + std::to_string(problem.first_pose_without_quaternion) +
-                       "] gives only a tool axis; profile " + problem.profile +
-                       " needs a quaternion at every pose (tool-axis takes axes)");
+  if (!o.summary.empty() && problem.profile == "se3-screw") {
+    throw InvalidInput("--summary reports exact extrema of polynomial positions; se3-screw has none "
+                       "(use se3-cubic or se3-quintic for a summary row)");
   }
-  if (problem.profile == "se3-screw") return generate_screw(problem, o, outputs);
-  const Se3Trajectory trajectory = Se3Trajectory::through_poses(
-      problem.times, problem.positions, rotations,
-      problem.profile == "se3-cubic" ? PositionInterpolation::kCubic : PositionInterpolation::kQuintic);
-  // frenet: the quintic position path, the orientation [T N B] riding on it (the poses' orientations are not used).
-  const PoseSamples samples =
-      frenet ? frenet_samples(trajectory.position, problem.sample_rate) : trajectory.sample(problem.sample_rate);
-  if (frenet) std::cout << "orientation: the Frenet frame of the path (the poses' quaternions are not used)\n";
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
-  const TrajectorySummary summary = summarise(trajectory.position, JointLimits::unlimited(3), zero, zero);
-  verify_pose_samples(samples, problem);
+  const io::GeneratedPoses g = io::generate_poses(problem);
+  const PoseSamples& samples = g.samples;
+  if (!g.orientation.empty()) std::cout << "orientation: " << g.orientation << "\n";
   if (!o.output.empty()) outputs.add(o.output, io::pose_csv(samples));
-  if (!o.summary.empty()) {
-    outputs.add(o.summary, io::summary_csv({{problem.profile, summary}}));
-  }
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{problem.profile, *g.position_summary}}));
   outputs.commit();
   double omega = 0.0, alpha = 0.0;
   for (int n = 0; n < samples.t.size(); ++n) {
@@ -234,11 +170,16 @@ int generate_poses(io::PoseProblem problem, const GenerateOptions& o, io::Atomic
   }
   std::cout << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << ", profile " << problem.profile
             << ", " << problem.times.size() << " poses\n"
-            << "duration " << std::setprecision(9) << summary.duration << " s, " << samples.t.size()
-            << " samples at " << problem.sample_rate << " Hz\n"
-            << std::setprecision(6) << "peak |v| per axis x, y, z [m/s]: " << summary.peak_velocity.transpose()
-            << "\npeak |a| per axis x, y, z [m/s^2]: " << summary.peak_acceleration.transpose()
-            << "\npeak |omega| " << omega << " rad/s, peak |alpha| " << alpha << " rad/s^2 (over the samples)\n";
+            << "duration " << std::setprecision(9) << samples.t[samples.t.size() - 1] - samples.t[0] << " s, "
+            << samples.t.size() << " samples at " << problem.sample_rate << " Hz\n"
+            << std::setprecision(6);
+  if (g.position_summary) {
+    std::cout << "peak |v| per axis x, y, z [m/s]: " << g.position_summary->peak_velocity.transpose()
+              << "\npeak |a| per axis x, y, z [m/s^2]: " << g.position_summary->peak_acceleration.transpose() << "\n";
+  } else {
+    std::cout << "peak tool speed " << *g.sampled_peak_speed << " m/s (over the samples)\n";
+  }
+  std::cout << "peak |omega| " << omega << " rad/s, peak |alpha| " << alpha << " rad/s^2 (over the samples)\n";
   return kSuccess;
 }
 

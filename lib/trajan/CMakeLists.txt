@@ -102,6 +102,7 @@ add_library(trajan_io
   io/manifest.cc
   io/gcode.cc
   io/task_space.cc
+  io/pose_generation.cc
   io/waypoint_csv.cc)
 target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify
                                 PRIVATE yaml-cpp urdfdom::urdfdom_model ${TINYXML_LIBRARY})

@@ -37,13 +37,9 @@ def summary_row(path, profile):
 
 
 def joint_problems():
-    """The shipped joint-space problems the module generates (pose, linear-circular and G-code problems are not)."""
+    """The shipped joint-space problems the module generates (pose and G-code problems are not)."""
     for path in sorted(glob.glob(problem_path("*.yaml"))):
-        try:
-            p = trajan.load_problem(path)
-        except trajan.InvalidInput:
-            continue  # a pose problem
-        if p.profile != "linear-circular" and "gcode" not in open(path).read():
+        if isinstance(trajan.load_problem(path), trajan.Problem) and "gcode" not in open(path).read():
             yield path
 
 
@@ -67,9 +63,9 @@ def test_generate_equals_the_cli(path, tmp_path):
     assert np.array_equal(samples.t, written[:, 0])
     assert np.array_equal(samples.q, written[:, 1 : 1 + n])
     assert np.array_equal(samples.qdd, written[:, 1 + 2 * n : 1 + 3 * n])
-    peaks = t.peaks()
-    assert np.array_equal(peaks["velocity"], s.peak_velocity)
-    assert np.allclose(t.value(t.end_time), p.waypoints[-1], atol=1e-9)
+    assert np.allclose(t.value(t.duration), p.waypoints[-1], atol=1e-9)
+    if p.profile != "linear-circular":
+        assert np.array_equal(t.peaks()["velocity"], s.peak_velocity)
 
 
 @pytest.mark.parametrize("name", ["default.yaml", "biagiotti_ex_3_12.yaml"])
@@ -81,6 +77,20 @@ def test_optimise_equals_the_cli(name, tmp_path):
     assert r.succeeded, r.status
     assert r.trajectory.duration == summary_row(tmp_path / "s.csv", p.objective)["duration"]
     assert r.seed.duration == summary_row(tmp_path / "s.csv", r.seed_profile)["duration"]
+
+
+@pytest.mark.parametrize("profile", ["se3-cubic", "se3-quintic", "se3-screw"])
+def test_pose_problems_equal_the_cli(profile, tmp_path):
+    path = problem_path("so3_cubic_notes.yaml")
+    cli("generate", path, "--profile", profile, "--output", str(tmp_path / "poses.csv"))
+    p = trajan.load_problem(path)
+    assert isinstance(p, trajan.PoseProblem)
+    g = trajan.generate_poses(p, profile=profile)
+    written = np.loadtxt(tmp_path / "poses.csv", delimiter=",", skiprows=1)
+    assert np.array_equal(g.samples.t, written[:, 0])
+    assert np.array_equal(g.samples.position, written[:, 1:4])
+    assert np.array_equal(g.samples.quaternion, written[:, 4:8])
+    assert (g.position_summary is None) == (profile == "se3-screw")
 
 
 def test_a_problem_from_arrays_equals_its_yaml():

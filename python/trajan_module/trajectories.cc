@@ -9,8 +9,11 @@
 #include "bindings.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
+#include "trajan/io/pose_generation.h"
 #include "trajan/io/problem_yaml.h"
 #include "trajan/optimise/optimiser.h"
+#include "trajan/profiles/linear_circular.h"
+#include "trajan/profiles/linear_circular_summary.h"
 #include "trajan/profiles/profile_registry.h"
 
 namespace trajan::python {
@@ -152,16 +155,36 @@ void bind_trajectories(py::module_& m) {
                std::to_string(p.waypoints.size()) + " waypoints, profile " + p.profile + ">";
       });
 
+  py::class_<io::PoseProblem>(m, "PoseProblem", "A task-space problem: poses (position [m], orientation) at times")
+      .def_readonly("name", &io::PoseProblem::name)
+      .def_readwrite("profile", &io::PoseProblem::profile)
+      .def_readonly("sample_rate", &io::PoseProblem::sample_rate)
+      .def_readonly("times", &io::PoseProblem::times)
+      .def_readonly("positions", &io::PoseProblem::positions)
+      .def("__repr__", [](const io::PoseProblem& p) {
+        return "<trajan.PoseProblem '" + p.name + "', " + std::to_string(p.times.size()) + " poses, profile " +
+               p.profile + ">";
+      });
+  py::class_<PoseSamples>(m, "PoseSamples",
+                          "t, position (n x 3), quaternion (n x 4, w first), body_velocity and body_acceleration (n x 3)")
+      .def_readonly("t", &PoseSamples::t)
+      .def_readonly("position", &PoseSamples::position)
+      .def_readonly("quaternion", &PoseSamples::quaternion)
+      .def_readonly("body_velocity", &PoseSamples::body_velocity)
+      .def_readonly("body_acceleration", &PoseSamples::body_acceleration);
+  py::class_<io::GeneratedPoses>(m, "PoseTrajectory", "A pose problem's trajectory, sampled at its rate")
+      .def_readonly("samples", &io::GeneratedPoses::samples)
+      .def_readonly("position_summary", &io::GeneratedPoses::position_summary,
+                    "The position's summary from exact extrema (None for se3-screw)")
+      .def_readonly("orientation", &io::GeneratedPoses::orientation);
   m.def(
       "load_problem",
-      [](const std::string& path) {
+      [](const std::string& path) -> py::object {
         const io::ProblemFile file = io::load_problem(path);
-        if (!std::holds_alternative<Problem>(file)) {
-          throw InvalidInput(path + ": a pose (task-space) problem; the Python module takes joint-space problems");
-        }
-        return std::get<Problem>(file);
+        if (std::holds_alternative<io::PoseProblem>(file)) return py::cast(std::get<io::PoseProblem>(file));
+        return py::cast(std::get<Problem>(file));
       },
-      py::arg("path"), "A problem YAML (DESIGN.md), converted to SI units");
+      py::arg("path"), "A problem YAML (DESIGN.md), in SI units: a Problem, or a PoseProblem (poses:)");
 
   py::class_<TrajectorySummary>(m, "Summary", "Duration and per-joint peaks at exact extrema, ratios to the limits")
       .def_readonly("duration", &TrajectorySummary::duration)
@@ -208,14 +231,36 @@ void bind_trajectories(py::module_& m) {
         return list;
       },
       "The joint profiles generate takes: (name, description)");
+  py::class_<LinearCircularTrajectory>(m, "LinearCircularTrajectory",
+                                       "Lines joined by circular arcs in R^n at a speed profile (profile linear-circular)")
+      .def_property_readonly("duration", &LinearCircularTrajectory::duration)
+      .def_property_readonly("path_length", [](const LinearCircularTrajectory& t) { return t.path().length(); })
+      .def("value", [](const LinearCircularTrajectory& t, double time) { return t.derivative(time, 0); }, py::arg("t"))
+      .def("derivative", &LinearCircularTrajectory::derivative, py::arg("t"), py::arg("order"))
+      .def("sample", &LinearCircularTrajectory::sample, py::arg("rate"))
+      .def(
+          "summary",
+          [](const LinearCircularTrajectory& t, const Problem& p) { return summarise(t, p.limits); },
+          py::arg("problem"), "The summary row from the exact extrema of its lines and arcs");
   m.def(
       "generate",
-      [](Problem problem, const std::string& profile) {
+      [](Problem problem, const std::string& profile) -> py::object {
         refuse_gcode(problem);
         if (!profile.empty()) problem.profile = profile;
-        return generate(problem);
+        if (problem.profile == "linear-circular") return py::cast(linear_circular(problem));
+        return py::cast(generate(problem));
       },
-      py::arg("problem"), py::arg("profile") = "", "The problem's profile (or the one named), as trajan generate");
+      py::arg("problem"), py::arg("profile") = "",
+      "The problem's profile (or the one named), as trajan generate: a Trajectory, or a LinearCircularTrajectory");
+
+  m.def(
+      "generate_poses",
+      [](io::PoseProblem problem, const std::string& profile) {
+        if (!profile.empty()) problem.profile = profile;
+        return io::generate_poses(problem);
+      },
+      py::arg("problem"), py::arg("profile") = "",
+      "A pose problem's trajectory (se3-cubic, se3-quintic, se3-screw, frenet, tool-axis), as trajan generate");
 
   py::class_<optimise::OptimisationResult>(m, "OptimisationResult")
       .def_readonly("trajectory", &optimise::OptimisationResult::trajectory)
