@@ -67,6 +67,7 @@ if(NOT TRAJAN_SANITIZE AND NOT TRAJAN_FUZZ)
   add_test(NAME install_package
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_package -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -DPYTHON=$<$<TARGET_EXISTS:trajan_python>:${Python_EXECUTABLE}>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
 endif()
 # scripts/batch.sbatch on a one-node Slurm started by the test itself (issue 17), where Debian's slurmctld, slurmd

@@ -1,7 +1,8 @@
 # The installed package, used as a user would (issue 17): `cmake --install` into a fresh prefix, the out-of-tree
 # consumer of examples/consumer configured with find_package(trajan) against that prefix only, built and run on the
 # default problem, and its figures compared with the installed CLI's summary CSVs (same code, so the same digits).
-# Run as: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX_COMPILER=... -P consumer_test.cmake
+# The Python module, where the build made one, is imported from the prefix alone and must give the same figure.
+# Run as: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX_COMPILER=... [-DPYTHON=...] -P consumer_test.cmake
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -53,3 +54,17 @@ foreach(expected "double-s ${generated} " "min-time ${optimised} Solve_Succeeded
     message(FATAL_ERROR "the consumer printed\n${consumer}\nwithout '${expected}' (from the installed CLI)")
   endif()
 endforeach()
+
+file(GLOB modules "${prefix}/lib/python*/dist-packages/trajan*.so")
+if(PYTHON AND NOT modules)
+  message(FATAL_ERROR "the build made a Python module, but cmake --install put none in ${prefix}/lib/python*/dist-packages")
+endif()
+if(PYTHON)
+  list(GET modules 0 module)  # (no ';' in the code below: CMake would split the argument there)
+  get_filename_component(site "${module}" DIRECTORY)
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON} -c
+      "import trajan\nprint(repr(trajan.generate(trajan.load_problem('${problem}')).duration), trajan.__file__)")
+  if(NOT output MATCHES "^${generated} ${site}/")
+    message(FATAL_ERROR "the installed Python module printed '${output}', not ${generated} from ${site}")
+  endif()
+endif()
