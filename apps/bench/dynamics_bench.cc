@@ -1,11 +1,12 @@
 // Dynamics speed. Targets (issue 4): PUMA 560 inverse dynamics <= 0.5 us per call, mass matrix <= 1 us (orocos KDL
 // takes about 1.4 us and 1.8 us on this machine); a 10 s computed-torque simulation >= 100 times faster than real
-// time.
+// time. Issue 20: forward dynamics by the articulated-body algorithm <= 0.8 us (PUMA).
 
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/io/robot_file.h"
@@ -21,17 +22,22 @@ const Robot& puma() {
   return robot;
 }
 
+const Robot& panda() {
+  static const Robot robot = io::load_robot(std::string(TRAJAN_SOURCE_DIR) + "/data/robots/panda.urdf");
+  return robot;
+}
+
 struct States {
   std::vector<Eigen::VectorXd> q, qd, qdd;
 };
 
-States random_states() {
+States random_states(int joints = 6) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   States s;
   for (int k = 0; k < 256; ++k) {
-    Eigen::VectorXd a(6), b(6), c(6);
-    for (int i = 0; i < 6; ++i) a[i] = u(rng), b[i] = u(rng), c[i] = u(rng);
+    Eigen::VectorXd a(joints), b(joints), c(joints);
+    for (int i = 0; i < joints; ++i) a[i] = u(rng), b[i] = u(rng), c[i] = u(rng);
     s.q.push_back(a);
     s.qd.push_back(b);
     s.qdd.push_back(c);
@@ -75,6 +81,16 @@ void BM_Puma560_ForwardDynamics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Puma560_ForwardDynamics);
+
+void BM_Panda_ForwardDynamics(benchmark::State& state) {
+  const States s = random_states(7);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    benchmark::DoNotOptimize(forward_dynamics(panda(), s.q[i], s.qd[i], s.qdd[i]));
+  }
+}
+BENCHMARK(BM_Panda_ForwardDynamics);
 
 // 10 s of computed-torque tracking (continuous control, or a 1 kHz zero-order hold), logged at 100 Hz.
 void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {

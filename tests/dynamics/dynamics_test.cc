@@ -1,9 +1,11 @@
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <random>
 
 #include "support/robots.h"
 #include "trajan/dynamics/inertial_parameters.h"
+#include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/dynamics/regressor.h"
@@ -72,6 +74,32 @@ TEST_CASE("M, C, N, RNEA and the regressor agree (PUMA 560 and two-link, 200 ran
       CHECK((regressor(r, q, qd, qdd) * parameter_vector(r) + offsets - tau).norm() < 1e-10 * std::max(1.0, tau.norm()));
       // Forward dynamics inverts inverse dynamics.
       CHECK((forward_dynamics(r, q, qd, tau) - qdd).norm() < 1e-9 * std::max(1.0, qdd.norm()));
+    }
+  }
+}
+
+TEST_CASE("forward dynamics by the articulated-body algorithm equals M^-1 (tau - h) to 1e-10 (PUMA 560, two-link, "
+          "Panda URDF; 500 random states each)",
+          "[dynamics][random]") {
+  for (const char* name : {"puma560.yaml", "twolink.yaml", "panda.urdf"}) {
+    Robot r = load_shipped_robot(name);
+    // Armature, friction and offsets on every joint, so that each enters the comparison.
+    for (int i = 0; i < r.num_joints(); ++i) {
+      r.links[i].armature += 0.05 * (i + 1);
+      r.links[i].viscous += 0.3;
+      r.links[i].coulomb += 0.2;
+      r.links[i].torque_offset = 0.1 * (i % 2 ? -1 : 1);
+    }
+    const int n = r.num_joints();
+    std::mt19937 rng(2201);
+    for (int trial = 0; trial < 500; ++trial) {
+      const Eigen::VectorXd q = random_vector(rng, n, 3.0), qd = random_vector(rng, n, 3.0),
+                            tau = random_vector(rng, n, 50.0);
+      INFO(name << " trial " << trial << ": q = " << q.transpose() << ", qd = " << qd.transpose()
+                << ", tau = " << tau.transpose());
+      const Eigen::VectorXd h = inverse_dynamics(r, q, qd, Eigen::VectorXd::Zero(n));
+      const Eigen::VectorXd reference = mass_matrix(r, q).llt().solve(tau - h);
+      CHECK((forward_dynamics(r, q, qd, tau) - reference).norm() <= 1e-10 * std::max(1.0, reference.norm()));
     }
   }
 }

@@ -2,10 +2,7 @@
 
 #include <ceres/jet.h>
 
-#include <Eigen/Cholesky>
-
 #include "trajan/dynamics/composite_rigid_body.h"
-#include "trajan/dynamics/inverse_dynamics.h"
 
 namespace trajan {
 
@@ -74,12 +71,6 @@ Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, co
     }
   }
   return C;
-}
-
-Eigen::VectorXd forward_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                 const Eigen::VectorXd& tau) {
-  const Eigen::VectorXd bias = inverse_dynamics(robot, q, qd, Eigen::VectorXd::Zero(robot.num_joints()));
-  return mass_matrix(robot, q).llt().solve(tau - bias);
 }
 
 }  // namespace trajan

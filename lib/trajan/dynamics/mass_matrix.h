@@ -19,8 +19,4 @@ std::vector<Eigen::MatrixXd> mass_matrix_derivatives(const Robot& robot, const E
 // the choice for which Mdot - 2C is skew-symmetric (the notes' Proposition 3 proof relies on it).
 Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
-// qdd = M^-1 (tau - C qd - N - friction): the forward dynamics, by Cholesky of M.
-Eigen::VectorXd forward_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                 const Eigen::VectorXd& tau);
-
 }  // namespace trajan

@@ -16,6 +16,7 @@
 
 #include "trajan/core/error.h"
 #include "trajan/core/interruption.h"
+#include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/mass_matrix.h"
 
 namespace trajan {

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "trajan/robot/robot_model.h"
+
+namespace trajan {
+
+// qdd = M^-1 (tau - C qd - N - friction - offset), by the articulated-body algorithm (Featherstone 2008, ch. 7:
+// three passes over the chain, O(n), no mass matrix formed). The armature enters each joint's articulated inertia
+// D_i = S_i^T I^A_i S_i + J_m,i, as inverse_dynamics adds J_m,i qdd_i.
+Eigen::VectorXd forward_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& tau);
+
+}  // namespace trajan
