@@ -59,12 +59,10 @@ void list_profiles() {
 }
 
 // A sampled trajectory that breaks its profile's promises is a bug in trajan: an error, never a file.
-[[noreturn]] void sampled_bug(const std::string& profile, const std::string& what) {
-  throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
-}
-
 void verify_sampled(const TrajectorySamples& samples, const Problem& problem, const std::string& profile) {
-  const auto bug = [&](const std::string& what) { sampled_bug(profile, what); };
+  const auto bug = [&](const std::string& what) {
+    throw std::logic_error("profile " + profile + " produced a trajectory that " + what + " (a bug in trajan)");
+  };
   for (int order = 0; order <= 2; ++order) {  // positions to accelerations (the jerk steps where arcs begin)
     if (!samples.derivative[static_cast<std::size_t>(order)].allFinite()) bug("is not finite");
   }

@@ -96,8 +96,6 @@ Problem make_problem(const py::object& waypoints, const py::object& velocity, co
   return p;
 }
 
-Eigen::MatrixXd waypoint_positions(const Problem& p) { return p.positions(); }
-
 // The CLI replaces a G-code problem's waypoints by the inverse kinematics of its program; the module does not, and
 // says so rather than generate from the placeholder waypoints.
 void refuse_gcode(const Problem& p) {
@@ -145,7 +143,7 @@ void bind_trajectories(py::module_& m) {
       .def_readonly("sample_rate", &Problem::sample_rate)
       .def_readonly("limits", &Problem::limits)
       .def_property_readonly("num_joints", &Problem::num_joints)
-      .def_property_readonly("waypoints", &waypoint_positions, "(waypoints x joints) positions [rad]")
+      .def_property_readonly("waypoints", &Problem::positions, "(waypoints x joints) positions [rad]")
       .def_property_readonly("times", [](const Problem& p) -> py::object {
         return p.has_times() ? py::cast(p.times()) : py::none();
       })
