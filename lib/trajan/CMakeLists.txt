@@ -115,6 +115,7 @@ add_library(trajan_optimise
   optimise/waypoint_states.cc
   optimise/min_time.cc
   optimise/via_state_search.cc
+  optimise/via_state_polish.cc
   optimise/grid_bound.cc
   optimise/active_limits.cc
   optimise/nlp.cc

@@ -1,6 +1,7 @@
 // Issue 14: min-time through via points with the via states free, checked against the independent grid bound.
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <random>
 #include <sstream>
 
@@ -10,6 +11,8 @@
 #include "trajan/optimise/active_limits.h"
 #include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/optimiser.h"
+#include "trajan/optimise/min_time.h"
+#include "trajan/optimise/via_state_polish.h"
 #include "trajan/optimise/via_state_search.h"
 #include "trajan/profiles/jerk_limited_motion.h"
 
@@ -55,37 +58,59 @@ TEST_CASE("grid bound, one segment: never below the analytic time optimum, withi
   }
 }
 
-TEST_CASE("min-time through via points: never above the NLP alone, on average within 0.5 % of the grid bound on 20 "
-          "random problems", "[optimise][grid_bound]") {
-  // 2-6 joints, 1-5 via points. The grid bound (30 steps per segment here, to keep CI short; the README's figures
-  // use 100) is started from the optimum: a grid optimum below it shows a descent the via-state search missed, one
-  // above it the grid's own discretisation (about 0.5 % at 30 steps). Measured: from 0.74 % below to 1.6 % above
-  // (a local minimum of the via-state search, issue 14 stays open for it; the search is sensitive to rounding, and
-  // the sanitizer build ends the same problem 3.3 % above), so each problem is held to 5 % and the mean to 0.5 %;
-  // the NLP alone (via points at zero acceleration) ended 0.7-12 % above the bound.
-  double worst_above = 0.0, worst_below = 0.0, sum = 0.0;
+TEST_CASE("min-time through via points: 20 random problems never above the grid bound, within 0.1 % of the "
+          "100-step bound", "[optimise][grid_bound]") {
+  // 2-6 joints, 1-5 via points. The grid bound is started from the optimum, so a grid optimum below it shows a
+  // descent the optimiser missed. At 100 steps per segment (the default grid) the bound is within 0.1 % of the
+  // optimum; it is computed in CI for the 2- and 3-joint problems (8 of 20, a few seconds each) and for all 20 with
+  // TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies 0.05-0.74 % above the optimum.
+  // Measured against the 100-step bound: -0.062 % to +0.013 % (problem 17, 4 joints, 5 via points: a local
+  // minimum of the exact search, 6.81420 s where the grid reaches 6.81332 s; issue 14), so the bound at 100 steps
+  // is held to +0.02 %. The NLP alone (via points at zero acceleration) ended 0.7-12 % above the bound.
+  const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
+  double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {
     const int joints = 2 + c % 5, vias = 1 + (c / 4) % 5;
     const Problem p = random_via_problem(joints, vias, 700 + static_cast<unsigned>(c));
     const OptimisationResult r = optimise(p, solver_options("ipopt"));
-    INFO(joints << " joints, " << vias << " vias: " << describe(p));
+    INFO("problem " << c << ", " << joints << " joints, " << vias << " vias: " << describe(p));
     REQUIRE(r.nlp_duration.has_value());
-    const GridBound b = grid_bound(p, 30, solver_options("ipopt"), r.trajectory);
-    INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, grid " << b.duration << " s ("
-                    << b.solver.status << ") " << b.infeasibility);
+    const bool fine = full || joints <= 3;
+    const GridBound b = grid_bound(p, fine ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
+    INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, grid (" << (fine ? 100 : 30)
+                    << " steps) " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
     REQUIRE(b.feasible);
     const double gap = r.trajectory.duration() / b.duration - 1.0;
     worst_above = std::max(worst_above, gap);
-    worst_below = std::min(worst_below, gap);
-    sum += gap;
-    CHECK(gap <= 5e-2);
-    CHECK(gap >= -1e-2);
+    if (fine) {
+      CHECK(gap <= 2e-4);
+      CHECK(gap >= -1e-3);
+    } else {
+      CHECK(gap <= 1e-6);
+      CHECK(gap >= -1e-2);
+    }
     CHECK(r.trajectory.duration() <= *r.nlp_duration);
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }
-  WARN("optimum against the grid bound: from " << 100.0 * worst_below << " % to " << 100.0 * worst_above
-                                                << " %, mean " << 100.0 * sum / 20.0 << " %");
-  CHECK(sum / 20.0 <= 5e-3);
+  WARN("optimum against the grid bound: at most " << 100.0 * worst_above << " % above it");
+}
+
+TEST_CASE("via-state polish: never raises the exact total, which the trajectory then takes", "[optimise]") {
+  // From the stopping states (at rest at every via point: far from the optimum) on random problems.
+  for (int c = 0; c < 5; ++c) {
+    const Problem p = random_via_problem(2 + c, 1 + c % 3, 900 + static_cast<unsigned>(c));
+    const WaypointStates start = stopping_states(p);
+    double before = 0.0;
+    for (const double T : least_durations(p, start)) before += T;
+    const ViaStatePolish polished = polish_via_states(p, start, solver_options("ipopt"));
+    INFO(describe(p) << ": from " << before << " s to " << polished.duration << " s in " << polished.rounds
+                     << " rounds");
+    CHECK(polished.duration < before);
+    CHECK(polished.rounds >= 1);
+    const PiecewisePolynomial t = jerk_limited_trajectory(p, polished.states);
+    CHECK_THAT(t.duration(), WithinRel(polished.duration, 1e-9));
+    CHECK(limit_violation(t, p) <= 1e-6);
+  }
 }
 
 TEST_CASE("min-time between two waypoints: 10,000 random single-joint state-to-state problems at the analytic "

@@ -543,6 +543,11 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
       if (!failure.empty()) FAIL("case " << k << " joint " << i + 1 << " " << describe(from[i], to[i], limits[i]) << ": " << failure);
     }
     if (s.duration < slowest * (1 - 1e-12)) FAIL("case " << k << ": " << s.duration << " below a joint's optimum");
+    // Without the search past a miss: the same motion where there was none, nothing where there was.
+    const std::optional<SynchronisedMotion> first = synchronise_at_least_common_duration(from, to, limits);
+    if (first.has_value() != s.smallest || (first && first->duration != s.duration))
+      FAIL("case " << k << ": without the search past a miss " << (first ? first->duration : -1.0) << " s, with it "
+                   << s.duration << " s (smallest " << s.smallest << ")");
     if (!s.smallest) {  // a joint's search missed a duration and T was searched past it: counted, bounded below
       ++searched;
       continue;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/min_time.h"
 #include "trajan/optimise/smooth_transcription.h"
+#include "trajan/optimise/via_state_polish.h"
 #include "trajan/optimise/via_state_search.h"
 #include "trajan/profiles/profile_registry.h"
 #include "trajan/profiles/synchronised_motion.h"
@@ -21,7 +23,7 @@ namespace {
 // Relative tolerance of the verification at exact extrema (issue 3).
 constexpr double kLimitTolerance = 1e-6;
 // Steps per segment of the coarse grid optimum that starts the second via-state search.
-constexpr int kSeedGridSteps = 8;
+constexpr int kSeedGridSteps = 16;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -116,6 +118,25 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
   return r;
 }
 
+// From each start the exact search between two polishes (via_state_polish.h: the search ends on kinks, the polish
+// descends along them; the search after it leaves the polish's choice of constrained joints), the lowest total kept.
+// Measured on the 20 random problems of the tests: up to 0.03 % lower than the search alone, the last of them below
+// the 100-step grid bound.
+WaypointStates exact_via_states(const Problem& problem, const std::vector<WaypointStates>& starts,
+                                const NlpOptions& options, int& evaluations) {
+  NlpOptions share = options;
+  share.max_seconds = options.max_seconds / static_cast<double>(starts.size());
+  std::optional<ViaStatePolish> best;
+  for (const WaypointStates& start : starts) {
+    const ViaStatePolish first = polish_via_states(problem, start, share);
+    const ViaStateSearch search = search_via_states(problem, {first.states}, share);
+    evaluations += search.evaluations;
+    ViaStatePolish last = polish_via_states(problem, search.states, share);
+    if (!best || last.duration < best->duration) best = std::move(last);
+  }
+  return best->states;
+}
+
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   Seed seed = make_seed(problem);
@@ -135,19 +156,19 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   // eight rounds, each longer).
   if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
     r.nlp_duration = r.trajectory.duration();
-    // Two starts: the NLP's via states, and a coarse grid optimum's (grid_bound.h, 8 steps per segment), which
+    // Two starts: the NLP's via states, and a coarse grid optimum's (grid_bound.h, 16 steps per segment), which
     // finds the basin of the global optimum where the NLP's structure does not (measured: 1.6 % lower on a random
-    // 2-joint, 3-via problem). The stopping states as a start gained nothing on 25 random problems.
+    // 2-joint, 3-via problem; at 8 steps two of the 20 random problems of the tests stayed 0.1-0.9 % above the
+    // bound). The stopping states as a start gained nothing on 25 random problems.
     const auto began = std::chrono::steady_clock::now();
     std::vector<WaypointStates> starts{states_along(r.trajectory, problem)};
     NlpOptions quiet = options;
     quiet.on_iteration = nullptr;
     const GridBound coarse = grid_bound(problem, kSeedGridSteps, quiet);
     if (coarse.solver.termination == Termination::kSuccess) starts.push_back(coarse.states);
-    const ViaStateSearch search = search_via_states(problem, starts, options);
-    r.search_evaluations = search.evaluations;
+    const WaypointStates best = exact_via_states(problem, starts, options, r.search_evaluations);
     r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    PiecewisePolynomial searched = jerk_limited_trajectory(problem, search.states);
+    PiecewisePolynomial searched = jerk_limited_trajectory(problem, best);
     if (searched.duration() < r.trajectory.duration()) r.trajectory = std::move(searched);
   }
   r.solver.objective = r.trajectory.duration();

@@ -36,24 +36,15 @@ MotionState state(const Problem& p, const WaypointStates& s, int w, int i) {
   return {p.waypoints[static_cast<std::size_t>(w)].q[i], s.velocity(w, i), s.acceleration(w, i)};
 }
 
-// Joint i's least duration over segment k, or infinity where a state cannot be reached or left within the limits.
-double joint_least_duration(const Problem& p, const WaypointStates& s, int k, int i) {
-  if (!admissible(p, s, k, i)) return kInfinity;
-  try {
-    return time_optimal_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i)).duration();
-  } catch (const InvalidInput&) {
-    return kInfinity;
-  }
-}
-
 double lower_bound(const Problem& p, int k) {
   const auto u = static_cast<std::size_t>(k);
   return u < p.optimise.min_segment_durations.size() ? p.optimise.min_segment_durations[u] : 0.0;
 }
 
 // The segment's least common duration, as time synchronisation realises it (profiles/synchronised_motion.h): at
-// least every joint's optimum, past every joint's blocked durations and any duration a joint's fixed-duration search
-// misses, so that F is what the trajectory will take.
+// least every joint's optimum, past every joint's blocked durations; infinity where a joint's fixed-duration search
+// misses that duration. Synchronising past a miss, as the trajectory would, searches up to 256 durations: the search
+// found such points and spent 90 % of its time there (6 ms per evaluation) rather than avoid them.
 double segment_least_duration(const Problem& p, const WaypointStates& s, int k) {
   std::vector<MotionState> from, to;
   std::vector<MotionLimits> limits;
@@ -64,13 +55,30 @@ double segment_least_duration(const Problem& p, const WaypointStates& s, int k) 
     limits.push_back(joint_motion_limits(p, i));
   }
   try {
-    return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration;
+    const std::optional<SynchronisedMotion> m = synchronise_at_least_common_duration(from, to, limits, lower_bound(p, k));
+    return m ? m->duration : kInfinity;
   } catch (const InvalidInput&) {
     return kInfinity;
   }
 }
 
-// F over the free via variables, recomputing only the segments whose via states changed since the last call.
+// One joint's timing over one segment (plan_joint_motion), or none where a state cannot be reached or left within
+// the limits.
+std::optional<JointTiming> joint_timing(const Problem& p, const WaypointStates& s, int k, int i) {
+  if (!admissible(p, s, k, i)) return std::nullopt;
+  try {
+    return plan_joint_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i));
+  } catch (const InvalidInput&) {
+    return std::nullopt;
+  }
+}
+
+// F over the free via variables. Two economies, measured on the benchmark's 6-joint problems (F evaluations are
+// the search's whole cost): a joint's timing is recomputed only when its own states at either end of a segment
+// changed (a step of the simplex moves a few variables), and the fixed-duration motions that make a segment's
+// duration exact (segment_least_duration) are built only where the total would beat the best so far. Every other
+// value is the timings' least common duration, a lower bound that can only steer the simplex: NLopt keeps the
+// lowest value it was given, and every value below the best was made exact first.
 class Objective {
  public:
   Objective(const Problem& p, const WaypointStates& start) : p_(p), states_(start) {
@@ -83,9 +91,12 @@ class Objective {
       }
     }
     for (const Variable& v : free_) value(v) = std::clamp(value(v), -v.limit, v.limit);
-    durations_.resize(static_cast<std::size_t>(segments));
-    for (int k = 0; k < segments; ++k) durations_[static_cast<std::size_t>(k)] = segment_least_duration(p_, states_, k);
-    stale_.assign(static_cast<std::size_t>(segments), false);
+    const auto K = static_cast<std::size_t>(segments);
+    timing_.assign(K, std::vector<JointTiming>(static_cast<std::size_t>(n)));
+    reachable_.assign(K, std::vector<bool>(static_cast<std::size_t>(n), false));
+    stale_.assign(K, std::vector<bool>(static_cast<std::size_t>(n), true));
+    durations_.assign(K, kInfinity);
+    exact_.assign(K, false);
   }
 
   int size() const { return static_cast<int>(free_.size()); }
@@ -105,21 +116,24 @@ class Objective {
     for (std::size_t j = 0; j < free_.size(); ++j) {
       if (value(free_[j]) == y[j]) continue;
       value(free_[j]) = y[j];
-      stale_[static_cast<std::size_t>(free_[j].waypoint) - 1] = true;
-      stale_[static_cast<std::size_t>(free_[j].waypoint)] = true;
+      const auto w = static_cast<std::size_t>(free_[j].waypoint), i = static_cast<std::size_t>(free_[j].joint);
+      stale_[w - 1][i] = stale_[w][i] = true;
     }
     double f = 0.0;
-    for (std::size_t k = 0; k < durations_.size(); ++k) {
-      if (stale_[k]) durations_[k] = segment_least_duration(p_, states_, static_cast<int>(k));
-      stale_[k] = false;
-      f += durations_[k];
+    for (std::size_t k = 0; k < durations_.size(); ++k) f += timed_duration(k);
+    if (f < best_) {
+      f = 0.0;
+      for (std::size_t k = 0; k < durations_.size(); ++k) f += exact_duration(k);
+      best_ = std::min(best_, f);
     }
     return std::isfinite(f) ? f : kUnreachable;
   }
 
-  WaypointStates states() const {
+  // The states at the last point, their durations exact.
+  WaypointStates states() {
     WaypointStates s = states_;
-    s.durations = durations_;
+    s.durations.resize(durations_.size());
+    for (std::size_t k = 0; k < durations_.size(); ++k) s.durations[k] = exact_duration(k);
     return s;
   }
   int evaluations() const { return evaluations_; }
@@ -137,11 +151,48 @@ class Objective {
   double& value(const Variable& v) { return entry(states_, v); }
   double value(const Variable& v) const { return entry(states_, v); }
 
+  // Segment k's least common duration from its joints' timings, the stale ones replanned.
+  double timed_duration(std::size_t k) {
+    bool changed = false;
+    for (std::size_t i = 0; i < timing_[k].size(); ++i) {
+      if (!stale_[k][i]) continue;
+      std::optional<JointTiming> t = joint_timing(p_, states_, static_cast<int>(k), static_cast<int>(i));
+      reachable_[k][i] = t.has_value();
+      if (t) timing_[k][i] = std::move(*t);
+      stale_[k][i] = false;
+      changed = true;
+    }
+    if (!changed) return durations_[k];
+    exact_[k] = false;
+    bool all = true;
+    for (const bool r : reachable_[k]) all = all && r;
+    return durations_[k] = all ? least_common_duration(timing_[k], lower_bound(p_, static_cast<int>(k))) : kInfinity;
+  }
+
+  // The same made exact: infinity where a joint's fixed-duration search misses it (segment_least_duration).
+  double exact_duration(std::size_t k) {
+    const double T = timed_duration(k);
+    if (exact_[k] || !std::isfinite(T)) return T;
+    exact_[k] = true;
+    const int segment = static_cast<int>(k);
+    for (std::size_t i = 0; i < timing_[k].size(); ++i) {
+      const int joint = static_cast<int>(i);
+      if (!motion_of_duration(state(p_, states_, segment, joint), state(p_, states_, segment + 1, joint),
+                              joint_motion_limits(p_, joint), T, timing_[k][i])) {
+        return durations_[k] = kInfinity;
+      }
+    }
+    return T;
+  }
+
   const Problem& p_;
   WaypointStates states_;
   std::vector<Variable> free_;
-  std::vector<double> durations_;
-  std::vector<bool> stale_;
+  std::vector<std::vector<JointTiming>> timing_;  // [segment][joint]
+  std::vector<std::vector<bool>> reachable_, stale_;
+  std::vector<double> durations_;  // the timings' least common duration, exact where exact_
+  std::vector<bool> exact_;
+  double best_ = kInfinity;  // the lowest exact total so far
   int evaluations_ = 0;
 };
 
@@ -191,6 +242,15 @@ WaypointStates local_search(const Problem& p, const WaypointStates& start, doubl
 }
 
 }  // namespace
+
+double joint_least_duration(const Problem& p, const WaypointStates& s, int k, int i) {
+  if (!admissible(p, s, k, i)) return kInfinity;
+  try {
+    return time_optimal_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i)).duration();
+  } catch (const InvalidInput&) {
+    return kInfinity;
+  }
+}
 
 Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStates& states) {
   Eigen::MatrixXd T(static_cast<Eigen::Index>(problem.waypoints.size()) - 1, problem.num_joints());

@@ -40,7 +40,9 @@ struct ViaStateSearch {
 // time optimum, at least optimise.min_segment_durations; infinity where a state cannot be reached or left within
 // the limits.
 std::vector<double> least_durations(const Problem& problem, const WaypointStates& states);
-// T*_ik: joint i's own least duration over segment k (segments x joints), infinity where unreachable.
+// T*_ik: joint i's own least duration over segment k, infinity where a state cannot be reached or left within the
+// limits; all of them as a (segments x joints) matrix.
+double joint_least_duration(const Problem& problem, const WaypointStates& states, int segment, int joint);
 Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStates& states);
 
 // The search from each of `starts` (via states clamped into the limits), within options.max_seconds overall. The

@@ -75,11 +75,8 @@ std::optional<SynchronisedMotion> phase_synchronised(const std::vector<MotionSta
   return out;
 }
 
-}  // namespace
-
-SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
-                                       const std::vector<MotionLimits>& limits,
-                                       const SynchronisationOptions& options) {
+void check_arguments(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                     const std::vector<MotionLimits>& limits, double minimum_duration) {
   const std::size_t n = from.size();
   if (to.size() != n || limits.size() != n || n == 0) {
     std::ostringstream m;
@@ -87,34 +84,80 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
       << to.size() << " goals, " << limits.size() << " limits";
     throw InvalidInput(m.str());
   }
-  if (!(options.minimum_duration >= 0.0) || !std::isfinite(options.minimum_duration)) {
-    throw InvalidInput("minimum duration " + std::to_string(options.minimum_duration) +
-                       " must be finite and non-negative");
+  if (!(minimum_duration >= 0.0) || !std::isfinite(minimum_duration)) {
+    throw InvalidInput("minimum duration " + std::to_string(minimum_duration) + " must be finite and non-negative");
   }
+}
+
+// Each joint's timing, the joint named in any refusal.
+std::vector<JointTiming> plan_joint_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                            const std::vector<MotionLimits>& limits) {
   std::vector<JointTiming> timing;
-  timing.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  timing.reserve(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
     try {
       timing.push_back(plan_joint_motion(from[i], to[i], limits[i]));
     } catch (const InvalidInput& e) {
       throw InvalidInput(joint_prefix(i) + e.what());
     }
   }
-  if (options.mode == Synchronisation::phase) {
-    if (std::optional<SynchronisedMotion> s = phase_synchronised(from, to, limits, options.minimum_duration)) {
-      return *s;
-    }
+  return timing;
+}
+
+// Every joint's motion of duration T, into `joints` (cleared first); the index of the first joint whose fixed-duration
+// search finds none, or the number of joints.
+std::size_t motions_of_duration(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                const std::vector<MotionLimits>& limits, const std::vector<JointTiming>& timing,
+                                double T, std::vector<JointMotion>& joints) {
+  joints.clear();
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T, timing[i]);
+    if (!m) return i;
+    joints.push_back(std::move(*m));
   }
-  // The smallest duration in no joint's blocked intervals: moving T to the end of one interval may land it in
-  // another joint's, so repeat until no joint moves it.
-  double T = options.minimum_duration;
+  return from.size();
+}
+
+}  // namespace
+
+// Moving T to the end of one joint's blocked interval may land it in another joint's, so repeat until no joint
+// moves it.
+double least_common_duration(const std::vector<JointTiming>& timing, double minimum_duration) {
+  double T = minimum_duration;
   for (const JointTiming& t : timing) T = std::max(T, t.fastest.duration());
-  for (std::size_t pass = 0; pass <= 2 * n + 1; ++pass) {
+  for (std::size_t pass = 0; pass <= 2 * timing.size() + 1; ++pass) {
     double next = T;
     for (const JointTiming& t : timing) next = t.blocked.next_feasible(next);
     if (next == T) break;
     T = next;
   }
+  return T;
+}
+
+std::optional<SynchronisedMotion> synchronise_at_least_common_duration(const std::vector<MotionState>& from,
+                                                                     const std::vector<MotionState>& to,
+                                                                     const std::vector<MotionLimits>& limits,
+                                                                     double minimum_duration) {
+  check_arguments(from, to, limits, minimum_duration);
+  const std::vector<JointTiming> timing = plan_joint_motions(from, to, limits);
+  SynchronisedMotion out;
+  out.duration = least_common_duration(timing, minimum_duration);
+  if (motions_of_duration(from, to, limits, timing, out.duration, out.joints) != from.size()) return std::nullopt;
+  return out;
+}
+
+SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                       const std::vector<MotionLimits>& limits,
+                                       const SynchronisationOptions& options) {
+  check_arguments(from, to, limits, options.minimum_duration);
+  const std::size_t n = from.size();
+  std::vector<JointTiming> timing = plan_joint_motions(from, to, limits);
+  if (options.mode == Synchronisation::phase) {
+    if (std::optional<SynchronisedMotion> s = phase_synchronised(from, to, limits, options.minimum_duration)) {
+      return *s;
+    }
+  }
+  double T = least_common_duration(timing, options.minimum_duration);
   // Where a joint's fixed-duration search finds no motion at T although T is not blocked (the searches miss motions
   // that hold the acceleration at a level below the limit: README "Known limits"), T moves on to the next duration
   // that joint is known to take (another family solution, or the end of a blocked interval), or, beyond them all,
@@ -122,16 +165,7 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
   SynchronisedMotion out;
   double step = 1e-9 * std::max(1.0, T);
   for (int attempt = 0; attempt < 64; ++attempt) {
-    out.joints.clear();  // (out.smallest survives the retries)
-    std::size_t failed = n;
-    for (std::size_t i = 0; i < n && failed == n; ++i) {
-      std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T, timing[i]);
-      if (m) {
-        out.joints.push_back(*m);
-      } else {
-        failed = i;
-      }
-    }
+    const std::size_t failed = motions_of_duration(from, to, limits, timing, T, out.joints);
     if (failed == n) {
       out.duration = T;
       return out;

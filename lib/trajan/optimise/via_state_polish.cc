@@ -1,0 +1,207 @@
+#include "trajan/optimise/via_state_polish.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "trajan/optimise/via_state_search.h"
+
+namespace trajan::optimise {
+namespace {
+
+constexpr double kNearlySlowest = 0.05;   // joints within this fraction of a segment's slowest are constrained
+constexpr double kTrustRegion = 0.05;     // each via variable moves at most this fraction of its limit
+constexpr double kDifferenceStep = 1e-7;  // of each variable's limit, for the central differences of T*
+constexpr int kMaxRounds = 10;
+constexpr double kConstraintTolerance = 1e-6;  // [s]
+constexpr int kMaxIterations = 500;       // SLSQP evaluations per round
+constexpr double kRoundGain = 1e-9;       // a round that gains less (relative) ends the polish
+
+double sum(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s;
+}
+
+// x = pack_states: T_0 .. T_{K-1}, then (v, a) of every via point and joint. Constraint rows: one T*_ik - T_k <= 0
+// per constrained pair, then one v + a |a| / (2 J) in [-V, V] per via point and joint.
+class EpigraphNlp final : public Nlp {
+ public:
+  EpigraphNlp(const Problem& p, const WaypointStates& start) : p_(p), x0_(pack_states(p, start)) {
+    segments_ = static_cast<int>(p.waypoints.size()) - 1;
+    n_ = p.num_joints();
+    const Eigen::MatrixXd own = joint_least_durations(p, start);
+    for (int k = 0; k < segments_; ++k) {
+      const double slowest = own.row(k).maxCoeff();
+      for (int i = 0; i < n_; ++i) {
+        if (own(k, i) >= (1.0 - kNearlySlowest) * slowest) pairs_.push_back({k, i});
+      }
+    }
+  }
+
+  int num_variables() const override { return static_cast<int>(x0_.size()); }
+  int num_constraints() const override { return static_cast<int>(pairs_.size()) + (segments_ - 1) * n_; }
+
+  void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
+    lo.setConstant(num_variables(), 0.0);
+    hi.setConstant(num_variables(), std::numeric_limits<double>::infinity());
+    for (int w = 1; w < segments_; ++w) {
+      const Waypoint& via = p_.waypoints[static_cast<std::size_t>(w)];
+      for (int i = 0; i < n_; ++i) {
+        const int v = via_state_index(segments_, n_, w, i);
+        bound(lo, hi, v, p_.limits.velocity[i], via.qd.has_value());
+        bound(lo, hi, v + 1, p_.limits.acceleration[i], via.qdd.has_value());
+      }
+    }
+  }
+
+  void constraint_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
+    lo.setConstant(num_constraints(), -std::numeric_limits<double>::infinity());
+    hi.setZero(num_constraints());
+    int r = static_cast<int>(pairs_.size());
+    for (int w = 1; w < segments_; ++w) {
+      for (int i = 0; i < n_; ++i, ++r) lo[r] = -p_.limits.velocity[i], hi[r] = p_.limits.velocity[i];
+    }
+  }
+
+  Eigen::VectorXd initial_point() const override { return x0_; }
+  double objective(const Eigen::VectorXd& x) const override { return x.head(segments_).sum(); }
+  Eigen::VectorXd objective_gradient(const Eigen::VectorXd&) const override {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(num_variables());
+    g.head(segments_).setOnes();
+    return g;
+  }
+
+  Eigen::VectorXd constraints(const Eigen::VectorXd& x) const override {
+    const WaypointStates s = unpack_states(p_, x);
+    Eigen::VectorXd g(num_constraints());
+    int r = 0;
+    for (const Pair& pr : pairs_) g[r++] = joint_least_duration(p_, s, pr.segment, pr.joint) - x[pr.segment];
+    for (int w = 1; w < segments_; ++w) {
+      for (int i = 0; i < n_; ++i) {
+        const double a = s.acceleration(w, i);
+        g[r++] = s.velocity(w, i) + a * std::abs(a) / (2.0 * p_.limits.jerk[i]);
+      }
+    }
+    return g;
+  }
+
+  std::vector<std::pair<int, int>> jacobian_structure() const override {
+    std::vector<std::pair<int, int>> nz;
+    int r = 0;
+    for (const Pair& pr : pairs_) {
+      nz.push_back({r, pr.segment});
+      for (const int c : state_columns(pr)) nz.push_back({r, c});
+      ++r;
+    }
+    for (int w = 1; w < segments_; ++w) {
+      for (int i = 0; i < n_; ++i, ++r) {
+        const int v = via_state_index(segments_, n_, w, i);
+        nz.push_back({r, v});
+        nz.push_back({r, v + 1});
+      }
+    }
+    return nz;
+  }
+
+  Eigen::VectorXd jacobian_values(const Eigen::VectorXd& x) const override {
+    std::vector<double> values;
+    for (const Pair& pr : pairs_) {
+      values.push_back(-1.0);
+      for (const int c : state_columns(pr)) values.push_back(slope(x, pr, c));
+    }
+    const WaypointStates s = unpack_states(p_, x);
+    for (int w = 1; w < segments_; ++w) {
+      for (int i = 0; i < n_; ++i) {
+        values.push_back(1.0);
+        values.push_back(std::abs(s.acceleration(w, i)) / p_.limits.jerk[i]);
+      }
+    }
+    return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  }
+
+ private:
+  struct Pair {
+    int segment, joint;
+  };
+
+  // A via variable's bounds: its limit, within the trust region around the start; fixed where the problem gives it.
+  void bound(Eigen::VectorXd& lo, Eigen::VectorXd& hi, int c, double limit, bool given) const {
+    const double radius = given ? 0.0 : kTrustRegion * limit;
+    lo[c] = std::max(-limit, x0_[c] - radius);
+    hi[c] = std::min(limit, x0_[c] + radius);
+  }
+
+  // The via variables T*_ik depends on: the (v, a) at either end of segment k that is a via point.
+  std::vector<int> state_columns(const Pair& pr) const {
+    std::vector<int> c;
+    for (const int w : {pr.segment, pr.segment + 1}) {
+      if (w == 0 || w == segments_) continue;
+      const int v = via_state_index(segments_, n_, w, pr.joint);
+      c.push_back(v);
+      c.push_back(v + 1);
+    }
+    return c;
+  }
+
+  double limit_of(int c) const {
+    const int joint = ((c - segments_) / 2) % n_;
+    return (c - segments_) % 2 == 0 ? p_.limits.velocity[joint] : p_.limits.acceleration[joint];
+  }
+
+  // dT*_ik / dx_c by central differences; one-sided where one side leaves the states that can be held.
+  double slope(const Eigen::VectorXd& x, const Pair& pr, int c) const {
+    const double h = kDifferenceStep * limit_of(c);
+    Eigen::VectorXd y = x;
+    y[c] = x[c] + h;
+    const double up = joint_least_duration(p_, unpack_states(p_, y), pr.segment, pr.joint);
+    y[c] = x[c] - h;
+    const double down = joint_least_duration(p_, unpack_states(p_, y), pr.segment, pr.joint);
+    if (std::isfinite(up) && std::isfinite(down)) return (up - down) / (2.0 * h);
+    const double here = joint_least_duration(p_, unpack_states(p_, x), pr.segment, pr.joint);
+    if (std::isfinite(up)) return (up - here) / h;
+    if (std::isfinite(down)) return (here - down) / h;
+    return 0.0;
+  }
+
+  const Problem& p_;
+  Eigen::VectorXd x0_;
+  int segments_ = 0, n_ = 0;
+  std::vector<Pair> pairs_;
+};
+
+}  // namespace
+
+ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& start, const NlpOptions& options) {
+  ViaStatePolish best{start, 0.0, false, 0, 0};
+  best.states.durations = least_durations(problem, start);
+  best.duration = sum(best.states.durations);
+  if (!std::isfinite(best.duration)) return best;
+  NlpOptions quiet = options;
+  quiet.on_iteration = nullptr;
+  quiet.max_iterations = kMaxIterations;
+  quiet.nlopt_algorithm = "slsqp";
+  // Only the via states are kept (the durations are recomputed exactly), so an iterate a little outside the
+  // linearised constraints is as good as any: NLopt returns the best point within this tolerance, and at 1e-9 that
+  // was often the start (SLSQP's iterates approach the nonlinear constraints only linearly).
+  quiet.constraint_tolerance = kConstraintTolerance;
+  // Each round re-centres the trust region and re-chooses the constrained joints at the last result.
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const EpigraphNlp nlp(problem, best.states);
+    const NlpResult solved = solve_with_nlopt(nlp, quiet);
+    best.iterations += solved.iterations;
+    ++best.rounds;
+    WaypointStates polished = unpack_states(problem, solved.x);
+    polished.durations = least_durations(problem, polished);
+    const double after = sum(polished.durations);
+    if (!(after < best.duration)) break;
+    const bool small_gain = after > best.duration * (1.0 - kRoundGain);
+    best.states = std::move(polished);
+    best.duration = after;
+    best.improved = true;
+    if (small_gain) break;
+  }
+  return best;
+}
+
+}  // namespace trajan::optimise
