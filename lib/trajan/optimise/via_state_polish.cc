@@ -13,6 +13,9 @@ constexpr double kNearlySlowest = 0.05;   // joints within this fraction of a se
 constexpr double kTrustRegion = 0.05;     // each via variable moves at most this fraction of its limit
 constexpr double kDifferenceStep = 1e-7;  // of each variable's limit, for the central differences of T*
 constexpr int kMaxRounds = 10;
+// SLSQP is dense (a least-squares QP of all variables per iteration): above this many via variables (16 via points
+// of 6 joints) one round took seconds, so larger problems are left to the search.
+constexpr std::size_t kMaxVariables = 200;
 constexpr double kConstraintTolerance = 1e-6;  // [s]
 constexpr int kMaxIterations = 500;       // SLSQP evaluations per round
 constexpr double kRoundGain = 1e-9;       // a round that gains less (relative) ends the polish
@@ -176,7 +179,8 @@ ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& s
   ViaStatePolish best{start, 0.0, false, 0, 0};
   best.states.durations = least_durations(problem, start);
   best.duration = sum(best.states.durations);
-  if (!std::isfinite(best.duration)) return best;
+  const auto via_variables = static_cast<std::size_t>(num_state_variables(problem)) - best.states.durations.size();
+  if (!std::isfinite(best.duration) || via_variables > kMaxVariables) return best;
   NlpOptions quiet = options;
   quiet.on_iteration = nullptr;
   quiet.max_iterations = kMaxIterations;

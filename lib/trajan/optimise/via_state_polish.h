@@ -31,7 +31,8 @@ struct ViaStatePolish {
 };
 
 // `start` must have finite least durations (a result of search_via_states). Same preconditions as the search.
-// Rounds end when one gains less than 1e-9 (relative) or after 10.
+// Rounds end when one gains less than 1e-9 (relative) or after 10. Problems with more than 200 via variables (16 via
+// points of 6 joints) are returned unpolished: SLSQP is dense, and a round took seconds there.
 ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& start, const NlpOptions& options);
 
 }  // namespace trajan::optimise

@@ -41,11 +41,12 @@ double lower_bound(const Problem& p, int k) {
   return u < p.optimise.min_segment_durations.size() ? p.optimise.min_segment_durations[u] : 0.0;
 }
 
-// The segment's least common duration, as time synchronisation realises it (profiles/synchronised_motion.h): at
-// least every joint's optimum, past every joint's blocked durations; infinity where a joint's fixed-duration search
-// misses that duration. Synchronising past a miss, as the trajectory would, searches up to 256 durations: the search
-// found such points and spent 90 % of its time there (6 ms per evaluation) rather than avoid them.
-double segment_least_duration(const Problem& p, const WaypointStates& s, int k) {
+// The segment's least common duration from the joints' timings (profiles/synchronised_motion.h): at least every
+// joint's optimum, past every joint's blocked durations; infinity where a joint's fixed-duration search misses that
+// duration, or, past_misses, the duration synchronisation then searches on to (up to 256 more solves), which is what
+// the trajectory would take. Searched past misses the search had found such points and spent 90 % of its time there
+// (6 ms per evaluation on one problem); it avoids them instead, unless it starts on one.
+double segment_least_duration(const Problem& p, const WaypointStates& s, int k, bool past_misses) {
   std::vector<MotionState> from, to;
   std::vector<MotionLimits> limits;
   for (int i = 0; i < p.num_joints(); ++i) {
@@ -55,6 +56,7 @@ double segment_least_duration(const Problem& p, const WaypointStates& s, int k) 
     limits.push_back(joint_motion_limits(p, i));
   }
   try {
+    if (past_misses) return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration;
     const std::optional<SynchronisedMotion> m = synchronise_at_least_common_duration(from, to, limits, lower_bound(p, k));
     return m ? m->duration : kInfinity;
   } catch (const InvalidInput&) {
@@ -81,7 +83,8 @@ std::optional<JointTiming> joint_timing(const Problem& p, const WaypointStates& 
 // lowest value it was given, and every value below the best was made exact first.
 class Objective {
  public:
-  Objective(const Problem& p, const WaypointStates& start) : p_(p), states_(start) {
+  Objective(const Problem& p, const WaypointStates& start, bool past_misses)
+      : p_(p), states_(start), past_misses_(past_misses) {
     const int n = p.num_joints(), segments = static_cast<int>(p.waypoints.size()) - 1;
     for (int w = 1; w < segments; ++w) {
       const Waypoint& via = p.waypoints[static_cast<std::size_t>(w)];
@@ -169,7 +172,7 @@ class Objective {
     return durations_[k] = all ? least_common_duration(timing_[k], lower_bound(p_, static_cast<int>(k))) : kInfinity;
   }
 
-  // The same made exact: infinity where a joint's fixed-duration search misses it (segment_least_duration).
+  // The same made exact: where a joint's fixed-duration search misses it, as segment_least_duration says.
   double exact_duration(std::size_t k) {
     const double T = timed_duration(k);
     if (exact_[k] || !std::isfinite(T)) return T;
@@ -179,7 +182,7 @@ class Objective {
       const int joint = static_cast<int>(i);
       if (!motion_of_duration(state(p_, states_, segment, joint), state(p_, states_, segment + 1, joint),
                               joint_motion_limits(p_, joint), T, timing_[k][i])) {
-        return durations_[k] = kInfinity;
+        return durations_[k] = past_misses_ ? segment_least_duration(p_, states_, segment, true) : kInfinity;
       }
     }
     return T;
@@ -187,6 +190,7 @@ class Objective {
 
   const Problem& p_;
   WaypointStates states_;
+  bool past_misses_;
   std::vector<Variable> free_;
   std::vector<std::vector<JointTiming>> timing_;  // [segment][joint]
   std::vector<std::vector<bool>> reachable_, stale_;
@@ -209,7 +213,11 @@ double call_objective(unsigned, const double* y, double*, void* data) {
 
 // One local search; returns the best states it reached (a failed run keeps the start).
 WaypointStates local_search(const Problem& p, const WaypointStates& start, double seconds, int& evaluations) {
-  Objective f(p, start);
+  // A start on a fixed-duration miss (a grid optimum can lie on one) would leave every neighbour unreachable too.
+  bool past_misses = false;
+  for (int k = 0; k + 1 < static_cast<int>(p.waypoints.size()); ++k)
+    past_misses = past_misses || !std::isfinite(segment_least_duration(p, start, k, false));
+  Objective f(p, start, past_misses);
   const auto m = static_cast<unsigned>(f.size());
   std::vector<double> y = f.point();
   const double start_value = f(y.data());
@@ -234,7 +242,7 @@ WaypointStates local_search(const Problem& p, const WaypointStates& start, doubl
     const nlopt_result status = nlopt_optimize(opt, y.data(), &best);
     nlopt_destroy(opt);
     // NLopt returns its best point; a failure (negative status) may leave y anywhere, so the start is kept then.
-    if (status < 0 || !(best <= start_value)) y = Objective(p, start).point();
+    if (status < 0 || !(best <= start_value)) y = Objective(p, start, past_misses).point();
     f(y.data());
   }
   evaluations += f.evaluations();
@@ -262,7 +270,7 @@ Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStat
 
 std::vector<double> least_durations(const Problem& problem, const WaypointStates& states) {
   std::vector<double> T(problem.waypoints.size() - 1);
-  for (std::size_t k = 0; k < T.size(); ++k) T[k] = segment_least_duration(problem, states, static_cast<int>(k));
+  for (std::size_t k = 0; k < T.size(); ++k) T[k] = segment_least_duration(problem, states, static_cast<int>(k), true);
   return T;
 }
 

@@ -36,8 +36,9 @@ struct ViaStateSearch {
   int best_start;         // index of the start the best came from
 };
 
-// Each segment's least duration for these via states (the states' own durations are ignored): the slowest joint's
-// time optimum, at least optimise.min_segment_durations; infinity where a state cannot be reached or left within
+// Each segment's least duration for these via states (the states' own durations are ignored) as the trajectory
+// takes it: the slowest joint's time optimum, at least optimise.min_segment_durations, synchronised past blocked
+// and missed durations (profiles/synchronised_motion.h); infinity where a state cannot be reached or left within
 // the limits.
 std::vector<double> least_durations(const Problem& problem, const WaypointStates& states);
 // T*_ik: joint i's own least duration over segment k, infinity where a state cannot be reached or left within the
