@@ -8,6 +8,7 @@
 
 #include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/io/robot_file.h"
 #include "trajan/profiles/quintic.h"

@@ -56,6 +56,7 @@ add_library(trajan_dynamics
   dynamics/inertial_parameters.cc
   dynamics/inverse_dynamics.cc
   dynamics/mass_matrix.cc
+  dynamics/coriolis_matrix.cc
   dynamics/forward_dynamics.cc
   dynamics/regressor.cc
   dynamics/workspace.cc)

@@ -8,6 +8,7 @@
 #include "trajan/dynamics/inertial_parameters.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/dynamics/forward_dynamics.h"
+#include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/dynamics/regressor.h"
 #include "trajan/io/robot_file.h"

@@ -7,6 +7,7 @@
 #include "trajan/dynamics/inertial_parameters.h"
 #include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/dynamics/regressor.h"
 #include "trajan/dynamics/workspace.h"
@@ -74,6 +75,32 @@ TEST_CASE("M, C, N, RNEA and the regressor agree (PUMA 560 and two-link, 200 ran
       CHECK((regressor(r, q, qd, qdd) * parameter_vector(r) + offsets - tau).norm() < 1e-10 * std::max(1.0, tau.norm()));
       // Forward dynamics inverts inverse dynamics.
       CHECK((forward_dynamics(r, q, qd, tau) - qdd).norm() < 1e-9 * std::max(1.0, qdd.norm()));
+    }
+  }
+}
+
+TEST_CASE("the recursive Coriolis matrix equals the Christoffel symbols' (PUMA 560, two-link, Panda URDF; 300 random "
+          "states each)", "[dynamics][random]") {
+  // The reference straight from the definition, C_ij = sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k / 2, with
+  // dM/dq exact (forward-mode differentiation of the mass matrix).
+  for (const char* name : {"puma560.yaml", "twolink.yaml", "panda.urdf"}) {
+    Robot r = load_shipped_robot(name);
+    for (int i = 0; i < r.num_joints(); ++i) r.links[i].armature += 0.05 * (i + 1);  // no Coriolis part
+    const int n = r.num_joints();
+    std::mt19937 rng(2021);
+    for (int trial = 0; trial < 300; ++trial) {
+      const Eigen::VectorXd q = random_vector(rng, n, 3.0), qd = random_vector(rng, n, 2.0);
+      const std::vector<Eigen::MatrixXd> dM = mass_matrix_derivatives(r, q);
+      Eigen::MatrixXd christoffel = Eigen::MatrixXd::Zero(n, n);
+      for (int k = 0; k < n; ++k) {
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) christoffel(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[k];
+        }
+      }
+      const Eigen::MatrixXd C = coriolis_matrix(r, q, qd);
+      INFO(name << " trial " << trial << ": q = " << q.transpose() << ", qd = " << qd.transpose() << "\nrecursive\n"
+                << C << "\nChristoffel\n" << christoffel);
+      CHECK((C - christoffel).norm() <= 1e-10 * std::max(1.0, christoffel.norm()));
     }
   }
 }

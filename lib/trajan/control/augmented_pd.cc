@@ -1,5 +1,6 @@
 #include "trajan/control/controllers.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 
 namespace trajan::control {

@@ -61,16 +61,4 @@ std::vector<Eigen::MatrixXd> mass_matrix_derivatives(const Robot& robot, const E
   return dM;
 }
 
-Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const int n = robot.num_joints();
-  const std::vector<Eigen::MatrixXd> dM = mass_matrix_derivatives(robot, q);
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
-  for (int k = 0; k < n; ++k) {
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) C(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[k];
-    }
-  }
-  return C;
-}
-
 }  // namespace trajan

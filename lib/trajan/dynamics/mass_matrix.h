@@ -15,8 +15,4 @@ Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& pi, const
 // dM/dq_k for k = 0..n-1, exact (forward-mode differentiation of the same algorithm).
 std::vector<Eigen::MatrixXd> mass_matrix_derivatives(const Robot& robot, const Eigen::VectorXd& q);
 
-// A Coriolis matrix from the Christoffel symbols of M, C_ij = sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k / 2,
-// the choice for which Mdot - 2C is skew-symmetric (the notes' Proposition 3 proof relies on it).
-Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
-
 }  // namespace trajan

@@ -4,6 +4,7 @@
 
 #include "trajan/core/error.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/robot/kinematics.h"
 
