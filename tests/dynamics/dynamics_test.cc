@@ -79,8 +79,8 @@ TEST_CASE("M, C, N, RNEA and the regressor agree (PUMA 560 and two-link, 200 ran
   }
 }
 
-TEST_CASE("the recursive Coriolis matrix equals the Christoffel symbols' (PUMA 560, two-link, Panda URDF; 300 random "
-          "states each)", "[dynamics][random]") {
+TEST_CASE("the recursive Coriolis matrix equals the Christoffel symbols', C qd by Newton-Euler their product (PUMA "
+          "560, two-link, Panda URDF; 300 random states each)", "[dynamics][random]") {
   // The reference straight from the definition, C_ij = sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k / 2, with
   // dM/dq exact (forward-mode differentiation of the mass matrix).
   for (const char* name : {"puma560.yaml", "twolink.yaml", "panda.urdf"}) {
@@ -98,6 +98,7 @@ TEST_CASE("the recursive Coriolis matrix equals the Christoffel symbols' (PUMA 5
         }
       }
       const Eigen::MatrixXd C = coriolis_matrix(r, q, qd);
+      CHECK((coriolis_torques(r, q, qd) - christoffel * qd).norm() <= 1e-10 * std::max(1.0, (christoffel * qd).norm()));
       INFO(name << " trial " << trial << ": q = " << q.transpose() << ", qd = " << qd.transpose() << "\nrecursive\n"
                 << C << "\nChristoffel\n" << christoffel);
       CHECK((C - christoffel).norm() <= 1e-10 * std::max(1.0, christoffel.norm()));

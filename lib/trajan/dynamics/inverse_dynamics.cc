@@ -78,4 +78,10 @@ Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q) {
   return newton_euler(robot, [&](int i) { return inertial_parameters(robot.links[i]); }, robot.gravity, q, zero, zero);
 }
 
+Eigen::VectorXd coriolis_torques(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.num_joints());
+  return newton_euler(robot, [&](int i) { return inertial_parameters(robot.links[i]); }, Eigen::Vector3d::Zero(), q,
+                      qd, zero);
+}
+
 }  // namespace trajan

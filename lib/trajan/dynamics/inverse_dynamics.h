@@ -24,6 +24,8 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
 
 // Gravity torques N(q).
 Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q);
+// C(q, qd) qd by Newton-Euler (no gravity, no acceleration), where the matrix (coriolis_matrix.h) is not needed.
+Eigen::VectorXd coriolis_torques(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
 // What each joint adds to the rigid body's torque at velocity qd: friction, viscous qd + coulomb coulomb_shape(qd),
 // and the constant torque offset.
