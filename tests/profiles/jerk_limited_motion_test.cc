@@ -543,11 +543,13 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
       if (!failure.empty()) FAIL("case " << k << " joint " << i + 1 << " " << describe(from[i], to[i], limits[i]) << ": " << failure);
     }
     if (s.duration < slowest * (1 - 1e-12)) FAIL("case " << k << ": " << s.duration << " below a joint's optimum");
-    // Without the search past a miss: the same motion where there was none, nothing where there was.
-    const std::optional<SynchronisedMotion> first = synchronise_at_least_common_duration(from, to, limits);
-    if (first.has_value() != s.smallest || (first && first->duration != s.duration))
-      FAIL("case " << k << ": without the search past a miss " << (first ? first->duration : -1.0) << " s, with it "
-                   << s.duration << " s (smallest " << s.smallest << ")");
+    // Synchronisation starts at the timings' least common duration and returns it where no search missed it.
+    std::vector<JointTiming> timing;
+    for (int i = 0; i < 6; ++i) timing.push_back(plan_joint_motion(from[i], to[i], limits[i]));
+    const double least = least_common_duration(timing);
+    if (least > s.duration || (s.smallest && least != s.duration))
+      FAIL("case " << k << ": least common duration " << least << " s, synchronised " << s.duration << " s (smallest "
+                   << s.smallest << ")");
     if (!s.smallest) {  // a joint's search missed a duration and T was searched past it: counted, bounded below
       ++searched;
       continue;

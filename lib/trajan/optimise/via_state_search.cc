@@ -41,12 +41,10 @@ double lower_bound(const Problem& p, int k) {
   return u < p.optimise.min_segment_durations.size() ? p.optimise.min_segment_durations[u] : 0.0;
 }
 
-// The segment's least common duration from the joints' timings (profiles/synchronised_motion.h): at least every
-// joint's optimum, past every joint's blocked durations; infinity where a joint's fixed-duration search misses that
-// duration, or, past_misses, the duration synchronisation then searches on to (up to 256 more solves), which is what
-// the trajectory would take. Searched past misses the search had found such points and spent 90 % of its time there
-// (6 ms per evaluation on one problem); it avoids them instead, unless it starts on one.
-double segment_least_duration(const Problem& p, const WaypointStates& s, int k, bool past_misses) {
+// The segment's least common duration, as time synchronisation realises it (profiles/synchronised_motion.h): at
+// least every joint's optimum, past every joint's blocked durations and any duration a joint's fixed-duration search
+// misses (up to 256 more solves), so that it is what the trajectory takes.
+double segment_least_duration(const Problem& p, const WaypointStates& s, int k) {
   std::vector<MotionState> from, to;
   std::vector<MotionLimits> limits;
   for (int i = 0; i < p.num_joints(); ++i) {
@@ -56,9 +54,7 @@ double segment_least_duration(const Problem& p, const WaypointStates& s, int k, 
     limits.push_back(joint_motion_limits(p, i));
   }
   try {
-    if (past_misses) return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration;
-    const std::optional<SynchronisedMotion> m = synchronise_at_least_common_duration(from, to, limits, lower_bound(p, k));
-    return m ? m->duration : kInfinity;
+    return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration;
   } catch (const InvalidInput&) {
     return kInfinity;
   }
@@ -78,13 +74,14 @@ std::optional<JointTiming> joint_timing(const Problem& p, const WaypointStates& 
 // F over the free via variables. Two economies, measured on the benchmark's 6-joint problems (F evaluations are
 // the search's whole cost): a joint's timing is recomputed only when its own states at either end of a segment
 // changed (a step of the simplex moves a few variables), and the fixed-duration motions that make a segment's
-// duration exact (segment_least_duration) are built only where the total would beat the best so far. Every other
+// duration exact are built only where the total would beat the best so far. A duration a fixed-duration search
+// misses counts as unreachable: synchronising past it (segment_least_duration), the search had found such points
+// and spent 90 % of its time there (6 ms per evaluation on one problem). Every other
 // value is the timings' least common duration, a lower bound that can only steer the simplex: NLopt keeps the
 // lowest value it was given, and every value below the best was made exact first.
 class Objective {
  public:
-  Objective(const Problem& p, const WaypointStates& start, bool past_misses)
-      : p_(p), states_(start), past_misses_(past_misses) {
+  Objective(const Problem& p, const WaypointStates& start) : p_(p), states_(start) {
     const int n = p.num_joints(), segments = static_cast<int>(p.waypoints.size()) - 1;
     for (int w = 1; w < segments; ++w) {
       const Waypoint& via = p.waypoints[static_cast<std::size_t>(w)];
@@ -100,6 +97,14 @@ class Objective {
     stale_.assign(K, std::vector<bool>(static_cast<std::size_t>(n), true));
     durations_.assign(K, kInfinity);
     exact_.assign(K, false);
+  }
+
+  // From now on a duration a fixed-duration search misses counts as synchronisation realises it, not as
+  // unreachable (segment_least_duration); every segment is evaluated afresh.
+  void search_past_misses() {
+    past_misses_ = true;
+    for (auto& joints : stale_) joints.assign(joints.size(), true);
+    best_ = kInfinity;
   }
 
   int size() const { return static_cast<int>(free_.size()); }
@@ -172,7 +177,8 @@ class Objective {
     return durations_[k] = all ? least_common_duration(timing_[k], lower_bound(p_, static_cast<int>(k))) : kInfinity;
   }
 
-  // The same made exact: where a joint's fixed-duration search misses it, as segment_least_duration says.
+  // The same made exact: every joint's motion of that duration, or where a joint's fixed-duration search misses
+  // it, unreachable (or, past misses, what synchronisation realises).
   double exact_duration(std::size_t k) {
     const double T = timed_duration(k);
     if (exact_[k] || !std::isfinite(T)) return T;
@@ -182,7 +188,7 @@ class Objective {
       const int joint = static_cast<int>(i);
       if (!motion_of_duration(state(p_, states_, segment, joint), state(p_, states_, segment + 1, joint),
                               joint_motion_limits(p_, joint), T, timing_[k][i])) {
-        return durations_[k] = past_misses_ ? segment_least_duration(p_, states_, segment, true) : kInfinity;
+        return durations_[k] = past_misses_ ? segment_least_duration(p_, states_, segment) : kInfinity;
       }
     }
     return T;
@@ -190,7 +196,7 @@ class Objective {
 
   const Problem& p_;
   WaypointStates states_;
-  bool past_misses_;
+  bool past_misses_ = false;
   std::vector<Variable> free_;
   std::vector<std::vector<JointTiming>> timing_;  // [segment][joint]
   std::vector<std::vector<bool>> reachable_, stale_;
@@ -213,14 +219,16 @@ double call_objective(unsigned, const double* y, double*, void* data) {
 
 // One local search; returns the best states it reached (a failed run keeps the start).
 WaypointStates local_search(const Problem& p, const WaypointStates& start, double seconds, int& evaluations) {
-  // A start on a fixed-duration miss (a grid optimum can lie on one) would leave every neighbour unreachable too.
-  bool past_misses = false;
-  for (int k = 0; k + 1 < static_cast<int>(p.waypoints.size()); ++k)
-    past_misses = past_misses || !std::isfinite(segment_least_duration(p, start, k, false));
-  Objective f(p, start, past_misses);
+  Objective f(p, start);
   const auto m = static_cast<unsigned>(f.size());
-  std::vector<double> y = f.point();
-  const double start_value = f(y.data());
+  const std::vector<double> start_point = f.point();
+  std::vector<double> y = start_point;
+  double start_value = f(y.data());
+  // A start on a fixed-duration miss (a grid optimum can lie on one) would leave every neighbour unreachable too.
+  if (!(start_value < kUnreachable)) {
+    f.search_past_misses();
+    start_value = f(y.data());
+  }
   if (m > 0 && seconds > 0.0) {
     const std::vector<double> limits = f.limits();
     std::vector<double> lo(m), hi(m), step(m), tolerance(m);
@@ -242,7 +250,7 @@ WaypointStates local_search(const Problem& p, const WaypointStates& start, doubl
     const nlopt_result status = nlopt_optimize(opt, y.data(), &best);
     nlopt_destroy(opt);
     // NLopt returns its best point; a failure (negative status) may leave y anywhere, so the start is kept then.
-    if (status < 0 || !(best <= start_value)) y = Objective(p, start, past_misses).point();
+    if (status < 0 || !(best <= start_value)) y = start_point;
     f(y.data());
   }
   evaluations += f.evaluations();
@@ -270,7 +278,7 @@ Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStat
 
 std::vector<double> least_durations(const Problem& problem, const WaypointStates& states) {
   std::vector<double> T(problem.waypoints.size() - 1);
-  for (std::size_t k = 0; k < T.size(); ++k) T[k] = segment_least_duration(problem, states, static_cast<int>(k), true);
+  for (std::size_t k = 0; k < T.size(); ++k) T[k] = segment_least_duration(problem, states, static_cast<int>(k));
   return T;
 }
 

@@ -134,18 +134,6 @@ double least_common_duration(const std::vector<JointTiming>& timing, double mini
   return T;
 }
 
-std::optional<SynchronisedMotion> synchronise_at_least_common_duration(const std::vector<MotionState>& from,
-                                                                     const std::vector<MotionState>& to,
-                                                                     const std::vector<MotionLimits>& limits,
-                                                                     double minimum_duration) {
-  check_arguments(from, to, limits, minimum_duration);
-  const std::vector<JointTiming> timing = plan_joint_motions(from, to, limits);
-  SynchronisedMotion out;
-  out.duration = least_common_duration(timing, minimum_duration);
-  if (motions_of_duration(from, to, limits, timing, out.duration, out.joints) != from.size()) return std::nullopt;
-  return out;
-}
-
 SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
                                        const std::vector<MotionLimits>& limits,
                                        const SynchronisationOptions& options) {

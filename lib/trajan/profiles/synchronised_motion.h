@@ -9,7 +9,6 @@
 // s(t) from 0 to 1 under the tightest of the scaled limits (V_i / |h_i|, ...) serves all joints. Where it is not
 // possible, `phase` falls back to time synchronisation and says so in `phase_synchronised`.
 
-#include <optional>
 #include <vector>
 
 #include "trajan/core/piecewise_polynomial.h"
@@ -42,15 +41,6 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
 // The least common duration of joints with these timings (plan_joint_motion): at least minimum_duration and every
 // joint's optimum, in no joint's blocked intervals. Time synchronisation starts from it.
 double least_common_duration(const std::vector<JointTiming>& timing, double minimum_duration = 0.0);
-
-// The time-synchronised motion at the least common duration the joints' timings allow (at least minimum_duration
-// and every joint's optimum, in no joint's blocked intervals), or std::nullopt where a joint's fixed-duration search
-// misses that duration: synchronise_motions without its search past a miss, which is costly and which the via-state
-// search (optimise/via_state_search.h), evaluating thousands of segments, avoids instead. The same refusals.
-std::optional<SynchronisedMotion> synchronise_at_least_common_duration(const std::vector<MotionState>& from,
-                                                                     const std::vector<MotionState>& to,
-                                                                     const std::vector<MotionLimits>& limits,
-                                                                     double minimum_duration = 0.0);
 
 // The motions as one piecewise cubic from t = 0: each joint's phases, on the union of the joints' breaks.
 PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion);
