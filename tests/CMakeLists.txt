@@ -40,6 +40,7 @@ add_executable(trajan_tests
   robot/motor_rating_test.cc
   dynamics/dynamics_test.cc
   simulate/simulator_test.cc
+  simulate/force_control_test.cc
   identify/identify_test.cc
   optimise/optimiser_test.cc
   optimise/min_time_bound_test.cc

@@ -65,13 +65,24 @@ int run_simulate(const SimulateOptions& o) {
     for (int i = 1; i <= n; ++i) {
       for (const char* c : {"rms_error", "max_error", "max_torque", "ratio_tau"}) csv += "," + std::string(c) + std::to_string(i);
     }
-    csv += ",energy,steps,rhs_evaluations,wall_time\n";
+    csv += ",energy,steps,rhs_evaluations,wall_time";
+    if (s.has_environment) {
+      csv += ",force_rms_error,force_max_error,free_rms_error,free_max_error,max_drift,contact_losses";
+    }
+    csv += "\n";
     csv += controller->name() + "," + to_string(s.termination) + "," + io::format_number(s.final_time);
     for (int i = 0; i < n; ++i) {
       for (double x : {s.rms_error[i], s.max_error[i], s.max_torque[i], s.max_torque_ratio[i]}) csv += "," + io::format_number(x);
     }
     csv += "," + io::format_number(s.energy) + "," + std::to_string(s.steps) + "," + std::to_string(s.rhs_evaluations) +
-           "," + io::format_number(s.wall_time) + "\n";
+           "," + io::format_number(s.wall_time);
+    if (s.has_environment) {
+      for (double x : {s.force_rms_error, s.force_max_error, s.free_rms_error, s.free_max_error, s.max_drift}) {
+        csv += "," + io::format_number(x);
+      }
+      csv += "," + std::to_string(s.contact_losses);
+    }
+    csv += "\n";
     outputs.add(o.summary, csv);
   }
   outputs.commit();
@@ -87,6 +98,15 @@ int run_simulate(const SimulateOptions& o) {
               << ratio(s.max_torque_ratio[i]) << "\n";
   }
   std::cout << "energy " << s.energy << " J (integral of sum |tau qd|)\n";
+  if (s.has_environment) {
+    const Environment& e = setup.options.environment;
+    std::cout << to_string(e.type) << ": normal force error rms " << s.force_rms_error << " N, max "
+              << s.force_max_error << " N (desired " << e.desired_force << " N); tool error along the plane rms "
+              << s.free_rms_error << " m, max " << s.free_max_error << " m";
+    if (e.type == Environment::Type::kRigidPlane) std::cout << "; constraint drift max " << s.max_drift << " m";
+    if (e.type == Environment::Type::kCompliantPlane) std::cout << "; contact lost " << s.contact_losses << " times";
+    std::cout << "\n";
+  }
   if (s.termination != Termination::kSuccess) {
     std::cerr << "trajan: simulation did not reach the end: " << s.message << "\n";
     return kNotConverged;
@@ -134,7 +154,8 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--trajectory", o->trajectory, "Trajectory CSV to track (t, q, qd, optional qdd)")->required();
   cmd->add_option("--controller", o->controller, "Controller, overriding simulate.controller (default computed-torque)");
   cmd->add_option("--robot", o->robot, "Robot file (YAML or .urdf), overriding the problem's robot:");
-  cmd->add_option("--log", o->log, "Log CSV to write (t, q, qd, qdd, tau, qdes, e)");
+  cmd->add_option("--log", o->log, "Log CSV to write (t, q, qd, qdd, tau, qdes, e; with an environment f, fd, "
+                                   "distance, lambda)");
   cmd->add_option("--summary", o->summary, "Summary CSV to write (one row)");
   cmd->add_option("--rate", o->rate, "Log rate in Hz (default: the trajectory's sample times)")->check(CLI::Range(1e-6, 1e6));
   cmd->callback([o, &exit_code] { exit_code = run_reporting_errors([&] { return run_simulate(*o); }); });

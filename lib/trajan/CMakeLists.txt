@@ -68,10 +68,15 @@ add_library(trajan_control
   control/computed_torque.cc
   control/augmented_pd.cc
   control/workspace_pd.cc
-  control/adaptive_computed_torque.cc)
+  control/adaptive_computed_torque.cc
+  control/task_space_terms.cc
+  control/force_control.cc
+  control/impedance.cc
+  control/hybrid_constrained.cc
+  control/hybrid_selection.cc)
 target_link_libraries(trajan_control PUBLIC trajan_dynamics)
 
-add_library(trajan_simulate simulate/simulator.cc)
+add_library(trajan_simulate simulate/simulator.cc simulate/environment.cc simulate/plane_constraint.cc)
 target_link_libraries(trajan_simulate PUBLIC trajan_control
   PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)

@@ -23,14 +23,14 @@ class AdaptiveComputedTorque : public Controller {
   // The estimated inertial parameters, 10 per link; friction and armature stay at the model's values.
   Eigen::VectorXd initial_states() const override { return inertial_part(parameter_vector(model_)); }
 
-  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const DesiredState& d,
-                         const Eigen::VectorXd& pi_hat) const override {
+  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d&,
+                         const DesiredState& d, const Eigen::VectorXd& pi_hat) const override {
     const Eigen::VectorXd a = d.qdd + kv_.cwiseProduct(d.qd - qd) + kp_.cwiseProduct(d.q - q);
     return regressor(model_, q, qd, a) * full(pi_hat);  // M_hat a + C_hat qd + N_hat (Proposition 5)
   }
 
   Eigen::VectorXd state_derivative(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                   const DesiredState& d, const Eigen::VectorXd& pi_hat) const override {
+                                   const Eigen::Vector3d&, const DesiredState& d, const Eigen::VectorXd& pi_hat) const override {
     const Eigen::VectorXd e = d.q - q, edot = d.qd - qd;
     const Eigen::VectorXd BtPx = p12_.cwiseProduct(e) + p22_.cwiseProduct(edot);
     const Eigen::LLT<Eigen::MatrixXd> M_hat(mass_matrix(model_, full(pi_hat), q));

@@ -9,8 +9,8 @@ class ComputedTorque : public Controller {
   ComputedTorque(Robot model, Eigen::VectorXd kp, Eigen::VectorXd kv)
       : model_(std::move(model)), kp_(std::move(kp)), kv_(std::move(kv)) {}
   std::string name() const override { return "computed-torque"; }
-  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const DesiredState& d,
-                         const Eigen::VectorXd&) const override {
+  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d&,
+                         const DesiredState& d, const Eigen::VectorXd&) const override {
     // With an exact model the closed loop is edd + Kv edot + Kp e = 0.
     const Eigen::VectorXd a = d.qdd + kv_.cwiseProduct(d.qd - qd) + kp_.cwiseProduct(d.q - q);
     return inverse_dynamics(model_, q, qd, a);

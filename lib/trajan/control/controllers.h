@@ -22,4 +22,12 @@ std::unique_ptr<Controller> make_workspace_pd(const Robot& model, const TaskAxes
 std::unique_ptr<Controller> make_adaptive_computed_torque(const Robot& model, const Eigen::VectorXd& kp,
                                                           const Eigen::VectorXd& kv, double adaptation_gain);
 
+// The force controllers (force_control.cc, impedance.cc, hybrid_constrained.cc, hybrid_selection.cc: each file
+// states its law and source); they take their gains, task axes and surface normal from the settings, which
+// make_controller has checked.
+std::unique_ptr<Controller> make_force_control(const Robot& model, const ControllerSettings& settings);
+std::unique_ptr<Controller> make_impedance(const Robot& model, const ControllerSettings& settings);
+std::unique_ptr<Controller> make_hybrid_constrained(const Robot& model, const ControllerSettings& settings);
+std::unique_ptr<Controller> make_hybrid_selection(const Robot& model, const ControllerSettings& settings);
+
 }  // namespace trajan::control

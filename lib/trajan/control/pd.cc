@@ -7,8 +7,8 @@ class Pd : public Controller {
  public:
   Pd(Eigen::VectorXd kp, Eigen::VectorXd kv) : kp_(std::move(kp)), kv_(std::move(kv)) {}
   std::string name() const override { return "pd"; }
-  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const DesiredState& d,
-                         const Eigen::VectorXd&) const override {
+  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d&,
+                         const DesiredState& d, const Eigen::VectorXd&) const override {
     return kv_.cwiseProduct(d.qd - qd) + kp_.cwiseProduct(d.q - q);
   }
 

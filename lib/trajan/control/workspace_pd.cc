@@ -10,8 +10,8 @@ class WorkspacePd : public Controller {
       : model_(std::move(model)), axes_(std::move(axes)), kp_(std::move(kp)), kv_(std::move(kv)),
         augmented_(augmented) {}
   std::string name() const override { return augmented_ ? "augmented-workspace-pd" : "workspace-pd"; }
-  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const DesiredState& d,
-                         const Eigen::VectorXd&) const override {
+  Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d&,
+                         const DesiredState& d, const Eigen::VectorXd&) const override {
     // Desired task trajectory from the joint one: x_d = f(q_d), xd_d = J qd_d, xdd_d = J qdd_d + Jdot qd_d.
     const TaskState desired = task_state(model_, axes_, d.q, d.qd);
     const TaskState actual = task_state(model_, axes_, q, qd);

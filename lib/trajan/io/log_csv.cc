@@ -29,11 +29,21 @@ std::string log_csv(const SimulationLog& log) {
   const int n = log.q.empty() ? 0 : static_cast<int>(log.q.front().size());
   std::string out = "t";
   for (const char* prefix : {"q", "qd", "qdd", "tau", "qdes", "e"}) header(out, prefix, n);
+  const bool contact = !log.force.empty();
+  const bool rigid = contact && std::isfinite(log.multiplier.front());
+  if (contact) out += ",fx,fy,fz,fdx,fdy,fdz,distance";
+  if (rigid) out += ",lambda";
   out += '\n';
   for (std::size_t k = 0; k < log.t.size(); ++k) {
     out += format_number(log.t[k]);
     for (const Eigen::VectorXd* v : {&log.q[k], &log.qd[k], &log.qdd[k], &log.tau[k], &log.q_desired[k]}) row(out, *v);
     row(out, log.q_desired[k] - log.q[k]);
+    if (contact) {
+      row(out, log.force[k]);
+      row(out, log.force_desired[k]);
+      out += "," + format_number(log.distance[k]);
+    }
+    if (rigid) out += "," + format_number(log.multiplier[k]);
     out += '\n';
   }
   return out;

@@ -27,6 +27,48 @@ YAML::Node load_root(const std::string& problem_path) {
   }
 }
 
+Environment parse_environment(const YamlReader& r, const YAML::Node& node) {
+  const std::string at = "simulate.environment";
+  if (!node.IsMap()) r.fail(node, at, "must be a mapping");
+  r.only_known_fields(node, at, {"type", "point", "normal", "stiffness", "damping", "friction", "friction_smoothing",
+                                 "stabilisation", "desired_force", "force_ramp"});
+  Environment e;
+  if (!node["type"]) r.fail(node, at + ".type", "is missing (compliant-plane or rigid-plane)");
+  const std::string type = r.text(node["type"], at + ".type");
+  if (type == "compliant-plane") {
+    e.type = Environment::Type::kCompliantPlane;
+  } else if (type == "rigid-plane") {
+    e.type = Environment::Type::kRigidPlane;
+  } else {
+    r.fail(node["type"], at + ".type", "'" + type + "' is not compliant-plane or rigid-plane");
+  }
+  if (node["point"]) e.point = r.vector(node["point"], at + ".point", 3, false);
+  if (node["normal"]) {
+    const Eigen::Vector3d normal = r.vector(node["normal"], at + ".normal", 3, false);
+    if (!(normal.norm() > 0.0)) r.fail(node["normal"], at + ".normal", "must not be zero");
+    e.normal = normal.normalized();  // a direction: any length names it
+  }
+  const bool compliant = e.type == Environment::Type::kCompliantPlane;
+  for (const char* field : {"stiffness", "damping", "friction", "friction_smoothing"}) {
+    if (node[field] && !compliant) r.fail(node[field], at + "." + field, "applies to a compliant-plane only");
+  }
+  if (node["stabilisation"] && compliant) r.fail(node["stabilisation"], at + ".stabilisation", "applies to a rigid-plane only");
+  if (compliant && !node["stiffness"]) r.fail(node, at + ".stiffness", "is missing (N/m)");
+  e.stiffness = r.number_or(node["stiffness"], at + ".stiffness", e.stiffness);
+  e.damping = r.number_or(node["damping"], at + ".damping", e.damping);
+  e.friction = r.number_or(node["friction"], at + ".friction", e.friction);
+  e.friction_smoothing = r.number_or(node["friction_smoothing"], at + ".friction_smoothing", e.friction_smoothing);
+  e.stabilisation = r.number_or(node["stabilisation"], at + ".stabilisation", e.stabilisation);
+  e.desired_force = r.number_or(node["desired_force"], at + ".desired_force", e.desired_force);
+  e.force_ramp = r.number_or(node["force_ramp"], at + ".force_ramp", e.force_ramp);
+  try {
+    e.validate();
+  } catch (const InvalidInput& error) {
+    r.fail(node, at, error.what());
+  }
+  return e;
+}
+
 SimulationSetup parse_setup(const std::string& problem_path, const std::string& robot_override) {
   const YamlReader r(problem_path);
   const YAML::Node root = load_root(problem_path);
@@ -49,7 +91,8 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   if (!sim.IsMap()) r.fail(sim, "simulate", "must be a mapping");
   const std::set<std::string> known = {"controller", "kp", "kv", "task_axes", "adaptation_gain", "model_error", "model",
                                        "control_rate", "saturate", "method", "rtol", "atol", "initial_q",
-                                       "initial_qd", "max_wall_time"};
+                                       "initial_qd", "max_wall_time", "environment", "kf", "ki", "mass",
+                                       "posture_kp", "posture_kv"};
   for (const auto& entry : sim) {
     if (!known.count(entry.first.as<std::string>())) {
       r.fail(entry.first, "simulate." + entry.first.as<std::string>(), "unknown field");
@@ -66,11 +109,24 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
       s.controller.task_axes.push_back(axis[0] - 'x');
     }
   }
-  const bool workspace = s.controller.type.find("workspace") != std::string::npos;
-  const int gains = workspace ? static_cast<int>(s.controller.task_axes.size()) : n;
+  const int gains = uses_task_axes(s.controller.type) ? static_cast<int>(s.controller.task_axes.size()) : n;
   s.controller.kp = sim["kp"] ? r.per_joint(sim["kp"], "simulate.kp", gains) : Eigen::VectorXd::Constant(gains, 100.0);
   s.controller.kv = sim["kv"] ? r.per_joint(sim["kv"], "simulate.kv", gains) : Eigen::VectorXd::Constant(gains, 20.0);
   if (sim["adaptation_gain"]) s.controller.adaptation_gain = r.finite(sim["adaptation_gain"], "simulate.adaptation_gain");
+  ControllerSettings& c = s.controller;
+  c.force_gain = r.number_or(sim["kf"], "simulate.kf", c.force_gain);
+  c.force_integral_gain = r.number_or(sim["ki"], "simulate.ki", c.force_integral_gain);
+  c.posture_kp = r.number_or(sim["posture_kp"], "simulate.posture_kp", c.posture_kp);
+  c.posture_kv = r.number_or(sim["posture_kv"], "simulate.posture_kv", c.posture_kv);
+  const int axes = static_cast<int>(c.task_axes.size());
+  c.impedance_mass = sim["mass"] ? r.per_joint(sim["mass"], "simulate.mass", axes) : Eigen::VectorXd::Constant(axes, 1.0);
+  if (sim["environment"]) {
+    s.options.environment = parse_environment(r, sim["environment"]);
+    c.surface_normal = s.options.environment.normal;
+  }
+  if (is_force_controller(c.type) && !s.options.environment.present()) {
+    r.fail(sim["controller"], "simulate.controller", "'" + c.type + "' presses on a surface: give simulate.environment");
+  }
   if (sim["model_error"] && sim["model"]) r.fail(sim["model"], "simulate.model", "give model or model_error, not both");
   if (sim["model"]) {
     s.model = load_robot(r.file(sim["model"], "simulate.model"));

@@ -18,6 +18,9 @@
 #include "trajan/core/interruption.h"
 #include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/mass_matrix.h"
+#include "trajan/dynamics/workspace.h"
+#include "trajan/robot/kinematics.h"
+#include "trajan/simulate/plane_constraint.h"
 
 namespace trajan {
 namespace {
@@ -27,6 +30,8 @@ struct Context {
   const Robot* plant;
   const Controller* controller;
   const PiecewisePolynomial* desired;
+  const Environment* environment;
+  double start_time;
   bool saturate;
   std::optional<Eigen::VectorXd> held_torque;  // zero-order hold: the torque of the current control period
   std::string error;                           // an exception caught inside the right-hand side
@@ -39,23 +44,92 @@ void keep_cvodes_message(int, const char*, const char*, char* message, void* use
 
 struct Evaluation {
   Eigen::VectorXd tau, qdd, state_rate;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // contact force on the tool
+  double multiplier = std::nan("");                 // rigid plane: lambda
 };
+
+DesiredState desired_at(const Context& c, double t) {
+  DesiredState d = desired_state(*c.desired, t);
+  if (c.environment->present()) d.force = c.environment->desired_contact_force(t - c.start_time);
+  return d;
+}
+
+Eigen::VectorXd saturated(const Context& c, Eigen::VectorXd tau) {
+  if (!c.saturate) return tau;
+  for (int i = 0; i < tau.size(); ++i) {
+    const double limit = c.plant->links[i].torque_limit;
+    tau[i] = std::clamp(tau[i], -limit, limit);
+  }
+  return tau;
+}
+
+// The rigid plane: lambda depends on the torque and, through a controller that reads the force, the torque on
+// lambda. The controller is affine in the force, so two evaluations give tau(lambda) = tau0 + g lambda exactly.
+void evaluate_on_rigid_plane(const Context& c, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const Eigen::VectorXd& s, const DesiredState& d, Evaluation& e) {
+  const Environment& plane = *c.environment;
+  const int n = c.plant->num_joints();
+  Eigen::VectorXd tau0, per_force = Eigen::VectorXd::Zero(n);
+  if (c.held_torque) {
+    tau0 = *c.held_torque;
+  } else {
+    tau0 = c.controller->torque(q, qd, Eigen::Vector3d::Zero(), d, s);
+    if (c.controller->reads_force()) per_force = c.controller->torque(q, qd, plane.normal, d, s) - tau0;
+  }
+  ConstrainedMotion m = plane_constrained_motion(*c.plant, plane, q, qd, tau0, per_force);
+  e.tau = tau0 + m.multiplier * per_force;
+  if (!c.held_torque) {
+    const Eigen::VectorXd clamped = saturated(c, e.tau);
+    if (clamped != e.tau) {  // the drives give less: the plane's force follows the torque actually applied
+      e.tau = clamped;
+      m = plane_constrained_motion(*c.plant, plane, q, qd, e.tau, Eigen::VectorXd::Zero(n));
+    }
+  }
+  e.qdd = m.qdd;
+  e.multiplier = m.multiplier;
+  e.force = m.multiplier * plane.normal;
+}
 
 Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
   const int n = c.plant->num_joints();
   const Eigen::VectorXd q = y.head(n), qd = y.segment(n, n), s = y.tail(y.size() - 2 * n);
-  const DesiredState d = desired_state(*c.desired, t);
+  const DesiredState d = desired_at(c, t);
   Evaluation e;
-  e.tau = c.held_torque ? *c.held_torque : c.controller->torque(q, qd, d, s);
-  if (c.saturate && !c.held_torque) {
-    for (int i = 0; i < n; ++i) {
-      const double limit = c.plant->links[i].torque_limit;
-      e.tau[i] = std::clamp(e.tau[i], -limit, limit);
+  if (c.environment->type == Environment::Type::kRigidPlane) {
+    evaluate_on_rigid_plane(c, q, qd, s, d, e);
+  } else {
+    Eigen::VectorXd external = Eigen::VectorXd::Zero(n);  // J^T F
+    if (c.environment->type == Environment::Type::kCompliantPlane) {
+      const TaskState tool = task_state(*c.plant, {0, 1, 2}, q, qd);
+      e.force = compliant_contact_force(*c.environment, tool.x, tool.xd);
+      external = tool.J.transpose() * e.force;
     }
+    e.tau = c.held_torque ? *c.held_torque : saturated(c, c.controller->torque(q, qd, e.force, d, s));
+    e.qdd = forward_dynamics(*c.plant, q, qd, e.tau + external);
   }
-  e.qdd = forward_dynamics(*c.plant, q, qd, e.tau);
-  e.state_rate = c.controller->state_derivative(q, qd, e.qdd, d, s);
+  e.state_rate = c.controller->state_derivative(q, qd, e.qdd, e.force, d, s);
   return e;
+}
+
+// Compliant plane: the signed distance and the unclamped normal force, whose zeros are where the contact force
+// switches on or off (a kink in the right-hand side that the integrator must stop at, not step over).
+int contact_roots(double, N_Vector y, double* g, void* user_data) {
+  Context& c = *static_cast<Context*>(user_data);
+  const int n = c.plant->num_joints();
+  const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer_Serial(y), N_VGetLength_Serial(y));
+  const Eigen::VectorXd q = state.head(n), qd = state.segment(n, n);
+  const Eigen::Vector3d x = forward_kinematics(*c.plant, q).translation();
+  const Eigen::Vector3d xd = geometric_jacobian(*c.plant, q).topRows<3>() * qd;
+  g[0] = c.environment->signed_distance(x);
+  g[1] = unclamped_normal_force(*c.environment, x, xd);
+  return 0;
+}
+
+bool touching(const Environment& e, const Robot& plant, const Eigen::VectorXd& y) {
+  const int n = plant.num_joints();
+  const Eigen::VectorXd q = y.head(n), qd = y.segment(n, n);
+  const Eigen::Vector3d x = forward_kinematics(plant, q).translation(), xd = geometric_jacobian(plant, q).topRows<3>() * qd;
+  return e.signed_distance(x) < 0.0 && unclamped_normal_force(e, x, xd) > 0.0;
 }
 
 int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -94,6 +168,32 @@ struct Solver {
   }
 };
 
+// The force and free-direction position errors of SimulationSummary, over the log rows.
+void add_contact_figures(const Robot& plant, const Environment& environment, const SimulationLog& log,
+                         SimulationSummary& summary) {
+  summary.has_environment = true;
+  const Eigen::Vector3d& normal = environment.normal;
+  const Eigen::Matrix3d along_plane = Eigen::Matrix3d::Identity() - normal * normal.transpose();
+  double force_squares = 0.0, free_squares = 0.0;
+  for (std::size_t r = 0; r < log.t.size(); ++r) {
+    const double force_error = std::abs(normal.dot(log.force_desired[r] - log.force[r]));
+    const Eigen::Vector3d x = forward_kinematics(plant, log.q[r]).translation();
+    const Eigen::Vector3d x_desired = forward_kinematics(plant, log.q_desired[r]).translation();
+    const double free_error = (along_plane * (x_desired - x)).norm();
+    force_squares += force_error * force_error;
+    free_squares += free_error * free_error;
+    summary.force_max_error = std::max(summary.force_max_error, force_error);
+    summary.free_max_error = std::max(summary.free_max_error, free_error);
+    if (environment.type == Environment::Type::kRigidPlane) {
+      summary.max_drift = std::max(summary.max_drift, std::abs(log.distance[r]));
+    }
+  }
+  if (!log.t.empty()) {
+    summary.force_rms_error = std::sqrt(force_squares / static_cast<double>(log.t.size()));
+    summary.free_rms_error = std::sqrt(free_squares / static_cast<double>(log.t.size()));
+  }
+}
+
 }  // namespace
 
 void SimulationOptions::validate(int num_joints) const {
@@ -116,6 +216,7 @@ void SimulationOptions::validate(int num_joints) const {
       throw InvalidInput("simulate initial state must have " + std::to_string(num_joints) + " finite entries");
     }
   }
+  environment.validate();
 }
 
 std::string SimulationSummary::brief_report() const {
@@ -153,7 +254,8 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   Eigen::VectorXd y0(2 * n + s0.size());
   y0 << options.initial_q.value_or(start.q), options.initial_qd.value_or(start.qd), s0;
 
-  Context context{&plant, &controller, &desired, options.saturate_torque, std::nullopt, {}, {}};
+  const Environment& environment = options.environment;
+  Context context{&plant, &controller, &desired, &environment, t0, options.saturate_torque, std::nullopt, {}, {}};
   SimulationResult result;
   SimulationSummary& summary = result.summary;
   Solver solver;
@@ -177,6 +279,8 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(solver.cvode, keep_cvodes_message, &context);
   if (flag == CV_SUCCESS) flag = CVodeSStolerances(solver.cvode, options.relative_tolerance, options.absolute_tolerance);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(solver.cvode, options.max_steps);
+  const bool compliant = environment.type == Environment::Type::kCompliantPlane;
+  if (flag == CV_SUCCESS && compliant) flag = CVodeRootInit(solver.cvode, 2, contact_roots);
   if (flag == CV_SUCCESS && bdf) {
     solver.A = SUNDenseMatrix(y0.size(), y0.size(), solver.context);
     solver.linear = SUNLinSol_Dense(solver.y, solver.A, solver.context);
@@ -206,7 +310,22 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     log.tau.push_back(e.tau);
     log.q_desired.push_back(desired_state(desired, t).q);
     log.controller_states.push_back(y.tail(y.size() - 2 * n));
+    if (environment.present()) {
+      log.force.push_back(e.force);
+      log.force_desired.push_back(environment.desired_contact_force(t - t0));
+      log.distance.push_back(environment.signed_distance(forward_kinematics(plant, y.head(n)).translation()));
+      log.multiplier.push_back(e.multiplier);
+    }
   };
+  // Banks CVODES's counters before CVodeReInit zeroes them.
+  auto bank_counters = [&] {
+    long steps = 0, rhs = 0;
+    CVodeGetNumSteps(solver.cvode, &steps);
+    CVodeGetNumRhsEvals(solver.cvode, &rhs);
+    summary.steps += steps;
+    summary.rhs_evaluations += rhs;
+  };
+  bool in_contact = compliant && touching(environment, plant, y0);
   // Holds the torque computed from the state at the start of a control period (saturated like a continuous one).
   auto hold = [&](double t) {
     context.held_torque.reset();
@@ -227,17 +346,28 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
         const bool control_now = period > 0.0 && control <= target + same_instant;
         if (control_now && control < target - same_instant) target = control;
         if (period > 0.0) CVodeSetStopTime(solver.cvode, target);
+        if (compliant) CVodeSetStopTime(solver.cvode, target);  // never integrate past a log time into a kink
         flag = CVode(solver.cvode, target, solver.y, &t, CV_NORMAL);
         if (flag < 0) break;
+        if (flag == CV_ROOT_RETURN) {  // contact made or broken at t: the force has a kink, restart there
+          int crossing[2] = {0, 0};  // +1: the root function rises through zero, -1: it falls
+          CVodeGetRootInfo(solver.cvode, crossing);
+          const bool penetrating = environment.signed_distance(forward_kinematics(plant, y.head(n)).translation()) < 0.0;
+          bool now = in_contact;
+          if (crossing[0] != 0) now = crossing[0] < 0;                // through the surface: entering or leaving
+          else if (penetrating && crossing[1] != 0) now = crossing[1] > 0;  // the normal force rises or falls to 0
+          if (in_contact && !now) ++summary.contact_losses;
+          in_contact = now;
+          bank_counters();
+          flag = CVodeReInit(solver.cvode, t, solver.y);
+          if (flag < 0) break;
+          continue;
+        }
         t = target;  // CV_TSTOP_RETURN or CV_SUCCESS: the solution is at target
         if (control_now) {
           hold(t);
           ++next_control;
-          long steps = 0, rhs = 0;  // CVodeReInit zeroes the counters: bank them first
-          CVodeGetNumSteps(solver.cvode, &steps);
-          CVodeGetNumRhsEvals(solver.cvode, &rhs);
-          summary.steps += steps;
-          summary.rhs_evaluations += rhs;
+          bank_counters();
           flag = CVodeReInit(solver.cvode, t, solver.y);  // the torque steps: restart the multistep history
           if (flag < 0) break;
         }
@@ -266,11 +396,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     summary.termination = Termination::kFailure;
     summary.message = std::string("at t = ") + std::to_string(t) + " s: " + e.what();
   }
-  long steps = 0, rhs = 0;
-  CVodeGetNumSteps(solver.cvode, &steps);
-  CVodeGetNumRhsEvals(solver.cvode, &rhs);
-  summary.steps += steps;
-  summary.rhs_evaluations += rhs;
+  bank_counters();
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   const SimulationLog& log = result.log;
@@ -287,6 +413,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     }
   }
   if (!log.t.empty()) summary.rms_error = (summary.rms_error / static_cast<double>(log.t.size())).cwiseSqrt();
+  if (environment.present()) add_contact_figures(plant, environment, log, summary);
   summary.max_torque_ratio = Eigen::VectorXd(n);
   for (int i = 0; i < n; ++i) {
     const double limit = plant.links[i].torque_limit;

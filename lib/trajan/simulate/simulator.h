@@ -1,7 +1,9 @@
 #pragma once
 
-// Closed-loop simulation of the manipulator M(q) qdd + C qd + N + friction = tau under a controller tracking a
-// desired trajectory, integrated with SUNDIALS CVODES.
+// Closed-loop simulation of the manipulator M(q) qdd + C qd + N + friction = tau + J^T F under a controller
+// tracking a desired trajectory, integrated with SUNDIALS CVODES. F is the contact force of the environment on the
+// tool (zero in free space): a compliant plane (contact made and broken at roots of the signed distance and of the
+// normal force, located by CVODES's root finding) or a rigid plane (plane_constraint.h).
 
 #include <Eigen/Core>
 #include <optional>
@@ -12,6 +14,7 @@
 #include "trajan/core/piecewise_polynomial.h"
 #include "trajan/core/termination.h"
 #include "trajan/robot/robot_model.h"
+#include "trajan/simulate/environment.h"
 
 namespace trajan {
 
@@ -25,14 +28,19 @@ struct SimulationOptions {
   long max_steps = 100000;            // CVODES steps between two consecutive output times
   double max_wall_time = 600.0;       // [s]
   std::optional<Eigen::VectorXd> initial_q, initial_qd;  // default: the desired trajectory's first state
+  Environment environment;            // none by default: free motion
   // Throws InvalidInput naming the option and the rule.
   void validate(int num_joints) const;
 };
 
-// One row per output time: the plant's state and acceleration, the torque applied, the desired position.
+// One row per output time: the plant's state and acceleration, the torque applied, the desired position; with an
+// environment also the contact force on the tool and its desired value (base frame), the tool's signed distance
+// from the plane and, on a rigid plane, the multiplier lambda.
 struct SimulationLog {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, qd, qdd, tau, q_desired, controller_states;
+  std::vector<Eigen::Vector3d> force, force_desired;
+  std::vector<double> distance, multiplier;
 };
 
 struct SimulationSummary {
@@ -44,6 +52,14 @@ struct SimulationSummary {
   Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| over the log
   Eigen::VectorXd max_torque, max_torque_ratio;  // per joint, max |tau| and its ratio to the torque limit
   double energy = 0.0;                // [J] integral of sum |tau_i qd_i| dt over the log (trapezoid rule)
+  // With an environment, over the log rows: the normal force error |n . (F_d - F)| [N]; the tool position error
+  // along the plane, |(I - n n^T)(x_d - x)| [m] with x_d the tool at q_desired; on a rigid plane the largest
+  // constraint drift |phi| [m]; contact losses: times the tool lost contact after touching (located by roots).
+  bool has_environment = false;
+  double force_rms_error = 0.0, force_max_error = 0.0;
+  double free_rms_error = 0.0, free_max_error = 0.0;
+  double max_drift = 0.0;
+  int contact_losses = 0;
   std::string brief_report() const;
 };
 
