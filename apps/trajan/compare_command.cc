@@ -8,6 +8,7 @@
 
 #include "exit_codes.h"
 #include "progress.h"
+#include "task_space_input.h"
 #include "trajan/control/controller.h"
 #include "trajan/core/error.h"
 #include "trajan/dynamics/inverse_dynamics.h"
@@ -80,7 +81,10 @@ int run(const CompareOptions& o) {
   const io::ProblemFile file = io::load_problem(o.problem);
   const auto* problem_ptr = std::get_if<Problem>(&file);
   if (problem_ptr == nullptr) throw InvalidInput(o.problem + ": compare takes a joint-space problem, not poses");
-  const Problem& problem = *problem_ptr;
+  Problem problem = *problem_ptr;
+  // A problem that names a G-code program (gcode:) compares profiles through its points, as generate would take them
+  // (each profile's own timing: generate's feed-rate slowing is for the profile of the problem).
+  (void)replace_waypoints(problem, WaypointInputs{});
   problem.validate();
   for (const std::string& name : o.profiles) {
     if (!is_objective(name)) (void)find_profile(name);  // a typing slip is an error, not a skipped row
@@ -125,7 +129,12 @@ int run(const CompareOptions& o) {
       if (simulate_profiles) {
         const std::vector<double> times(samples.t.data(), samples.t.data() + samples.t.size());
         const SimulationResult sim = simulate(setup->plant, *controller, t, times, setup->options);
-        row.tracking = io::TrackingFigures{sim.summary.rms_error, sim.summary.max_error, sim.summary.energy};
+        const SimulationSummary& ss = sim.summary;
+        row.tracking = io::TrackingFigures{ss.rms_error, ss.max_error, ss.energy, std::nullopt};
+        if (ss.has_environment) {
+          row.tracking->contact =
+              io::ContactFigures{ss.force_rms_error, ss.force_max_error, ss.free_max_error, ss.contact_losses};
+        }
         if (sim.summary.termination != Termination::kSuccess) {
           row.note += (row.note.empty() ? "" : "; ") + std::string("simulation: ") + sim.summary.message;
         }
@@ -141,7 +150,8 @@ int run(const CompareOptions& o) {
   std::vector<std::string> plots;
   if (o.plots && !produced.empty()) {
     const int stride = static_cast<int>(std::ceil(longest * problem.sample_rate / 1000.0));
-    const io::PlotOutcome outcome = io::render_plots({o.out, produced, simulated, problem.limits, stride});
+    const bool contact = simulate_profiles && setup->options.environment.present();
+    const io::PlotOutcome outcome = io::render_plots({o.out, produced, simulated, problem.limits, stride, contact});
     if (!outcome.problem.empty()) std::cerr << "trajan compare: no plots: " << outcome.problem << "\n";
     for (const std::string& f : outcome.files) {
       if (f.ends_with(".svg")) plots.push_back(f);
@@ -157,6 +167,8 @@ int run(const CompareOptions& o) {
   std::cout << std::left << std::setw(18) << "profile" << std::setw(9) << "status" << std::right << std::setw(13)
             << "duration [s]" << std::setw(15) << "max violation";
   if (simulate_profiles) std::cout << std::setw(16) << "max |error|";
+  const bool contact = io::has_contact_figures(rows);
+  if (contact) std::cout << std::setw(16) << "max |F error|";
   std::cout << "  note\n";
   for (const io::ComparisonRow& r : rows) {
     std::cout << std::left << std::setw(18) << r.profile << std::setw(9) << r.status << std::right;
@@ -169,6 +181,13 @@ int run(const CompareOptions& o) {
     if (simulate_profiles) {
       if (r.tracking) {
         std::cout << std::setw(16) << std::setprecision(4) << r.tracking->max_error.maxCoeff();
+      } else {
+        std::cout << std::setw(16) << "-";
+      }
+    }
+    if (contact) {
+      if (r.tracking && r.tracking->contact) {
+        std::cout << std::setw(16) << std::setprecision(4) << r.tracking->contact->force_max_error;
       } else {
         std::cout << std::setw(16) << "-";
       }

@@ -192,6 +192,57 @@ simulate: {controller: computed-torque, rtol: 1e-15, atol: 1e-300, max_wall_time
 rm -f "$work/fail_log.csv"
 expect 3 "CV_" -- simulate "$stiff" --trajectory "$work/sim_traj.csv" --log "$work/fail_log.csv"
 check "failure log kept" test -s "$work/fail_log.csv"
+# Force control against an environment (issue 19): the log's contact columns, the summary's figures recomputable
+# from them, and the environment's error paths.
+wall=$(problem wall.yaml 'robot: twolink.yaml
+limits: {velocity: 2, acceleration: 5, jerk: 50}
+waypoints: [{q: [-0.5, 1.5]}, {q: [-0.3, 1.4]}]
+sample_rate: 200
+simulate:
+  controller: hybrid-selection
+  task_axes: [x, y]
+  kp: 2000
+  kv: 100
+  kf: 1
+  ki: 20
+  environment: {type: compliant-plane, point: [1.418, 0, 0], normal: [-2, 0, 0], stiffness: 2.0e4, damping: 50,
+                friction: 0.2, desired_force: 8, force_ramp: 0.1}')
+expect 0 "" -- generate "$wall" --output "$work/wall_traj.csv"
+expect 0 "compliant-plane: normal force error rms" -- simulate "$wall" --trajectory "$work/wall_traj.csv" --log "$work/wall_log.csv" --summary "$work/wall_sum.csv"
+check "contact log header" grep -q ',e2,fx,fy,fz,fdx,fdy,fdz,distance,force_error,free_error$' <(head -1 "$work/wall_log.csv")
+check "contact summary header" grep -q ',force_rms_error,force_max_error,free_rms_error,free_max_error,max_drift,contact_losses$' <(head -1 "$work/wall_sum.csv")
+check "force_max_error recomputable from the log" python3 - "$work/wall_log.csv" "$work/wall_sum.csv" <<'PY'
+import csv, sys
+log = list(csv.DictReader(open(sys.argv[1])))
+summary = next(csv.DictReader(open(sys.argv[2])))
+worst = max(abs(float(r["force_error"])) for r in log)
+rms = (sum(float(r["force_error"]) ** 2 for r in log) / len(log)) ** 0.5
+free = max(float(r["free_error"]) for r in log)
+ok = all(abs(a - float(summary[k])) <= 1e-12 * max(1.0, a) for a, k in
+         ((worst, "force_max_error"), (rms, "force_rms_error"), (free, "free_max_error")))
+sys.exit(0 if ok else 1)
+PY
+expect 2 "simulate.environment.type: 'wall' is not compliant-plane or rigid-plane" -- simulate "$(problem env1.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {environment: {type: wall}}')" --trajectory "$work/sim_traj.csv"
+expect 2 "simulate.environment.stiffness: is missing" -- simulate "$(problem env2.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {environment: {type: compliant-plane}}')" --trajectory "$work/sim_traj.csv"
+expect 2 "simulate.environment.stabilisation: applies to a rigid-plane only" -- simulate "$(problem env3.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {environment: {type: compliant-plane, stiffness: 100, stabilisation: 5}}')" --trajectory "$work/sim_traj.csv"
+expect 2 "simulate.environment.normal: must not be zero" -- simulate "$(problem env4.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {environment: {type: rigid-plane, normal: [0, 0, 0]}}')" --trajectory "$work/sim_traj.csv"
+expect 2 "simulate.environment: simulate.environment.damping = -1 must be >= 0" -- simulate "$(problem env5.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {environment: {type: compliant-plane, stiffness: 100, damping: -1}}')" --trajectory "$work/sim_traj.csv"
+expect 2 "'impedance' presses on a surface: give simulate.environment" -- simulate "$(problem env6.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {controller: impedance, task_axes: [x, y]}')" --trajectory "$work/sim_traj.csv"
+expect 2 "simulate.environment.sticky: unknown field" -- simulate "$(problem env7.yaml 'robot: twolink.yaml
+waypoints: [{q: [0, 0]}, {q: [1, 1]}]
+simulate: {environment: {type: rigid-plane, sticky: true}}')" --trajectory "$work/sim_traj.csv"
 
 # identify and excite: a full run on a simulated log, then the error paths.
 cat >"$work/true.yaml" <<'YAML'

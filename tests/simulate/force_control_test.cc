@@ -405,6 +405,6 @@ TEST_CASE("the log CSV carries the contact force, its desired value, the distanc
   const SimulationResult sim = simulate(r, *make_controller(s, r), hold, grid(0.0, 0.1, 0.05), accurate(plane));
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   const std::string csv = io::log_csv(sim.log);
-  CHECK_THAT(csv.substr(0, csv.find('\n')), Contains(",e1,fx,fy,fz,fdx,fdy,fdz,distance,lambda"));
+  CHECK_THAT(csv.substr(0, csv.find('\n')), Contains(",e1,fx,fy,fz,fdx,fdy,fdz,distance,force_error,free_error,lambda"));
   CHECK(sim.log.multiplier.back() == Approx(3.0).epsilon(1e-9));
 }

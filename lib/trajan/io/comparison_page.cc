@@ -133,10 +133,12 @@ std::string comparison_html(const std::string& title, const std::vector<Comparis
     << "<th>velocity, worst joint</th><th>acceleration</th><th>jerk</th>";
   if (with_torque) h << "<th>torque</th>";
   if (with_tracking) h << "<th>largest |error| [" << units << "]</th><th>energy [J]</th>";
+  const bool with_contact = with_tracking && has_contact_figures(rows);
+  if (with_contact) h << "<th>largest force error [N]</th><th>largest error along the surface [m]</th><th>contact losses</th>";
   h << "<th>note</th></tr>\n";
   for (const ComparisonRow& r : rows) {
     h << "<tr>" << text_cell(r.profile) << text_cell(r.status);
-    const int figures = 4 + (with_torque ? 1 : 0) + (with_tracking ? 2 : 0);
+    const int figures = 4 + (with_torque ? 1 : 0) + (with_tracking ? 2 : 0) + (with_contact ? 3 : 0);
     if (!r.summary) {
       for (int c = 0; c < figures; ++c) h << "<td></td>";
     } else {
@@ -147,6 +149,12 @@ std::string comparison_html(const std::string& title, const std::vector<Comparis
       if (with_tracking) {
         h << (r.tracking ? cell(rounded(scale * r.tracking->max_error.maxCoeff())) + cell(rounded(r.tracking->energy))
                          : "<td></td><td></td>");
+      }
+      if (with_contact) {
+        const std::optional<ContactFigures> c = r.tracking ? r.tracking->contact : std::nullopt;
+        h << (c ? cell(rounded(c->force_max_error)) + cell(rounded(c->free_max_error)) +
+                      cell(std::to_string(c->contact_losses))
+                : "<td></td><td></td><td></td>");
       }
     }
     h << text_cell(r.note) << "</tr>\n";

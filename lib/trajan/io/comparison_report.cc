@@ -36,9 +36,15 @@ Table table_of(const std::vector<ComparisonRow>& rows, const JointLimits& limits
   t.header.push_back("max_violation");
   per_joint({"jerk_integral", "jerk_normalised", "rms_a"});
   if (with_torque) per_joint({"peak_tau", "ratio_tau"});
+  const bool with_contact = with_tracking && has_contact_figures(rows);
   if (with_tracking) {
     per_joint({"rms_error", "max_error"});
     t.header.push_back("energy");
+  }
+  if (with_contact) {
+    for (const char* name : {"force_rms_error", "force_max_error", "free_max_error", "contact_losses"}) {
+      t.header.push_back(name);
+    }
   }
   t.header.push_back("note");
   for (const ComparisonRow& row : rows) {
@@ -73,6 +79,13 @@ Table table_of(const std::vector<ComparisonRow>& rows, const JointLimits& limits
         }
         cells.push_back(row.tracking ? format_number(row.tracking->energy) : "");
       }
+      if (with_contact) {
+        const std::optional<ContactFigures> c = row.tracking ? row.tracking->contact : std::nullopt;
+        for (double x : {c ? c->force_rms_error : NAN, c ? c->force_max_error : NAN, c ? c->free_max_error : NAN}) {
+          cells.push_back(c ? format_number(x) : "");
+        }
+        cells.push_back(c ? std::to_string(c->contact_losses) : "");
+      }
     }
     cells.push_back(row.note);
     t.rows.push_back(std::move(cells));
@@ -81,6 +94,13 @@ Table table_of(const std::vector<ComparisonRow>& rows, const JointLimits& limits
 }
 
 }  // namespace
+
+bool has_contact_figures(const std::vector<ComparisonRow>& rows) {
+  for (const ComparisonRow& row : rows) {
+    if (row.tracking && row.tracking->contact) return true;
+  }
+  return false;
+}
 
 std::string comparison_csv(const std::vector<ComparisonRow>& rows, const JointLimits& limits, bool with_torque,
                            bool with_tracking) {

@@ -19,9 +19,17 @@ struct TorqueFigures {
   Eigen::VectorXd limit;  // the torque limit (infinity: none)
 };
 
+// Against an environment (simulate.environment): SimulationSummary's force and along-surface figures.
+struct ContactFigures {
+  double force_rms_error = 0.0, force_max_error = 0.0;  // [N] normal force error
+  double free_max_error = 0.0;                          // [m] tool error along the surface
+  int contact_losses = 0;
+};
+
 struct TrackingFigures {
   Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| [rad | m]
   double energy = 0.0;                   // [J] integral of sum |tau qd| dt
+  std::optional<ContactFigures> contact;
 };
 
 struct ComparisonRow {
@@ -33,9 +41,13 @@ struct ComparisonRow {
   std::optional<TrackingFigures> tracking;
 };
 
+// Whether some row was simulated against an environment.
+bool has_contact_figures(const std::vector<ComparisonRow>& rows);
+
 // Columns: profile,status,duration, per joint peak_v,peak_a,peak_j,ratio_v,ratio_a,ratio_j, max_violation, per
 // joint jerk_integral, jerk_normalised (integral of (qddd / jmax)^2), rms_a; with torque per joint peak_tau,
-// ratio_tau; with tracking per joint rms_error, max_error, then energy; last the note. Rows that are not ok leave
+// ratio_tau; with tracking per joint rms_error, max_error, then energy (and against an environment force_rms_error,
+// force_max_error, free_max_error, contact_losses); last the note. Rows that are not ok leave
 // the figures empty.
 std::string comparison_csv(const std::vector<ComparisonRow>& rows, const JointLimits& limits, bool with_torque,
                            bool with_tracking);

@@ -31,7 +31,7 @@ std::string log_csv(const SimulationLog& log) {
   for (const char* prefix : {"q", "qd", "qdd", "tau", "qdes", "e"}) header(out, prefix, n);
   const bool contact = !log.force.empty();
   const bool rigid = contact && std::isfinite(log.multiplier.front());
-  if (contact) out += ",fx,fy,fz,fdx,fdy,fdz,distance";
+  if (contact) out += ",fx,fy,fz,fdx,fdy,fdz,distance,force_error,free_error";
   if (rigid) out += ",lambda";
   out += '\n';
   for (std::size_t k = 0; k < log.t.size(); ++k) {
@@ -41,7 +41,7 @@ std::string log_csv(const SimulationLog& log) {
     if (contact) {
       row(out, log.force[k]);
       row(out, log.force_desired[k]);
-      out += "," + format_number(log.distance[k]);
+      for (double x : {log.distance[k], log.force_error[k], log.free_error[k]}) out += "," + format_number(x);
     }
     if (rigid) out += "," + format_number(log.multiplier[k]);
     out += '\n';

@@ -13,8 +13,8 @@
 namespace trajan::io {
 
 // t,q1..qn,qd1..qdn,qdd1..qddn,tau1..taun,qdes1..qdesn,e1..en (e = qdes - q); with an environment also
-// fx,fy,fz (contact force on the tool), fdx,fdy,fdz (its desired value), distance (from the plane), and on a rigid
-// plane lambda
+// fx,fy,fz (contact force on the tool), fdx,fdy,fdz (its desired value), distance (from the plane), force_error,
+// free_error (SimulationLog), and on a rigid plane lambda
 std::string log_csv(const SimulationLog& log);
 
 // t,tau1..taun

@@ -31,16 +31,27 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
-// One figure: a panel per joint, each file's column prefix<i> against t, with +-limit lines when finite.
+struct Panel {
+  std::string column, unit;
+};
+
+std::vector<Panel> joint_panels(const std::string& prefix, const std::string& unit, int joints) {
+  std::vector<Panel> panels;
+  for (int i = 1; i <= joints; ++i) panels.push_back({prefix + std::to_string(i), unit});
+  return panels;
+}
+
+// One figure: a panel per column, each file's column against t, with +-limit lines (per panel) when finite.
 void figure(std::ostream& gp, const std::string& output, const std::string& title, const std::vector<std::string>& files,
-            const std::vector<std::string>& labels, const std::string& prefix, const std::string& unit,
-            const Eigen::VectorXd* limit, int joints, int stride) {
+            const std::vector<std::string>& labels, const std::vector<Panel>& panels, const Eigen::VectorXd* limit,
+            int stride) {
+  const int count = static_cast<int>(panels.size());
   gp << "set output " << quoted(output) << "\n";
-  gp << "set multiplot layout " << joints << ",1 title " << quoted(title) << "\n";
-  for (int i = 1; i <= joints; ++i) {
-    const std::string column = prefix + std::to_string(i);
-    gp << "set ylabel " << quoted(column + " [" + unit + "]") << "\n";
-    gp << (i == joints ? "set xlabel 't [s]'\n" : "unset xlabel\n");
+  gp << "set multiplot layout " << count << ",1 title " << quoted(title) << "\n";
+  for (int i = 1; i <= count; ++i) {
+    const std::string& column = panels[i - 1].column;
+    gp << "set ylabel " << quoted(column + " [" + panels[i - 1].unit + "]") << " noenhanced\n";
+    gp << (i == count ? "set xlabel 't [s]'\n" : "unset xlabel\n");
     gp << "plot ";
     for (std::size_t f = 0; f < files.size(); ++f) {
       gp << (f ? ", " : "") << quoted(files[f]) << " every " << stride << " using (column('t')):(column(" << quoted(column)
@@ -76,13 +87,21 @@ PlotOutcome render_plots(const PlotInput& input) {
     for (int q = 0; q < 4; ++q) {
       const std::string name = std::string(kQuantities[q].name) + "." + terminal;
       figure(gp, (dir / ("." + name + ".tmp")).string(), kQuantities[q].name, trajectory_files, input.profiles,
-             kQuantities[q].prefix, kQuantities[q].unit, limits[q], joints, std::max(1, input.stride));
+             joint_panels(kQuantities[q].prefix, kQuantities[q].unit, joints), limits[q], std::max(1, input.stride));
       names.push_back(name);
     }
     if (!log_files.empty()) {
       const std::string name = std::string("tracking_error.") + terminal;
       figure(gp, (dir / ("." + name + ".tmp")).string(), "tracking error q_desired - q", log_files, input.simulated,
-             "e", "rad", nullptr, joints, std::max(1, input.stride));
+             joint_panels("e", "rad", joints), nullptr, std::max(1, input.stride));
+      names.push_back(name);
+    }
+    if (!log_files.empty() && input.contact) {
+      const std::string name = std::string("contact.") + terminal;
+      figure(gp, (dir / ("." + name + ".tmp")).string(),
+             "normal force error n . (F_d - F), tool error along the surface, distance from it", log_files,
+             input.simulated, {{"force_error", "N"}, {"free_error", "m"}, {"distance", "m"}}, nullptr,
+             std::max(1, input.stride));
       names.push_back(name);
     }
   }

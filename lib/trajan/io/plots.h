@@ -1,8 +1,8 @@
 #pragma once
 
 // Plots of `trajan compare` (issue 6), rendered by gnuplot (Debian's gnuplot-nox) as SVG and PNG: position,
-// velocity, acceleration and jerk, one panel per joint with every profile overlaid and the limits drawn, and the
-// tracking error of each simulated profile. gnuplot reads the trajectory and log CSVs the command has written.
+// velocity, acceleration and jerk, one panel per joint with every profile overlaid and the limits drawn, the
+// tracking error of each simulated profile and, against an environment, its force and along-surface errors. gnuplot reads the trajectory and log CSVs the command has written.
 
 #include <string>
 #include <vector>
@@ -17,6 +17,7 @@ struct PlotInput {
   std::vector<std::string> simulated;    // <profile>-log.csv in directory: simulation logs
   JointLimits limits;
   int stride = 1;  // plot every stride-th sample (plots need ~1,000 points per curve, not every sample)
+  bool contact = false;  // the logs have an environment's columns: plot the force and along-surface errors
 };
 
 struct PlotOutcome {

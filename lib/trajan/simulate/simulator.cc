@@ -169,21 +169,14 @@ struct Solver {
 };
 
 // The force and free-direction position errors of SimulationSummary, over the log rows.
-void add_contact_figures(const Robot& plant, const Environment& environment, const SimulationLog& log,
-                         SimulationSummary& summary) {
+void add_contact_figures(const Environment& environment, const SimulationLog& log, SimulationSummary& summary) {
   summary.has_environment = true;
-  const Eigen::Vector3d& normal = environment.normal;
-  const Eigen::Matrix3d along_plane = Eigen::Matrix3d::Identity() - normal * normal.transpose();
   double force_squares = 0.0, free_squares = 0.0;
   for (std::size_t r = 0; r < log.t.size(); ++r) {
-    const double force_error = std::abs(normal.dot(log.force_desired[r] - log.force[r]));
-    const Eigen::Vector3d x = forward_kinematics(plant, log.q[r]).translation();
-    const Eigen::Vector3d x_desired = forward_kinematics(plant, log.q_desired[r]).translation();
-    const double free_error = (along_plane * (x_desired - x)).norm();
-    force_squares += force_error * force_error;
-    free_squares += free_error * free_error;
-    summary.force_max_error = std::max(summary.force_max_error, force_error);
-    summary.free_max_error = std::max(summary.free_max_error, free_error);
+    force_squares += log.force_error[r] * log.force_error[r];
+    free_squares += log.free_error[r] * log.free_error[r];
+    summary.force_max_error = std::max(summary.force_max_error, std::abs(log.force_error[r]));
+    summary.free_max_error = std::max(summary.free_max_error, log.free_error[r]);
     if (environment.type == Environment::Type::kRigidPlane) {
       summary.max_drift = std::max(summary.max_drift, std::abs(log.distance[r]));
     }
@@ -311,10 +304,15 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     log.q_desired.push_back(desired_state(desired, t).q);
     log.controller_states.push_back(y.tail(y.size() - 2 * n));
     if (environment.present()) {
+      const Eigen::Vector3d& normal = environment.normal;
+      const Eigen::Vector3d x = forward_kinematics(plant, y.head(n)).translation();
+      const Eigen::Vector3d x_error = forward_kinematics(plant, log.q_desired.back()).translation() - x;
       log.force.push_back(e.force);
       log.force_desired.push_back(environment.desired_contact_force(t - t0));
-      log.distance.push_back(environment.signed_distance(forward_kinematics(plant, y.head(n)).translation()));
+      log.distance.push_back(environment.signed_distance(x));
       log.multiplier.push_back(e.multiplier);
+      log.force_error.push_back(normal.dot(log.force_desired.back() - e.force));
+      log.free_error.push_back((x_error - normal.dot(x_error) * normal).norm());
     }
   };
   // Banks CVODES's counters before CVodeReInit zeroes them.
@@ -413,7 +411,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     }
   }
   if (!log.t.empty()) summary.rms_error = (summary.rms_error / static_cast<double>(log.t.size())).cwiseSqrt();
-  if (environment.present()) add_contact_figures(plant, environment, log, summary);
+  if (environment.present()) add_contact_figures(environment, log, summary);
   summary.max_torque_ratio = Eigen::VectorXd(n);
   for (int i = 0; i < n; ++i) {
     const double limit = plant.links[i].torque_limit;

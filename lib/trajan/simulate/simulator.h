@@ -35,12 +35,13 @@ struct SimulationOptions {
 
 // One row per output time: the plant's state and acceleration, the torque applied, the desired position; with an
 // environment also the contact force on the tool and its desired value (base frame), the tool's signed distance
-// from the plane and, on a rigid plane, the multiplier lambda.
+// from the plane, on a rigid plane the multiplier lambda (NaN otherwise), the normal force error n . (F_d - F) and
+// the tool's position error along the plane |(I - n n^T)(x_d - x)| (x_d: the tool at q_desired).
 struct SimulationLog {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, qd, qdd, tau, q_desired, controller_states;
   std::vector<Eigen::Vector3d> force, force_desired;
-  std::vector<double> distance, multiplier;
+  std::vector<double> distance, multiplier, force_error, free_error;
 };
 
 struct SimulationSummary {
@@ -52,9 +53,9 @@ struct SimulationSummary {
   Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| over the log
   Eigen::VectorXd max_torque, max_torque_ratio;  // per joint, max |tau| and its ratio to the torque limit
   double energy = 0.0;                // [J] integral of sum |tau_i qd_i| dt over the log (trapezoid rule)
-  // With an environment, over the log rows: the normal force error |n . (F_d - F)| [N]; the tool position error
-  // along the plane, |(I - n n^T)(x_d - x)| [m] with x_d the tool at q_desired; on a rigid plane the largest
-  // constraint drift |phi| [m]; contact losses: times the tool lost contact after touching (located by roots).
+  // With an environment, over the log rows: the normal force error |n . (F_d - F)| [N] and the tool position error
+  // along the plane [m] (the log's force_error, free_error); on a rigid plane the largest constraint drift |phi|
+  // [m]; contact losses: times the tool lost contact after touching (located by roots, so between log rows too).
   bool has_environment = false;
   double force_rms_error = 0.0, force_max_error = 0.0;
   double free_rms_error = 0.0, free_max_error = 0.0;
