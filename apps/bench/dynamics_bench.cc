@@ -1,6 +1,7 @@
 // Dynamics speed. Targets (issue 4): PUMA 560 inverse dynamics <= 0.5 us per call, mass matrix <= 1 us (orocos KDL
 // takes about 1.4 us and 1.8 us on this machine); a 10 s computed-torque simulation >= 100 times faster than real
-// time. Issue 20: forward dynamics by the articulated-body algorithm <= 0.8 us (PUMA).
+// time. Issue 20: forward dynamics by the articulated-body algorithm <= 0.8 us (PUMA). Issue 19: force control
+// against an environment, measured as the real-time factor of the shipped table example.
 
 #include <benchmark/benchmark.h>
 
@@ -11,6 +12,9 @@
 #include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/io/robot_file.h"
+#include "trajan/io/simulation_setup.h"
+#include "trajan/robot/inverse_kinematics.h"
+#include "trajan/robot/kinematics.h"
 #include "trajan/profiles/quintic.h"
 #include "trajan/simulate/simulator.h"
 
@@ -115,5 +119,38 @@ void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Puma560_ComputedTorque_10s)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond)->ArgName("control_hz");
+
+// problems/puma560_table.yaml's settings (hybrid-selection at a 1 kHz hold on a compliant table, 5 % model error),
+// or the same line on a rigid table under hybrid-constrained: 3 s drawing 10 cm in joint space, logged at 100 Hz.
+void BM_Puma560_ForceControl_Table(benchmark::State& state) {
+  io::SimulationSetup setup =
+      io::load_simulation_setup(std::string(TRAJAN_SOURCE_DIR) + "/problems/puma560_table.yaml");
+  const double deg = M_PI / 180.0;
+  Eigen::VectorXd seed(6);
+  seed << 0, 45 * deg, -180 * deg, 0, 45 * deg, 0;
+  Eigen::Isometry3d pose = forward_kinematics(setup.plant, seed);
+  pose.translation() = setup.options.environment.point;
+  const Eigen::VectorXd from = inverse_kinematics(setup.plant, pose, seed).q;
+  pose.translation().x() += 0.1;
+  const Eigen::VectorXd to = inverse_kinematics(setup.plant, pose, from).q;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  const PiecewisePolynomial desired = quintic(from, to, zero, zero, zero, zero, 3.0);
+  if (state.range(0) == 1) {
+    setup.options.environment.type = Environment::Type::kRigidPlane;
+    setup.controller.type = "hybrid-constrained";
+    setup.controller.kp = Eigen::VectorXd::Constant(6, 400.0);
+    setup.controller.kv = Eigen::VectorXd::Constant(6, 40.0);
+  }
+  const auto controller = make_controller(setup.controller, setup.model);
+  std::vector<double> t;
+  for (int k = 0; k <= 300; ++k) t.push_back(0.01 * k);
+  for (auto _ : state) {
+    const SimulationResult r = simulate(setup.plant, *controller, desired, t, setup.options);
+    if (r.summary.termination != Termination::kSuccess) state.SkipWithError(r.summary.message.c_str());
+    state.counters["real_time_factor"] = 3.0 / r.summary.wall_time;
+    state.counters["force_max_error"] = r.summary.force_max_error;
+  }
+}
+BENCHMARK(BM_Puma560_ForceControl_Table)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->ArgName("rigid");
 
 }  // namespace

@@ -215,7 +215,12 @@ TEST_CASE("contact made and broken at roots: an elastic bounce ends where the cl
   const SimulationResult sim = simulate(r, *make_controller(none, r), hold, grid(0.0, T, 0.01), o);
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   const double leaves = z0 / v0 + M_PI * std::sqrt(m / K);
+  INFO(sim.summary.brief_report());
   CHECK(sim.summary.contact_losses == 1);
+  // The contact force's kinks are integration restarts, not steps the error test rejects: at most the first step
+  // after each of the three starts (t = 0, contact made, contact broken) is retried (17 when the force is switched
+  // by the state inside the steps instead).
+  CHECK(sim.summary.error_test_failures <= 3);
   CHECK(sim.log.q.back()[0] == Approx(v0 * (T - leaves)).epsilon(1e-8));
   CHECK(sim.log.qd.back()[0] == Approx(v0).epsilon(1e-8));
   for (std::size_t k = 0; k < sim.log.t.size(); ++k) {
@@ -285,7 +290,7 @@ TEST_CASE("hybrid control of the PUMA 560 drawing a line on a rigid table while 
   CHECK(sim.summary.force_max_error < 1e-6);
   CHECK(sim.summary.free_max_error < 1e-6);
   CHECK(sim.summary.max_drift < 1e-9);
-  for (std::size_t k = 0; k < sim.log.t.size(); k += 10) {
+  for (std::size_t k = 0; k < sim.log.t.size(); ++k) {
     double residual = 0.0;
     const double lambda = recovered_multiplier(r, table.normal, sim.log.q[k], sim.log.qd[k], sim.log.qdd[k],
                                                sim.log.tau[k], &residual);

@@ -54,16 +54,19 @@ Eigen::Vector3d Environment::desired_contact_force(double t) const {
   return s * desired_force * normal;
 }
 
-double unclamped_normal_force(const Environment& e, const Eigen::Vector3d& x, const Eigen::Vector3d& xd) {
+double contact_normal_force(const Environment& e, const Eigen::Vector3d& x, const Eigen::Vector3d& xd) {
   return -e.stiffness * e.signed_distance(x) - e.damping * e.normal.dot(xd);
 }
 
 Eigen::Vector3d compliant_contact_force(const Environment& e, const Eigen::Vector3d& x, const Eigen::Vector3d& xd) {
-  if (e.signed_distance(x) >= 0.0) return Eigen::Vector3d::Zero();
-  const double normal_force = std::max(unclamped_normal_force(e, x, xd), 0.0);
+  const double normal_force = contact_normal_force(e, x, xd);
   const Eigen::Vector3d slip = xd - e.normal.dot(xd) * e.normal;
   const double smoothing = e.friction_smoothing;
   return normal_force * (e.normal - e.friction * slip / std::sqrt(slip.squaredNorm() + smoothing * smoothing));
+}
+
+bool starts_in_contact(const Environment& e, const Eigen::Vector3d& x, const Eigen::Vector3d& xd) {
+  return e.signed_distance(x) <= 0.0 && contact_normal_force(e, x, xd) >= 0.0;
 }
 
 }  // namespace trajan

@@ -34,14 +34,19 @@ struct Environment {
 
 std::string to_string(Environment::Type type);
 
-// The compliant plane's force on the tool at tool position x and velocity xd: zero unless x is below the plane;
-// there the normal force f_n = K d + D d' (d = -signed distance the penetration) clamped at zero (the surface does
-// not pull), and Coulomb friction -mu f_n v_t / sqrt(|v_t|^2 + eps^2) against the sliding velocity v_t.
+// The compliant plane's normal force K d + D d' at tool position x and velocity xd (d = -signed distance, the
+// penetration). Contact is a mode: it starts where the tool enters the plane (the signed distance falls through
+// zero) or, below the surface, where this force rises through zero; it ends where this force falls through zero or
+// the tool leaves the plane. The simulator switches the mode only at those roots (CVODES root finding), so the force
+// is smooth within every step and the kinks are where the integrator restarts.
+double contact_normal_force(const Environment& environment, const Eigen::Vector3d& x, const Eigen::Vector3d& xd);
+
+// The compliant plane's force on the tool in contact: f_n n plus Coulomb friction -mu f_n v_t / sqrt(|v_t|^2 +
+// eps^2) against the sliding velocity v_t (zero out of contact).
 Eigen::Vector3d compliant_contact_force(const Environment& environment, const Eigen::Vector3d& x,
                                         const Eigen::Vector3d& xd);
 
-// K d + D d' before the clamp (compliant plane): its zero is where contact ends while still penetrating. With the
-// signed distance it forms the root functions that locate making and breaking contact.
-double unclamped_normal_force(const Environment& environment, const Eigen::Vector3d& x, const Eigen::Vector3d& xd);
+// The mode of a state met without a root (the start): on or below the plane with a normal force >= 0.
+bool starts_in_contact(const Environment& environment, const Eigen::Vector3d& x, const Eigen::Vector3d& xd);
 
 }  // namespace trajan

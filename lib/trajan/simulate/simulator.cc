@@ -33,6 +33,7 @@ struct Context {
   const Environment* environment;
   double start_time;
   bool saturate;
+  bool in_contact;                             // compliant plane: the contact mode, switched at roots only
   std::optional<Eigen::VectorXd> held_torque;  // zero-order hold: the torque of the current control period
   std::string error;                           // an exception caught inside the right-hand side
   std::string cvodes_message;                  // CVODES's own last error text (instead of printing to stderr)
@@ -99,7 +100,7 @@ Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
     evaluate_on_rigid_plane(c, q, qd, s, d, e);
   } else {
     Eigen::VectorXd external = Eigen::VectorXd::Zero(n);  // J^T F
-    if (c.environment->type == Environment::Type::kCompliantPlane) {
+    if (c.in_contact) {
       const TaskState tool = task_state(*c.plant, {0, 1, 2}, q, qd);
       e.force = compliant_contact_force(*c.environment, tool.x, tool.xd);
       external = tool.J.transpose() * e.force;
@@ -111,25 +112,31 @@ Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
   return e;
 }
 
-// Compliant plane: the signed distance and the unclamped normal force, whose zeros are where the contact force
-// switches on or off (a kink in the right-hand side that the integrator must stop at, not step over).
+struct ToolMotion {
+  Eigen::Vector3d x, xd;
+};
+
+ToolMotion tool_motion(const Robot& plant, const double* y) {
+  const int n = plant.num_joints();
+  const Eigen::Map<const Eigen::VectorXd> q(y, n), qd(y + n, n);
+  return {forward_kinematics(plant, q).translation(), geometric_jacobian(plant, q).topRows<3>() * qd};
+}
+
+// Compliant plane: the signed distance and the normal force, whose zeros are where the contact mode switches.
 int contact_roots(double, N_Vector y, double* g, void* user_data) {
-  Context& c = *static_cast<Context*>(user_data);
-  const int n = c.plant->num_joints();
-  const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer_Serial(y), N_VGetLength_Serial(y));
-  const Eigen::VectorXd q = state.head(n), qd = state.segment(n, n);
-  const Eigen::Vector3d x = forward_kinematics(*c.plant, q).translation();
-  const Eigen::Vector3d xd = geometric_jacobian(*c.plant, q).topRows<3>() * qd;
-  g[0] = c.environment->signed_distance(x);
-  g[1] = unclamped_normal_force(*c.environment, x, xd);
+  const Context& c = *static_cast<Context*>(user_data);
+  const ToolMotion tool = tool_motion(*c.plant, N_VGetArrayPointer_Serial(y));
+  g[0] = c.environment->signed_distance(tool.x);
+  g[1] = contact_normal_force(*c.environment, tool.x, tool.xd);
   return 0;
 }
 
-bool touching(const Environment& e, const Robot& plant, const Eigen::VectorXd& y) {
-  const int n = plant.num_joints();
-  const Eigen::VectorXd q = y.head(n), qd = y.segment(n, n);
-  const Eigen::Vector3d x = forward_kinematics(plant, q).translation(), xd = geometric_jacobian(plant, q).topRows<3>() * qd;
-  return e.signed_distance(x) < 0.0 && unclamped_normal_force(e, x, xd) > 0.0;
+// The contact mode after a root: crossing[k] is +1 where root function k rose through zero, -1 where it fell.
+bool contact_after_root(bool in_contact, const int crossing[2], double signed_distance) {
+  if (crossing[0] < 0) return true;                             // into the plane
+  if (crossing[0] > 0 || crossing[1] < 0) return false;         // out of it, or the force fell to zero
+  if (crossing[1] > 0 && signed_distance <= 0.0) return true;   // below the surface the force rose from zero
+  return in_contact;                                            // the force crossed zero out of contact
 }
 
 int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -214,8 +221,8 @@ void SimulationOptions::validate(int num_joints) const {
 
 std::string SimulationSummary::brief_report() const {
   std::ostringstream m;
-  m << "simulation " << to_string(termination) << " at t = " << final_time << " s: " << steps << " steps, "
-    << rhs_evaluations << " right-hand sides, " << wall_time << " s wall";
+  m << "simulation " << to_string(termination) << " at t = " << final_time << " s: " << steps << " steps ("
+    << error_test_failures << " rejected), " << rhs_evaluations << " right-hand sides, " << wall_time << " s wall";
   if (!message.empty()) m << "; " << message;
   return m.str();
 }
@@ -248,7 +255,10 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   y0 << options.initial_q.value_or(start.q), options.initial_qd.value_or(start.qd), s0;
 
   const Environment& environment = options.environment;
-  Context context{&plant, &controller, &desired, &environment, t0, options.saturate_torque, std::nullopt, {}, {}};
+  const bool compliant = environment.type == Environment::Type::kCompliantPlane;
+  const ToolMotion start_tool = tool_motion(plant, y0.data());
+  Context context{&plant,      &controller, &desired, &environment, t0, options.saturate_torque,
+                  compliant && starts_in_contact(environment, start_tool.x, start_tool.xd), std::nullopt, {}, {}};
   SimulationResult result;
   SimulationSummary& summary = result.summary;
   Solver solver;
@@ -272,7 +282,6 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(solver.cvode, keep_cvodes_message, &context);
   if (flag == CV_SUCCESS) flag = CVodeSStolerances(solver.cvode, options.relative_tolerance, options.absolute_tolerance);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(solver.cvode, options.max_steps);
-  const bool compliant = environment.type == Environment::Type::kCompliantPlane;
   if (flag == CV_SUCCESS && compliant) flag = CVodeRootInit(solver.cvode, 2, contact_roots);
   if (flag == CV_SUCCESS && bdf) {
     solver.A = SUNDenseMatrix(y0.size(), y0.size(), solver.context);
@@ -317,13 +326,14 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   };
   // Banks CVODES's counters before CVodeReInit zeroes them.
   auto bank_counters = [&] {
-    long steps = 0, rhs = 0;
+    long steps = 0, rhs = 0, rejected = 0;
     CVodeGetNumSteps(solver.cvode, &steps);
     CVodeGetNumRhsEvals(solver.cvode, &rhs);
+    CVodeGetNumErrTestFails(solver.cvode, &rejected);
     summary.steps += steps;
     summary.rhs_evaluations += rhs;
+    summary.error_test_failures += rejected;
   };
-  bool in_contact = compliant && touching(environment, plant, y0);
   // Holds the torque computed from the state at the start of a control period (saturated like a continuous one).
   auto hold = [&](double t) {
     context.held_torque.reset();
@@ -348,14 +358,12 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
         flag = CVode(solver.cvode, target, solver.y, &t, CV_NORMAL);
         if (flag < 0) break;
         if (flag == CV_ROOT_RETURN) {  // contact made or broken at t: the force has a kink, restart there
-          int crossing[2] = {0, 0};  // +1: the root function rises through zero, -1: it falls
+          int crossing[2] = {0, 0};
           CVodeGetRootInfo(solver.cvode, crossing);
-          const bool penetrating = environment.signed_distance(forward_kinematics(plant, y.head(n)).translation()) < 0.0;
-          bool now = in_contact;
-          if (crossing[0] != 0) now = crossing[0] < 0;                // through the surface: entering or leaving
-          else if (penetrating && crossing[1] != 0) now = crossing[1] > 0;  // the normal force rises or falls to 0
-          if (in_contact && !now) ++summary.contact_losses;
-          in_contact = now;
+          const double distance = environment.signed_distance(tool_motion(plant, y.data()).x);
+          const bool now = contact_after_root(context.in_contact, crossing, distance);
+          if (context.in_contact && !now) ++summary.contact_losses;
+          context.in_contact = now;
           bank_counters();
           flag = CVodeReInit(solver.cvode, t, solver.y);
           if (flag < 0) break;

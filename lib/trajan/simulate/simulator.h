@@ -49,6 +49,7 @@ struct SimulationSummary {
   std::string message;  // CVODES's own flag name on failure, with the time reached
   double final_time = 0.0;
   long steps = 0, rhs_evaluations = 0;
+  long error_test_failures = 0;       // CVODES steps rejected by its local error test
   double wall_time = 0.0;             // [s]
   Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| over the log
   Eigen::VectorXd max_torque, max_torque_ratio;  // per joint, max |tau| and its ratio to the torque limit
