@@ -18,8 +18,8 @@ profile: quintic
 sample_rate: 500
 simulate:
   controller: hybrid-selection    # Raibert & Craig: position along the table, force along its normal
-  kp: [3000, 3000, 3000]          # [N/m] tool position along the table
-  kv: [150, 150, 150]             # [N s/m] tool damping (along the normal too)
+  kp: [10000, 10000, 10000]       # [N/m] tool position along the table
+  kv: [300, 300, 300]             # [N s/m] tool damping (along the normal too)
   kf: 1.0                         # force error gain
   ki: 20                          # [1/s] its integral
   model_error: 0.05               # the controller's inertial parameters are 5 % high

@@ -104,7 +104,7 @@ int run_simulate(const SimulateOptions& o) {
               << s.force_max_error << " N (desired " << e.desired_force << " N); tool error along the plane rms "
               << s.free_rms_error << " m, max " << s.free_max_error << " m";
     if (e.type == Environment::Type::kRigidPlane) std::cout << "; constraint drift max " << s.max_drift << " m";
-    if (e.type == Environment::Type::kCompliantPlane) std::cout << "; contact lost " << s.contact_losses << " times";
+    if (e.type == Environment::Type::kCompliantPlane) std::cout << "; contact losses " << s.contact_losses;
     std::cout << "\n";
   }
   if (s.termination != Termination::kSuccess) {
