@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "support/robots.h"
+#include "support/time_grid.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/dynamics/workspace.h"
 #include "trajan/io/log_csv.h"
@@ -19,12 +20,6 @@ using namespace trajan;
 using namespace trajan::test;
 
 namespace {
-
-std::vector<double> grid(double start, double end, double step) {
-  std::vector<double> t;
-  for (int k = 0; start + k * step <= end + 1e-12; ++k) t.push_back(start + k * step);
-  return t;
-}
 
 // One prismatic joint along base z carrying `mass` (the tool at the joint: x = (0, 0, q)).
 Robot slider(double mass, const Eigen::Vector3d& gravity) {
@@ -64,7 +59,7 @@ using ToolPath = std::function<void(double, Eigen::Vector3d&, Eigen::Vector3d&, 
 PiecewisePolynomial along_tool_path(const Robot& r, const ToolPath& path, Eigen::VectorXd q, const Eigen::Matrix3d& R,
                                     const std::vector<int>& rows, double duration, double step) {
   io::JointSamples s;
-  const std::vector<double> times = grid(0.0, duration, step);
+  const std::vector<double> times = time_grid(0.0, duration, step);
   const int n = r.num_joints();
   s.q.resize(times.size(), n);
   s.qd.resize(times.size(), n);
@@ -121,15 +116,18 @@ ToolPath quintic_line(const Eigen::Vector3d& from, const Eigen::Vector3d& to, do
   };
 }
 
-// The force recovered from the torques, J^T F = M qdd + h - tau, along the plane's normal by least squares.
-double recovered_multiplier(const Robot& r, const Eigen::Vector3d& normal, const Eigen::VectorXd& q,
-                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau,
-                            double* residual) {
-  const Eigen::VectorXd At = geometric_jacobian(r, q).topRows<3>().transpose() * normal;
-  const Eigen::VectorXd JtF = inverse_dynamics(r, q, qd, qdd) - tau;
-  const double lambda = At.dot(JtF) / At.squaredNorm();
-  *residual = (JtF - At * lambda).norm();
-  return lambda;
+// At every log row, the force recovered from the torques, J^T F = M qdd + h - tau, along the plane's normal (by
+// least squares) equals the logged multiplier, and nothing of J^T F is left off the normal.
+void check_multiplier_is_the_recovered_force(const Robot& r, const Eigen::Vector3d& normal, const SimulationLog& log,
+                                             double tolerance) {
+  for (std::size_t k = 0; k < log.t.size(); ++k) {
+    const Eigen::VectorXd At = geometric_jacobian(r, log.q[k]).topRows<3>().transpose() * normal;
+    const Eigen::VectorXd JtF = inverse_dynamics(r, log.q[k], log.qd[k], log.qdd[k]) - log.tau[k];
+    const double lambda = At.dot(JtF) / At.squaredNorm();
+    INFO("t = " << log.t[k]);
+    CHECK(lambda == Approx(log.multiplier[k]).margin(tolerance));
+    CHECK((JtF - At * lambda).norm() < tolerance);
+  }
 }
 
 ControllerSettings hybrid_constrained(int n, const Eigen::Vector3d& normal) {
@@ -160,7 +158,7 @@ TEST_CASE("explicit force control on a compliant floor: the second-order step re
   s.force_gain = kf;
   const auto controller = make_controller(s, r);
   const PiecewisePolynomial hold = PiecewisePolynomial::constant(Eigen::VectorXd::Zero(1), 0.0, 0.3);
-  const SimulationResult sim = simulate(r, *controller, hold, grid(0.0, 0.3, 0.001), accurate(floor));
+  const SimulationResult sim = simulate(r, *controller, hold, time_grid(0.0, 0.3, 0.001), accurate(floor));
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   const double d_end = f_d / K, omega_d = omega * std::sqrt(1 - zeta * zeta);
   double worst = 0.0;
@@ -192,7 +190,8 @@ TEST_CASE("explicit force control: the integral removes a gravity model error", 
   const double bias = 0.2 * 9.81 / (1 + s.force_gain);  // the proportional loop leaves m_error g / (1 + Kf)
   for (double ki : {0.0, 20.0}) {
     s.force_integral_gain = ki;
-    const SimulationResult sim = simulate(plant, *make_controller(s, model), hold, grid(0.0, 3.0, 0.01), accurate(floor));
+    const SimulationResult sim =
+        simulate(plant, *make_controller(s, model), hold, time_grid(0.0, 3.0, 0.01), accurate(floor));
     REQUIRE(sim.summary.termination == Termination::kSuccess);
     const double error = sim.log.force_desired.back().z() - sim.log.force.back().z();
     INFO("ki " << ki << ": final force error " << error);
@@ -212,7 +211,7 @@ TEST_CASE("contact made and broken at roots: an elastic bounce ends where the cl
   ControllerSettings none;
   none.type = "none";
   const PiecewisePolynomial hold = PiecewisePolynomial::constant(Eigen::VectorXd::Zero(1), 0.0, T);
-  const SimulationResult sim = simulate(r, *make_controller(none, r), hold, grid(0.0, T, 0.01), o);
+  const SimulationResult sim = simulate(r, *make_controller(none, r), hold, time_grid(0.0, T, 0.01), o);
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   const double leaves = z0 / v0 + M_PI * std::sqrt(m / K);
   INFO(sim.summary.brief_report());
@@ -243,23 +242,17 @@ TEST_CASE("hybrid control of the two-link arm against a rigid wall: both errors 
       along_tool_path(r, path, Eigen::Vector2d(-0.5, 1.5), Eigen::Matrix3d::Identity(), {0, 1}, 1.5, 0.001);
   const auto controller = make_controller(hybrid_constrained(2, wall.normal), r);
   SimulationOptions o = accurate(wall);
-  const SimulationResult sim = simulate(r, *controller, desired, grid(0.0, 1.5, 0.002), o);
+  const SimulationResult sim = simulate(r, *controller, desired, time_grid(0.0, 1.5, 0.002), o);
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   INFO(sim.summary.brief_report());
   CHECK(sim.summary.max_error.maxCoeff() < 1e-6);
   CHECK(sim.summary.force_max_error < 1e-6);
   CHECK(sim.summary.max_drift < 1e-9);
-  for (std::size_t k = 0; k < sim.log.t.size(); ++k) {
-    double residual = 0.0;
-    const double lambda = recovered_multiplier(r, wall.normal, sim.log.q[k], sim.log.qd[k], sim.log.qdd[k],
-                                               sim.log.tau[k], &residual);
-    CHECK(lambda == Approx(sim.log.multiplier[k]).margin(1e-8));
-    CHECK(residual < 1e-8);
-  }
+  check_multiplier_is_the_recovered_force(r, wall.normal, sim.log, 1e-8);
 
   SECTION("from a start off the desired motion (on the wall) both errors decay") {
     o.initial_q = two_link_posture(r, 1.2, 0.4);
-    const SimulationResult off = simulate(r, *controller, desired, grid(0.0, 4.0, 0.01), o);
+    const SimulationResult off = simulate(r, *controller, desired, time_grid(0.0, 4.0, 0.01), o);
     REQUIRE(off.summary.termination == Termination::kSuccess);
     CHECK((off.log.q_desired.front() - off.log.q.front()).norm() > 0.05);
     CHECK((off.log.q_desired.back() - off.log.q.back()).norm() < 1e-6);
@@ -283,20 +276,14 @@ TEST_CASE("hybrid control of the PUMA 560 drawing a line on a rigid table while 
   const PiecewisePolynomial desired =
       along_tool_path(r, quintic_line(from, to, 1.5), seed, start.linear(), {0, 1, 2, 3, 4, 5}, 2.0, 0.002);
   const auto controller = make_controller(hybrid_constrained(6, table.normal), r);
-  const SimulationResult sim = simulate(r, *controller, desired, grid(0.0, 2.0, 0.005), accurate(table));
+  const SimulationResult sim = simulate(r, *controller, desired, time_grid(0.0, 2.0, 0.005), accurate(table));
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   INFO(sim.summary.brief_report());
   CHECK(sim.summary.max_error.maxCoeff() < 1e-6);
   CHECK(sim.summary.force_max_error < 1e-6);
   CHECK(sim.summary.free_max_error < 1e-6);
   CHECK(sim.summary.max_drift < 1e-9);
-  for (std::size_t k = 0; k < sim.log.t.size(); ++k) {
-    double residual = 0.0;
-    const double lambda = recovered_multiplier(r, table.normal, sim.log.q[k], sim.log.qd[k], sim.log.qdd[k],
-                                               sim.log.tau[k], &residual);
-    CHECK(lambda == Approx(sim.log.multiplier[k]).margin(1e-7));
-    CHECK(residual < 1e-7);
-  }
+  check_multiplier_is_the_recovered_force(r, table.normal, sim.log, 1e-7);
 }
 
 TEST_CASE("impedance control: the tool obeys M_d e'' + D_d e' + K_d e = F against a compliant wall, its energy never "
@@ -319,7 +306,7 @@ TEST_CASE("impedance control: the tool obeys M_d e'' + D_d e' + K_d e = F agains
   SimulationOptions o = accurate(wall);
   o.initial_q = outside;
   const PiecewisePolynomial hold = PiecewisePolynomial::constant(inside, 0.0, 3.0);
-  const SimulationResult sim = simulate(r, *make_controller(s, r), hold, grid(0.0, 3.0, 0.002), o);
+  const SimulationResult sim = simulate(r, *make_controller(s, r), hold, time_grid(0.0, 3.0, 0.002), o);
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   const Eigen::Vector3d x_d = forward_kinematics(r, inside).translation();
   double worst = 0.0, previous_energy = INFINITY, increase = 0.0;
@@ -331,7 +318,8 @@ TEST_CASE("impedance control: the tool obeys M_d e'' + D_d e' + K_d e = F agains
     const Eigen::Vector2d residual = 2.0 * xdd + 40.0 * edot + 400.0 * e - F;
     worst = std::max(worst, residual.norm());
     const double penetration = std::max(-sim.log.distance[k], 0.0);
-    const double energy = edot.squaredNorm() + 200.0 * e.squaredNorm() + 0.5 * wall.stiffness * penetration * penetration;
+    const double energy =
+        edot.squaredNorm() + 200.0 * e.squaredNorm() + 0.5 * wall.stiffness * penetration * penetration;
     increase = std::max(increase, energy - previous_energy);
     previous_energy = energy;
   }
@@ -366,7 +354,7 @@ TEST_CASE("selection-matrix hybrid control on a compliant plane: the force reach
   s.force_integral_gain = 20.0;
   s.surface_normal = wall.normal;
   const SimulationResult sim =
-      simulate(r, *make_controller(s, r), desired, grid(0.0, 4.0, 0.005), accurate(wall));
+      simulate(r, *make_controller(s, r), desired, time_grid(0.0, 4.0, 0.005), accurate(wall));
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   INFO(sim.summary.brief_report() << "; force error max " << sim.summary.force_max_error << " N, free error max "
                                   << sim.summary.free_max_error << " m");
@@ -407,9 +395,10 @@ TEST_CASE("the log CSV carries the contact force, its desired value, the distanc
   plane.desired_force = 3.0;
   ControllerSettings s = hybrid_constrained(1, plane.normal);
   const PiecewisePolynomial hold = PiecewisePolynomial::constant(Eigen::VectorXd::Zero(1), 0.0, 0.1);
-  const SimulationResult sim = simulate(r, *make_controller(s, r), hold, grid(0.0, 0.1, 0.05), accurate(plane));
+  const SimulationResult sim = simulate(r, *make_controller(s, r), hold, time_grid(0.0, 0.1, 0.05), accurate(plane));
   REQUIRE(sim.summary.termination == Termination::kSuccess);
   const std::string csv = io::log_csv(sim.log);
-  CHECK_THAT(csv.substr(0, csv.find('\n')), Contains(",e1,fx,fy,fz,fdx,fdy,fdz,distance,force_error,free_error,lambda"));
+  CHECK_THAT(csv.substr(0, csv.find('\n')),
+             Contains(",e1,fx,fy,fz,fdx,fdy,fdz,distance,force_error,free_error,lambda"));
   CHECK(sim.log.multiplier.back() == Approx(3.0).epsilon(1e-9));
 }

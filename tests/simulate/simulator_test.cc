@@ -4,6 +4,7 @@
 #include <random>
 
 #include "support/robots.h"
+#include "support/time_grid.h"
 #include "trajan/dynamics/inertial_parameters.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/profiles/quintic.h"
@@ -14,12 +15,6 @@ using namespace trajan;
 using namespace trajan::test;
 
 namespace {
-
-std::vector<double> grid(double start, double end, double step) {
-  std::vector<double> t;
-  for (int k = 0; start + k * step <= end + 1e-12; ++k) t.push_back(start + k * step);
-  return t;
-}
 
 double energy(const Robot& r, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   double potential = 0.0;
@@ -53,7 +48,7 @@ TEST_CASE("free motion without friction conserves energy over 5 s", "[simulate]"
   o.initial_qd = Eigen::VectorXd::Constant(6, 0.5);
   const PiecewisePolynomial hold = PiecewisePolynomial::constant(Eigen::VectorXd::Constant(6, 0.2), 0.0, 5.0);
   const auto none = make_controller(gains("none", 6, 1, 1), r);
-  const SimulationResult s = simulate(r, *none, hold, grid(0.0, 5.0, 0.01), o);
+  const SimulationResult s = simulate(r, *none, hold, time_grid(0.0, 5.0, 0.01), o);
   REQUIRE(s.summary.termination == Termination::kSuccess);
   const double e0 = energy(r, s.log.q.front(), s.log.qd.front());
   double drift = 0.0;
@@ -71,7 +66,7 @@ TEST_CASE("PD regulation converges (Proposition 3), its Lyapunov function never 
   o.initial_q = Eigen::Vector2d(-0.5, 1.0);
   o.initial_qd = Eigen::Vector2d::Zero();
   const auto pd = make_controller(gains("pd", 2, 20.0, 8.0), r);
-  const SimulationResult s = simulate(r, *pd, target, grid(0.0, 20.0, 0.01), o);
+  const SimulationResult s = simulate(r, *pd, target, time_grid(0.0, 20.0, 0.01), o);
   REQUIRE(s.summary.termination == Termination::kSuccess);
   double previous = INFINITY;
   for (std::size_t k = 0; k < s.log.t.size(); ++k) {
@@ -90,7 +85,7 @@ TEST_CASE("computed torque with the exact model tracks a quintic to 1e-6 rad", "
   to << 1.0, 1.2, -2.0, 0.5, -0.5, 2.0;
   const PiecewisePolynomial desired = quintic_move(from, to, 2.0);
   const auto ct = make_controller(gains("computed-torque", 6, 100.0, 20.0), r);
-  const SimulationResult s = simulate(r, *ct, desired, grid(0.0, 2.0, 0.001), SimulationOptions{});
+  const SimulationResult s = simulate(r, *ct, desired, time_grid(0.0, 2.0, 0.001), SimulationOptions{});
   REQUIRE(s.summary.termination == Termination::kSuccess);
   INFO(s.summary.brief_report());
   CHECK(s.summary.max_error.maxCoeff() < 1e-6);
@@ -102,7 +97,7 @@ TEST_CASE("augmented PD tracks from an initial offset (Proposition 4)", "[simula
   SimulationOptions o;
   o.initial_q = Eigen::Vector2d(0.1, -0.1);
   const auto apd = make_controller(gains("augmented-pd", 2, 100.0, 20.0), r);
-  const SimulationResult s = simulate(r, *apd, desired, grid(0.0, 5.0, 0.01), o);
+  const SimulationResult s = simulate(r, *apd, desired, time_grid(0.0, 5.0, 0.01), o);
   REQUIRE(s.summary.termination == Termination::kSuccess);
   CHECK((s.log.q_desired.front() - s.log.q.front()).norm() > 0.1);
   CHECK((s.log.q_desired.back() - s.log.q.back()).norm() < 1e-4);
@@ -116,7 +111,7 @@ TEST_CASE("workspace PD controllers bring the tool to the target", "[simulate]")
     settings.task_axes = {0, 1};
     if (std::string(type) == "workspace-pd") r.gravity.setZero();  // plain PD has no gravity term
     const auto c = make_controller(settings, r);
-    const SimulationResult s = simulate(r, *c, desired, grid(0.0, 6.0, 0.01), SimulationOptions{});
+    const SimulationResult s = simulate(r, *c, desired, time_grid(0.0, 6.0, 0.01), SimulationOptions{});
     INFO(type << ": " << s.summary.brief_report());
     REQUIRE(s.summary.termination == Termination::kSuccess);
     const Eigen::Vector3d tool = forward_kinematics(r, s.log.q.back()).translation();
@@ -139,7 +134,7 @@ TEST_CASE("adaptive computed torque: Lyapunov function non-increasing, error dec
   ControllerSettings settings = gains("adaptive-computed-torque", 2, kp, kv);
   settings.adaptation_gain = gain;
   const auto c = make_controller(settings, model);
-  const SimulationResult s = simulate(plant, *c, desired, grid(0.0, 20.0, 0.01), o);
+  const SimulationResult s = simulate(plant, *c, desired, time_grid(0.0, 20.0, 0.01), o);
   REQUIRE(s.summary.termination == Termination::kSuccess);
   const Eigen::VectorXd all = parameter_vector(plant);
   Eigen::VectorXd pi(20);  // the adapted part: the 10 inertial parameters of each link
@@ -164,7 +159,7 @@ TEST_CASE("sampled-data control at 1 kHz stays close to continuous control", "[s
   const auto ct = make_controller(gains("computed-torque", 6, 100.0, 20.0), r);
   SimulationOptions sampled;
   sampled.control_rate = 1000.0;
-  const std::vector<double> t = grid(0.0, 2.0, 0.01);
+  const std::vector<double> t = time_grid(0.0, 2.0, 0.01);
   const SimulationResult a = simulate(r, *ct, desired, t, SimulationOptions{});
   const SimulationResult b = simulate(r, *ct, desired, t, sampled);
   INFO(a.summary.brief_report());
@@ -184,7 +179,7 @@ TEST_CASE("a CVODES failure keeps the log up to the failure and names CVODES's f
   SimulationOptions o;
   o.max_steps = 20;
   const auto ct = make_controller(gains("computed-torque", 2, 100.0, 20.0), r);
-  const SimulationResult s = simulate(r, *ct, desired, grid(0.0, 2.0, 0.01), o);
+  const SimulationResult s = simulate(r, *ct, desired, time_grid(0.0, 2.0, 0.01), o);
   CHECK(s.summary.termination == Termination::kFailure);
   CHECK_THAT(s.summary.message, Contains("CV_TOO_MUCH_WORK"));
   CHECK(!s.log.t.empty());
@@ -196,7 +191,7 @@ TEST_CASE("torques saturate at the plant's limits", "[simulate]") {
   for (Link& l : r.links) l.torque_limit = 5.0;
   const PiecewisePolynomial desired = quintic_move(Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 2), 0.5);
   const auto ct = make_controller(gains("computed-torque", 2, 100.0, 20.0), r);
-  const SimulationResult s = simulate(r, *ct, desired, grid(0.0, 1.0, 0.01), SimulationOptions{});
+  const SimulationResult s = simulate(r, *ct, desired, time_grid(0.0, 1.0, 0.01), SimulationOptions{});
   CHECK(s.summary.max_torque.maxCoeff() <= 5.0);
   CHECK(s.summary.max_torque_ratio.maxCoeff() == 1.0);
 }
@@ -210,7 +205,7 @@ TEST_CASE("Adams (non-stiff) integration agrees with BDF", "[simulate]") {
   adams.initial_q = Eigen::Vector2d(0.05, 0.0);
   SimulationOptions bdf = adams;
   bdf.method = SimulationOptions::Method::kBdf;
-  const std::vector<double> t = grid(0.0, 2.0, 0.05);
+  const std::vector<double> t = time_grid(0.0, 2.0, 0.05);
   const SimulationResult a = simulate(r, *ct, desired, t, adams), b = simulate(r, *ct, desired, t, bdf);
   REQUIRE(a.summary.termination == Termination::kSuccess);
   for (std::size_t k = 0; k < t.size(); ++k) CHECK((a.log.q[k] - b.log.q[k]).norm() < 1e-6);

@@ -23,7 +23,8 @@ class ForceControl : public Controller {
                          const DesiredState& d, const Eigen::VectorXd& z) const override {
     const TaskState tool = task_state(model_, s_.task_axes, q, qd);
     const Eigen::VectorXd F = on_axes(force, s_.task_axes), F_d = on_axes(d.force, s_.task_axes);
-    const Eigen::VectorXd push = F_d + s_.force_gain * (F_d - F) + s_.force_integral_gain * z + s_.kv.cwiseProduct(tool.xd);
+    const Eigen::VectorXd push =
+        F_d + s_.force_gain * (F_d - F) + s_.force_integral_gain * z + s_.kv.cwiseProduct(tool.xd);
     return gravity_torques(model_, q) + joint_side_torques(model_, qd) - tool.J.transpose() * push +
            null_space_posture(mass_matrix(model_, q), tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
   }

@@ -22,13 +22,15 @@ class HybridSelection : public Controller {
 
   Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d& force,
                          const DesiredState& d, const Eigen::VectorXd& z) const override {
-    const TaskState tool = task_state(model_, s_.task_axes, q, qd), target = task_state(model_, s_.task_axes, d.q, d.qd);
+    const TaskState tool = task_state(model_, s_.task_axes, q, qd),
+                    target = task_state(model_, s_.task_axes, d.q, d.qd);
     const Eigen::MatrixXd S =
         Eigen::MatrixXd::Identity(normal_.size(), normal_.size()) - normal_ * normal_.transpose();
     const double f = s_.surface_normal.dot(force), f_d = s_.surface_normal.dot(d.force);
     const Eigen::VectorXd command =
         S * (s_.kp.cwiseProduct(target.x - tool.x) + s_.kv.cwiseProduct(target.xd - tool.xd)) -
-        normal_ * (normal_.dot(s_.kv.cwiseProduct(tool.xd)) + f_d + s_.force_gain * (f_d - f) + s_.force_integral_gain * z[0]);
+        normal_ * (normal_.dot(s_.kv.cwiseProduct(tool.xd)) + f_d + s_.force_gain * (f_d - f) +
+                   s_.force_integral_gain * z[0]);
     return gravity_torques(model_, q) + joint_side_torques(model_, qd) + tool.J.transpose() * command +
            null_space_posture(mass_matrix(model_, q), tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
   }

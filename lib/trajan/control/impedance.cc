@@ -20,7 +20,8 @@ class Impedance : public Controller {
 
   Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d& force,
                          const DesiredState& d, const Eigen::VectorXd&) const override {
-    const TaskState tool = task_state(model_, s_.task_axes, q, qd), target = task_state(model_, s_.task_axes, d.q, d.qd);
+    const TaskState tool = task_state(model_, s_.task_axes, q, qd),
+                    target = task_state(model_, s_.task_axes, d.q, d.qd);
     const Eigen::VectorXd F = on_axes(force, s_.task_axes);
     const Eigen::VectorXd e = tool.x - target.x, edot = tool.xd - target.xd;
     const Eigen::VectorXd xdd_d = target.J * d.qdd + target.Jdot * d.qd;

@@ -134,7 +134,8 @@ std::string comparison_html(const std::string& title, const std::vector<Comparis
   if (with_torque) h << "<th>torque</th>";
   if (with_tracking) h << "<th>largest |error| [" << units << "]</th><th>energy [J]</th>";
   const bool with_contact = with_tracking && has_contact_figures(rows);
-  if (with_contact) h << "<th>largest force error [N]</th><th>largest error along the surface [m]</th><th>contact losses</th>";
+  if (with_contact)
+    h << "<th>largest force error [N]</th><th>largest error along the surface [m]</th><th>contact losses</th>";
   h << "<th>note</th></tr>\n";
   for (const ComparisonRow& r : rows) {
     h << "<tr>" << text_cell(r.profile) << text_cell(r.status);

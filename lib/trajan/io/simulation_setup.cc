@@ -52,7 +52,8 @@ Environment parse_environment(const YamlReader& r, const YAML::Node& node) {
   for (const char* field : {"stiffness", "damping", "friction", "friction_smoothing"}) {
     if (node[field] && !compliant) r.fail(node[field], at + "." + field, "applies to a compliant-plane only");
   }
-  if (node["stabilisation"] && compliant) r.fail(node["stabilisation"], at + ".stabilisation", "applies to a rigid-plane only");
+  if (node["stabilisation"] && compliant)
+    r.fail(node["stabilisation"], at + ".stabilisation", "applies to a rigid-plane only");
   if (compliant && !node["stiffness"]) r.fail(node, at + ".stiffness", "is missing (N/m)");
   e.stiffness = r.number_or(node["stiffness"], at + ".stiffness", e.stiffness);
   e.damping = r.number_or(node["damping"], at + ".damping", e.damping);
