@@ -156,6 +156,42 @@ def test_robot_kinematics_and_dynamics_agree_with_each_other(path):
         assert np.allclose(J[:3, i], slope, atol=1e-7)
 
 
+def test_force_control_equals_the_cli(tmp_path):
+    """A compliant wall under hybrid-selection: the module's contact log and figures are the CLI's."""
+    robot = os.path.join(SOURCE, "data", "robots", "twolink.yaml")
+    path = tmp_path / "wall.yaml"
+    path.write_text(f"""robot: {robot}
+limits: {{velocity: 2, acceleration: 5, jerk: 50}}
+waypoints: [{{q: [-0.5, 1.5]}}, {{q: [-0.3, 1.4]}}]
+sample_rate: 200
+simulate:
+  controller: hybrid-selection
+  task_axes: [x, y]
+  kp: 2000
+  kv: 100
+  kf: 1
+  ki: 20
+  environment: {{type: compliant-plane, point: [1.418, 0, 0], normal: [-1, 0, 0], stiffness: 2.0e4, damping: 50,
+                friction: 0.2, desired_force: 8, force_ramp: 0.1}}
+""")
+    cli("generate", str(path), "--output", str(tmp_path / "t.csv"))
+    cli("simulate", str(path), "--trajectory", str(tmp_path / "t.csv"), "--log", str(tmp_path / "log.csv"),
+        "--summary", str(tmp_path / "sim.csv"))
+    result = trajan.simulate(str(path), trajan.read_trajectory_csv(str(tmp_path / "t.csv")))
+    s = result.summary
+    assert s.succeeded and s.has_environment, s.message
+    with open(tmp_path / "sim.csv", newline="") as f:
+        expected = next(csv.DictReader(f))
+    for name in ("force_rms_error", "force_max_error", "free_rms_error", "free_max_error"):
+        assert getattr(s, name) == float(expected[name])
+    assert s.contact_losses == int(expected["contact_losses"])
+    with open(tmp_path / "log.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert np.array_equal(result.force, np.array([[float(r[c]) for c in ("fx", "fy", "fz")] for r in rows]))
+    assert np.array_equal(result.force_error, np.array([float(r["force_error"]) for r in rows]))
+    assert result.force[-1, 0] < -5.0  # the wall pushes back along its normal -x: the tool presses on it
+
+
 def test_simulate_and_identify_equal_the_cli(tmp_path):
     path = problem_path("puma560_simulate.yaml")
     cli("generate", path, "--output", str(tmp_path / "t.csv"))

@@ -26,6 +26,12 @@ Matrix rows_of(const std::vector<Eigen::VectorXd>& rows) {
   return m;
 }
 
+Matrix rows_of3(const std::vector<Eigen::Vector3d>& rows) {
+  Matrix m(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t k = 0; k < rows.size(); ++k) m.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
+  return m;
+}
+
 SimulationResult simulate_problem(const std::string& problem_path, const PiecewisePolynomial& desired,
                                   std::optional<double> rate, const std::string& controller,
                                   const std::string& robot) {
@@ -66,6 +72,14 @@ void bind_simulation(py::module_& m) {
       .def_readonly("max_torque", &SimulationSummary::max_torque)
       .def_readonly("max_torque_ratio", &SimulationSummary::max_torque_ratio)
       .def_readonly("energy", &SimulationSummary::energy)
+      .def_readonly("error_test_failures", &SimulationSummary::error_test_failures)
+      .def_readonly("has_environment", &SimulationSummary::has_environment)
+      .def_readonly("force_rms_error", &SimulationSummary::force_rms_error)
+      .def_readonly("force_max_error", &SimulationSummary::force_max_error)
+      .def_readonly("free_rms_error", &SimulationSummary::free_rms_error)
+      .def_readonly("free_max_error", &SimulationSummary::free_max_error)
+      .def_readonly("max_drift", &SimulationSummary::max_drift)
+      .def_readonly("contact_losses", &SimulationSummary::contact_losses)
       .def("brief_report", &SimulationSummary::brief_report);
   py::class_<SimulationResult>(m, "SimulationResult", "The log (arrays, samples x joints) and the summary")
       .def_readonly("summary", &SimulationResult::summary)
@@ -74,7 +88,16 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("qd", [](const SimulationResult& r) { return rows_of(r.log.qd); })
       .def_property_readonly("qdd", [](const SimulationResult& r) { return rows_of(r.log.qdd); })
       .def_property_readonly("tau", [](const SimulationResult& r) { return rows_of(r.log.tau); })
-      .def_property_readonly("q_desired", [](const SimulationResult& r) { return rows_of(r.log.q_desired); });
+      .def_property_readonly("q_desired", [](const SimulationResult& r) { return rows_of(r.log.q_desired); })
+      // With simulate.environment (empty otherwise): the contact force on the tool and its desired value (samples x 3,
+      // base frame), the signed distance from the plane, lambda (rigid plane; NaN otherwise), the normal force error
+      // and the tool's error along the plane.
+      .def_property_readonly("force", [](const SimulationResult& r) { return rows_of3(r.log.force); })
+      .def_property_readonly("force_desired", [](const SimulationResult& r) { return rows_of3(r.log.force_desired); })
+      .def_property_readonly("distance", [](const SimulationResult& r) { return r.log.distance; })
+      .def_property_readonly("multiplier", [](const SimulationResult& r) { return r.log.multiplier; })
+      .def_property_readonly("force_error", [](const SimulationResult& r) { return r.log.force_error; })
+      .def_property_readonly("free_error", [](const SimulationResult& r) { return r.log.free_error; });
   m.def("simulate", &simulate_problem, py::arg("problem"), py::arg("trajectory"), py::arg("rate") = py::none(),
         py::arg("controller") = "", py::arg("robot") = "", py::call_guard<py::gil_scoped_release>(),
         "trajan simulate: the problem file's robot and simulate sections (controller and robot overridable), "
