@@ -62,6 +62,9 @@ add_library(trajan_dynamics
   dynamics/workspace.cc)
 target_link_libraries(trajan_dynamics PUBLIC trajan_robot)
 
+add_library(trajan_path path/time_optimal_parameterisation.cc)
+target_link_libraries(trajan_path PUBLIC trajan_dynamics)
+
 add_library(trajan_control
   control/controller.cc
   control/pd.cc
@@ -111,7 +114,7 @@ add_library(trajan_io
   io/task_space.cc
   io/pose_generation.cc
   io/waypoint_csv.cc)
-target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_simulate trajan_identify
+target_link_libraries(trajan_io PUBLIC trajan_profiles trajan_lie trajan_path trajan_simulate trajan_identify
                                 PRIVATE yaml-cpp urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # Ipopt has no CMake package on Debian 12: pkg-config (coinor-libipopt-dev).
@@ -134,7 +137,7 @@ target_link_libraries(trajan_optimise PUBLIC trajan_profiles PRIVATE Ceres::cere
 # The installed package (cmake/trajanConfig.cmake.in): every library as trajan::<layer>, trajan::trajan for all.
 add_library(trajan_package INTERFACE)
 target_link_libraries(trajan_package INTERFACE trajan_io trajan_optimise)
-set(TRAJAN_LAYERS core profiles lie robot dynamics control simulate identify io optimise)
+set(TRAJAN_LAYERS core profiles lie robot dynamics path control simulate identify io optimise)
 foreach(layer ${TRAJAN_LAYERS})
   set_target_properties(trajan_${layer} PROPERTIES EXPORT_NAME ${layer})
   list(APPEND TRAJAN_LIBRARIES trajan_${layer})

@@ -1,0 +1,322 @@
+#include "trajan/path/time_optimal_parameterisation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <span>
+#include <sstream>
+
+#include "trajan/core/error.h"
+#include "trajan/dynamics/inverse_dynamics.h"
+
+namespace trajan {
+namespace {
+
+// alpha x + beta u <= gamma, in x = sdot^2 and u = sddot.
+struct Row {
+  double alpha, beta, gamma;
+};
+
+struct Interval {
+  double lo, hi;
+  bool empty() const { return !(lo <= hi); }
+};
+
+// What the constraints at one grid point need: q'(s), q''(s) and, with a robot, tau = a u + b x + c + friction.
+struct GridPoint {
+  double s = 0.0;
+  int segment = 0;
+  Eigen::VectorXd q, dq, ddq;
+  Eigen::VectorXd a, b, c;
+  double x_velocity = INFINITY;  // sdot^2 at the velocity limit: min_i V_i^2 / q'_i^2
+};
+
+// The x for which some u satisfies every row, within `x`: the projection of the polygon in (x, u) onto x, exactly
+// (Fourier-Motzkin: every pair of a lower and an upper bound on u gives one bound on x).
+Interval project(const std::vector<Row>& rows, Interval x) {
+  struct Bound {
+    double p, q;  // u <= p + q x (upper) or u >= p + q x (lower)
+  };
+  std::vector<Bound> upper, lower;
+  for (const Row& r : rows) {
+    if (r.beta == 0.0) {
+      if (r.alpha > 0.0) x.hi = std::min(x.hi, r.gamma / r.alpha);
+      else if (r.alpha < 0.0) x.lo = std::max(x.lo, r.gamma / r.alpha);
+      else if (r.gamma < 0.0) return {1.0, 0.0};
+      continue;
+    }
+    (r.beta > 0.0 ? upper : lower).push_back({r.gamma / r.beta, -r.alpha / r.beta});
+  }
+  for (const Bound& l : lower) {
+    for (const Bound& m : upper) {
+      // l.p + l.q x <= m.p + m.q x
+      const double slope = l.q - m.q, room = m.p - l.p;
+      if (slope > 0.0) x.hi = std::min(x.hi, room / slope);
+      else if (slope < 0.0) x.lo = std::max(x.lo, room / slope);
+      else if (room < 0.0) return {1.0, 0.0};
+    }
+  }
+  return x;
+}
+
+// The largest u that satisfies every row at this x (the rows are feasible there).
+double largest_acceleration(const std::vector<Row>& rows, double x) {
+  double u = INFINITY;
+  for (const Row& r : rows) {
+    if (r.beta > 0.0) u = std::min(u, (r.gamma - r.alpha * x) / r.beta);
+  }
+  return u;
+}
+
+// The polynomial of q(s(tau)) on one grid interval: q(sigma) = sum_p c_p sigma^p composed with the quadratic
+// sigma(tau) = sigma0 + v tau + u tau^2 / 2 (Horner on polynomials): degree 2 d.
+std::vector<double> composed(std::span<const double> c, double sigma0, double v, double u) {
+  const int d = static_cast<int>(c.size()) - 1;
+  std::vector<double> r(2 * d + 1, 0.0), next(2 * d + 1);
+  r[0] = c[d];
+  int degree = 0;
+  for (int p = d - 1; p >= 0; --p) {
+    std::fill(next.begin(), next.end(), 0.0);
+    for (int k = 0; k <= degree; ++k) {
+      next[k] += r[k] * sigma0;
+      next[k + 1] += r[k] * v;
+      next[k + 2] += r[k] * 0.5 * u;
+    }
+    next[0] += c[p];
+    degree += 2;
+    r.swap(next);
+  }
+  return r;
+}
+
+class Parameterisation {
+ public:
+  Parameterisation(const PiecewisePolynomial& path, const JointLimits& limits, const ParameterisationOptions& o)
+      : path_(path), limits_(limits), options_(o), n_(path.num_joints()) {
+    check();
+    build_grid();
+  }
+
+  TimeOptimalPath solve() {
+    TimeOptimalPath result{PiecewisePolynomial::constant(path_.value(path_.start_time()), 0.0, 1.0), {}, {}, {}, {},
+                           0};
+    std::vector<double> speeds(grid_.size(), 0.0);  // sdot where friction is evaluated
+    std::vector<double> x;
+    for (int pass = 1;; ++pass) {
+      const std::vector<Interval> controllable = backward(speeds);
+      x = forward(controllable, speeds);
+      result.friction_passes = pass;
+      result.x_max.clear();
+      for (const Interval& k : controllable) result.x_max.push_back(k.hi);
+      if (!has_friction() || pass >= options_.max_friction_passes) break;
+      double change = 0.0, scale = 0.0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        change = std::max(change, std::abs(x[i] - speeds[i] * speeds[i]));
+        scale = std::max(scale, x[i]);
+      }
+      for (std::size_t i = 0; i < x.size(); ++i) speeds[i] = std::sqrt(std::max(x[i], 0.0));
+      if (pass > 1 && change <= options_.friction_tolerance * std::max(scale, 1e-300)) break;
+    }
+    result.x = x;
+    for (const GridPoint& g : grid_) result.s.push_back(g.s);
+    for (std::size_t i = 0; i + 1 < grid_.size(); ++i) result.u.push_back((x[i + 1] - x[i]) / (2.0 * step(i)));
+    result.trajectory = trajectory(x, result.u);
+    return result;
+  }
+
+ private:
+  void check() const {
+    limits_.validate(n_);
+    if (options_.grid_intervals < 1 || options_.grid_intervals > 10000000) {
+      throw InvalidInput("path-min-time: grid_intervals = " + std::to_string(options_.grid_intervals) +
+                         " must lie in [1, 1e7]");
+    }
+    for (const double v : {options_.start_speed, options_.end_speed}) {
+      if (!(v >= 0.0) || !std::isfinite(v)) {
+        throw InvalidInput("path-min-time: the path speeds at the ends must be >= 0 and finite, got " +
+                           std::to_string(v));
+      }
+    }
+    if (options_.robot != nullptr && options_.robot->num_joints() != n_) {
+      throw InvalidInput("path-min-time: the path has " + std::to_string(n_) + " joints; robot " +
+                         options_.robot->name + " has " + std::to_string(options_.robot->num_joints()));
+    }
+  }
+
+  bool has_friction() const {
+    if (options_.robot == nullptr) return false;
+    for (const Link& l : options_.robot->links) {
+      if (l.viscous != 0.0 || l.coulomb != 0.0) return true;
+    }
+    return false;
+  }
+
+  double step(std::size_t i) const { return grid_[i + 1].s - grid_[i].s; }
+
+  // Each path segment gets intervals in proportion to its length (at least one), so that no interval straddles a
+  // break of the path.
+  void build_grid() {
+    const double length = path_.duration();
+    std::optional<Robot> rigid;  // the robot without gravity, friction and offsets: a = M q', b = M q'' + C q'
+    if (options_.robot != nullptr) {
+      rigid = *options_.robot;
+      rigid->gravity.setZero();
+      for (Link& l : rigid->links) l.viscous = l.coulomb = l.torque_offset = 0.0;
+    }
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n_);
+    for (int k = 0; k < path_.num_segments(); ++k) {
+      const double from = path_.breaks()[k], to = path_.breaks()[k + 1];
+      const int intervals = std::max(1, static_cast<int>(std::lround(options_.grid_intervals * (to - from) / length)));
+      const bool last = k + 1 == path_.num_segments();
+      for (int j = 0; j < intervals + (last ? 1 : 0); ++j) {
+        GridPoint g;
+        g.segment = k;
+        g.s = j == intervals ? to : from + (to - from) * j / intervals;
+        g.q = path_.derivative_on_segment(k, g.s, 0);
+        g.dq = path_.derivative_on_segment(k, g.s, 1);
+        g.ddq = path_.derivative_on_segment(k, g.s, 2);
+        for (int i = 0; i < n_; ++i) {
+          if (g.dq[i] != 0.0) g.x_velocity = std::min(g.x_velocity, std::pow(limits_.velocity[i] / g.dq[i], 2));
+        }
+        if (rigid) {
+          g.a = inverse_dynamics(*rigid, g.q, zero, g.dq);
+          g.b = inverse_dynamics(*rigid, g.q, g.dq, g.ddq);
+          g.c = gravity_torques(*options_.robot, g.q);
+          for (int i = 0; i < n_; ++i) g.c[i] += options_.robot->links[i].torque_offset;
+        }
+        grid_.push_back(std::move(g));
+      }
+    }
+  }
+
+  // The rows of grid point i, with friction evaluated at the path speed `speed`.
+  std::vector<Row> rows(std::size_t i, double speed) const {
+    const GridPoint& g = grid_[i];
+    std::vector<Row> r;
+    r.reserve(4 * n_ + 2);
+    r.push_back({-1.0, 0.0, 0.0});  // x >= 0
+    if (std::isfinite(g.x_velocity)) r.push_back({1.0, 0.0, g.x_velocity});
+    for (int j = 0; j < n_; ++j) {
+      const double A = limits_.acceleration[j];
+      if (std::isfinite(A)) {
+        r.push_back({g.ddq[j], g.dq[j], A});
+        r.push_back({-g.ddq[j], -g.dq[j], A});
+      }
+    }
+    if (options_.robot != nullptr) {
+      for (int j = 0; j < n_; ++j) {
+        const double limit = options_.robot->links[j].torque_limit;
+        if (!std::isfinite(limit)) continue;
+        const double bias = g.c[j] + joint_friction(*options_.robot, j, g.dq[j] * speed);
+        r.push_back({g.b[j], g.a[j], limit - bias});
+        r.push_back({-g.b[j], -g.a[j], limit + bias});
+      }
+    }
+    return r;
+  }
+
+  // The rows of interval i in (x_i, u_i): grid point i's, and grid point i+1's with x_{i+1} = x_i + 2 delta u_i
+  // (TOPP-RA's first-order interpolation: the limits hold at both ends of every interval, so that between grid
+  // points they are missed only to second order in the step).
+  std::vector<Row> interval_rows(std::size_t i, const std::vector<double>& speeds) const {
+    std::vector<Row> r = rows(i, speeds[i]);
+    const double twice_step = 2.0 * step(i);
+    for (const Row& next : rows(i + 1, speeds[i + 1])) {
+      r.push_back({next.alpha, next.beta + twice_step * next.alpha, next.gamma});
+    }
+    return r;
+  }
+
+  // K_i for every grid point, from the end: the x_i from which x_{i+1} = x_i + 2 delta u stays controllable.
+  std::vector<Interval> backward(const std::vector<double>& speeds) const {
+    const std::size_t last = grid_.size() - 1;
+    std::vector<Interval> k(grid_.size());
+    const double x_end = options_.end_speed * options_.end_speed;
+    k[last] = project(rows(last, speeds[last]), {x_end, x_end});
+    if (k[last].empty()) fail(last, speeds[last], "the end speed");
+    for (std::size_t i = last; i-- > 0;) {
+      std::vector<Row> r = interval_rows(i, speeds);
+      const double twice_step = 2.0 * step(i);
+      r.push_back({1.0, twice_step, k[i + 1].hi});
+      r.push_back({-1.0, -twice_step, -k[i + 1].lo});
+      k[i] = project(r, {0.0, INFINITY});
+      if (k[i].empty()) fail(i, speeds[i], "the end");
+    }
+    return k;
+  }
+
+  // From the start speed, the largest acceleration that keeps the next point controllable.
+  std::vector<double> forward(const std::vector<Interval>& k, const std::vector<double>& speeds) const {
+    std::vector<double> x(grid_.size());
+    x[0] = options_.start_speed * options_.start_speed;
+    const double slack = 1e-9 * (1.0 + k[0].hi);
+    if (x[0] > k[0].hi + slack || x[0] < k[0].lo - slack) {
+      std::ostringstream m;
+      m << "path-min-time: the start speed sdot = " << options_.start_speed
+        << " is not controllable: from s = 0 the end is reachable only with sdot in [" << std::sqrt(k[0].lo) << ", "
+        << std::sqrt(k[0].hi) << "]";
+      throw InvalidInput(m.str());
+    }
+    for (std::size_t i = 0; i + 1 < grid_.size(); ++i) {
+      std::vector<Row> r = interval_rows(i, speeds);
+      const double twice_step = 2.0 * step(i);
+      r.push_back({1.0, twice_step, k[i + 1].hi});
+      const double u = largest_acceleration(r, x[i]);
+      x[i + 1] = std::clamp(x[i] + twice_step * u, k[i + 1].lo, k[i + 1].hi);
+    }
+    return x;
+  }
+
+  [[noreturn]] void fail(std::size_t i, double speed, const char* target) const {
+    std::ostringstream m;
+    m << "path-min-time: the path cannot be followed at s = " << grid_[i].s << " (grid point " << i << " of "
+      << grid_.size() - 1 << "): no speed there satisfies the limits and still reaches " << target;
+    if (options_.robot != nullptr) {
+      for (int j = 0; j < n_; ++j) {  // the torque needed to hold the path at rest, when it is already too much
+        const double limit = options_.robot->links[j].torque_limit, hold = std::abs(grid_[i].c[j]);
+        if (grid_[i].a[j] == 0.0 && hold > limit) {
+          m << "; joint " << j + 1 << " needs |tau| = " << hold << " at rest, over its limit " << limit;
+        }
+      }
+      if (speed > 0.0) m << " (friction evaluated at sdot = " << speed << ")";
+    }
+    throw InvalidInput(m.str());
+  }
+
+  PiecewisePolynomial trajectory(const std::vector<double>& x, const std::vector<double>& u) const {
+    const int degree = 2 * path_.degree();
+    std::vector<double> breaks{0.0}, coefficients;
+    for (std::size_t i = 0; i + 1 < grid_.size(); ++i) {
+      const GridPoint& g = grid_[i];
+      const double v = std::sqrt(std::max(x[i], 0.0)), v_next = std::sqrt(std::max(x[i + 1], 0.0));
+      if (!(v + v_next > 0.0)) {
+        std::ostringstream m;
+        m << "path-min-time: the path speed is zero on both ends of grid interval " << i << " (s = " << g.s
+          << "): the path cannot be followed in finite time";
+        throw InvalidInput(m.str());
+      }
+      breaks.push_back(breaks.back() + 2.0 * step(i) / (v + v_next));
+      const double sigma0 = g.s - path_.breaks()[g.segment];
+      for (int j = 0; j < n_; ++j) {
+        const std::vector<double> c = composed(path_.coefficients(g.segment, j), sigma0, v, u[i]);
+        coefficients.insert(coefficients.end(), c.begin(), c.end());
+      }
+    }
+    return PiecewisePolynomial(std::move(breaks), n_, degree, std::move(coefficients));
+  }
+
+  const PiecewisePolynomial& path_;
+  const JointLimits& limits_;
+  const ParameterisationOptions& options_;
+  const int n_;
+  std::vector<GridPoint> grid_;
+};
+
+}  // namespace
+
+TimeOptimalPath time_optimal_parameterisation(const PiecewisePolynomial& path, const JointLimits& limits,
+                                              const ParameterisationOptions& options) {
+  return Parameterisation(path, limits, options).solve();
+}
+
+}  // namespace trajan
