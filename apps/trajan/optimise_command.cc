@@ -1,6 +1,7 @@
 #include "optimise_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -21,6 +22,10 @@
 #include "trajan/optimise/optimiser.h"
 #include "trajan/optimise/smooth_transcription.h"
 #include "trajan/optimise/waypoint_states.h"
+#include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/io/robot_file.h"
+#include "trajan/path/joint_path.h"
+#include "trajan/path/time_optimal_parameterisation.h"
 
 namespace trajan::cli {
 namespace {
@@ -36,6 +41,7 @@ struct OptimiseOptions {
   bool quiet = false;
   bool verify = false;     // min-time: compute the grid bound and the gap
   int grid_steps = optimise::kDefaultGridSteps;
+  int path_intervals = 1000;  // path-min-time: grid intervals along the path
   WaypointInputs inputs;  // --waypoints, --gcode, --robot
 };
 
@@ -170,6 +176,73 @@ int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outp
   return kSuccess;
 }
 
+// path-min-time (issue 21): the quintic joint path through the waypoints, parameterised in minimum time under the
+// velocity and acceleration limits and, when the problem names a robot, its torque limits.
+int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
+  std::vector<Eigen::VectorXd> points;
+  for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
+    const Waypoint& w = problem.waypoints[k];
+    if (w.t || w.qd || w.qdd) {
+      throw InvalidInput("waypoints[" + std::to_string(k) + "]: path-min-time follows the path from rest to rest and " +
+                         "chooses the timing itself: give no t, qd or qdd");
+    }
+    points.push_back(w.q);
+  }
+  const PiecewisePolynomial path = joint_path(points);
+  std::optional<Robot> robot;
+  ParameterisationOptions options;
+  options.grid_intervals = o.path_intervals;
+  const std::string robot_file = o.inputs.robot.empty() ? problem.robot_file : o.inputs.robot;
+  if (!robot_file.empty()) robot = io::load_robot(robot_file);
+  const bool torque_limited = robot && std::any_of(robot->links.begin(), robot->links.end(),
+                                                   [](const Link& l) { return std::isfinite(l.torque_limit); });
+  if (torque_limited) options.robot = &*robot;
+  const auto started = std::chrono::steady_clock::now();
+  const TimeOptimalPath t = time_optimal_parameterisation(path, problem.limits, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const TrajectorySummary summary = summarise(t.trajectory, problem.limits, problem.start_acceleration(),
+                                              problem.goal_acceleration());
+  const TrajectorySamples samples = t.trajectory.sample(problem.sample_rate);
+  std::cout << "path-min-time (reachability analysis, TOPP-RA): " << std::setprecision(9) << t.duration() << " s along "
+            << "the joint path through " << points.size() << " waypoints, " << o.path_intervals
+            << " grid intervals, " << std::setprecision(4) << 1e3 * seconds << " ms";
+  if (torque_limited) {
+    std::cout << ", torque limits of " << robot->name << " (" << t.friction_passes << " friction passes)";
+  }
+  std::cout << "\n";
+  if (robot && !torque_limited) std::cout << "robot " << robot->name << " has no torque limits: kinematic limits only\n";
+  if (torque_limited) {
+    // The torques of the written trajectory at its samples (between grid points the limits hold to the grid's
+    // resolution only).
+    double worst = 0.0;
+    int joint = 0;
+    for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+      const Eigen::VectorXd tau = inverse_dynamics(*robot, samples.derivative[0].row(k).transpose(),
+                                                   samples.derivative[1].row(k).transpose(),
+                                                   samples.derivative[2].row(k).transpose());
+      for (int i = 0; i < robot->num_joints(); ++i) {
+        const double ratio = std::abs(tau[i]) / robot->links[i].torque_limit;
+        if (ratio > worst) worst = ratio, joint = i;
+      }
+    }
+    std::cout << "largest |tau| / limit at the samples: " << std::setprecision(6) << worst << " (joint " << joint + 1
+              << ")\n";
+  }
+  for (int i = 0; i < problem.num_joints(); ++i) {
+    if (std::isfinite(problem.limits.jerk[i])) {
+      std::cout << "jerk limits are not enforced by path-min-time (the jerk columns show the trajectory's own)\n";
+      break;
+    }
+  }
+  if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
+  if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{"path-min-time", summary}}));
+  outputs.commit();
+  Problem shown = problem;
+  shown.profile = "path-min-time";
+  print_joint_summary(shown, summary, static_cast<std::size_t>(samples.t.size()));
+  return kSuccess;
+}
+
 int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   OptimiseSpec& spec = problem.optimise;
   if (!o.objective.empty()) spec.objective = o.objective;
@@ -184,6 +257,10 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   if (o.rate > 0.0) problem.sample_rate = o.rate;
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
   if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
+  if (spec.objective == "path-min-time") {
+    if (o.verify) throw InvalidInput("--verify bounds the via-point minimum time (min-time), not path-min-time");
+    return run_path(problem, o, outputs);
+  }
 
   if (gcode && spec.objective == "min-time") constrain_via_tool_speeds(problem, *gcode);
   optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
@@ -244,8 +321,9 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
                                                  "min-jerk, time-jerk) under its limits, with Ipopt or NLopt");
   cmd->alias("optimize");
   cmd->add_option("problem", options->problem, "Problem YAML (DESIGN.md; README: the optimise section)")->required();
-  cmd->add_option("--objective", options->objective, "min-time | min-jerk | time-jerk (default: the problem's)")
-      ->check(CLI::IsMember({"min-time", "min-jerk", "time-jerk"}));
+  cmd->add_option("--objective", options->objective,
+                  "min-time | min-jerk | time-jerk | path-min-time (default: the problem's)")
+      ->check(CLI::IsMember({"min-time", "min-jerk", "time-jerk", "path-min-time"}));
   cmd->add_option("--solver", options->solver, "ipopt | nlopt | nlopt:slsqp | nlopt:mma | nlopt:ccsaq");
   cmd->add_option("--seed", options->seed, "Analytic profile that seeds the NLP, passing the via points (default double-s-stop)");
   cmd->add_option("--duration", options->duration, "Total time [s] for min-jerk")->check(CLI::PositiveNumber);
@@ -261,6 +339,9 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
                 "Ipopt) and the optimum's gap to it; adds a grid-bound row to --summary");
   cmd->add_option("--grid-steps", options->grid_steps, "Steps per segment of the --verify grid (default 100)")
       ->check(CLI::Range(1, 100000));
+  cmd->add_option("--path-intervals", options->path_intervals,
+                  "path-min-time: grid intervals along the path (default 1000)")
+      ->check(CLI::Range(1, 10000000));
   add_waypoint_input_options(cmd, options->inputs);
   cmd->callback([options, &exit_code] {
     exit_code = run_reporting_errors([&] {

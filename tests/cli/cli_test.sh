@@ -366,6 +366,34 @@ check "--verify adds the grid-bound row, at least the optimum's duration" awk -F
 expect 2 "--verify bounds the minimum time; the objective is min-jerk" -- optimise "$source_dir/problems/default.yaml" --objective min-jerk --duration 3 --verify --quiet
 expect 2 "--grid-steps" -- optimise "$source_dir/problems/default.yaml" --verify --grid-steps 0 --quiet
 expect 0 "1.7542" -- optimise "$source_dir/problems/biagiotti_ex_3_12.yaml" --quiet
+# Issue 21: time-optimal motion along the path (TOPP-RA), torque limits from the problem's robot.
+expect 0 "path-min-time (reachability analysis, TOPP-RA)" -- optimise "$source_dir/problems/default.yaml" --objective path-min-time --output "$work/path.csv" --summary "$work/path_s.csv"
+check "path-min-time summary row" grep -q '^path-min-time,' "$work/path_s.csv"
+check "the path's trajectory ends on the goal at rest" python3 - "$work/path.csv" <<'PY'
+import csv, math, sys
+last = list(csv.DictReader(open(sys.argv[1])))[-1]
+goal = [math.radians(v) for v in (120, -45, 90, 0, 45, 90)]
+sys.exit(0 if all(abs(float(last[f"q{i + 1}"]) - g) < 1e-9 and abs(float(last[f"qd{i + 1}"])) < 1e-9
+                  for i, g in enumerate(goal)) else 1)
+PY
+expect 0 "torque limits of panda" -- optimise "$source_dir/problems/panda_path.yaml"
+printf 'name: twolink-drives\ngravity: [0, -9.81, 0]\nconvention: standard\njoints:\n  - {type: revolute, d: 0, a: 1, alpha: 0, mass: 1, com: [-0.5, 0, 0], inertia: [0, 0, 0, 0, 0, 0], limits: {torque: %s}}\n  - {type: revolute, d: 0, a: 1, alpha: 0, mass: 1, com: [-0.5, 0, 0], inertia: [0, 0, 0, 0, 0, 0], limits: {torque: 8}}\n' 25 >"$work/drives.yaml"
+printf 'name: twolink-drives\ngravity: [0, -9.81, 0]\nconvention: standard\njoints:\n  - {type: revolute, d: 0, a: 1, alpha: 0, mass: 1, com: [-0.5, 0, 0], inertia: [0, 0, 0, 0, 0, 0], limits: {torque: %s}}\n  - {type: revolute, d: 0, a: 1, alpha: 0, mass: 1, com: [-0.5, 0, 0], inertia: [0, 0, 0, 0, 0, 0], limits: {torque: 8}}\n' 5 >"$work/weak.yaml"
+drivepath=$(problem drivepath.yaml 'robot: drives.yaml
+limits: {velocity: 3, acceleration: 20}
+waypoints: [{q: [-0.5, 1.5]}, {q: [0.3, 0.6]}, {q: [0.8, 0.3]}]
+optimise: {objective: path-min-time}')
+expect 0 "largest |tau| / limit at the samples: 1" -- optimise "$drivepath"
+weakpath=$(problem weakpath.yaml 'robot: weak.yaml
+limits: {velocity: 3, acceleration: 20}
+waypoints: [{q: [-0.5, 1.5]}, {q: [0.3, 0.6]}, {q: [0.8, 0.3]}]
+optimise: {objective: path-min-time}')
+expect 2 "path-min-time: the path cannot be followed at s = " -- optimise "$weakpath" --output "$work/never_path.csv"
+check "nothing written for an infeasible path" test ! -e "$work/never_path.csv"
+timedpath=$(problem timedpath.yaml 'limits: {velocity: 1, acceleration: 2}
+waypoints: [{q: [0]}, {q: [1], t: 2}]')
+expect 2 "waypoints[1]: path-min-time follows the path from rest to rest" -- optimise "$timedpath" --objective path-min-time
+expect 2 "--verify bounds the via-point minimum time" -- optimise "$via" --objective path-min-time --verify
 
 # compare (issue 6): every promised file, report values recomputed from the written trajectories, index.html
 # referencing only files that exist, skipped profiles with their reason.
@@ -584,7 +612,7 @@ expect 2 "a_directory: the robot file is not a regular file" -- torques "$work/s
 expect 2 "a_directory: the log is not a regular file" -- identify --robot "$work/nominal.yaml" --log "$work/a_directory"
 expect 2 "/dev/zero: the problem file is not a regular file" -- generate /dev/zero
 expect 2 "compare takes a joint-space problem, not poses" -- compare "$poses" --out "$work/c"
-expect 2 "--objective: fastest not in {min-time,min-jerk,time-jerk}" -- optimise "$via" --objective fastest --output "$work/never_o.csv"
+expect 2 "--objective: fastest not in {min-time,min-jerk,time-jerk,path-min-time}" -- optimise "$via" --objective fastest --output "$work/never_o.csv"
 expect 2 "via.yaml: solver 'cplex' is not one of ipopt, nlopt" -- optimise "$via" --solver cplex --output "$work/never_o.csv"
 check "bad optimise options wrote nothing" test ! -e "$work/never_o.csv"
 expect 2 "--seed has 2 values" -- ik "$robot" "$work/poses.csv" --seed 0,0 --output "$work/never_ik2.csv"

@@ -37,8 +37,10 @@ OptimiseSpec parse_optimise(const YamlReader& r, const YAML::Node& node) {
   OptimiseSpec o;
   if (node["objective"]) {
     o.objective = r.text(node["objective"], "optimise.objective");
-    if (o.objective != "min-time" && o.objective != "min-jerk" && o.objective != "time-jerk") {
-      r.fail(node["objective"], "optimise.objective", "'" + o.objective + "' is not min-time, min-jerk or time-jerk");
+    if (o.objective != "min-time" && o.objective != "min-jerk" && o.objective != "time-jerk" &&
+        o.objective != "path-min-time") {
+      r.fail(node["objective"], "optimise.objective",
+             "'" + o.objective + "' is not min-time, min-jerk, time-jerk or path-min-time");
     }
   }
   if (node["duration"]) {
