@@ -84,7 +84,11 @@ int run(const CompareOptions& o) {
   Problem problem = *problem_ptr;
   // A problem that names a G-code program (gcode:) compares profiles through its points, as generate would take them
   // (each profile's own timing: generate's feed-rate slowing is for the profile of the problem).
-  (void)replace_waypoints(problem, WaypointInputs{});
+  const std::optional<GcodeRun> gcode = replace_waypoints(problem, WaypointInputs{});
+  if (gcode && gcode->stops()) {
+    throw InvalidInput(gcode->program + ": the program stops (G4, M0, M1 or G82) before its end; compare runs each "
+                       "profile from rest to rest through all its points: compare the runs between stops separately");
+  }
   problem.validate();
   for (const std::string& name : o.profiles) {
     if (!is_objective(name)) (void)find_profile(name);  // a typing slip is an error, not a skipped row

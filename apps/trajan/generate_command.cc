@@ -130,8 +130,12 @@ int generate_joint(Problem problem, const GenerateOptions& o, io::AtomicOutputs&
     return generate_linear_circular(problem, o, outputs);
   }
 
-  PiecewisePolynomial trajectory = generate(problem);
-  if (gcode) trajectory = keep_feed_rates(trajectory, problem, *gcode, o.inputs.tool_acceleration);
+  const PiecewisePolynomial trajectory =
+      gcode ? through_program(problem, *gcode,
+                              [&](const Problem& part, const GcodeRun& run) {
+                                return keep_feed_rates(generate(part), part, run, o.inputs.tool_acceleration);
+                              })
+            : generate(problem);
   const TrajectorySummary summary =
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);

@@ -256,6 +256,10 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   }
   if (o.rate > 0.0) problem.sample_rate = o.rate;
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
+  if (gcode && gcode->stops()) {
+    throw InvalidInput(gcode->program + ": the program stops (G4, M0, M1 or G82) before its end; optimise solves "
+                       "one run from rest to rest: split the program there, or use generate, which does");
+  }
   if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
   if (spec.objective == "path-min-time") {
     if (o.verify) throw InvalidInput("--verify bounds the via-point minimum time (min-time), not path-min-time");
@@ -285,7 +289,11 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
     }
   }
   // What is left (smooth objectives, or rounds that did not settle) is met by one uniform time scaling.
-  if (gcode) r.trajectory = keep_feed_rates(r.trajectory, problem, *gcode, o.inputs.tool_acceleration);
+  if (gcode) {
+    r.trajectory = through_program(problem, *gcode, [&](const Problem& part, const GcodeRun& run) {
+      return keep_feed_rates(r.trajectory, part, run, o.inputs.tool_acceleration);
+    });
+  }
   const TrajectorySummary summary =
       summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySummary seed =

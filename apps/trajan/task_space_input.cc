@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "trajan/core/error.h"
 #include "trajan/io/robot_file.h"
@@ -17,7 +18,8 @@ namespace trajan::cli {
 void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs) {
   command->add_option("--waypoints", inputs.waypoints_csv,
                       "Waypoints from a recording: CSV with q1..qn and optionally t (problem units)");
-  command->add_option("--gcode", inputs.gcode, "Waypoints from G-code (G0/G1 X Y Z [A B C] F), by IK of --robot");
+  command->add_option("--gcode", inputs.gcode,
+                      "Waypoints from G-code (RS-274/NGC: G0 G1 G2 G3, cycles G81 G82, dwells), by IK of --robot");
   command->add_option("--robot", inputs.robot, "Robot file (YAML or .urdf) for --gcode");
   command->add_option("--tool-acceleration", inputs.tool_acceleration,
                       "With --gcode: limit on the tool point's acceleration [m/s^2] (default none)")
@@ -40,7 +42,9 @@ std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs
   if (in.gcode.empty()) return std::nullopt;
   if (in.robot.empty()) in.robot = problem.robot_file;
   if (in.robot.empty()) throw InvalidInput("--gcode needs --robot: the points are solved by its inverse kinematics");
-  GcodeRun run{io::load_robot(in.robot), io::load_gcode(in.gcode)};
+  io::GcodeSettings settings{problem.gcode_work_offsets, problem.gcode_tool_lengths, problem.gcode_arc_tolerance};
+  io::GcodeProgram program = io::load_gcode(in.gcode, settings);
+  GcodeRun run{io::load_robot(in.robot), std::move(program.points), std::move(program.events), in.gcode};
   const int n = run.robot.num_joints();
   // The IK starts from the problem's first waypoint when it fits the robot (the arm's current posture), else zero;
   // the tool keeps that posture's orientation where the program gives no A B C.
@@ -104,6 +108,91 @@ std::vector<double> move_ratios(const std::vector<io::ToolPeaks>& peaks, const G
 }
 
 }  // namespace
+
+namespace {
+
+// The distance from p to the segment [a, b].
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double u = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + u * ab - p).norm();
+}
+
+// The largest distance of the tool tip from the programmed path (its moves as straight segments; the arcs' chords
+// are within the arc tolerance of their circles), at the sample rate: each sample against the move it belongs to by
+// time and its neighbours.
+void report_path_deviation(const PiecewisePolynomial& trajectory, const GcodeRun& run,
+                           const std::vector<double>& arrival, double rate) {
+  double worst = 0.0;
+  std::size_t worst_move = 1;
+  const int samples = static_cast<int>(std::clamp(std::ceil(trajectory.duration() * rate), 2.0, 1e7));
+  std::size_t move = 1;  // the move [point move - 1, point move] the sample's time lies in
+  for (int k = 0; k <= samples; ++k) {
+    const double t = trajectory.start_time() + trajectory.duration() * k / samples;
+    while (move + 1 < arrival.size() && t > arrival[move]) ++move;
+    const Eigen::Isometry3d tool = forward_kinematics(run.robot, trajectory.value(t));
+    const double length = run.points[move].tool_length;
+    const Eigen::Vector3d tip = tool.translation() + length * tool.linear().col(2);
+    double distance = INFINITY;
+    for (std::size_t m = std::max<std::size_t>(move, 2) - 1; m <= std::min(move + 1, run.points.size() - 1); ++m) {
+      distance = std::min(distance, distance_to_segment(tip, run.points[m - 1].position, run.points[m].position));
+    }
+    if (distance > worst) worst = distance, worst_move = move;
+  }
+  std::cout << "largest distance of the tool from the programmed path: " << std::setprecision(4) << worst * 1e3
+            << " mm (move " << worst_move << ", " << run.program << ":" << run.points[worst_move].line << ")\n";
+}
+
+}  // namespace
+
+bool GcodeRun::stops() const {
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    if (points[k].stop) return true;
+  }
+  return false;
+}
+
+PiecewisePolynomial through_program(const Problem& problem, const GcodeRun& run,
+                                    const std::function<PiecewisePolynomial(const Problem&, const GcodeRun&)>& make) {
+  std::optional<PiecewisePolynomial> whole;
+  std::vector<double> arrival;  // when the trajectory reaches each point
+  std::size_t first = 0;
+  for (std::size_t k = 1; k < run.points.size(); ++k) {
+    if (!run.points[k].stop && k + 1 < run.points.size()) continue;
+    Problem part = problem;
+    part.waypoints.assign(problem.waypoints.begin() + static_cast<long>(first),
+                          problem.waypoints.begin() + static_cast<long>(k) + 1);
+    GcodeRun part_run = run;
+    part_run.points.assign(run.points.begin() + static_cast<long>(first), run.points.begin() + static_cast<long>(k) + 1);
+    const PiecewisePolynomial t = make(part, part_run);
+    const double offset = whole ? whole->end_time() : t.start_time();
+    const optimise::WaypointStates along = optimise::states_along(t, part);
+    double at = offset;
+    if (arrival.empty()) arrival.push_back(at);
+    for (double d : along.durations) arrival.push_back(at += d);
+    whole = whole ? whole->followed_by(t) : t;
+    const double dwell = run.points[k].dwell;
+    if (dwell > 0.0 && k + 1 < run.points.size()) {
+      whole = whole->followed_by(PiecewisePolynomial::constant(problem.waypoints[k].q, 0.0, dwell));
+    }
+    if (k + 1 < run.points.size()) {
+      std::cout << "stop at point " << k << " (" << run.program << ":" << run.points[k].line << ") for " << dwell
+                << " s\n";
+    }
+    first = k;
+  }
+  report_path_deviation(*whole, run, arrival, problem.sample_rate);
+  if (!run.events.empty()) {
+    std::cout << "events (" << run.program << "):\n";
+    for (const io::GcodeEvent& e : run.events) {
+      const double t = e.points_before == 0 ? arrival.front() : arrival[e.points_before - 1];
+      std::cout << "  line " << std::setw(5) << e.line << "  t = " << std::setw(10) << std::setprecision(6) << t
+                << " s  " << e.what << "\n";
+    }
+  }
+  return *whole;
+}
 
 std::vector<double> task_space_ratios(const PiecewisePolynomial& trajectory, const Problem& problem,
                                       const GcodeRun& run, double tool_acceleration) {

@@ -5,6 +5,7 @@
 // and the result is slowed, if need be, until every G1 move keeps its feed rate.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,11 +27,21 @@ void add_waypoint_input_options(CLI::App* command, WaypointInputs& inputs);
 struct GcodeRun {
   Robot robot;
   std::vector<io::GcodePoint> points;
+  std::vector<io::GcodeEvent> events;
+  std::string program;  // the file, for messages
+  bool stops() const;   // the tool comes to rest at some point before the last (G4, M0, M1, G82)
 };
 
 // Replaces the problem's waypoints as the inputs say (nothing when none is given). Throws InvalidInput naming the
 // file, line or via point.
 std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& inputs);
+
+// A trajectory through the program's points made run by run: the stops (G4 dwell, M0, M1, G82) split the program
+// into runs from rest to rest, `make` builds each run's trajectory from its problem (the run's waypoints) and run,
+// and the runs are joined with holds of the dwells. Without stops, make(problem, run). Prints the program's events
+// with their lines and the times the trajectory reaches them.
+PiecewisePolynomial through_program(const Problem& problem, const GcodeRun& run,
+                                    const std::function<PiecewisePolynomial(const Problem&, const GcodeRun&)>& make);
 
 // Per G-code move, the factor by which its duration must grow to keep its feed and the tool acceleration limit
 // (1 where it does already).

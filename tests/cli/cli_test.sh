@@ -511,20 +511,39 @@ expect 2 "row 2 has t = 0, not after the previous row's 0" -- generate "$good" -
 robot=$source_dir/data/robots/puma560.yaml
 expect 0 "time-scaled by" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --output "$work/gcode.csv"
 "$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" >"$work/gcode_out.txt" 2>&1
-check "every G1 move within its feed rate" awk '/^move/ { table = 1; next } /^time-scaled/ { table = 0 }
+check "every G1 move within its feed rate" awk '/^move/ { table = 1; next } /^time-scaled|^events|^largest/ { table = 0 }
   table && $3 != "rapid" { if ($4 > $3 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 5 }' "$work/gcode_out.txt"
 printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG1 X650 F3000\nG2 X600 Y0 I1 J0\n' >"$work/arc.nc"
-expect 2 "arc.nc:4: word 'G2' is not supported" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/arc.nc" --robot "$robot" --output "$work/never.csv"
+expect 2 "arc.nc:4: the arc's end is 157.48 mm off its circle" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/arc.nc" --robot "$robot" --output "$work/never.csv"
+# A real mill program's shape (issue 21): events at their lines and times, the dwell a stop, arcs and a drilling
+# cycle expanded, the work and tool offsets from the problem, the distance from the programmed path reported.
+"$trajan" generate "$source_dir/problems/puma560_mill.yaml" --output "$work/mill.csv" >"$work/mill_out.txt" 2>&1
+check "mill program: generated" grep -q "within every limit" "$work/mill_out.txt"
+check "mill program: events with lines and times" bash -c 'grep -q "line     2  t =          0 s  program number O1000" "$1" &&
+  grep -q "tool change (M6) to T1" "$1" && grep -q "dwell P0.5 s (G4)" "$1" && grep -q "M30 program end" "$1"' _ "$work/mill_out.txt"
+check "mill program: the dwell is a stop" grep -q "stop at point 2 (.*puma560_mill.nc:8) for 0.5 s" "$work/mill_out.txt"
+check "mill program: the distance from the programmed path" grep -q "largest distance of the tool from the programmed path" "$work/mill_out.txt"
+check "mill program: the trajectory holds still during the dwell" python3 - "$work/mill.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+still = [r for r in rows if all(abs(float(r[f"qd{i}"])) < 1e-12 for i in range(1, 7))]
+sys.exit(0 if len(still) >= 0.5 * 500 else 1)  # at least the dwell's 0.5 s at 500 Hz
+PY
+printf 'G21 G90\nG55 G0 X0 Y0 Z0\n' >"$work/g55.nc"
+expect 2 "g55.nc:2: word 'G55' is a work offset the problem does not give" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/g55.nc" --robot "$robot"
+expect 2 "the program stops (G4, M0, M1 or G82) before its end; optimise" -- optimise "$source_dir/problems/puma560_mill.yaml"
+printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG41 G1 X650 F3000\n' >"$work/comp.nc"
+expect 2 "comp.nc:3: word 'G41' (cutter radius compensation) cannot be honoured" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/comp.nc" --robot "$robot"
 printf 'G21 G90\nG0 X596.3 Y-150.05 Z-14.35\nG1 X3000 F3000\n' >"$work/far.nc"
 expect 2 "far.nc:3: via point 1 at (" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$work/far.nc" --robot "$robot"
 expect 0 "and the tool acceleration limit" -- generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --tool-acceleration 0.01
 "$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --tool-acceleration 0.01 >"$work/gcode_acc.txt" 2>&1
-check "every move within the tool acceleration limit" awk '/^move/ { table = 1; next } /^time-scaled/ { table = 0 }
+check "every move within the tool acceleration limit" awk '/^move/ { table = 1; next } /^time-scaled|^events|^largest/ { table = 0 }
   table { if ($5 > 0.01 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 6 }' "$work/gcode_acc.txt"
 "$trajan" optimise "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot" --quiet >"$work/gcode_opt.txt" 2>&1
 check "optimise --gcode keeps the feeds inside the NLP (duration bounds, no final scaling)" bash -c '
   grep -q "task-space limits, round 1" "$1" && ! grep -q "time-scaled" "$1" && grep -q "Solve_Succeeded" "$1"' _ "$work/gcode_opt.txt"
-check "optimise --gcode: every G1 move within its feed rate" awk '/^move/ { table = 1; next } /^optimise/ { table = 0 }
+check "optimise --gcode: every G1 move within its feed rate" awk '/^move/ { table = 1; next } /^optimise|^events|^largest/ { table = 0 }
   table && $3 != "rapid" { if ($4 > $3 * (1 + 1e-5)) bad = 1; n++ } END { exit bad || n != 5 }' "$work/gcode_opt.txt"
 check "optimise --gcode: shorter than generate's uniform time scaling" awk '/^duration/ { d[++n] = $2 } END { exit !(n == 2 && d[2] < d[1]) }' \
   <("$trajan" generate "$source_dir/problems/puma560_gcode.yaml" --gcode "$source_dir/problems/puma560_square.nc" --robot "$robot"; cat "$work/gcode_opt.txt")

@@ -86,7 +86,7 @@ cd "$submit" || exit 1
   echo "$source_dir/problems/default.yaml generate --profile double-s-stop"
 } >manifest.txt
 "$trajan" batch manifest.txt --out local --jobs 2 >/dev/null 2>&1
-check "the local batch runs every problem" awk -F, 'NR > 1 { n++; if ($4 != "ok") bad = 1 } END { exit bad || n != 14 }' local/summary.csv
+check "the local batch runs every problem" awk -F, 'NR > 1 { n++; if ($4 != "ok") bad = 1 } END { exit bad || n != 15 }' local/summary.csv
 
 # Submits an array and waits for it (polling: sbatch --wait sleeps up to 30 s between looks).
 submit_array() {

@@ -63,11 +63,42 @@ OptimiseSpec parse_optimise(const YamlReader& r, const YAML::Node& node) {
   return o;
 }
 
+// work_offsets: {G54: [x, y, z]}, tools: {1: {length: L}}, arc_tolerance: t, all in mm (G-code's own unit).
+void parse_gcode_settings(const YamlReader& r, const YAML::Node& root, Problem& p) {
+  constexpr double kMm = 1e-3;
+  if (const YAML::Node offsets = root["work_offsets"]) {
+    if (!offsets.IsMap()) r.fail(offsets, "work_offsets", "must be a mapping like {G54: [x, y, z]} (mm)");
+    for (const auto& entry : offsets) {
+      const std::string name = entry.first.as<std::string>();
+      const std::string field = "work_offsets." + name;
+      if (name.size() != 3 || name[0] != 'G' || name[1] != '5' || name[2] < '4' || name[2] > '9') {
+        r.fail(entry.first, field, "is not a work offset G54..G59");
+      }
+      p.gcode_work_offsets[std::stoi(name.substr(1))] = kMm * r.vector(entry.second, field, 3, false);
+    }
+  }
+  if (const YAML::Node tools = root["tools"]) {
+    if (!tools.IsMap()) r.fail(tools, "tools", "must be a mapping like {1: {length: 120}} (mm)");
+    for (const auto& entry : tools) {
+      const std::string name = entry.first.as<std::string>(), field = "tools." + name;
+      const bool number = !name.empty() && name.size() < 7 && name.find_first_not_of("0123456789") == std::string::npos;
+      if (!number) r.fail(entry.first, field, "is not a tool number (the H of G43)");
+      r.only_known_fields(entry.second, field, {"length"});
+      if (!entry.second["length"]) r.fail(entry.second, field + ".length", "is missing (mm)");
+      p.gcode_tool_lengths[std::stoi(name)] = kMm * r.finite(entry.second["length"], field + ".length");
+    }
+  }
+  if (root["arc_tolerance"]) {
+    p.gcode_arc_tolerance = kMm * r.finite(root["arc_tolerance"], "arc_tolerance");
+    if (!(p.gcode_arc_tolerance > 0.0)) r.fail(root["arc_tolerance"], "arc_tolerance", "must be positive (mm)");
+  }
+}
+
 Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   // robot and simulate are read by simulation_setup when a simulation needs them.
   r.only_known_fields(root, "", {"name", "units", "limits", "waypoints", "profile", "sample_rate",
                                  "blend_acceleration", "blend", "robot", "simulate", "optimise", "waypoints_csv",
-                                 "gcode"});
+                                 "gcode", "work_offsets", "tools", "arc_tolerance"});
   Problem p;
   if (root["name"]) p.name = r.text(root["name"], "name");
   double scale = 1.0;
@@ -85,6 +116,7 @@ Problem parse_joint_problem(const YamlReader& r, const YAML::Node& root) {
   if (!p.gcode_program.empty() && p.robot_file.empty()) {
     r.fail(root["gcode"], "gcode", "needs robot: the program's points are solved by its inverse kinematics");
   }
+  parse_gcode_settings(r, root, p);
   const YAML::Node waypoints = root["waypoints"];
   int joints = -1;
   if (root["waypoints_csv"]) {

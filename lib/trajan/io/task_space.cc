@@ -39,7 +39,9 @@ std::vector<Eigen::Isometry3d> gcode_poses(const std::vector<GcodePoint>& points
   for (const GcodePoint& p : points) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = p.oriented ? p.rotation() : default_rotation;
-    pose.translation() = p.position;
+    // The programmed point is the tool tip; with a tool length (G43) the tool frame, the spindle nose, stays that
+    // far back along its z axis.
+    pose.translation() = p.position - p.tool_length * pose.linear().col(2);
     poses.push_back(pose);
   }
   return poses;

@@ -4,6 +4,7 @@
 // degrees to radians before anything else sees the numbers.
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,11 @@ struct Problem {
   // points, by the inverse kinematics of `robot:`, replace the waypoints (generate, optimise); `robot:` is also the
   // simulated plant (io/simulation_setup.h).
   std::string gcode_program, robot_file;
+  // The G-code program's settings (io/gcode.h; problem YAML work_offsets:, tools:, arc_tolerance:, in mm there):
+  // G54-G59 work offsets and tool lengths by H number [m], and the arcs' chord tolerance [m].
+  std::map<int, Eigen::Vector3d> gcode_work_offsets;
+  std::map<int, double> gcode_tool_lengths;
+  double gcode_arc_tolerance = 1e-5;
 
   int num_joints() const { return waypoints.empty() ? 0 : static_cast<int>(waypoints.front().q.size()); }
   // True when every waypoint after the first has a time (false when none has; mixed input is rejected on load).
