@@ -333,8 +333,9 @@ class Interpreter {
     // Chords within the tolerance of the circle: each subtends at most 2 acos(1 - tol / r).
     const double tolerance = std::min(settings_.arc_tolerance, radius);
     const double step = 2.0 * std::acos(1.0 - tolerance / radius);
-    const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / step - 1e-9)));
-    if (pieces > 1000000) throw InvalidInput(where_ + ": the arc needs more than 1,000,000 points at the tolerance");
+    const double needed = std::ceil(std::abs(sweep) / step - 1e-9);  // a double first: it may not fit an int
+    if (!(needed <= 1e6)) throw InvalidInput(where_ + ": the arc needs more than 1,000,000 points at the tolerance");
+    const int pieces = std::max(1, static_cast<int>(needed));
     const Eigen::Vector3d from_position = position_;
     for (int k = 1; k <= pieces; ++k) {
       const double u = static_cast<double>(k) / pieces, angle = from + u * sweep;
@@ -354,7 +355,10 @@ class Interpreter {
     if (incremental_) throw InvalidInput(where_ + ": canned cycles are expanded in absolute mode (G90) only");
     if (value.count('R')) retract_plane_ = value['R']->value * unit_;
     if (value.count('Z')) cycle_depth_ = target.z();
-    if (value.count('P')) cycle_dwell_ = value['P']->value;
+    if (value.count('P')) {
+      if (!(value['P']->value >= 0.0)) fail(*value['P'], "must be >= 0 (the dwell at the bottom, in seconds)");
+      cycle_dwell_ = value['P']->value;
+    }
     if (!retract_plane_ || !cycle_depth_) {
       throw InvalidInput(where_ + ": G" + std::to_string(motion_) + " needs R (the retract plane) and Z (the depth)");
     }
