@@ -10,6 +10,7 @@
 
 #include "exit_codes.h"
 #include "joint_report.h"
+#include "program_following.h"
 #include "task_space_input.h"
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
@@ -178,7 +179,8 @@ int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outp
 
 // path-min-time (issue 21): the quintic joint path through the waypoints, parameterised in minimum time under the
 // velocity and acceleration limits and, when the problem names a robot, its torque limits.
-int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
+int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs& outputs,
+             const std::optional<GcodeRun>& gcode) {
   std::vector<Eigen::VectorXd> points;
   for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
     const Waypoint& w = problem.waypoints[k];
@@ -188,26 +190,37 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
     }
     points.push_back(w.q);
   }
-  const PiecewisePolynomial path = joint_path(points);
   std::optional<Robot> robot;
-  ParameterisationOptions options;
-  options.grid_intervals = o.path_intervals;
   const std::string robot_file = o.inputs.robot.empty() ? problem.robot_file : o.inputs.robot;
-  if (!robot_file.empty()) robot = io::load_robot(robot_file);
+  if (gcode) robot = gcode->robot;
+  else if (!robot_file.empty()) robot = io::load_robot(robot_file);
   const bool torque_limited = robot && std::any_of(robot->links.begin(), robot->links.end(),
                                                    [](const Link& l) { return std::isfinite(l.torque_limit); });
-  if (torque_limited) options.robot = &*robot;
   const auto started = std::chrono::steady_clock::now();
-  const TimeOptimalPath t = time_optimal_parameterisation(path, problem.limits, options);
+  PiecewisePolynomial trajectory = PiecewisePolynomial::constant(points.front(), 0.0, 1.0);
+  int friction_passes = 0;
+  if (gcode) {
+    // The programmed moves themselves, through dense IK, with each move's feed on the tool speed.
+    trajectory = follow_program(problem, *gcode, torque_limited ? &*robot : nullptr, o.path_intervals);
+  } else {
+    ParameterisationOptions options;
+    options.grid_intervals = o.path_intervals;
+    if (torque_limited) options.robot = &*robot;
+    const TimeOptimalPath t = time_optimal_parameterisation(joint_path(points), problem.limits, options);
+    trajectory = t.trajectory;
+    friction_passes = t.friction_passes;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const TrajectorySummary summary = summarise(t.trajectory, problem.limits, problem.start_acceleration(),
-                                              problem.goal_acceleration());
-  const TrajectorySamples samples = t.trajectory.sample(problem.sample_rate);
-  std::cout << "path-min-time (reachability analysis, TOPP-RA): " << std::setprecision(9) << t.duration() << " s along "
-            << "the joint path through " << points.size() << " waypoints, " << o.path_intervals
-            << " grid intervals, " << std::setprecision(4) << 1e3 * seconds << " ms";
+  const TrajectorySummary summary =
+      summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
+  const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
+  std::cout << "path-min-time (reachability analysis, TOPP-RA): " << std::setprecision(9) << trajectory.duration()
+            << " s along " << (gcode ? "the programmed tool path" : "the joint path") << " through " << points.size()
+            << " waypoints, " << o.path_intervals << " grid intervals" << (gcode ? " per run" : "") << ", "
+            << std::setprecision(4) << 1e3 * seconds << " ms";
   if (torque_limited) {
-    std::cout << ", torque limits of " << robot->name << " (" << t.friction_passes << " friction passes)";
+    std::cout << ", torque limits of " << robot->name;
+    if (!gcode) std::cout << " (" << friction_passes << " friction passes)";
   }
   std::cout << "\n";
   if (robot && !torque_limited) std::cout << "robot " << robot->name << " has no torque limits: kinematic limits only\n";
@@ -256,15 +269,16 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   }
   if (o.rate > 0.0) problem.sample_rate = o.rate;
   const std::optional<GcodeRun> gcode = replace_waypoints(problem, o.inputs);
-  if (gcode && gcode->stops()) {
-    throw InvalidInput(gcode->program + ": the program stops (G4, M0, M1 or G82) before its end; optimise solves "
-                       "one run from rest to rest: split the program there, or use generate, which does");
-  }
-  if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
   if (spec.objective == "path-min-time") {
     if (o.verify) throw InvalidInput("--verify bounds the via-point minimum time (min-time), not path-min-time");
-    return run_path(problem, o, outputs);
+    return run_path(problem, o, outputs, gcode);
   }
+  if (gcode && gcode->stops()) {
+    throw InvalidInput(gcode->program + ": the program stops (G4, M0, M1 or G82) before its end; optimise " +
+                       spec.objective + " solves one run from rest to rest: split the program there, or use " +
+                       "generate or path-min-time, which do");
+  }
+  if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
 
   if (gcode && spec.objective == "min-time") constrain_via_tool_speeds(problem, *gcode);
   optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));

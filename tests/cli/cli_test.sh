@@ -393,6 +393,15 @@ check "nothing written for an infeasible path" test ! -e "$work/never_path.csv"
 timedpath=$(problem timedpath.yaml 'limits: {velocity: 1, acceleration: 2}
 waypoints: [{q: [0]}, {q: [1], t: 2}]')
 expect 2 "waypoints[1]: path-min-time follows the path from rest to rest" -- optimise "$timedpath" --objective path-min-time
+"$trajan" optimise "$source_dir/problems/puma560_gcode.yaml" --objective path-min-time --output "$work/square_path.csv" >"$work/square_path.txt" 2>&1
+check "path-min-time follows the G-code moves themselves" bash -c 'grep -q "along the programmed tool path" "$1" &&
+  awk "/largest distance of the tool from the programmed path/ { exit !(\$10 + 0 < 1e-6) }" "$1"' _ "$work/square_path.txt"
+check "path-min-time keeps every feed rate at the samples" awk '/largest tool speed \/ feed rate at the samples/ { found = 1; if ($10 + 0 > 1 + 1e-6) bad = 1 } END { exit !found || bad }' "$work/square_path.txt"
+"$trajan" optimise "$source_dir/problems/puma560_mill.yaml" --objective path-min-time >"$work/mill_path.txt" 2>&1
+check "path-min-time on the mill program: one run per arc, its dwell, within 1e-6 mm of the program" bash -c '
+  grep -q "(25 moves)" "$1" && grep -q "dwell P0.5 s (G4)" "$1" &&
+  awk "/largest distance of the tool from the programmed path/ { exit !(\$10 + 0 < 1e-3) }" "$1"' _ "$work/mill_path.txt"
+
 expect 2 "--verify bounds the via-point minimum time" -- optimise "$via" --objective path-min-time --verify
 
 # compare (issue 6): every promised file, report values recomputed from the written trajectories, index.html

@@ -4,9 +4,12 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <functional>
 
 #include "support/robots.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/path/cartesian_path.h"
+#include "trajan/robot/kinematics.h"
 
 using Catch::Matchers::Contains;
 using namespace trajan;
@@ -157,4 +160,64 @@ TEST_CASE("a path the drives cannot hold is an error naming where", "[path][topp
   r.links[0].torque_limit = 100.0;
   CHECK_THROWS_WITH(time_optimal_parameterisation(curved_path(), kinematic(2, 3.0, 20.0), o),
                     Contains("the start speed sdot = 10 is not controllable"));
+}
+
+TEST_CASE("a task-space path through IK: the PUMA 560's tool stays on a line and on an arc, and TOPP keeps a tool "
+          "speed limit",
+          "[path][topp]") {
+  const Robot r = load_shipped_robot("puma560.yaml");
+  Eigen::VectorXd seed(6);
+  seed << 0, 0.7, -2.6, 0, 0.4, 0;
+  const Eigen::Isometry3d start = forward_kinematics(r, seed);
+  const Eigen::Vector3d p0 = start.translation();
+  // A straight line (collinear points: the curve is the line) and a quarter arc of radius 5 cm (points on it every
+  // 2 degrees, its tangent and curvature at the ends).
+  const std::vector<Eigen::Vector3d> line{p0, p0 + Eigen::Vector3d(0.05, 0.0, 0.0), p0 + Eigen::Vector3d(0.1, 0, 0)};
+  std::vector<Eigen::Vector3d> arc;
+  const double radius = 0.05;
+  const Eigen::Vector3d centre = p0 + Eigen::Vector3d(0.0, radius, 0.0);
+  for (int k = 0; k <= 45; ++k) {
+    const double a = -M_PI / 2 + M_PI / 2 * k / 45.0;
+    arc.push_back(centre + radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+  }
+  // The path's parameter is the chord length: along it the arc runs at arc / chord = theta / (2 sin(theta / 2)).
+  const double theta = M_PI / 2 / 45.0, speed = theta / (2 * std::sin(theta / 2));
+  const PathEnds ends{speed * Eigen::Vector3d::UnitX(), speed * speed * Eigen::Vector3d(0, 1 / radius, 0),
+                      speed * Eigen::Vector3d::UnitY(), speed * speed * Eigen::Vector3d(-1 / radius, 0, 0)};
+  struct Case {
+    const std::vector<Eigen::Vector3d>* points;
+    const PathEnds* ends;
+    std::function<double(const Eigen::Vector3d&)> distance;
+  };
+  const Case cases[] = {
+      {&line, nullptr, [&](const Eigen::Vector3d& x) { return (x - p0).cross(Eigen::Vector3d::UnitX()).norm(); }},
+      {&arc, &ends,
+       [&](const Eigen::Vector3d& x) { return std::hypot((x - centre).head<2>().norm() - radius, x.z() - p0.z()); }},
+  };
+  for (const Case& c : cases) {
+    const CartesianPath path = cartesian_path(r, *c.points, start.linear(), 0.0, seed, 1e-3, c.ends);
+    double worst = 0.0, turned = 0.0;
+    for (int k = 0; k <= 2000; ++k) {
+      const double s = path.joints.duration() * k / 2000.0;
+      const Eigen::Isometry3d tool = forward_kinematics(r, path.joints.value(s));
+      worst = std::max(worst, c.distance(tool.translation()));
+
+      turned = std::max(turned, Eigen::AngleAxisd(tool.linear() * start.linear().transpose()).angle());
+    }
+    INFO(c.points->size() << " points: the tool within " << worst << " m of the curve, turned by " << turned);
+    CHECK(worst < 1e-9);
+    CHECK(turned < 1e-9);
+    // A tool speed limit of 20 mm/s: sdot <= 0.02 / |x'(s)|.
+    ParameterisationOptions o;
+    o.speed_limit = [&](double s) { return 0.02 / path.tool.derivative(s, 1).norm(); };
+    const TimeOptimalPath t = time_optimal_parameterisation(path.joints, kinematic(6, 2.0, 10.0), o);
+    const TrajectorySamples samples = t.trajectory.sample(1000.0);
+    double fastest = 0.0;
+    for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
+      const Eigen::VectorXd q = samples.derivative[0].row(k).transpose(), qd = samples.derivative[1].row(k).transpose();
+      fastest = std::max(fastest, (geometric_jacobian(r, q).topRows<3>() * qd).norm());
+    }
+    CHECK(fastest <= 0.02 * (1 + 1e-6));
+    CHECK(fastest >= 0.02 * (1 - 1e-6));  // and reaches it: the feed binds on these short moves
+  }
 }

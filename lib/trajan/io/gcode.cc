@@ -337,6 +337,9 @@ class Interpreter {
     if (!(needed <= 1e6)) throw InvalidInput(where_ + ": the arc needs more than 1,000,000 points at the tolerance");
     const int pieces = std::max(1, static_cast<int>(needed));
     const Eigen::Vector3d from_position = position_;
+    Eigen::Vector3d centre3 = Eigen::Vector3d::Zero();
+    centre3[ax[0]] = centre.x();
+    centre3[ax[1]] = centre.y();
     for (int k = 1; k <= pieces; ++k) {
       const double u = static_cast<double>(k) / pieces, angle = from + u * sweep;
       Eigen::Vector3d p = target;
@@ -345,7 +348,14 @@ class Interpreter {
         p[ax[1]] = centre.y() + radius * std::sin(angle);
         p[ax[2]] = from_position[ax[2]] + u * (target[ax[2]] - from_position[ax[2]]);  // helical
       }
+      const std::size_t before = program_.points.size();
       emit(p, false);
+      if (program_.points.size() > before) {
+        GcodePoint& emitted = program_.points.back();
+        emitted.arc_normal_axis = ax[2];
+        emitted.arc_centre = centre3 + work_offset_;
+        emitted.arc_radius = radius;
+      }
     }
   }
 

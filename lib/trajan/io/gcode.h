@@ -38,6 +38,11 @@ struct GcodePoint {
   double tool_length = 0.0;                           // [m] G43's offset in force (0: none)
   double dwell = 0.0;                                 // [s] stop here this long (G4, M0, M1, G82)
   bool stop = false;                                  // the tool comes to rest here (a dwell, even of 0 s)
+  // A point of an arc (G2 G3): the move that ends here is a chord of the circle about `arc_centre` [m] in the plane
+  // whose normal is base axis `arc_normal_axis` (0 x, 1 y, 2 z); -1 for straight moves.
+  int arc_normal_axis = -1;
+  Eigen::Vector3d arc_centre = Eigen::Vector3d::Zero();
+  double arc_radius = 0.0;
   Eigen::Matrix3d rotation() const;                   // Rz(C) Ry(B) Rx(A)
 };
 

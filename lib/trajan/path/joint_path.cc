@@ -5,7 +5,7 @@
 
 namespace trajan {
 
-PiecewisePolynomial joint_path(const std::vector<Eigen::VectorXd>& waypoints) {
+PiecewisePolynomial joint_path(const std::vector<Eigen::VectorXd>& waypoints, const PathEnds* ends) {
   if (waypoints.size() < 2) throw InvalidInput("a path needs at least two waypoints");
   const int n = static_cast<int>(waypoints.front().size());
   Eigen::MatrixXd q(static_cast<int>(waypoints.size()), n);
@@ -28,6 +28,10 @@ PiecewisePolynomial joint_path(const std::vector<Eigen::VectorXd>& waypoints) {
   const Eigen::VectorXd leave = (waypoints[1] - waypoints[0]).normalized();
   const Eigen::VectorXd arrive = (waypoints[last] - waypoints[last - 1]).normalized();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  if (ends != nullptr) {
+    return quintic_spline(knots, q, SplineEnds::kClamped, ends->start_tangent, ends->start_curvature,
+                          ends->end_tangent, ends->end_curvature);
+  }
   return quintic_spline(knots, q, SplineEnds::kClamped, leave, zero, arrive, zero);
 }
 

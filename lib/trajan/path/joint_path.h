@@ -12,8 +12,14 @@
 
 namespace trajan {
 
+// The path's first and second derivatives with respect to s at its ends (unit speed: |q'| = 1), e.g. the tangent and
+// curvature of the arc a task-space path starts or ends on.
+struct PathEnds {
+  Eigen::VectorXd start_tangent, start_curvature, end_tangent, end_curvature;
+};
+
 // Throws InvalidInput for fewer than two waypoints, waypoints of different sizes, or two consecutive equal ones
-// (naming the index).
-PiecewisePolynomial joint_path(const std::vector<Eigen::VectorXd>& waypoints);
+// (naming the index). Without `ends`, along the first and last chords with q'' = 0.
+PiecewisePolynomial joint_path(const std::vector<Eigen::VectorXd>& waypoints, const PathEnds* ends = nullptr);
 
 }  // namespace trajan

@@ -178,6 +178,7 @@ class Parameterisation {
         for (int i = 0; i < n_; ++i) {
           if (g.dq[i] != 0.0) g.x_velocity = std::min(g.x_velocity, std::pow(limits_.velocity[i] / g.dq[i], 2));
         }
+        if (options_.speed_limit) g.x_velocity = std::min(g.x_velocity, std::pow(options_.speed_limit(g.s), 2));
         if (rigid) {
           g.a = inverse_dynamics(*rigid, g.q, zero, g.dq);
           g.b = inverse_dynamics(*rigid, g.q, g.dq, g.ddq);

@@ -12,6 +12,7 @@
 // limits hold only to the grid's resolution, which the caller checks on the written trajectory.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct ParameterisationOptions {
   int grid_intervals = 1000;    // over the whole path, each path segment getting at least one
   const Robot* robot = nullptr;  // torque limits from robot->links[i].torque_limit when set
   double start_speed = 0.0, end_speed = 0.0;  // sdot at s = 0 and s = S
+  // A bound on sdot along the path (e.g. a feed rate over |dx/ds|); none when empty. Enforced at the grid points.
+  std::function<double(double s)> speed_limit;
   // Friction depends on sdot; it is evaluated at the previous pass's speeds until they change by less than this
   // (relative) or the pass count reaches max_friction_passes.
   double friction_tolerance = 1e-12;

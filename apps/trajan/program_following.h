@@ -1,0 +1,21 @@
+#pragma once
+
+// path-min-time on a G-code program (issue 21): the tool follows the programmed moves themselves, not a joint-space
+// profile between their IK'd points. The points are split into runs the tool takes without stopping: one straight
+// line (collinear moves) or one arc, so that it stops at the program's stops, at orientation changes, at corners and
+// where a line meets an arc; each run is a task-space path (path/cartesian_path)
+// parameterised in minimum time (path/time_optimal_parameterisation) under the joint limits, the drives' torque
+// limits and each move's feed rate on the tool speed, from rest to rest; the runs are joined by the dwells.
+
+#include "task_space_input.h"
+#include "trajan/core/piecewise_polynomial.h"
+#include "trajan/path/time_optimal_parameterisation.h"
+#include "trajan/profiles/problem.h"
+
+namespace trajan::cli {
+
+// Prints the runs, the events with their times and the largest distance of the tool from the programmed path.
+// `robot` carries the torque limits (nullptr: kinematic limits and feeds only).
+PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals);
+
+}  // namespace trajan::cli
