@@ -5,8 +5,10 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "exit_codes.h"
+#include "program_following.h"
 #include "progress.h"
 #include "task_space_input.h"
 #include "trajan/control/controller.h"
@@ -31,13 +33,14 @@ namespace fs = std::filesystem;
 
 struct CompareOptions {
   std::string problem;
-  std::vector<std::string> profiles{"trapezoid", "lfpb", "double-s", "cubic", "quintic", "min-time", "min-jerk"};
+  std::vector<std::string> profiles{"trapezoid", "lfpb",     "double-s", "cubic",
+                                    "quintic",   "min-time", "min-jerk", "path-min-time"};
   std::string robot, controller, out;
   bool plots = true;
 };
 
 bool is_objective(const std::string& name) {
-  return name == "min-time" || name == "min-jerk" || name == "time-jerk";
+  return name == "min-time" || name == "min-jerk" || name == "time-jerk" || name == "path-min-time";
 }
 
 // What one profile gives: its trajectory, or why there is none.
@@ -46,12 +49,18 @@ struct Outcome {
   std::string status = "ok", note;
 };
 
-Outcome run_profile(const Problem& problem, const std::string& name) {
+// torque_robot: the problem's robot when it has torque limits (path-min-time keeps them), else none.
+Outcome run_profile(const Problem& problem, const std::string& name, const std::optional<GcodeRun>& gcode,
+                    const Robot* torque_robot) {
   Problem p = problem;
   try {
     if (!is_objective(name)) {
       p.profile = name;
       return {generate(p), "ok", ""};
+    }
+    if (name == "path-min-time") {
+      return {path_min_time(p, gcode, torque_robot, 1000, nullptr), "ok",
+              torque_robot ? "TOPP-RA with the robot's torque limits" : "TOPP-RA"};
     }
     p.optimise.objective = name;
     const optimise::OptimisationResult r = optimise::optimise(p, optimise::solver_options(p.optimise.solver));
@@ -119,7 +128,8 @@ int run(const CompareOptions& o) {
   int failed = 0;
   for (const std::string& name : o.profiles) {
     progress.update(static_cast<int>(rows.size()), failed);
-    const Outcome outcome = run_profile(problem, name);
+    const Outcome outcome =
+        run_profile(problem, name, gcode, setup && has_torque_limits(setup->plant) ? &setup->plant : nullptr);
     if (outcome.status == "failed") ++failed;
     io::ComparisonRow row{name, outcome.status, outcome.note, std::nullopt, std::nullopt, std::nullopt};
     if (outcome.trajectory) {
@@ -210,7 +220,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                                                 "trajectories, plots and an HTML page");
   cmd->add_option("problem", o->problem, "Problem YAML")->required();
   cmd->add_option("--profiles", o->profiles,
-                  "Profiles and objectives to compare (generate --list-profiles, min-time, min-jerk, time-jerk)")
+                  "Profiles and objectives to compare (generate --list-profiles, min-time, min-jerk, time-jerk, path-min-time)")
       ->delimiter(',');
   cmd->add_option("--robot", o->robot, "Robot file for the torque columns (default: the problem's robot:)");
   cmd->add_option("--controller", o->controller, "Controller to simulate each profile with (default: the problem's "

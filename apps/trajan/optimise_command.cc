@@ -181,42 +181,22 @@ int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outp
 // velocity and acceleration limits and, when the problem names a robot, its torque limits.
 int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs& outputs,
              const std::optional<GcodeRun>& gcode) {
-  std::vector<Eigen::VectorXd> points;
-  for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
-    const Waypoint& w = problem.waypoints[k];
-    if (w.t || w.qd || w.qdd) {
-      throw InvalidInput("waypoints[" + std::to_string(k) + "]: path-min-time follows the path from rest to rest and " +
-                         "chooses the timing itself: give no t, qd or qdd");
-    }
-    points.push_back(w.q);
-  }
   std::optional<Robot> robot;
   const std::string robot_file = o.inputs.robot.empty() ? problem.robot_file : o.inputs.robot;
   if (gcode) robot = gcode->robot;
   else if (!robot_file.empty()) robot = io::load_robot(robot_file);
-  const bool torque_limited = robot && std::any_of(robot->links.begin(), robot->links.end(),
-                                                   [](const Link& l) { return std::isfinite(l.torque_limit); });
+  const bool torque_limited = robot && has_torque_limits(*robot);
   const auto started = std::chrono::steady_clock::now();
-  PiecewisePolynomial trajectory = PiecewisePolynomial::constant(points.front(), 0.0, 1.0);
   int friction_passes = 0;
-  if (gcode) {
-    // The programmed moves themselves, through dense IK, with each move's feed on the tool speed.
-    trajectory = follow_program(problem, *gcode, torque_limited ? &*robot : nullptr, o.path_intervals);
-  } else {
-    ParameterisationOptions options;
-    options.grid_intervals = o.path_intervals;
-    if (torque_limited) options.robot = &*robot;
-    const TimeOptimalPath t = time_optimal_parameterisation(joint_path(points), problem.limits, options);
-    trajectory = t.trajectory;
-    friction_passes = t.friction_passes;
-  }
+  const PiecewisePolynomial trajectory =
+      path_min_time(problem, gcode, torque_limited ? &*robot : nullptr, o.path_intervals, &std::cout, &friction_passes);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const TrajectorySummary summary =
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
   std::cout << "path-min-time (reachability analysis, TOPP-RA): " << std::setprecision(9) << trajectory.duration()
-            << " s along " << (gcode ? "the programmed tool path" : "the joint path") << " through " << points.size()
-            << " waypoints, " << o.path_intervals << " grid intervals" << (gcode ? " per run" : "") << ", "
+            << " s along " << (gcode ? "the programmed tool path" : "the joint path") << " through "
+            << problem.waypoints.size() << " waypoints, " << o.path_intervals << " grid intervals" << (gcode ? " per run" : "") << ", "
             << std::setprecision(4) << 1e3 * seconds << " ms";
   if (torque_limited) {
     std::cout << ", torque limits of " << robot->name;

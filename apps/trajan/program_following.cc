@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <iostream>
+#include <ostream>
+#include <sstream>
 #include <optional>
 
 #include "trajan/core/error.h"
@@ -127,7 +128,10 @@ bool same_curve(const GcodeRun& run, std::size_t k) {
 
 }  // namespace
 
-PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals) {
+PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals,
+                                   std::ostream* report) {
+  std::ostringstream discarded;
+  std::ostream& out = report != nullptr ? *report : discarded;
   const Eigen::Matrix3d default_rotation = forward_kinematics(run.robot, problem.waypoints.front().q).linear();
   // Runs from rest to rest: the stops and orientation changes first, then the corners.
   std::vector<std::pair<std::size_t, std::size_t>> runs;
@@ -185,7 +189,7 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
       const double ratio = (geometric_jacobian(run.robot, q).topRows<3>() * qd).norm() / run.points[move].feed;
       if (ratio > fastest) fastest = ratio, fastest_point = move;  // 0 for rapid moves (infinite feed)
     }
-    std::cout << "run " << run.program << ":" << run.points[from].line << "-" << run.points[to].line << " ("
+    out << "run " << run.program << ":" << run.points[from].line << "-" << run.points[to].line << " ("
               << to - from << " moves): " << std::setprecision(6) << timed.duration() << " s\n";
     whole = whole ? whole->followed_by(timed.trajectory) : timed.trajectory;
     const double dwell = run.points[to].dwell;
@@ -194,19 +198,43 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
     }
     seed = whole->value(whole->end_time());
   }
-  std::cout << "largest distance of the tool from the programmed path: " << std::setprecision(4) << worst * 1e3
+  out << "largest distance of the tool from the programmed path: " << std::setprecision(4) << worst * 1e3
             << " mm (" << run.program << ":" << run.points[worst_point].line << ")\n"
             << "largest tool speed / feed rate at the samples: " << std::setprecision(7) << fastest << " ("
             << run.program << ":" << run.points[fastest_point].line << ")\n";
   if (!run.events.empty()) {
-    std::cout << "events (" << run.program << "):\n";
+    out << "events (" << run.program << "):\n";
     for (const io::GcodeEvent& e : run.events) {
       const double t = e.points_before == 0 ? 0.0 : arrival[e.points_before - 1];
-      std::cout << "  line " << std::setw(5) << e.line << "  t = " << std::setw(10) << std::setprecision(6) << t
+      out << "  line " << std::setw(5) << e.line << "  t = " << std::setw(10) << std::setprecision(6) << t
                 << " s  " << e.what << "\n";
     }
   }
   return *whole;
+}
+
+bool has_torque_limits(const Robot& robot) {
+  return std::any_of(robot.links.begin(), robot.links.end(), [](const Link& l) { return std::isfinite(l.torque_limit); });
+}
+
+PiecewisePolynomial path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
+                                  int intervals, std::ostream* report, int* friction_passes) {
+  if (run) return follow_program(problem, *run, robot, intervals, report);
+  std::vector<Eigen::VectorXd> points;
+  for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
+    const Waypoint& w = problem.waypoints[k];
+    if (w.t || w.qd || w.qdd) {
+      throw InvalidInput("waypoints[" + std::to_string(k) + "]: path-min-time follows the path from rest to rest and " +
+                         "chooses the timing itself: give no t, qd or qdd");
+    }
+    points.push_back(w.q);
+  }
+  ParameterisationOptions options;
+  options.grid_intervals = intervals;
+  options.robot = robot;
+  const TimeOptimalPath t = time_optimal_parameterisation(joint_path(points), problem.limits, options);
+  if (friction_passes != nullptr) *friction_passes = t.friction_passes;
+  return t.trajectory;
 }
 
 }  // namespace trajan::cli

@@ -7,6 +7,9 @@
 // parameterised in minimum time (path/time_optimal_parameterisation) under the joint limits, the drives' torque
 // limits and each move's feed rate on the tool speed, from rest to rest; the runs are joined by the dwells.
 
+#include <optional>
+#include <ostream>
+
 #include "task_space_input.h"
 #include "trajan/core/piecewise_polynomial.h"
 #include "trajan/path/time_optimal_parameterisation.h"
@@ -14,8 +17,19 @@
 
 namespace trajan::cli {
 
-// Prints the runs, the events with their times and the largest distance of the tool from the programmed path.
-// `robot` carries the torque limits (nullptr: kinematic limits and feeds only).
-PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals);
+// Reports (to `report`, when given) the runs, the events with their times, the largest distance of the tool from the
+// programmed path and the largest tool speed / feed. `robot` carries the torque limits (nullptr: kinematic limits
+// and feeds only).
+PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals,
+                                   std::ostream* report);
+
+// path-min-time on a problem: along the program's moves (follow_program) when there is one, else along the
+// quintic joint path through the waypoints (which may give no t, qd or qdd). `robot`: the torque limits, or none.
+// friction_passes (joint path only): the friction fixed point's passes.
+PiecewisePolynomial path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
+                                  int intervals, std::ostream* report, int* friction_passes = nullptr);
+
+// Whether some joint of the robot has a finite torque limit.
+bool has_torque_limits(const Robot& robot);
 
 }  // namespace trajan::cli
