@@ -17,28 +17,6 @@ namespace {
 
 constexpr double kIkSpacing = 1e-3;  // [m] along the tool path between IK samples
 
-double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double u = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + u * ab - p).norm();
-}
-
-// The distance from p to the programmed move ending at point m: its segment, or for an arc's chord the arc itself
-// (the radial error in the arc's plane and the error along its normal against the chord, for helices).
-double distance_to_move(const Eigen::Vector3d& p, const GcodeRun& run, std::size_t m) {
-  const io::GcodePoint& end = run.points[m];
-  const Eigen::Vector3d& a = run.points[m - 1].position;
-  if (end.arc_normal_axis < 0) return distance_to_segment(p, a, end.position);
-  const int n = end.arc_normal_axis;
-  Eigen::Vector3d radial = p - end.arc_centre;
-  radial[n] = 0.0;
-  const Eigen::Vector3d ab = end.position - a;
-  const double length2 = ab.squaredNorm();
-  const double u = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return std::hypot(radial.norm() - end.arc_radius, p[n] - (a[n] + u * ab[n]));
-}
-
 // The distance from p to the programmed moves first..last.
 double distance_to_moves(const Eigen::Vector3d& p, const GcodeRun& run, std::size_t first, std::size_t last) {
   double d = INFINITY;

@@ -107,17 +107,29 @@ std::vector<double> move_ratios(const std::vector<io::ToolPeaks>& peaks, const G
   return ratios;
 }
 
-}  // namespace
-
-namespace {
-
-// The distance from p to the segment [a, b].
 double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double length2 = ab.squaredNorm();
   const double u = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
   return (a + u * ab - p).norm();
 }
+
+}  // namespace
+
+double distance_to_move(const Eigen::Vector3d& p, const GcodeRun& run, std::size_t m) {
+  const io::GcodePoint& end = run.points[m];
+  const Eigen::Vector3d& a = run.points[m - 1].position;
+  if (end.arc_normal_axis < 0) return distance_to_segment(p, a, end.position);
+  const int n = end.arc_normal_axis;
+  Eigen::Vector3d radial = p - end.arc_centre;
+  radial[n] = 0.0;
+  const Eigen::Vector3d ab = end.position - a;
+  const double length2 = ab.squaredNorm();
+  const double u = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return std::hypot(radial.norm() - end.arc_radius, p[n] - (a[n] + u * ab[n]));
+}
+
+namespace {
 
 // The largest distance of the tool tip from the programmed path (its moves as straight segments; the arcs' chords
 // are within the arc tolerance of their circles), at the sample rate: each sample against the move it belongs to by
@@ -136,7 +148,7 @@ void report_path_deviation(const PiecewisePolynomial& trajectory, const GcodeRun
     const Eigen::Vector3d tip = tool.translation() + length * tool.linear().col(2);
     double distance = INFINITY;
     for (std::size_t m = std::max<std::size_t>(move, 2) - 1; m <= std::min(move + 1, run.points.size() - 1); ++m) {
-      distance = std::min(distance, distance_to_segment(tip, run.points[m - 1].position, run.points[m].position));
+      distance = std::min(distance, distance_to_move(tip, run, m));
     }
     if (distance > worst) worst = distance, worst_move = move;
   }

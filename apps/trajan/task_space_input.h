@@ -36,6 +36,10 @@ struct GcodeRun {
 // file, line or via point.
 std::optional<GcodeRun> replace_waypoints(Problem& problem, const WaypointInputs& inputs);
 
+// The distance from p to the programmed move ending at point m: its segment, or for an arc's chord the arc itself
+// (the radial error in the arc's plane and the error along its normal against the chord, for helices).
+double distance_to_move(const Eigen::Vector3d& p, const GcodeRun& run, std::size_t m);
+
 // A trajectory through the program's points made run by run: the stops (G4 dwell, M0, M1, G82) split the program
 // into runs from rest to rest, `make` builds each run's trajectory from its problem (the run's waypoints) and run,
 // and the runs are joined with holds of the dwells. Without stops, make(problem, run). Prints the program's events
