@@ -10,6 +10,7 @@
 #include "trajan/core/error.h"
 #include "trajan/path/cartesian_path.h"
 #include "trajan/path/joint_path.h"
+#include "trajan/path/problem_path.h"
 #include "trajan/robot/kinematics.h"
 
 namespace trajan::cli {
@@ -198,19 +199,7 @@ bool has_torque_limits(const Robot& robot) {
 PiecewisePolynomial path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
                                   int intervals, std::ostream* report, int* friction_passes) {
   if (run) return follow_program(problem, *run, robot, intervals, report);
-  std::vector<Eigen::VectorXd> points;
-  for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
-    const Waypoint& w = problem.waypoints[k];
-    if (w.t || w.qd || w.qdd) {
-      throw InvalidInput("waypoints[" + std::to_string(k) + "]: path-min-time follows the path from rest to rest and " +
-                         "chooses the timing itself: give no t, qd or qdd");
-    }
-    points.push_back(w.q);
-  }
-  ParameterisationOptions options;
-  options.grid_intervals = intervals;
-  options.robot = robot;
-  const TimeOptimalPath t = time_optimal_parameterisation(joint_path(points), problem.limits, options);
+  const TimeOptimalPath t = trajan::path_min_time(problem, robot, intervals);
   if (friction_passes != nullptr) *friction_passes = t.friction_passes;
   return t.trajectory;
 }

@@ -156,6 +156,20 @@ def test_robot_kinematics_and_dynamics_agree_with_each_other(path):
         assert np.allclose(J[:3, i], slope, atol=1e-7)
 
 
+def test_path_min_time_equals_the_cli(tmp_path):
+    """TOPP-RA along the Panda's joint path under its URDF's torque limits: the module's trajectory is the CLI's."""
+    path = problem_path("panda_path.yaml")
+    cli("optimise", path, "--output", str(tmp_path / "p.csv"))
+    problem = trajan.load_problem(path)
+    robot = trajan.load_robot(os.path.join(SOURCE, "data", "robots", "panda.urdf"))
+    trajectory = trajan.path_min_time(problem, robot)
+    samples = trajectory.sample(problem.sample_rate)
+    written = np.loadtxt(tmp_path / "p.csv", delimiter=",", skiprows=1)
+    assert np.array_equal(samples.t, written[:, 0]) and np.array_equal(samples.q, written[:, 1:8])
+    free = trajan.path_min_time(problem)  # kinematic limits only: never slower
+    assert free.duration <= trajectory.duration
+
+
 def test_force_control_equals_the_cli(tmp_path):
     """A compliant wall under hybrid-selection: the module's contact log and figures are the CLI's."""
     robot = os.path.join(SOURCE, "data", "robots", "twolink.yaml")

@@ -3,7 +3,9 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <variant>
 
 #include "bindings.h"
@@ -12,6 +14,7 @@
 #include "trajan/io/pose_generation.h"
 #include "trajan/io/problem_yaml.h"
 #include "trajan/optimise/optimiser.h"
+#include "trajan/path/problem_path.h"
 #include "trajan/profiles/linear_circular.h"
 #include "trajan/profiles/linear_circular_summary.h"
 #include "trajan/profiles/profile_registry.h"
@@ -274,6 +277,19 @@ void bind_trajectories(py::module_& m) {
       .def_readonly("nlp_duration", &optimise::OptimisationResult::nlp_duration)
       .def_readonly("search_evaluations", &optimise::OptimisationResult::search_evaluations)
       .def_readonly("analytic", &optimise::OptimisationResult::analytic);
+  m.def(
+      "path_min_time",
+      [](const Problem& problem, const std::optional<Robot>& robot, int grid_intervals) {
+        refuse_gcode(problem);
+        const bool torque_limited = robot && std::any_of(robot->links.begin(), robot->links.end(), [](const Link& l) {
+                                      return std::isfinite(l.torque_limit);
+                                    });
+        return path_min_time(problem, torque_limited ? &*robot : nullptr, grid_intervals).trajectory;
+      },
+      py::arg("problem"), py::arg("robot") = py::none(), py::arg("grid_intervals") = 1000,
+      py::call_guard<py::gil_scoped_release>(),
+      "trajan optimise --objective path-min-time: the quintic joint path through the waypoints in minimum time "
+      "(TOPP-RA) under the problem's velocity and acceleration limits and the robot's torque limits, if given");
   m.def(
       "optimise",
       [](Problem problem, const std::string& objective, const std::string& solver) {

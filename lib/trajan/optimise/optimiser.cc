@@ -275,7 +275,8 @@ OptimisationResult optimise(const Problem& problem, const NlpOptions& options) {
   problem.validate();
   const std::string& objective = problem.optimise.objective;
   if (objective != "min-time" && objective != "min-jerk" && objective != "time-jerk") {
-    throw InvalidInput("optimise.objective '" + objective + "' is not min-time, min-jerk or time-jerk");
+    throw InvalidInput("optimise.objective '" + objective + "' is not min-time, min-jerk or time-jerk" +
+                       (objective == "path-min-time" ? " (path-min-time is path_min_time, lib/trajan/path)" : ""));
   }
   OptimisationResult r =
       objective == "min-time" ? optimise_min_time(problem, options) : optimise_smooth(problem, options);
