@@ -181,14 +181,7 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
             << " mm (" << run.program << ":" << run.points[worst_point].line << ")\n"
             << "largest tool speed / feed rate at the samples: " << std::setprecision(7) << fastest << " ("
             << run.program << ":" << run.points[fastest_point].line << ")\n";
-  if (!run.events.empty()) {
-    out << "events (" << run.program << "):\n";
-    for (const io::GcodeEvent& e : run.events) {
-      const double t = e.points_before == 0 ? 0.0 : arrival[e.points_before - 1];
-      out << "  line " << std::setw(5) << e.line << "  t = " << std::setw(10) << std::setprecision(6) << t
-                << " s  " << e.what << "\n";
-    }
-  }
+  print_events(run, arrival, out);
   return *whole;
 }
 

@@ -195,15 +195,18 @@ PiecewisePolynomial through_program(const Problem& problem, const GcodeRun& run,
     first = k;
   }
   report_path_deviation(*whole, run, arrival, problem.sample_rate);
-  if (!run.events.empty()) {
-    std::cout << "events (" << run.program << "):\n";
-    for (const io::GcodeEvent& e : run.events) {
-      const double t = e.points_before == 0 ? arrival.front() : arrival[e.points_before - 1];
-      std::cout << "  line " << std::setw(5) << e.line << "  t = " << std::setw(10) << std::setprecision(6) << t
-                << " s  " << e.what << "\n";
-    }
-  }
+  print_events(run, arrival, std::cout);
   return *whole;
+}
+
+void print_events(const GcodeRun& run, const std::vector<double>& arrival, std::ostream& out) {
+  if (run.events.empty()) return;
+  out << "events (" << run.program << "):\n";
+  for (const io::GcodeEvent& e : run.events) {
+    const double t = e.points_before == 0 ? arrival.front() : arrival[e.points_before - 1];
+    out << "  line " << std::setw(5) << e.line << "  t = " << std::setw(10) << std::setprecision(6) << t << " s  "
+        << e.what << "\n";
+  }
 }
 
 std::vector<double> task_space_ratios(const PiecewisePolynomial& trajectory, const Problem& problem,

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <ostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ double distance_to_move(const Eigen::Vector3d& p, const GcodeRun& run, std::size
 // with their lines and the times the trajectory reaches them.
 PiecewisePolynomial through_program(const Problem& problem, const GcodeRun& run,
                                     const std::function<PiecewisePolynomial(const Problem&, const GcodeRun&)>& make);
+
+// The program's events with their lines and the times the trajectory reaches them (arrival: per point).
+void print_events(const GcodeRun& run, const std::vector<double>& arrival, std::ostream& out);
 
 // Per G-code move, the factor by which its duration must grow to keep its feed and the tool acceleration limit
 // (1 where it does already).
