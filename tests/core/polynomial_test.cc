@@ -1,6 +1,7 @@
 #include "trajan/core/polynomial.h"
 
 #include <catch2/catch.hpp>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -64,4 +65,29 @@ TEST_CASE("real roots respect the interval and degenerate cases", "[polynomial]"
   const auto double_root = poly::real_roots(std::vector<double>{0.0, 0.0, 1.0}, -1.0, 1.0);  // x^2
   REQUIRE(double_root.size() == 1);
   CHECK(double_root[0] == 0.0);
+}
+
+TEST_CASE("quartic roots are found at any scale of the roots (the closed form's thresholds are relative)",
+          "[polynomial]") {
+  // Four well-separated roots scaled by 1e-70 ... 1e70 (their product, the constant coefficient, stays a normal
+  // double): each is found to 1e-12 of the scale. Absolute thresholds took a 1e-5 s ramp's linear coefficient for zero
+  // and returned the wrong roots.
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), exponent(-70.0, 70.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double scale = std::pow(10.0, trial <= 20 ? -70.0 + 7.0 * trial : exponent(rng));
+    std::array<double, 4> roots{};
+    for (int k = 0; k < 4; ++k) roots[k] = (unit(rng) + 2.5 * k - 4.0) * scale;  // at least 0.5 scale apart
+    std::array<double, 5> c{1.0, 0.0, 0.0, 0.0, 0.0};  // ascending powers of (x - r0)(x - r1)(x - r2)(x - r3)
+    for (int k = 0; k < 4; ++k) {
+      for (int i = k + 1; i >= 1; --i) c[i] = c[i - 1] - roots[k] * c[i];
+      c[0] = -roots[k] * c[0];
+    }
+    std::array<double, 4> found{};
+    const int n = poly::real_roots_quartic(c, -10.0 * scale, 10.0 * scale, found);
+    INFO("trial " << trial << ", scale " << scale << ", roots " << roots[0] << " " << roots[1] << " " << roots[2]
+                  << " " << roots[3]);
+    REQUIRE(n == 4);
+    for (int k = 0; k < 4; ++k) CHECK_THAT(found[k], WithinAbs(roots[k], 1e-12 * scale));
+  }
 }

@@ -34,26 +34,31 @@ std::string describe(const MotionState& from, const MotionState& to, const Motio
   return m.str();
 }
 
-// Empty when the motion ends at `to` (within 1e-8, relative to the scale of each quantity) and keeps every limit at
-// the exact extrema of its piecewise polynomial after `from` (the braked part may lie beyond them).
+// Empty when the motion ends at `to` (within 1e-8, relative to the scale of each quantity and the distance
+// travelled) and keeps every limit at the exact extrema of each phase after `from` (the braked part may lie beyond
+// them): |a| at the phase ends, |v| there and where a ramp's acceleration crosses zero. Read off the phases, not off
+// motion_polynomial, whose absolute breaks cannot resolve a 5e-5 s ramp after 1e8 s (its own test is below).
 std::string check_motion(const JointMotion& m, const MotionState& to, const MotionLimits& l) {
   std::ostringstream out;
   const MotionState e = m.end();
-  if (std::abs(e.position - to.position) > 1e-8 * std::max(1.0, std::abs(to.position)))
+  const PositionExtrema range = m.position_extrema();  // a motion's rounding grows with how far it travels
+  if (std::abs(e.position - to.position) > 1e-8 * std::max({1.0, std::abs(to.position), range.max - range.min}))
     out << "ends at " << e.position << "; ";
   if (std::abs(e.velocity - to.velocity) > 1e-8 * std::max(1.0, l.velocity)) out << "end velocity " << e.velocity << "; ";
   if (std::isfinite(l.jerk) && std::abs(e.acceleration - to.acceleration) > 1e-8 * std::max(1.0, l.acceleration))
     out << "end acceleration " << e.acceleration << "; ";
-  if (m.duration() - m.brake_duration() <= 0.0) return out.str();
-  JointMotion after(m.state_at(m.brake_duration()));
-  double t = 0.0;
+  double t = 0.0, v = 0.0, a = 0.0, j = 0.0;
   for (const MotionPhase& p : m.phases()) {
-    if (t >= m.brake_duration() - 1e-15) after.append_from(p.duration, p.start.acceleration, p.jerk);
+    const bool braking = t < m.brake_duration() - 1e-15;
     t += p.duration;
+    if (braking) continue;
+    const MotionState end = advanced(p.start, p.duration, p.jerk);
+    v = std::max({v, std::abs(p.start.velocity), std::abs(end.velocity)});
+    a = std::max({a, std::abs(p.start.acceleration), std::abs(end.acceleration)});
+    j = std::max(j, std::abs(p.jerk));
+    const double zero = p.jerk != 0.0 ? -p.start.acceleration / p.jerk : -1.0;
+    if (zero > 0.0 && zero < p.duration) v = std::max(v, std::abs(advanced(p.start, zero, p.jerk).velocity));
   }
-  if (after.duration() <= 0.0) return out.str();
-  const PiecewisePolynomial q = motion_polynomial(after);
-  const double v = q.peak_abs(1)[0].value, a = q.peak_abs(2)[0].value, j = q.peak_abs(3)[0].value;
   if (v > l.velocity * (1 + 1e-9)) out << "peak velocity " << v << "; ";
   if (std::isfinite(l.jerk) && a > l.acceleration * (1 + 1e-9)) out << "peak acceleration " << a << "; ";
   if (j > l.jerk * (1 + 1e-9)) out << "peak jerk " << j << "; ";
@@ -565,6 +570,77 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
   }
   INFO(searched << " of " << n << " common durations searched past a joint's miss");
   CHECK(searched <= n / 100);
+}
+
+// A random joint of any scale (issue 15's fuzzing finds): limits from 1e-3 to 1e3, displacements from 1e-6 to 1e6
+// about positions as far from zero, an eighth each with an infinite V, J, A or V and J, a sixth with zero
+// displacement. Boundary accelerations only where A and J are finite, within V after ramping to zero (w0, w1).
+Case wide_case(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), decades(-3.0, 3.0);
+  const auto any_scale = [&] { return std::pow(10.0, decades(rng)); };
+  for (;;) {
+    Case c;
+    c.limits = {any_scale(), any_scale(), any_scale()};
+    switch (rng() % 8) {
+      case 0: c.limits.velocity = kInf; break;
+      case 1: c.limits.jerk = kInf; break;
+      case 2: c.limits.acceleration = kInf; break;
+      case 3: c.limits.velocity = c.limits.jerk = kInf; break;
+      default: break;
+    }
+    const double V = std::isfinite(c.limits.velocity) ? c.limits.velocity : any_scale();
+    const double A = std::isfinite(c.limits.acceleration) && std::isfinite(c.limits.jerk) ? c.limits.acceleration : 0;
+    const double size = std::pow(10.0, 2.0 * decades(rng)), offset = std::pow(10.0, 2.0 * decades(rng));
+    c.from = {offset * u(rng), (rng() % 2) * V * u(rng), (rng() % 3 == 0) * A * u(rng)};
+    c.to = {rng() % 6 == 0 ? c.from.position : c.from.position + size * u(rng), (rng() % 2) * V * u(rng),
+            (rng() % 3 == 0) * A * u(rng)};
+    const double w0 = c.from.velocity + c.from.acceleration * std::abs(c.from.acceleration) / (2.0 * c.limits.jerk);
+    const double w1 = c.to.velocity - c.to.acceleration * std::abs(c.to.acceleration) / (2.0 * c.limits.jerk);
+    if (std::abs(w0) <= c.limits.velocity && std::abs(w1) <= c.limits.velocity) return c;
+  }
+}
+
+TEST_CASE("synchronised motion: joints of any scale, infinite limits and long given durations synchronise",
+          "[profiles][jerk][random]") {
+  // 20,000 cases in CI (TRAJAN_RANDOM_SCALE=10: 200,000) of 1-6 joints, half with a minimum duration from 1e-4 to
+  // 1e8 s. The fuzzer found the searches failing here: an acceleration residue of eps |a| held through a 1.4e7 s
+  // cruise, a cruise velocity chained from rounded ramps, the quartic's absolute thresholds on 1e-5 s ramps, a NaN
+  // tolerance at zero displacement with V and J infinite, and a tolerance blind to a position's own rounding.
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> decades(-4.0, 8.0);
+  const int n = random_cases(20000);
+  int verified = 0;
+  for (int k = 0; k < n; ++k) {
+    Joints j;
+    const int joints = 1 + static_cast<int>(rng() % 6);
+    for (int i = 0; i < joints; ++i) {
+      const Case c = wide_case(rng);
+      j.from.push_back(c.from), j.to.push_back(c.to), j.limits.push_back(c.limits);
+    }
+    SynchronisationOptions options;
+    if (rng() % 2) options.minimum_duration = std::pow(10.0, decades(rng));
+    const auto describe_case = [&] {
+      std::ostringstream m;
+      m << "case " << k << ", minimum duration " << options.minimum_duration;
+      for (int i = 0; i < joints; ++i) m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
+      return m.str();
+    };
+    SynchronisedMotion s;
+    try {
+      s = synchronise_motions(j.from, j.to, j.limits, options);
+    } catch (const std::exception& e) {
+      FAIL(describe_case() << "\n  " << e.what());
+    }
+    if (s.duration < options.minimum_duration) FAIL(describe_case() << "\n  ends at " << s.duration << " s");
+    for (int i = 0; i < joints; ++i) {
+      if (std::abs(s.joints[i].duration() - s.duration) > 1e-9 * std::max(1.0, s.duration))
+        FAIL(describe_case() << "\n  joint " << i + 1 << " takes " << s.joints[i].duration() << " s, not " << s.duration);
+      const std::string failure = check_motion(s.joints[i], j.to[i], j.limits[i]);
+      if (!failure.empty()) FAIL(describe_case() << "\n  joint " << i + 1 << ": " << failure);
+    }
+    ++verified;
+  }
+  CHECK(verified == n);
 }
 
 TEST_CASE("synchronised motion: phase synchronisation keeps the joints on the straight line", "[profiles][jerk]") {

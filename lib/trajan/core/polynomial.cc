@@ -1,7 +1,9 @@
 #include "trajan/core/polynomial.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace trajan::polynomial {
@@ -147,6 +149,13 @@ double largest_cubic_root(double a, double b, double c) {
   return x;
 }
 
+// The binary exponent of |x| (floor of log2 for a normal number; -1023 for zero and subnormals, 1024 for inf and
+// NaN), and 2^e for |e| <= 1022: both from the IEEE 754 bits.
+int binary_exponent(double x) {
+  return static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff) - 1023;
+}
+double power_of_two(int e) { return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52); }
+
 // Real roots of x^2 + s x + t, a negative discriminant of rounding size counted as a double root.
 int quadratic_roots(double s, double t, double scale, std::array<double, 2>& r) {
   double disc = s * s - 4.0 * t;
@@ -168,8 +177,17 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
     while (degree >= 0 && c[degree] == 0.0) --degree;
     return roots_of_degree(c, degree, lo, hi, roots);
   }
-  const double b = c[3] / c[4], cc = c[2] / c[4], d = c[1] / c[4], e = c[0] / c[4];
-  // Ferrari: x = y - b/4 gives y^4 + p y^2 + q y + r.
+  // x = w u with w a power of two near the roots' magnitude (Fujiwara's bound), exact: the monic quartic in u has
+  // coefficients of order one, so the closed form's rounding thresholds below are relative, whatever the roots'
+  // scale (the jerk-limited solver's ramps can last 1e-5 s, where absolute thresholds took q for zero). The
+  // exponents are read off the bits: ilogb and ldexp cost a fifth of the solver's time.
+  const double b0 = c[3] / c[4], c0 = c[2] / c[4], d0 = c[1] / c[4], e0 = c[0] / c[4];
+  const int exponent = std::clamp(std::max({binary_exponent(b0), binary_exponent(c0) / 2, binary_exponent(d0) / 3,
+                                            binary_exponent(e0) / 4}),
+                                  -255, 255);
+  const double w = power_of_two(exponent), w1 = power_of_two(-exponent), w2 = w1 * w1;
+  const double b = b0 * w1, cc = c0 * w2, d = d0 * w2 * w1, e = e0 * w2 * w2;
+  // Ferrari: u = y - b/4 gives y^4 + p y^2 + q y + r.
   const double b4 = b / 4.0, b2 = b * b;
   const double p = cc - 3.0 * b2 / 8.0, q = d - b * cc / 2.0 + b2 * b / 8.0,
                r = e - b * d / 4.0 + b2 * cc / 16.0 - 3.0 * b2 * b2 / 256.0;
@@ -201,7 +219,7 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
   int count = 0;
   std::array<double, 4> found{};
   for (int k = 0; k < n; ++k) {
-    double x = y[k] - b4;
+    double x = (y[k] - b4) * w;
     for (int i = 0; i < 2; ++i) {  // Newton on the original quartic
       double f, df;
       value_and_slope(c, 4, x, f, df);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace trajan {
@@ -42,12 +43,15 @@ double bisect(F f, double lo, double hi) {
 }
 
 // The root of f on [a, b] given fa = f(a), fb = f(b) of opposite signs: regula falsi with the Illinois correction
-// (superlinear, the bracket kept), to 1e-15 of the bracket.
+// (superlinear, the bracket kept), to a few bits of the bracket's own magnitude: a cruise velocity near zero is
+// resolved relative to itself, since its error is multiplied by the cruise time in the end position (a long
+// motion's root lies near d / T, and an absolute 1e-15 left it 1e-6 off at T = 1e9 s).
 template <typename F>
 double illinois(F f, double a, double b, double fa, double fb) {
-  const double tolerance = 1e-15 * std::max({1.0, std::abs(a), std::abs(b)});
   int side = 0;
-  for (int i = 0; i < 100 && std::abs(b - a) > tolerance; ++i) {
+  for (int i = 0; i < 200; ++i) {
+    const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
+    if (std::abs(b - a) <= std::max(tolerance, std::numeric_limits<double>::min())) break;
     const double c = (a * fb - b * fa) / (fb - fa);
     const double fc = f(c);
     if (fc == 0.0) return c;
@@ -178,7 +182,7 @@ JointMotion cruise_motion(const JointMotion& before, const CruiseMotion& c, cons
   const bool jumps = !std::isfinite(limits.jerk);
   const auto add = [&](double t, double j) { jumps ? motion.append_from(t, j, 0.0) : motion.append(t, j); };
   for (const ConstantJerkPhase<double>& p : c.start.phases) add(p.duration, p.jerk);
-  add(c.cruise_time, 0.0);
+  motion.append_cruise(c.cruise_time, c.cruise_velocity);
   // y(s) = -q(T - s) has q's jerk and the opposite acceleration, its phases in reverse order.
   for (int k = 2; k >= 0; --k) add(c.end.phases[k].duration, (jumps ? -1.0 : 1.0) * c.end.phases[k].jerk);
   return motion;
@@ -210,6 +214,11 @@ CruiseMotion fastest_cruise(const MotionState& from, const MotionState& to, cons
 
 std::optional<CruiseMotion> cruise_of_duration(const MotionState& from, const MotionState& to,
                                                const MotionLimits& limits, double duration, double preferred) {
+  // A joint at rest that stays put (common: it does not take part in a move) waits, exactly. The search would
+  // return a cruise velocity of rounding size whose changes a verification on the motion's own scale refuses.
+  const bool stays = from.position == to.position && from.velocity == 0.0 && from.acceleration == 0.0 &&
+                     to.velocity == 0.0 && to.acceleration == 0.0;
+  if (stays && duration >= 0.0) return CruiseMotion{{}, {}, 0.0, duration};
   if (std::optional<CruiseMotion> found = cruise_search(from, to, limits, duration, preferred)) return found;
   // At the fastest member's own duration the feasible cruise velocities shrink to one, where a scan finds no sign
   // change: the fastest member itself, its cruise lengthened by what rounding leaves (or, at vc = 0, any wait).

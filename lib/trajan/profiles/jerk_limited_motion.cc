@@ -53,11 +53,19 @@ struct Tolerance {
 };
 
 Tolerance tolerance_of(const Frame& f) {
-  // Scales of the problem: the limits, or where one is infinite, what the others and the boundary states imply.
-  const double v_scale =
-      std::max({std::isfinite(f.V) ? f.V : std::cbrt(f.J * f.h * f.h), std::abs(f.v0), std::abs(f.vf), 1e-300});
-  const double a_scale = std::max(
-      {std::isfinite(f.A) ? f.A : std::sqrt(f.J * v_scale), std::abs(f.a0), std::abs(f.af), 1e-300});
+  // Scales of the motion itself, not of the limits alone (a 1e-7 move under V = 100 was accepted standing still): the
+  // velocity it can reach (V, or less where the displacement's own peak velocity under J, or under A where J is
+  // infinite, is smaller), its boundary velocities and the velocity a boundary acceleration ramps through (which
+  // alone sets the scale of a zero displacement); its acceleration likewise.
+  const bool ramps = std::isfinite(f.J);
+  const double h = std::abs(f.h);
+  double v_reach = f.V;  // the roots only where they lower it (A * h and J * h^2 skipped where infinite: inf * 0)
+  if (std::isfinite(f.A) && f.A * h < v_reach * v_reach) v_reach = std::sqrt(f.A * h);
+  if (ramps && f.J * h * h < v_reach * v_reach * v_reach) v_reach = std::cbrt(f.J * h * h);
+  const double v_ramp = ramps ? std::max(f.a0 * f.a0, f.af * f.af) / (2.0 * f.J) : 0.0;
+  const double v_scale = std::max({v_reach, std::abs(f.v0), std::abs(f.vf), v_ramp, 1e-300});
+  const double a_scale =
+      std::max({ramps ? std::min(f.A, std::sqrt(f.J * v_scale)) : f.A, std::abs(f.a0), std::abs(f.af), 1e-300});
   const double t_scale = std::max(a_scale / f.J, v_scale / a_scale);
   return {1e-12 * t_scale, 1e-9 * std::max(std::abs(f.h), v_scale * t_scale), 1e-9 * v_scale, 1e-9 * a_scale};
 }
@@ -681,7 +689,10 @@ bool reaches(const JointMotion& m, const MotionState& to, const MotionLimits& l)
   const Frame f = frame_of(m.start(), to, l);
   const Tolerance tol = tolerance_of(f);
   const MotionState e = m.end();
-  return std::abs(e.position - to.position) <= tol.position && std::abs(e.velocity - to.velocity) <= tol.velocity &&
+  // The phases are chained from the start position: its rounding (a few eps |q|) counts too, or a joint far from
+  // zero moved by a tiny displacement is never verified.
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * std::abs(to.position);
+  return std::abs(e.position - to.position) <= std::max(tol.position, rounding) && std::abs(e.velocity - to.velocity) <= tol.velocity &&
          (!std::isfinite(l.jerk) || std::abs(e.acceleration - to.acceleration) <= tol.acceleration);
 }
 

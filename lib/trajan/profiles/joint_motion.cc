@@ -23,6 +23,12 @@ void JointMotion::append_from(double duration, double acceleration, double jerk)
   duration_ += duration;
 }
 
+void JointMotion::append_cruise(double duration, double velocity) {
+  if (!(duration > 0.0)) return;
+  end_.velocity = velocity;
+  append_from(duration, 0.0, 0.0);
+}
+
 MotionState JointMotion::state_at(double t) const {
   double begin = 0.0;
   for (int k = 0; k < count_; ++k) {

@@ -4,6 +4,7 @@
 // at a time, the position's extrema, the first passage of a position.
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <span>
@@ -31,10 +32,16 @@ struct MotionPhase {
   MotionState start;
 };
 
-// The state after a phase of constant jerk of duration t.
+// The state after a phase of constant jerk of duration t. An acceleration ramped to zero within rounding is zero:
+// the solver's pulses end at a = 0 before a cruise, and a residue of eps |a| held through a long cruise would grow
+// into its velocity and position (1e-10 and 1e-3 after 1.4e7 s, far beyond the solver's verification).
 inline MotionState advanced(const MotionState& s, double t, double jerk) {
+  double acceleration = s.acceleration + t * jerk;
+  if (std::abs(acceleration) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(s.acceleration)) {
+    acceleration = 0.0;
+  }
   return {s.position + t * (s.velocity + t * (s.acceleration / 2.0 + t * jerk / 6.0)),
-          s.velocity + t * (s.acceleration + t * jerk / 2.0), s.acceleration + t * jerk};
+          s.velocity + t * (s.acceleration + t * jerk / 2.0), acceleration};
 }
 
 // Where a joint's position is smallest and largest, and when.
@@ -54,6 +61,10 @@ class JointMotion {
   void append(double duration, double jerk);
   // Appends a phase starting from a given acceleration (the jump of an infinite jerk limit).
   void append_from(double duration, double acceleration, double jerk);
+  // Appends a cruise: zero acceleration and jerk at exactly `velocity`, the velocity the phases before it were solved
+  // to reach. Chaining would start it from their rounded end velocity instead (off by about eps |v0|), an error the
+  // cruise time multiplies in every later position (1e-6 after 1e9 s, beyond the solver's verification).
+  void append_cruise(double duration, double velocity);
 
   std::span<const MotionPhase> phases() const { return {phases_.data(), static_cast<std::size_t>(count_)}; }
   const MotionState& start() const { return start_; }
