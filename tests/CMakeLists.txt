@@ -42,6 +42,7 @@ add_executable(trajan_tests
   simulate/simulator_test.cc
   simulate/force_control_test.cc
   path/time_optimal_parameterisation_test.cc
+  path/jerk_limited_parameterisation_test.cc
   identify/identify_test.cc
   optimise/optimiser_test.cc
   optimise/min_time_bound_test.cc

@@ -187,10 +187,15 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
   else if (!robot_file.empty()) robot = io::load_robot(robot_file);
   const bool torque_limited = robot && has_torque_limits(*robot);
   const auto started = std::chrono::steady_clock::now();
-  int friction_passes = 0;
-  const PiecewisePolynomial trajectory =
-      path_min_time(problem, gcode, torque_limited ? &*robot : nullptr, o.path_intervals, &std::cout, &friction_passes);
+  const PathMinTime timed = path_min_time(problem, gcode, torque_limited ? &*robot : nullptr, o.path_intervals, &std::cout);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const JerkStage& jerk = timed.jerk_stage;
+  if (jerk.ran && jerk.solver.termination != Termination::kSuccess) {
+    std::cerr << "trajan optimise: path-min-time's jerk-limited stage ended with " << describe(jerk)
+              << ", constraint violation " << jerk.solver.max_violation << "; nothing written\n";
+    return kNotConverged;
+  }
+  const PiecewisePolynomial& trajectory = timed.trajectory;
   const TrajectorySummary summary =
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
@@ -200,7 +205,7 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
             << std::setprecision(4) << 1e3 * seconds << " ms";
   if (torque_limited) {
     std::cout << ", torque limits of " << robot->name;
-    if (!gcode) std::cout << " (" << friction_passes << " friction passes)";
+    if (!gcode) std::cout << " (" << timed.friction_passes << " friction passes)";
   }
   std::cout << "\n";
   if (robot && !torque_limited) std::cout << "robot " << robot->name << " has no torque limits: kinematic limits only\n";
@@ -221,11 +226,10 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
     std::cout << "largest |tau| / limit at the samples: " << std::setprecision(6) << worst << " (joint " << joint + 1
               << ")\n";
   }
-  for (int i = 0; i < problem.num_joints(); ++i) {
-    if (std::isfinite(problem.limits.jerk[i])) {
-      std::cout << "jerk limits are not enforced by path-min-time (the jerk columns show the trajectory's own)\n";
-      break;
-    }
+  if (jerk.ran) {
+    std::cout << "jerk-limited stage: " << describe(jerk) << "; without jerk limits (TOPP-RA) " << std::setprecision(9)
+              << jerk.seed_duration << " s; slowed by " << std::setprecision(6) << jerk.time_scale
+              << " for every limit to hold between the grid points\n";
   }
   if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
   if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{"path-min-time", summary}}));

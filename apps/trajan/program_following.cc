@@ -9,6 +9,7 @@
 
 #include "trajan/core/error.h"
 #include "trajan/path/cartesian_path.h"
+#include "trajan/path/jerk_limited_parameterisation.h"
 #include "trajan/path/joint_path.h"
 #include "trajan/path/problem_path.h"
 #include "trajan/robot/kinematics.h"
@@ -105,10 +106,24 @@ bool same_curve(const GcodeRun& run, std::size_t k) {
   return in.cross(out).norm() <= 1e-9 * in.norm() * out.norm() && in.dot(out) > 0.0;
 }
 
+// One run's jerk-limited stage into the program's: the first run that did not converge is kept (else the last).
+void accumulate(JerkStage& total, const JerkStage& run) {
+  if (!run.ran) return;
+  const bool failed_before = total.ran && total.solver.termination != Termination::kSuccess;
+  const int iterations = total.solver.iterations + run.solver.iterations;
+  const double seconds = total.solver.seconds + run.solver.seconds;
+  if (!failed_before) total.solver = run.solver;
+  total.solver.iterations = iterations;
+  total.solver.seconds = seconds;
+  total.ran = true;
+  total.seed_duration += run.seed_duration;
+  total.time_scale = std::max(total.time_scale, run.time_scale);
+}
+
 }  // namespace
 
-PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals,
-                                   std::ostream* report) {
+PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals,
+                           std::ostream* report) {
   std::ostringstream discarded;
   std::ostream& out = report != nullptr ? *report : discarded;
   const Eigen::Matrix3d default_rotation = forward_kinematics(run.robot, problem.waypoints.front().q).linear();
@@ -125,6 +140,8 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
     }
   }
   std::optional<PiecewisePolynomial> whole;
+  int friction_passes = 0;
+  JerkStage jerk_stage;
   std::vector<double> arrival(run.points.size(), 0.0);  // when the tool reaches each point
   double worst = 0.0, fastest = 0.0;  // distance from the moves [m]; tool speed / feed of the nearest move
   std::size_t worst_point = 1, fastest_point = 1;
@@ -141,7 +158,9 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
       const std::size_t move = from + 1 + static_cast<std::size_t>(path.tool.segment_index(s));
       return run.points[move].feed / path.tool.derivative(s, 1).norm();  // feed / |dx/ds|: inf for G0
     };
-    const TimeOptimalPath timed = time_optimal_parameterisation(path.joints, problem.limits, options);
+    const TimeOptimalPath timed = parameterise_path(path.joints, problem.limits, options);
+    friction_passes = std::max(friction_passes, timed.friction_passes);
+    accumulate(jerk_stage, timed.jerk_stage);
     const double offset = whole ? whole->end_time() : 0.0;
     // Arrival at each point: the time the parameterisation reaches its knot (linear between grid times).
     for (std::size_t k = from == 0 ? 0 : from + 1; k <= to; ++k) {  // a run's first point: the previous run's end
@@ -152,24 +171,22 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
     }
     // The tool against the programmed moves, at the problem's sample rate.
     const TrajectorySamples samples = timed.trajectory.sample(problem.sample_rate);
-    const std::vector<double>& times = timed.trajectory.breaks();
     for (Eigen::Index k = 0; k < samples.t.size(); ++k) {
       const Eigen::VectorXd q = samples.derivative[0].row(k).transpose(), qd = samples.derivative[1].row(k).transpose();
       const Eigen::Isometry3d tool = forward_kinematics(run.robot, q);
       const Eigen::Vector3d tip = tool.translation() + run.points[to].tool_length * tool.linear().col(2);
       const double d = distance_to_moves(tip, run, from, to);
-      // The move the sample is on, from s(t) of its grid interval (u constant there).
-      const double t = samples.t[k];
-      const std::size_t i = std::min<std::size_t>(
-          std::upper_bound(times.begin(), times.end(), t) - times.begin() - 1, timed.u.size() - 1);
-      const double tau = t - times[i], s = timed.s[i] + std::sqrt(timed.x[i]) * tau + 0.5 * timed.u[i] * tau * tau;
+      // The move the sample is on, from the path position s(t).
+      const double s = timed.timing.value(samples.t[k])[0];
       const std::size_t move = from + 1 + static_cast<std::size_t>(path.tool.segment_index(s));
       if (d > worst) worst = d, worst_point = move;
       const double ratio = (geometric_jacobian(run.robot, q).topRows<3>() * qd).norm() / run.points[move].feed;
       if (ratio > fastest) fastest = ratio, fastest_point = move;  // 0 for rapid moves (infinite feed)
     }
     out << "run " << run.program << ":" << run.points[from].line << "-" << run.points[to].line << " ("
-              << to - from << " moves): " << std::setprecision(6) << timed.duration() << " s\n";
+              << to - from << " moves): " << std::setprecision(6) << timed.duration() << " s";
+    if (timed.jerk_stage.ran) out << " (jerk-limited stage: " << describe(timed.jerk_stage) << ")";
+    out << "\n";
     whole = whole ? whole->followed_by(timed.trajectory) : timed.trajectory;
     const double dwell = run.points[to].dwell;
     if (dwell > 0.0 && to + 1 < run.points.size()) {
@@ -182,19 +199,25 @@ PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, 
             << "largest tool speed / feed rate at the samples: " << std::setprecision(7) << fastest << " ("
             << run.program << ":" << run.points[fastest_point].line << ")\n";
   print_events(run, arrival, out);
-  return *whole;
+  return {*whole, friction_passes, jerk_stage};
 }
 
 bool has_torque_limits(const Robot& robot) {
   return std::any_of(robot.links.begin(), robot.links.end(), [](const Link& l) { return std::isfinite(l.torque_limit); });
 }
 
-PiecewisePolynomial path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
-                                  int intervals, std::ostream* report, int* friction_passes) {
+PathMinTime path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
+                          int intervals, std::ostream* report) {
   if (run) return follow_program(problem, *run, robot, intervals, report);
   const TimeOptimalPath t = trajan::path_min_time(problem, robot, intervals);
-  if (friction_passes != nullptr) *friction_passes = t.friction_passes;
-  return t.trajectory;
+  return {t.trajectory, t.friction_passes, t.jerk_stage};
+}
+
+std::string describe(const JerkStage& stage) {
+  std::ostringstream m;
+  m << "Ipopt " << stage.solver.status << " (" << to_string(stage.solver.termination) << "), "
+    << stage.solver.iterations << " iterations, " << std::setprecision(4) << 1e3 * stage.solver.seconds << " ms";
+  return m.str();
 }
 
 }  // namespace trajan::cli

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <ostream>
+#include <string>
 
 #include "task_space_input.h"
 #include "trajan/core/piecewise_polynomial.h"
@@ -17,17 +18,28 @@
 
 namespace trajan::cli {
 
+// What path-min-time produced, and how its stages ended.
+struct PathMinTime {
+  PiecewisePolynomial trajectory;
+  int friction_passes = 0;  // of TOPP-RA's friction fixed point (the joint path; the largest over a program's runs)
+  // The jerk-limited stage, where a jerk limit is finite: over a program's runs, the first run that did not converge
+  // (else the last), the iterations and seconds summed, the seed durations summed, the largest time scale.
+  JerkStage jerk_stage;
+};
+
 // Reports (to `report`, when given) the runs, the events with their times, the largest distance of the tool from the
 // programmed path and the largest tool speed / feed. `robot` carries the torque limits (nullptr: kinematic limits
 // and feeds only).
-PiecewisePolynomial follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals,
-                                   std::ostream* report);
+PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Robot* robot, int intervals,
+                           std::ostream* report);
 
 // path-min-time on a problem: along the program's moves (follow_program) when there is one, else along the
 // quintic joint path through the waypoints (which may give no t, qd or qdd). `robot`: the torque limits, or none.
-// friction_passes (joint path only): the friction fixed point's passes.
-PiecewisePolynomial path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
-                                  int intervals, std::ostream* report, int* friction_passes = nullptr);
+PathMinTime path_min_time(const Problem& problem, const std::optional<GcodeRun>& run, const Robot* robot,
+                          int intervals, std::ostream* report);
+
+// A line on how the jerk-limited stage ended, e.g. "Ipopt Solve_Succeeded (success), 41 iterations, 120 ms".
+std::string describe(const JerkStage& stage);
 
 // Whether some joint of the robot has a finite torque limit.
 bool has_torque_limits(const Robot& robot);

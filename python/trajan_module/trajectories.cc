@@ -284,12 +284,20 @@ void bind_trajectories(py::module_& m) {
         const bool torque_limited = robot && std::any_of(robot->links.begin(), robot->links.end(), [](const Link& l) {
                                       return std::isfinite(l.torque_limit);
                                     });
-        return path_min_time(problem, torque_limited ? &*robot : nullptr, grid_intervals).trajectory;
+        const TimeOptimalPath t = path_min_time(problem, torque_limited ? &*robot : nullptr, grid_intervals);
+        const JerkStage& jerk = t.jerk_stage;
+        if (jerk.ran && jerk.solver.termination != Termination::kSuccess) {
+          throw std::runtime_error("path_min_time: the jerk-limited stage ended with Ipopt " + jerk.solver.status +
+                                   " (" + to_string(jerk.solver.termination) + ") after " +
+                                   std::to_string(jerk.solver.iterations) + " iterations");
+        }
+        return t.trajectory;
       },
       py::arg("problem"), py::arg("robot") = py::none(), py::arg("grid_intervals") = 1000,
       py::call_guard<py::gil_scoped_release>(),
       "trajan optimise --objective path-min-time: the quintic joint path through the waypoints in minimum time "
-      "(TOPP-RA) under the problem's velocity and acceleration limits and the robot's torque limits, if given");
+      "(TOPP-RA) under the problem's velocity and acceleration limits and the robot's torque limits, if given, then "
+      "under its jerk limits where it has any (the jerk-limited stage; RuntimeError with Ipopt's status if it fails)");
   m.def(
       "optimise",
       [](Problem problem, const std::string& objective, const std::string& solver) {

@@ -50,7 +50,8 @@ double largest_torque_ratio(const Robot& r, const PiecewisePolynomial& path, con
     const Eigen::VectorXd q = path.derivative_on_segment(segment, t.s[i], 0);
     const Eigen::VectorXd dq = path.derivative_on_segment(segment, t.s[i], 1);
     const Eigen::VectorXd ddq = path.derivative_on_segment(segment, t.s[i], 2);
-    const double u = t.u[std::min(i, t.u.size() - 1)], x = t.x[i];
+    const std::size_t k = std::min(i, t.s.size() - 2);  // the interval that starts at i (the last: the one before)
+    const double u = (t.x[k + 1] - t.x[k]) / (2.0 * (t.s[k + 1] - t.s[k])), x = t.x[i];
     const Eigen::VectorXd tau = inverse_dynamics(r, q, dq * std::sqrt(x), dq * u + ddq * x);
     for (int j = 0; j < r.num_joints(); ++j) {
       const double ratio = std::abs(tau[j]) / r.links[j].torque_limit;

@@ -251,6 +251,24 @@ std::vector<double> derivative(std::span<const double> c, int order) {
   return d;
 }
 
+std::vector<double> composed(std::span<const double> c, std::span<const double> inner) {
+  if (c.empty()) return {};
+  const int d = static_cast<int>(c.size()) - 1, e = std::max(static_cast<int>(inner.size()) - 1, 0);
+  std::vector<double> r(static_cast<std::size_t>(d * e + 1), 0.0), next(r.size());
+  r[0] = c[d];
+  int degree = 0;  // of r
+  for (int p = d - 1; p >= 0; --p) {  // r <- r * inner + c[p]
+    std::fill(next.begin(), next.end(), 0.0);
+    for (int k = 0; k <= degree; ++k) {
+      for (int m = 0; m <= e && m < static_cast<int>(inner.size()); ++m) next[k + m] += r[k] * inner[m];
+    }
+    next[0] += c[p];
+    degree += e;
+    r.swap(next);
+  }
+  return r;
+}
+
 std::vector<double> shifted(std::span<const double> c, double shift) {
   // q_i = p^(i)(shift) / i!
   std::vector<double> q(c.size());

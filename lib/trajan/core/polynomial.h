@@ -18,6 +18,10 @@ std::vector<double> derivative(std::span<const double> c, int order = 1);
 // Coefficients of q(y) = p(y + shift): the same polynomial re-expanded about a new origin (Taylor shift).
 std::vector<double> shifted(std::span<const double> c, double shift);
 
+// Coefficients of p(inner(y)), of degree deg p * deg inner (Horner's rule on polynomials): a path q(s) timed by a
+// polynomial s(t) is a polynomial in t.
+std::vector<double> composed(std::span<const double> c, std::span<const double> inner);
+
 // Every real root of p in [lo, hi], ascending, each to machine precision. Isolates the roots between the real roots
 // of p' (where p is monotone) and bisects each sign change, so it works for any degree and clustered roots. A root
 // of even multiplicity (no sign change) is reported only where p evaluates to exactly zero; for extremum search this

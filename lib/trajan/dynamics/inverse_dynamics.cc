@@ -56,6 +56,14 @@ double joint_friction(const Robot& robot, int joint, double qd) {
   return l.viscous * qd + l.coulomb * coulomb_shape(robot, qd);
 }
 
+FrictionSlope joint_friction_slope(const Robot& robot, int joint, double qd) {
+  const Link& l = robot.links[joint];
+  const double eps = robot.coulomb_smoothing;
+  if (eps == 0.0) return {l.viscous, 0.0};
+  const double r2 = qd * qd + eps * eps, r3 = r2 * std::sqrt(r2);
+  return {l.viscous + l.coulomb * eps * eps / r3, -3.0 * l.coulomb * eps * eps * qd / (r3 * r2)};
+}
+
 Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd) {
   Eigen::VectorXd tau(robot.num_joints());
   for (int i = 0; i < robot.num_joints(); ++i) tau[i] = joint_friction(robot, i, qd[i]) + robot.links[i].torque_offset;

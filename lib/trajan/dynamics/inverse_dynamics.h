@@ -34,5 +34,11 @@ Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd
 double coulomb_shape(const Robot& robot, double qd);
 // Friction torque of one joint: viscous qd + coulomb coulomb_shape(qd).
 double joint_friction(const Robot& robot, int joint, double qd);
+// Its first and second derivatives in qd: viscous + coulomb eps^2 / r^3 and -3 coulomb eps^2 qd / r^5 with
+// r = sqrt(qd^2 + eps^2) (viscous and 0 where eps = 0, away from rest).
+struct FrictionSlope {
+  double first = 0.0, second = 0.0;
+};
+FrictionSlope joint_friction_slope(const Robot& robot, int joint, double qd);
 
 }  // namespace trajan

@@ -1,6 +1,7 @@
 #include "trajan/path/problem_path.h"
 
 #include "trajan/core/error.h"
+#include "trajan/path/jerk_limited_parameterisation.h"
 #include "trajan/path/joint_path.h"
 
 namespace trajan {
@@ -18,7 +19,7 @@ TimeOptimalPath path_min_time(const Problem& problem, const Robot* robot, int gr
   ParameterisationOptions options;
   options.grid_intervals = grid_intervals;
   options.robot = robot;
-  return time_optimal_parameterisation(joint_path(points), problem.limits, options);
+  return parameterise_path(joint_path(points), problem.limits, options);
 }
 
 }  // namespace trajan

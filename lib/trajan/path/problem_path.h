@@ -2,7 +2,8 @@
 
 // path-min-time on a joint-space problem (issue 21): the quintic joint path through its waypoints (joint_path)
 // parameterised by TOPP-RA (time_optimal_parameterisation) under its velocity and acceleration limits and, with a
-// robot, the robot's torque limits; from rest to rest, the timing chosen by the parameterisation.
+// robot, the robot's torque limits, then under its jerk limits where it has any (jerk_limited_parameterisation);
+// from rest to rest, the timing chosen by the parameterisation.
 
 #include "trajan/path/time_optimal_parameterisation.h"
 #include "trajan/profiles/problem.h"

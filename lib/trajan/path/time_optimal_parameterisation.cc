@@ -1,13 +1,17 @@
 #include "trajan/path/time_optimal_parameterisation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <span>
 #include <sstream>
+#include <utility>
 
 #include "trajan/core/error.h"
+#include "trajan/core/polynomial.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/path/path_grid.h"
 
 namespace trajan {
 namespace {
@@ -20,15 +24,6 @@ struct Row {
 struct Interval {
   double lo, hi;
   bool empty() const { return !(lo <= hi); }
-};
-
-// What the constraints at one grid point need: q'(s), q''(s) and, with a robot, tau = a u + b x + c + friction.
-struct GridPoint {
-  double s = 0.0;
-  int segment = 0;
-  Eigen::VectorXd q, dq, ddq;
-  Eigen::VectorXd a, b, c;
-  double x_velocity = INFINITY;  // sdot^2 at the velocity limit: min_i V_i^2 / q'_i^2
 };
 
 // The x for which some u satisfies every row, within `x`: the projection of the polygon in (x, u) onto x, exactly
@@ -68,60 +63,37 @@ double largest_acceleration(const std::vector<Row>& rows, double x) {
   return u;
 }
 
-// The polynomial of q(s(tau)) on one grid interval: q(sigma) = sum_p c_p sigma^p composed with the quadratic
-// sigma(tau) = sigma0 + v tau + u tau^2 / 2 (Horner on polynomials): degree 2 d.
-std::vector<double> composed(std::span<const double> c, double sigma0, double v, double u) {
-  const int d = static_cast<int>(c.size()) - 1;
-  std::vector<double> r(2 * d + 1, 0.0), next(2 * d + 1);
-  r[0] = c[d];
-  int degree = 0;
-  for (int p = d - 1; p >= 0; --p) {
-    std::fill(next.begin(), next.end(), 0.0);
-    for (int k = 0; k <= degree; ++k) {
-      next[k] += r[k] * sigma0;
-      next[k + 1] += r[k] * v;
-      next[k + 2] += r[k] * 0.5 * u;
-    }
-    next[0] += c[p];
-    degree += 2;
-    r.swap(next);
-  }
-  return r;
-}
-
 class Parameterisation {
  public:
   Parameterisation(const PiecewisePolynomial& path, const JointLimits& limits, const ParameterisationOptions& o)
       : path_(path), limits_(limits), options_(o), n_(path.num_joints()) {
     check();
-    build_grid();
+    grid_ = path_grid(path_, limits_, options_);
   }
 
   TimeOptimalPath solve() {
-    TimeOptimalPath result{PiecewisePolynomial::constant(path_.value(path_.start_time()), 0.0, 1.0), {}, {}, {}, {},
-                           0};
     std::vector<double> speeds(grid_.size(), 0.0);  // sdot where friction is evaluated
-    std::vector<double> x;
-    for (int pass = 1;; ++pass) {
+    std::vector<double> x, x_max;
+    int passes = 1;
+    for (;; ++passes) {
       const std::vector<Interval> controllable = backward(speeds);
       x = forward(controllable, speeds);
-      result.friction_passes = pass;
-      result.x_max.clear();
-      for (const Interval& k : controllable) result.x_max.push_back(k.hi);
-      if (!has_friction() || pass >= options_.max_friction_passes) break;
+      x_max.clear();
+      for (const Interval& k : controllable) x_max.push_back(k.hi);
+      if (!has_friction() || passes >= options_.max_friction_passes) break;
       double change = 0.0, scale = 0.0;
       for (std::size_t i = 0; i < x.size(); ++i) {
         change = std::max(change, std::abs(x[i] - speeds[i] * speeds[i]));
         scale = std::max(scale, x[i]);
       }
       for (std::size_t i = 0; i < x.size(); ++i) speeds[i] = std::sqrt(std::max(x[i], 0.0));
-      if (pass > 1 && change <= options_.friction_tolerance * std::max(scale, 1e-300)) break;
+      if (passes > 1 && change <= options_.friction_tolerance * std::max(scale, 1e-300)) break;
     }
-    result.x = x;
-    for (const GridPoint& g : grid_) result.s.push_back(g.s);
-    for (std::size_t i = 0; i + 1 < grid_.size(); ++i) result.u.push_back((x[i + 1] - x[i]) / (2.0 * step(i)));
-    result.trajectory = trajectory(x, result.u);
-    return result;
+    std::vector<double> s, u;
+    for (const GridPoint& g : grid_) s.push_back(g.s);
+    for (std::size_t i = 0; i + 1 < grid_.size(); ++i) u.push_back((x[i + 1] - x[i]) / (2.0 * step(i)));
+    auto [q, timing] = trajectory(x, u);
+    return {std::move(q), std::move(timing), std::move(s), std::move(x), std::move(x_max), passes, {}};
   }
 
  private:
@@ -152,43 +124,6 @@ class Parameterisation {
   }
 
   double step(std::size_t i) const { return grid_[i + 1].s - grid_[i].s; }
-
-  // Each path segment gets intervals in proportion to its length (at least one), so that no interval straddles a
-  // break of the path.
-  void build_grid() {
-    const double length = path_.duration();
-    std::optional<Robot> rigid;  // the robot without gravity, friction and offsets: a = M q', b = M q'' + C q'
-    if (options_.robot != nullptr) {
-      rigid = *options_.robot;
-      rigid->gravity.setZero();
-      for (Link& l : rigid->links) l.viscous = l.coulomb = l.torque_offset = 0.0;
-    }
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n_);
-    for (int k = 0; k < path_.num_segments(); ++k) {
-      const double from = path_.breaks()[k], to = path_.breaks()[k + 1];
-      const int intervals = std::max(1, static_cast<int>(std::lround(options_.grid_intervals * (to - from) / length)));
-      const bool last = k + 1 == path_.num_segments();
-      for (int j = 0; j < intervals + (last ? 1 : 0); ++j) {
-        GridPoint g;
-        g.segment = k;
-        g.s = j == intervals ? to : from + (to - from) * j / intervals;
-        g.q = path_.derivative_on_segment(k, g.s, 0);
-        g.dq = path_.derivative_on_segment(k, g.s, 1);
-        g.ddq = path_.derivative_on_segment(k, g.s, 2);
-        for (int i = 0; i < n_; ++i) {
-          if (g.dq[i] != 0.0) g.x_velocity = std::min(g.x_velocity, std::pow(limits_.velocity[i] / g.dq[i], 2));
-        }
-        if (options_.speed_limit) g.x_velocity = std::min(g.x_velocity, std::pow(options_.speed_limit(g.s), 2));
-        if (rigid) {
-          g.a = inverse_dynamics(*rigid, g.q, zero, g.dq);
-          g.b = inverse_dynamics(*rigid, g.q, g.dq, g.ddq);
-          g.c = gravity_torques(*options_.robot, g.q);
-          for (int i = 0; i < n_; ++i) g.c[i] += options_.robot->links[i].torque_offset;
-        }
-        grid_.push_back(std::move(g));
-      }
-    }
-  }
 
   // The rows of grid point i, with friction evaluated at the path speed `speed`.
   std::vector<Row> rows(std::size_t i, double speed) const {
@@ -284,9 +219,11 @@ class Parameterisation {
     throw InvalidInput(m.str());
   }
 
-  PiecewisePolynomial trajectory(const std::vector<double>& x, const std::vector<double>& u) const {
-    const int degree = 2 * path_.degree();
-    std::vector<double> breaks{0.0}, coefficients;
+  // q(s(tau)) and s(tau) on each grid interval, sigma(tau) = sigma0 + v tau + u tau^2 / 2 composed into the path
+  // segment's polynomial: degree 2 d.
+  std::pair<PiecewisePolynomial, PiecewisePolynomial> trajectory(const std::vector<double>& x,
+                                                                 const std::vector<double>& u) const {
+    std::vector<double> breaks{0.0}, coefficients, timing;
     for (std::size_t i = 0; i + 1 < grid_.size(); ++i) {
       const GridPoint& g = grid_[i];
       const double v = std::sqrt(std::max(x[i], 0.0)), v_next = std::sqrt(std::max(x[i + 1], 0.0));
@@ -298,12 +235,16 @@ class Parameterisation {
       }
       breaks.push_back(breaks.back() + 2.0 * step(i) / (v + v_next));
       const double sigma0 = g.s - path_.breaks()[g.segment];
+      const std::array<double, 3> sigma{sigma0, v, 0.5 * u[i]};
       for (int j = 0; j < n_; ++j) {
-        const std::vector<double> c = composed(path_.coefficients(g.segment, j), sigma0, v, u[i]);
+        const std::vector<double> c = polynomial::composed(path_.coefficients(g.segment, j), sigma);
         coefficients.insert(coefficients.end(), c.begin(), c.end());
       }
+      timing.insert(timing.end(), {g.s, v, 0.5 * u[i]});
     }
-    return PiecewisePolynomial(std::move(breaks), n_, degree, std::move(coefficients));
+    std::vector<double> timing_breaks = breaks;
+    return {PiecewisePolynomial(std::move(breaks), n_, 2 * path_.degree(), std::move(coefficients)),
+            PiecewisePolynomial(std::move(timing_breaks), 1, 2, std::move(timing))};
   }
 
   const PiecewisePolynomial& path_;

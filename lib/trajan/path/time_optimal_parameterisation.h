@@ -18,12 +18,16 @@
 
 #include "trajan/core/joint_limits.h"
 #include "trajan/core/piecewise_polynomial.h"
+#include "trajan/optimise/nlp.h"
 #include "trajan/robot/robot_model.h"
 
 namespace trajan {
 
 struct ParameterisationOptions {
   int grid_intervals = 1000;    // over the whole path, each path segment getting at least one
+  // The jerk-limited stage's grid (jerk_limited_parameterisation.h): uniform in TOPP-RA's time, with the path's
+  // breaks added. Its NLP costs about 0.1 ms per interval and iteration.
+  int jerk_grid_intervals = 100;
   const Robot* robot = nullptr;  // torque limits from robot->links[i].torque_limit when set
   double start_speed = 0.0, end_speed = 0.0;  // sdot at s = 0 and s = S
   // A bound on sdot along the path (e.g. a feed rate over |dx/ds|); none when empty. Enforced at the grid points.
@@ -34,11 +38,21 @@ struct ParameterisationOptions {
   int max_friction_passes = 30;
 };
 
+// How the jerk-limited stage (jerk_limited_parameterisation.h) ended, where it ran.
+struct JerkStage {
+  bool ran = false;
+  optimise::NlpResult solver;  // Ipopt's own status among it
+  double seed_duration = 0.0;  // TOPP-RA's, without jerk limits [s]
+  double time_scale = 1.0;     // the uniform slow-down that made every limit hold between the grid points
+};
+
 struct TimeOptimalPath {
-  PiecewisePolynomial trajectory;  // q(t) = q(s(t)); s(t) quadratic on each grid interval, so exact polynomials
-  std::vector<double> s, x, u;     // the grid, sdot^2 at its points, sddot on its intervals
-  std::vector<double> x_max;       // the largest controllable sdot^2 at each grid point (the backward pass)
+  PiecewisePolynomial trajectory;  // q(t) = q(s(t)), exact polynomials: s(t) is a polynomial on each grid interval
+  PiecewisePolynomial timing;      // s(t): quadratic on each grid interval (TOPP-RA), cubic (the jerk-limited stage)
+  std::vector<double> s, x;        // the grid and sdot^2 at its points
+  std::vector<double> x_max;       // the largest controllable sdot^2 at each grid point (TOPP-RA's backward pass)
   int friction_passes = 1;
+  JerkStage jerk_stage;
   double duration() const { return trajectory.duration(); }
 };
 

@@ -1,0 +1,58 @@
+#include "trajan/path/path_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "trajan/dynamics/inverse_dynamics.h"
+
+namespace trajan {
+
+std::vector<GridPoint> path_grid(const PiecewisePolynomial& path, const JointLimits& limits,
+                                 const ParameterisationOptions& options) {
+  const double length = path.duration();
+  std::vector<double> s;
+  for (int k = 0; k < path.num_segments(); ++k) {
+    const double from = path.breaks()[k], to = path.breaks()[k + 1];
+    const int intervals = std::max(1, static_cast<int>(std::lround(options.grid_intervals * (to - from) / length)));
+    for (int j = 0; j < intervals; ++j) s.push_back(from + (to - from) * j / intervals);
+  }
+  s.push_back(path.end_time());
+  return path_grid_at(path, limits, options, s);
+}
+
+std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const JointLimits& limits,
+                                    const ParameterisationOptions& options, const std::vector<double>& s) {
+  const int n = path.num_joints();
+  std::optional<Robot> rigid;  // the robot without gravity, friction and offsets: a = M q', b = M q'' + C q'
+  if (options.robot != nullptr) {
+    rigid = *options.robot;
+    rigid->gravity.setZero();
+    for (Link& l : rigid->links) l.viscous = l.coulomb = l.torque_offset = 0.0;
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  std::vector<GridPoint> grid;
+  for (const double at : s) {
+    GridPoint g;
+    g.s = at;
+    g.segment = path.segment_index(at);
+    g.q = path.derivative_on_segment(g.segment, at, 0);
+    g.dq = path.derivative_on_segment(g.segment, at, 1);
+    g.ddq = path.derivative_on_segment(g.segment, at, 2);
+    g.dddq = path.derivative_on_segment(g.segment, at, 3);
+    for (int i = 0; i < n; ++i) {
+      if (g.dq[i] != 0.0) g.x_velocity = std::min(g.x_velocity, std::pow(limits.velocity[i] / g.dq[i], 2));
+    }
+    if (options.speed_limit) g.x_velocity = std::min(g.x_velocity, std::pow(options.speed_limit(at), 2));
+    if (rigid) {
+      g.a = inverse_dynamics(*rigid, g.q, zero, g.dq);
+      g.b = inverse_dynamics(*rigid, g.q, g.dq, g.ddq);
+      g.c = gravity_torques(*options.robot, g.q);
+      for (int i = 0; i < n; ++i) g.c[i] += options.robot->links[i].torque_offset;
+    }
+    grid.push_back(std::move(g));
+  }
+  return grid;
+}
+
+}  // namespace trajan
