@@ -1,9 +1,13 @@
 // Time-optimal path parameterisation (issue 21). Target: 6 joints, 1,000 grid points, velocity + acceleration +
-// torque limits < 20 ms (TOPP-RA's Python implementation takes about 0.4 s at 1,001 points).
+// torque limits < 20 ms (TOPP-RA's Python implementation takes about 0.4 s at 1,001 points); and the jerk-limited
+// stage (no target: none of the anchors has one).
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "trajan/io/robot_file.h"
+#include "trajan/path/jerk_limited_parameterisation.h"
 #include "trajan/path/joint_path.h"
 #include "trajan/path/time_optimal_parameterisation.h"
 
@@ -11,23 +15,40 @@ namespace {
 
 using namespace trajan;
 
-// The UR5 (its URDF's velocity limits) through five postures; arg 1: with torque limits at 40 % of its efforts
-// (its full efforts never bind on this path).
-void BM_Topp_Ur5_1000Points(benchmark::State& state) {
-  Robot ur5 = io::load_robot(std::string(TRAJAN_SOURCE_DIR) + "/data/robots/ur5.urdf");
-  for (Link& l : ur5.links) l.torque_limit *= 0.4;
+// The UR5 (its URDF's velocity limits) through five postures.
+PiecewisePolynomial ur5_path() {
   std::vector<Eigen::VectorXd> waypoints(5, Eigen::VectorXd(6));
   waypoints[0] << 0.0, -1.2, 1.0, -1.0, -1.5, 0.0;
   waypoints[1] << 0.6, -1.6, 1.4, -0.6, -1.2, 0.8;
   waypoints[2] << 1.2, -1.0, 0.8, -1.4, -1.6, 1.6;
   waypoints[3] << 0.8, -0.6, 0.4, -1.0, -1.0, 0.6;
   waypoints[4] << 0.2, -1.4, 1.2, -0.8, -1.4, -0.4;
-  const PiecewisePolynomial path = joint_path(waypoints);
+  return joint_path(waypoints);
+}
+
+// The UR5 with torque limits at 40 % of its efforts (its full efforts never bind on this path).
+Robot ur5_at_40_percent() {
+  Robot ur5 = io::load_robot(std::string(TRAJAN_SOURCE_DIR) + "/data/robots/ur5.urdf");
+  for (Link& l : ur5.links) l.torque_limit *= 0.4;
+  return ur5;
+}
+
+// Its URDF's velocity limits, accelerations of 40 rad/s^2 (high enough that the torque limits bind), the given jerk.
+JointLimits ur5_limits(const Robot& ur5, double jerk) {
   JointLimits limits = JointLimits::unlimited(6);
   for (int i = 0; i < 6; ++i) {
     limits.velocity[i] = ur5.links[i].velocity_limit;
-    limits.acceleration[i] = 40.0;  // high enough that the torque limits bind
+    limits.acceleration[i] = 40.0;
+    limits.jerk[i] = jerk;
   }
+  return limits;
+}
+
+// Arg 1: with the torque limits.
+void BM_Topp_Ur5_1000Points(benchmark::State& state) {
+  const Robot ur5 = ur5_at_40_percent();
+  const PiecewisePolynomial path = ur5_path();
+  const JointLimits limits = ur5_limits(ur5, INFINITY);
   ParameterisationOptions options;
   options.grid_intervals = 1000;
   if (state.range(0) == 1) options.robot = &ur5;
@@ -39,5 +60,23 @@ void BM_Topp_Ur5_1000Points(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Topp_Ur5_1000Points)->Arg(0)->Arg(1)->ArgName("torque")->Unit(benchmark::kMillisecond);
+
+// The jerk-limited stage (issue 21, item 3) after TOPP-RA on the same path, torque limits at 40 %, jerk limits of
+// 500 rad/s^3: TOPP-RA plus the stage's NLP on its default 100 intervals.
+void BM_JerkLimitedPath_Ur5(benchmark::State& state) {
+  const Robot ur5 = ur5_at_40_percent();
+  const PiecewisePolynomial path = ur5_path();
+  const JointLimits limits = ur5_limits(ur5, 500.0);
+  ParameterisationOptions options;
+  options.robot = &ur5;
+  for (auto _ : state) {
+    const TimeOptimalPath t = parameterise_path(path, limits, options);
+    benchmark::DoNotOptimize(t.trajectory);
+    state.counters["duration_s"] = t.duration();
+    state.counters["topp_ra_s"] = t.jerk_stage.seed_duration;
+    state.counters["iterations"] = t.jerk_stage.solver.iterations;
+  }
+}
+BENCHMARK(BM_JerkLimitedPath_Ur5)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -95,9 +95,11 @@ void split_smooth(const GcodeRun& run, std::size_t first, std::size_t last, doub
 }
 
 // Whether the moves ending at points k and k + 1 form one curve the tool can follow without stopping at k:
-// collinear straight moves, or chords of one arc.
+// collinear straight moves, or chords of one arc, at one feed (a run's tool path need not break where the feed
+// changes, so the feed of each s would be unknown: a G81's rapid to the R plane and its feed down are two runs).
 bool same_curve(const GcodeRun& run, std::size_t k) {
   const io::GcodePoint &a = run.points[k], &b = run.points[k + 1];
+  if (a.feed != b.feed) return false;
   if (a.arc_normal_axis >= 0 || b.arc_normal_axis >= 0) {
     return a.arc_normal_axis == b.arc_normal_axis && (a.arc_centre - b.arc_centre).norm() <= 1e-12 &&
            std::abs(a.arc_radius - b.arc_radius) <= 1e-12;
@@ -154,10 +156,23 @@ PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Ro
     ParameterisationOptions options;
     options.grid_intervals = std::max(intervals, 1);
     options.robot = robot;
+    // feed / |dx/ds| (inf for G0) of the move at s; within rounding of where two moves meet, the smaller of theirs
+    // (sdot is continuous there: a grid point on the joint path's break just short of a feed move's start is bound
+    // by that feed).
     options.speed_limit = [&, from = from](double s) {
-      const std::size_t move = from + 1 + static_cast<std::size_t>(path.tool.segment_index(s));
-      return run.points[move].feed / path.tool.derivative(s, 1).norm();  // feed / |dx/ds|: inf for G0
+      const std::vector<double>& b = path.tool.breaks();
+      const double near = 1e-9 * path.tool.duration();
+      const auto bound = [&](int segment) {
+        return run.points[from + 1 + static_cast<std::size_t>(segment)].feed /
+               path.tool.derivative_on_segment(segment, s, 1).norm();
+      };
+      const int k = path.tool.segment_index(s);
+      double limit = bound(k);
+      if (k > 0 && s - b[k] <= near) limit = std::min(limit, bound(k - 1));
+      if (k + 1 < path.tool.num_segments() && b[k + 1] - s <= near) limit = std::min(limit, bound(k + 1));
+      return limit;
     };
+    options.speed_limit_breaks = path.tool.breaks();  // where one move meets the next
     const TimeOptimalPath timed = parameterise_path(path.joints, problem.limits, options);
     friction_passes = std::max(friction_passes, timed.friction_passes);
     accumulate(jerk_stage, timed.jerk_stage);
@@ -185,7 +200,10 @@ PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Ro
     }
     out << "run " << run.program << ":" << run.points[from].line << "-" << run.points[to].line << " ("
               << to - from << " moves): " << std::setprecision(6) << timed.duration() << " s";
-    if (timed.jerk_stage.ran) out << " (jerk-limited stage: " << describe(timed.jerk_stage) << ")";
+    if (timed.jerk_stage.ran) {
+      out << " (jerk-limited stage: " << describe(timed.jerk_stage) << ", slowed by " << std::setprecision(6)
+          << timed.jerk_stage.time_scale << ")";
+    }
     out << "\n";
     whole = whole ? whole->followed_by(timed.trajectory) : timed.trajectory;
     const double dwell = run.points[to].dwell;

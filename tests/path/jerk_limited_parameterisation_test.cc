@@ -111,12 +111,8 @@ TEST_CASE("jerk-limited path: the Panda along a joint spline under velocity, acc
 
 TEST_CASE("jerk-limited transcription: exact Jacobian and Hessian of the Lagrangian against central differences",
           "[path][jerk]") {
-  Robot robot = load_shipped_robot("twolink.yaml");
-  robot.links[0].torque_limit = 25.0;
-  robot.links[1].torque_limit = 8.0;
-  robot.links[0].viscous = robot.links[1].viscous = 0.5;
-  robot.links[0].coulomb = robot.links[1].coulomb = 0.3;
-  robot.coulomb_smoothing = 0.05;
+  Robot robot = twolink_with_drives();
+  robot.coulomb_smoothing = 0.05;  // smooth, so that the friction's derivatives exist
   const Eigen::Vector2d p0(-0.5, 1.5), p1(0.4, 0.2), p2(1.0, 0.9);
   const PiecewisePolynomial path = joint_path({p0, p1, p2});
   const JointLimits limits = limits_of(2, 3.0, 20.0, 200.0);

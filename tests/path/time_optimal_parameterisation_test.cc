@@ -101,11 +101,7 @@ TEST_CASE("one joint on a straight path, velocity and acceleration only: the tra
 TEST_CASE("the two-link arm under torque limits (friction included): the binding torque equals its limit, slower than "
           "the kinematic optimum",
           "[path][topp]") {
-  Robot r = load_shipped_robot("twolink.yaml");
-  r.links[0].torque_limit = 25.0;
-  r.links[1].torque_limit = 8.0;
-  r.links[0].viscous = r.links[1].viscous = 0.5;
-  r.links[0].coulomb = r.links[1].coulomb = 0.3;
+  const Robot r = twolink_with_drives();
   const PiecewisePolynomial path = curved_path();
   const JointLimits limits = kinematic(2, 3.0, 20.0);
   const TimeOptimalPath free = time_optimal_parameterisation(path, limits);

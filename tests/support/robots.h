@@ -20,6 +20,15 @@ inline Eigen::VectorXd random_vector(std::mt19937& rng, int n, double scale) {
   return v;
 }
 
+// The two-link arm with drives: torque limits 25 and 8 N m, viscous 0.5 and Coulomb 0.3 friction on both joints.
+inline Robot twolink_with_drives() {
+  Robot r = load_shipped_robot("twolink.yaml");
+  r.links[0].torque_limit = 25.0;
+  r.links[1].torque_limit = 8.0;
+  for (Link& l : r.links) l.viscous = 0.5, l.coulomb = 0.3;
+  return r;
+}
+
 // The robot with friction and armature removed (a conservative rigid-body system).
 inline Robot rigid(Robot robot) {
   for (Link& l : robot.links) l.viscous = l.coulomb = l.armature = 0.0;

@@ -84,20 +84,31 @@ LimitUse limit_use(const PiecewisePolynomial& q, const PiecewisePolynomial& timi
 }
 
 // The stage's grid: uniform in TOPP-RA's time (a grid uniform in s leaves the start from rest one long interval of
-// constant path jerk, where the fastest jerk ramps take milliseconds), with every break of the path.
-std::vector<double> time_uniform_grid(const PiecewisePolynomial& path, const TimeOptimalPath& fastest, int intervals) {
-  std::vector<double> s = path.breaks();
-  for (int k = 1; k < intervals; ++k) {
-    s.push_back(fastest.timing.value(fastest.duration() * k / intervals)[0]);
+// constant path jerk, where the fastest jerk ramps take milliseconds), with every break of the path and of the speed
+// limit.
+std::vector<double> time_uniform_grid(const PiecewisePolynomial& path, const TimeOptimalPath& fastest,
+                                      const ParameterisationOptions& options) {
+  std::vector<double> breaks = path.breaks();
+  for (const double at : options.speed_limit_breaks) {
+    if (at > path.start_time() && at < path.end_time()) breaks.push_back(at);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  // A time point within rounding of a break gives way to it: the break is where the path or the speed limit
+  // changes, and an interval ending just short of it would span the change.
+  const double resolution = 1e-9 * path.duration();
+  std::vector<double> s = breaks;
+  for (int k = 1; k < options.jerk_grid_intervals; ++k) {
+    const double at = fastest.timing.value(fastest.duration() * k / options.jerk_grid_intervals)[0];
+    const auto next = std::lower_bound(breaks.begin(), breaks.end(), at);
+    const bool near_next = next != breaks.end() && *next - at <= resolution;
+    const bool near_previous = next != breaks.begin() && at - *(next - 1) <= resolution;
+    if (!near_next && !near_previous) s.push_back(at);
   }
   std::sort(s.begin(), s.end());
-  const double resolution = 1e-9 * path.duration();
-  std::vector<double> kept{s.front()};
-  for (const double at : s) {
-    if (at > kept.back() + resolution) kept.push_back(at);
-  }
-  kept.back() = path.end_time();
-  return kept;
+  s.erase(std::unique(s.begin(), s.end(), [&](double a, double b) { return b - a <= resolution; }), s.end());
+  s.front() = path.start_time();
+  s.back() = path.end_time();
+  return s;
 }
 
 // TOPP-RA's profile on another grid: sdot^2 is linear in s on each of its intervals (sddot constant there), and an
@@ -132,7 +143,7 @@ TimeOptimalPath jerk_limited_parameterisation(const PiecewisePolynomial& path, c
                        " must lie in [2, 1e6]");
   }
   const std::vector<GridPoint> grid =
-      path_grid_at(path, limits, options, time_uniform_grid(path, fastest, options.jerk_grid_intervals));
+      path_grid_at(path, limits, options, time_uniform_grid(path, fastest, options));
   const JerkLimitedTranscription nlp(grid, limits, options.robot, seed_on(grid, fastest));
   JerkStage stage{true, optimise::solve_with_ipopt(nlp, nlp_options), fastest.duration(), 1.0};
   const Eigen::VectorXd& z = stage.solver.x;

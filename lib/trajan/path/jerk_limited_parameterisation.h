@@ -8,6 +8,7 @@
 //   s.t.  s_{i+1} - s_i = sdot_i h + sddot_i h^2 / 3 + sddot_{i+1} h^2 / 6,  sdot_{i+1} - sdot_i = (sddot_i + sddot_{i+1}) h / 2
 //         |q' sdot| <= V, |q' sddot + q'' sdot^2| <= A, |a sddot + b sdot^2 + c + friction| <= tau_max at every grid point
 //         |q' sdddot + 3 q'' sdot sddot + q''' sdot^3| <= J at both ends of every interval (the joint jerk of q(s(t)))
+//         0 <= sdot <= the velocity and speed limits' bound at every interval's midpoint too
 //
 // is solved by Ipopt from TOPP-RA's profile (exact Jacobian and Hessian), from rest to rest (sdot = sddot = 0 at
 // both ends). Its limits are collocated at the grid points; a uniform slow-down then makes every limit hold on the

@@ -15,6 +15,7 @@ JerkLimitedTranscription::JerkLimitedTranscription(const std::vector<GridPoint>&
   for (int i = 0; i < intervals_; ++i) {
     rows_.push_back({Kind::position, i, -1});
     rows_.push_back({Kind::speed, i, -1});
+    rows_.push_back({Kind::mid_speed, i, -1});
   }
   for (int i = 0; i <= intervals_; ++i) {
     for (int j = 0; j < n_; ++j) {
@@ -30,6 +31,10 @@ JerkLimitedTranscription::JerkLimitedTranscription(const std::vector<GridPoint>&
     }
   }
   for (const double x : seed_.x) speed_scale_ = std::max(speed_scale_, std::sqrt(x));
+}
+
+double JerkLimitedTranscription::mid_speed_bound(int i) const {
+  return std::sqrt(std::min(grid_[i].x_velocity, grid_[i + 1].x_velocity));
 }
 
 double JerkLimitedTranscription::seed_acceleration(int i) const {
@@ -55,6 +60,10 @@ void JerkLimitedTranscription::constraint_bounds(Eigen::VectorXd& lower, Eigen::
     const Row& c = rows_[r];
     lower[r] = -1.0, upper[r] = 1.0;
     if (c.kind == Kind::position || c.kind == Kind::speed) lower[r] = upper[r] = 0.0;
+    if (c.kind == Kind::mid_speed) {  // divided by the bound where it is finite, else by TOPP-RA's top speed
+      lower[r] = 0.0;
+      upper[r] = std::isfinite(mid_speed_bound(c.i)) ? 1.0 : INFINITY;
+    }
     if (c.kind == Kind::torque) {  // (a w + b v^2 + friction) / tau_max within (+-tau_max - c) / tau_max
       const double limit = robot_->links[c.joint].torque_limit, bias = grid_[c.i].c[c.joint];
       lower[r] = (-limit - bias) / limit, upper[r] = (limit - bias) / limit;
@@ -101,6 +110,7 @@ std::array<int, 6> JerkLimitedTranscription::hessian_entries(const Row& r) const
   switch (r.kind) {
     case Kind::position:
     case Kind::speed:
+    case Kind::mid_speed:
       return {interval_entry(i, 0), interval_entry(i, 1), interval_entry(i, 2), interval_entry(i, 3), -1, -1};
     case Kind::acceleration:
     case Kind::torque: return {point_entry(i, 0), -1, -1, -1, -1, -1};
@@ -179,6 +189,15 @@ double JerkLimitedTranscription::evaluate(const Row& r, const Eigen::VectorXd& z
         d->second = {0.0, -0.5 * k, -0.5 * k, 0.0, 0.0, 0.0};
       }
       return (v1 - v0 - 0.5 * (w0 + w1) * t) * k;
+    }
+    case Kind::mid_speed: {  // sdot(h / 2) = sdot_i + (3 sddot_i + sddot_{i+1}) h / 8
+      const double v0 = z[v(i)], w0 = z[w(i)], w1 = z[w(i + 1)], t = z[h(i)], bound = mid_speed_bound(i);
+      const double k = 1.0 / (std::isfinite(bound) ? bound : speed_scale_);
+      if (d) {
+        d->first = {k, 0.0, 3.0 * t / 8.0 * k, t / 8.0 * k, (3.0 * w0 + w1) / 8.0 * k};
+        d->second = {0.0, 3.0 / 8.0 * k, 1.0 / 8.0 * k, 0.0, 0.0, 0.0};
+      }
+      return (v0 + (3.0 * w0 + w1) * t / 8.0) * k;
     }
     case Kind::acceleration: {  // q' sddot + q'' sdot^2
       const GridPoint& g = grid_[i];

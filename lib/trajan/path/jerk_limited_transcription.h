@@ -1,7 +1,10 @@
 #pragma once
 
 // The NLP of the jerk-limited path parameterisation (jerk_limited_parameterisation.h states it): variables sdot_i,
-// sddot_i at the N + 1 grid points and the N interval durations h_i, s(t) cubic on each interval. Every row is
+// sddot_i at the N + 1 grid points and the N interval durations h_i, s(t) cubic on each interval. Besides the rows
+// stated there, sdot at each interval's midpoint lies between 0 and the smaller of its ends' bounds (the velocity
+// limits and the speed limit): bounded at the grid points only, the optimum bulged sdot between them (17 % above a
+// feed on a mill program's moves), which the final slow-down then had to take back. Every row is
 // divided by its limit (or scale), so that Ipopt's absolute tolerances are relative ones. Exact Jacobian and exact
 // Hessian of the Lagrangian (the rows are polynomials in the variables, friction aside).
 
@@ -45,12 +48,13 @@ class JerkLimitedTranscription : public optimise::Nlp {
   int h(int i) const { return 2 * (intervals_ + 1) + i; }  // the duration of interval i
 
  private:
-  enum class Kind { position, speed, acceleration, torque, jerk_start, jerk_end };
+  enum class Kind { position, speed, mid_speed, acceleration, torque, jerk_start, jerk_end };
   struct Row {
     Kind kind;
     int i;      // grid point (acceleration, torque) or interval (the others)
-    int joint;  // -1 for position and speed
+    int joint;  // -1 for position, speed and mid_speed
   };
+  double mid_speed_bound(int i) const;  // of interval i: the smaller of its ends' bounds on sdot
   // A row's value and derivatives: with respect to the variables of columns(), and its second derivatives at the
   // Hessian entries of hessian_entries(), in the same order.
   struct Derivatives {
