@@ -62,7 +62,7 @@ Outcome run_profile(const Problem& problem, const std::string& name, const std::
       const PathMinTime t = path_min_time(p, gcode, torque_robot, 1000, nullptr);
       const std::string method = std::string(torque_robot ? "TOPP-RA with the robot's torque limits" : "TOPP-RA") +
                                  (t.jerk_stage.ran ? ", then the jerk-limited stage: " + describe(t.jerk_stage) : "");
-      if (t.jerk_stage.ran && t.jerk_stage.solver.termination != Termination::kSuccess) {
+      if (t.jerk_stage.failed()) {
         return {std::nullopt, "failed", method};
       }
       return {t.trajectory, "ok", method};

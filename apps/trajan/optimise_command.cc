@@ -190,7 +190,7 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
   const PathMinTime timed = path_min_time(problem, gcode, torque_limited ? &*robot : nullptr, o.path_intervals, &std::cout);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const JerkStage& jerk = timed.jerk_stage;
-  if (jerk.ran && jerk.solver.termination != Termination::kSuccess) {
+  if (jerk.failed()) {
     std::cerr << "trajan optimise: path-min-time's jerk-limited stage ended with " << describe(jerk)
               << ", constraint violation " << jerk.solver.max_violation << "; nothing written\n";
     return kNotConverged;

@@ -111,7 +111,7 @@ bool same_curve(const GcodeRun& run, std::size_t k) {
 // One run's jerk-limited stage into the program's: the first run that did not converge is kept (else the last).
 void accumulate(JerkStage& total, const JerkStage& run) {
   if (!run.ran) return;
-  const bool failed_before = total.ran && total.solver.termination != Termination::kSuccess;
+  const bool failed_before = total.failed();
   const int iterations = total.solver.iterations + run.solver.iterations;
   const double seconds = total.solver.seconds + run.solver.seconds;
   if (!failed_before) total.solver = run.solver;
@@ -156,23 +156,10 @@ PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Ro
     ParameterisationOptions options;
     options.grid_intervals = std::max(intervals, 1);
     options.robot = robot;
-    // feed / |dx/ds| (inf for G0) of the move at s; within rounding of where two moves meet, the smaller of theirs
-    // (sdot is continuous there: a grid point on the joint path's break just short of a feed move's start is bound
-    // by that feed).
     options.speed_limit = [&, from = from](double s) {
-      const std::vector<double>& b = path.tool.breaks();
-      const double near = 1e-9 * path.tool.duration();
-      const auto bound = [&](int segment) {
-        return run.points[from + 1 + static_cast<std::size_t>(segment)].feed /
-               path.tool.derivative_on_segment(segment, s, 1).norm();
-      };
-      const int k = path.tool.segment_index(s);
-      double limit = bound(k);
-      if (k > 0 && s - b[k] <= near) limit = std::min(limit, bound(k - 1));
-      if (k + 1 < path.tool.num_segments() && b[k + 1] - s <= near) limit = std::min(limit, bound(k + 1));
-      return limit;
+      const std::size_t move = from + 1 + static_cast<std::size_t>(path.tool.segment_index(s));
+      return run.points[move].feed / path.tool.derivative(s, 1).norm();  // feed / |dx/ds|: inf for G0
     };
-    options.speed_limit_breaks = path.tool.breaks();  // where one move meets the next
     const TimeOptimalPath timed = parameterise_path(path.joints, problem.limits, options);
     friction_passes = std::max(friction_passes, timed.friction_passes);
     accumulate(jerk_stage, timed.jerk_stage);

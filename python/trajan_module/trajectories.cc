@@ -286,7 +286,7 @@ void bind_trajectories(py::module_& m) {
                                     });
         const TimeOptimalPath t = path_min_time(problem, torque_limited ? &*robot : nullptr, grid_intervals);
         const JerkStage& jerk = t.jerk_stage;
-        if (jerk.ran && jerk.solver.termination != Termination::kSuccess) {
+        if (jerk.failed()) {
           throw std::runtime_error("path_min_time: the jerk-limited stage ended with Ipopt " + jerk.solver.status +
                                    " (" + to_string(jerk.solver.termination) + ") after " +
                                    std::to_string(jerk.solver.iterations) + " iterations");

@@ -39,23 +39,17 @@ std::pair<PiecewisePolynomial, PiecewisePolynomial> timed_path(const PiecewisePo
           PiecewisePolynomial(std::move(timing_breaks), 1, 3, std::move(timing))};
 }
 
-// How far the trajectory uses its limits, as the uniform slow-down each needs: |qd|, |qdd|, |qddd| at the exact
-// extrema of its polynomials (factor, factor^2, factor^3), the path speed against options.speed_limit at the extrema
-// of sdot (exact where the speed limit is constant along each grid interval, as a feed along one G-code move), and
-// |tau| / tau_max at the torque checks.
-struct LimitUse {
-  double kinematic_scale = 1.0;  // the slow-down that brings v, a, j and the path speed within their limits
-  double torque = 0.0;           // max |tau| / tau_max
-};
-
-LimitUse limit_use(const PiecewisePolynomial& q, const PiecewisePolynomial& timing, const JointLimits& limits,
-                   const ParameterisationOptions& options) {
-  LimitUse use;
+// The uniform slow-down the kinematic limits need: |qd|, |qdd|, |qddd| at the exact extrema of the polynomials
+// (by factor, factor^2, factor^3), and the path speed against options.speed_limit at the extrema of sdot (exact where
+// the speed limit is constant along each grid interval, as a feed along one G-code run). Computed once: a slow-down
+// scales each of them by its power exactly.
+double kinematic_scale(const PiecewisePolynomial& q, const PiecewisePolynomial& timing, const JointLimits& limits,
+                       const ParameterisationOptions& options) {
+  double scale = 1.0;
   const std::vector<PeakValue> v = q.peak_abs(1), a = q.peak_abs(2), j = q.peak_abs(3);
   for (int i = 0; i < q.num_joints(); ++i) {
-    use.kinematic_scale = std::max({use.kinematic_scale, v[i].value / limits.velocity[i],
-                                    std::sqrt(a[i].value / limits.acceleration[i]),
-                                    std::cbrt(j[i].value / limits.jerk[i])});
+    scale = std::max({scale, v[i].value / limits.velocity[i], std::sqrt(a[i].value / limits.acceleration[i]),
+                      std::cbrt(j[i].value / limits.jerk[i])});
   }
   for (int k = 0; options.speed_limit && k < timing.num_segments(); ++k) {
     const std::span<const double> c = timing.coefficients(k, 0);  // s = c0 + c1 tau + c2 tau^2 + c3 tau^3
@@ -67,34 +61,33 @@ LimitUse limit_use(const PiecewisePolynomial& q, const PiecewisePolynomial& timi
     for (int m = 0; m < count; ++m) {
       const double tau = at[m], speed = c[1] + tau * (2.0 * c[2] + 3.0 * c[3] * tau);
       const double s = c[0] + tau * (c[1] + tau * (c[2] + tau * c[3]));
-      use.kinematic_scale = std::max(use.kinematic_scale, speed / options.speed_limit(s));
+      scale = std::max(scale, speed / options.speed_limit(s));
     }
   }
-  if (options.robot == nullptr) return use;
-  const Robot& robot = *options.robot;
+  return scale;
+}
+
+// max |tau| / tau_max at the grid points and kTorqueChecksPerInterval points inside each interval.
+double torque_use(const PiecewisePolynomial& q, const Robot& robot) {
+  double use = 0.0;
   for (int k = 0; k < q.num_segments(); ++k) {
     for (int m = 0; m <= kTorqueChecksPerInterval; ++m) {
       const double t = q.breaks()[k] + (q.breaks()[k + 1] - q.breaks()[k]) * m / (kTorqueChecksPerInterval + 1);
       const Eigen::VectorXd tau = inverse_dynamics(robot, q.derivative_on_segment(k, t, 0),
                                                    q.derivative_on_segment(k, t, 1), q.derivative_on_segment(k, t, 2));
-      for (int i = 0; i < q.num_joints(); ++i) use.torque = std::max(use.torque, std::abs(tau[i]) / robot.links[i].torque_limit);
+      for (int i = 0; i < q.num_joints(); ++i) use = std::max(use, std::abs(tau[i]) / robot.links[i].torque_limit);
     }
   }
   return use;
 }
 
 // The stage's grid: uniform in TOPP-RA's time (a grid uniform in s leaves the start from rest one long interval of
-// constant path jerk, where the fastest jerk ramps take milliseconds), with every break of the path and of the speed
-// limit.
+// constant path jerk, where the fastest jerk ramps take milliseconds), with every break of the path.
 std::vector<double> time_uniform_grid(const PiecewisePolynomial& path, const TimeOptimalPath& fastest,
                                       const ParameterisationOptions& options) {
-  std::vector<double> breaks = path.breaks();
-  for (const double at : options.speed_limit_breaks) {
-    if (at > path.start_time() && at < path.end_time()) breaks.push_back(at);
-  }
-  std::sort(breaks.begin(), breaks.end());
-  // A time point within rounding of a break gives way to it: the break is where the path or the speed limit
-  // changes, and an interval ending just short of it would span the change.
+  const std::vector<double>& breaks = path.breaks();
+  // A time point within rounding of a break gives way to it: an interval ending just short of a break would span
+  // two of the path's polynomials.
   const double resolution = 1e-9 * path.duration();
   std::vector<double> s = breaks;
   for (int k = 1; k < options.jerk_grid_intervals; ++k) {
@@ -150,9 +143,9 @@ TimeOptimalPath jerk_limited_parameterisation(const PiecewisePolynomial& path, c
   auto [q, timing] = timed_path(path, grid, nlp, z);
   // The limits are collocated at the grid points: slow down uniformly until they hold everywhere (kinematic ones
   // exactly, by their powers of the factor; the torque, whose gravity part does not scale, by repeated steps).
-  double scale = limit_use(q, timing, limits, options).kinematic_scale;
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    const double torque = limit_use(q.time_scaled(scale), timing.time_scaled(scale), limits, options).torque;
+  double scale = kinematic_scale(q, timing, limits, options);
+  for (int attempt = 0; options.robot != nullptr && attempt < 50; ++attempt) {
+    const double torque = torque_use(q.time_scaled(scale), *options.robot);
     if (torque <= 1.0) break;
     scale *= 1.0 + std::max(torque - 1.0, 1e-9);
   }

@@ -32,9 +32,6 @@ struct ParameterisationOptions {
   double start_speed = 0.0, end_speed = 0.0;  // sdot at s = 0 and s = S
   // A bound on sdot along the path (e.g. a feed rate over |dx/ds|); none when empty. Enforced at the grid points.
   std::function<double(double s)> speed_limit;
-  // The s where speed_limit may jump (e.g. where one G-code move meets the next): points of the jerk-limited stage's
-  // grid, so that its checks between grid points see one speed limit per interval.
-  std::vector<double> speed_limit_breaks;
   // Friction depends on sdot; it is evaluated at the previous pass's speeds until they change by less than this
   // (relative) or the pass count reaches max_friction_passes.
   double friction_tolerance = 1e-12;
@@ -47,6 +44,7 @@ struct JerkStage {
   optimise::NlpResult solver;  // Ipopt's own status among it
   double seed_duration = 0.0;  // TOPP-RA's, without jerk limits [s]
   double time_scale = 1.0;     // the uniform slow-down that made every limit hold between the grid points
+  bool failed() const { return ran && solver.termination != Termination::kSuccess; }
 };
 
 struct TimeOptimalPath {
