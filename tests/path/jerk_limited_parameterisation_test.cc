@@ -57,7 +57,7 @@ TEST_CASE("jerk-limited path: one joint on a straight path, never faster than th
     REQUIRE(t.jerk_stage.ran);
     REQUIRE(t.jerk_stage.solver.termination == Termination::kSuccess);
     CHECK(t.duration() >= optimum * (1.0 - 1e-9));
-    CHECK(t.duration() <= optimum * (1.0 + 0.05 / intervals));  // measured: 0.056 % at 50, 0.001 % at 400
+    CHECK(t.duration() <= optimum * (1.0 + 0.05 / intervals));  // measured: 0.054 % at 50, 0.001 % at 400
     CHECK(t.duration() <= previous * (1.0 + 1e-9));
     previous = t.duration();
     CHECK(use_of(t.trajectory, limits) <= 1.0 + 1e-9);
