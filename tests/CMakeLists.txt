@@ -43,6 +43,7 @@ add_executable(trajan_tests
   simulate/force_control_test.cc
   path/time_optimal_parameterisation_test.cc
   path/jerk_limited_parameterisation_test.cc
+  path/linear_circular_path_test.cc
   identify/identify_test.cc
   optimise/optimiser_test.cc
   optimise/min_time_bound_test.cc

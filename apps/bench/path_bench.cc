@@ -9,6 +9,7 @@
 #include "trajan/io/robot_file.h"
 #include "trajan/path/jerk_limited_parameterisation.h"
 #include "trajan/path/joint_path.h"
+#include "trajan/path/linear_circular_path.h"
 #include "trajan/path/time_optimal_parameterisation.h"
 
 namespace {
@@ -60,6 +61,40 @@ void BM_Topp_Ur5_1000Points(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Topp_Ur5_1000Points)->Arg(0)->Arg(1)->ArgName("torque")->Unit(benchmark::kMillisecond);
+
+// What path-min-time runs without jerk limits: TOPP-RA, then the uniform slow-down that makes the limits hold between
+// the grid points (torque checked at 5 points per interval), torque limits at 40 %.
+void BM_PathMinTime_Ur5(benchmark::State& state) {
+  const Robot ur5 = ur5_at_40_percent();
+  const PiecewisePolynomial path = ur5_path();
+  const JointLimits limits = ur5_limits(ur5, INFINITY);
+  ParameterisationOptions options;
+  options.robot = &ur5;
+  for (auto _ : state) {
+    const TimeOptimalPath t = parameterise_path(path, limits, options);
+    benchmark::DoNotOptimize(t.trajectory);
+    state.counters["duration_s"] = t.duration();
+    state.counters["time_scale"] = t.time_scale;
+  }
+}
+BENCHMARK(BM_PathMinTime_Ur5)->Unit(benchmark::kMillisecond);
+
+// path-min-time along the shipped linear-circular square (R^3: lines and arcs of radius 0.05, 0.25 m/s, 1 m/s^2),
+// 1,000 intervals: the path built from the lines and arcs, TOPP-RA and the slow-down.
+void BM_PathMinTime_LinearCircularSquare(benchmark::State& state) {
+  Eigen::MatrixXd points(5, 3);
+  points << 0.4, -0.2, 0.3, 0.6, -0.2, 0.3, 0.6, 0.2, 0.3, 0.4, 0.2, 0.4, 0.4, -0.2, 0.3;
+  JointLimits limits = JointLimits::unlimited(3);
+  limits.velocity.setConstant(0.25);
+  limits.acceleration.setConstant(1.0);
+  for (auto _ : state) {
+    const PiecewisePolynomial path = polynomial_path(LinearCircularPath(points, {.radius = 0.05, .deviation = {}}));
+    const TimeOptimalPath t = parameterise_path(path, limits, {});
+    benchmark::DoNotOptimize(t.trajectory);
+    state.counters["duration_s"] = t.duration();
+  }
+}
+BENCHMARK(BM_PathMinTime_LinearCircularSquare)->Unit(benchmark::kMillisecond);
 
 // The jerk-limited stage (issue 21, item 3) after TOPP-RA on the same path, torque limits at 40 %, jerk limits of
 // 500 rad/s^3: TOPP-RA plus the stage's NLP on its default 100 intervals.

@@ -177,8 +177,9 @@ int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outp
   return kSuccess;
 }
 
-// path-min-time (issue 21): the quintic joint path through the waypoints, parameterised in minimum time under the
-// velocity and acceleration limits and, when the problem names a robot, its torque limits.
+// path-min-time (issue 21): the problem's path (the program's moves, the lines and arcs of linear-circular, or the
+// quintic joint path through the waypoints), parameterised in minimum time under the velocity and acceleration
+// limits, when the problem names a robot its torque limits, and its jerk limits.
 int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs& outputs,
              const std::optional<GcodeRun>& gcode) {
   std::optional<Robot> robot;
@@ -200,9 +201,14 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
       summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = trajectory.sample(problem.sample_rate);
   std::cout << "path-min-time (reachability analysis, TOPP-RA): " << std::setprecision(9) << trajectory.duration()
-            << " s along " << (gcode ? "the programmed tool path" : "the joint path") << " through "
+            << " s along "
+            << (gcode ? "the programmed tool path"
+                      : problem.profile == "linear-circular" ? "the linear-circular path (lines and arcs)"
+                                                             : "the joint path")
+            << " through "
             << problem.waypoints.size() << " waypoints, " << o.path_intervals << " grid intervals" << (gcode ? " per run" : "") << ", "
-            << std::setprecision(4) << 1e3 * seconds << " ms";
+            << std::setprecision(4) << 1e3 * seconds << " ms, slowed by " << std::setprecision(9) << timed.time_scale
+            << " for every limit to hold between the grid points";
   if (torque_limited) {
     std::cout << ", torque limits of " << robot->name;
     if (!gcode) std::cout << " (" << timed.friction_passes << " friction passes)";
@@ -228,8 +234,7 @@ int run_path(const Problem& problem, const OptimiseOptions& o, io::AtomicOutputs
   }
   if (jerk.ran) {
     std::cout << "jerk-limited stage: " << describe(jerk) << "; without jerk limits (TOPP-RA) " << std::setprecision(9)
-              << jerk.seed_duration << " s; slowed by " << std::setprecision(6) << jerk.time_scale
-              << " for every limit to hold between the grid points\n";
+              << jerk.seed_duration << " s\n";
   }
   if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
   if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv({{"path-min-time", summary}}));

@@ -119,7 +119,6 @@ void accumulate(JerkStage& total, const JerkStage& run) {
   total.solver.seconds = seconds;
   total.ran = true;
   total.seed_duration += run.seed_duration;
-  total.time_scale = std::max(total.time_scale, run.time_scale);
 }
 
 }  // namespace
@@ -144,6 +143,7 @@ PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Ro
   std::optional<PiecewisePolynomial> whole;
   int friction_passes = 0;
   JerkStage jerk_stage;
+  double time_scale = 1.0;
   std::vector<double> arrival(run.points.size(), 0.0);  // when the tool reaches each point
   double worst = 0.0, fastest = 0.0;  // distance from the moves [m]; tool speed / feed of the nearest move
   std::size_t worst_point = 1, fastest_point = 1;
@@ -185,12 +185,11 @@ PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Ro
       const double ratio = (geometric_jacobian(run.robot, q).topRows<3>() * qd).norm() / run.points[move].feed;
       if (ratio > fastest) fastest = ratio, fastest_point = move;  // 0 for rapid moves (infinite feed)
     }
+    time_scale = std::max(time_scale, timed.time_scale);
     out << "run " << run.program << ":" << run.points[from].line << "-" << run.points[to].line << " ("
-              << to - from << " moves): " << std::setprecision(6) << timed.duration() << " s";
-    if (timed.jerk_stage.ran) {
-      out << " (jerk-limited stage: " << describe(timed.jerk_stage) << ", slowed by " << std::setprecision(6)
-          << timed.jerk_stage.time_scale << ")";
-    }
+        << to - from << " moves): " << std::setprecision(6) << timed.duration() << " s, slowed by "
+        << timed.time_scale;
+    if (timed.jerk_stage.ran) out << " (jerk-limited stage: " << describe(timed.jerk_stage) << ")";
     out << "\n";
     whole = whole ? whole->followed_by(timed.trajectory) : timed.trajectory;
     const double dwell = run.points[to].dwell;
@@ -204,7 +203,7 @@ PathMinTime follow_program(const Problem& problem, const GcodeRun& run, const Ro
             << "largest tool speed / feed rate at the samples: " << std::setprecision(7) << fastest << " ("
             << run.program << ":" << run.points[fastest_point].line << ")\n";
   print_events(run, arrival, out);
-  return {*whole, friction_passes, jerk_stage};
+  return {*whole, friction_passes, jerk_stage, time_scale};
 }
 
 bool has_torque_limits(const Robot& robot) {
@@ -215,7 +214,7 @@ PathMinTime path_min_time(const Problem& problem, const std::optional<GcodeRun>&
                           int intervals, std::ostream* report) {
   if (run) return follow_program(problem, *run, robot, intervals, report);
   const TimeOptimalPath t = trajan::path_min_time(problem, robot, intervals);
-  return {t.trajectory, t.friction_passes, t.jerk_stage};
+  return {t.trajectory, t.friction_passes, t.jerk_stage, t.time_scale};
 }
 
 std::string describe(const JerkStage& stage) {

@@ -23,8 +23,9 @@ struct PathMinTime {
   PiecewisePolynomial trajectory;
   int friction_passes = 0;  // of TOPP-RA's friction fixed point (the joint path; the largest over a program's runs)
   // The jerk-limited stage, where a jerk limit is finite: over a program's runs, the first run that did not converge
-  // (else the last), the iterations and seconds summed, the seed durations summed, the largest time scale.
+  // (else the last), the iterations and seconds summed, the seed durations summed.
   JerkStage jerk_stage;
+  double time_scale = 1.0;  // the uniform slow-down for the limits between the grid points (the largest over runs)
 };
 
 // Reports (to `report`, when given) the runs, the events with their times, the largest distance of the tool from the

@@ -84,6 +84,16 @@ check "the linear-circular summary row: duration as sampled, peaks at the limits
   NR == FNR { if (FNR > 1) last = $1; next }
   FNR == 2 { exit !($1 == "linear-circular" && ($2 - last)^2 < 1e-12 && ($3 - 0.25)^2 < 1e-24 && $5 == "inf" &&
                     $21 < 1e-12) }' "$work/lc.csv" "$work/lc_s.csv"
+# path-min-time along the same lines and arcs (TOTG's path): faster than the feed planner, every limit held.
+expect 0 "along the linear-circular path (lines and arcs)" -- optimise "$square" --objective path-min-time --output "$work/lc_path.csv" --summary "$work/lc_path_s.csv"
+check "path-min-time on the linear-circular square: faster than its feed planner, within 0.25 m/s and 1 m/s^2" awk -F, '
+  NR == FNR { if (FNR == 2) planner = $2; next }
+  FNR > 1 { for (i = 5; i <= 7; ++i) if ($i > 0.25 * (1 + 1e-9) || -$i > 0.25 * (1 + 1e-9)) exit 1
+            for (i = 8; i <= 10; ++i) if ($i > 1 + 1e-9 || -$i > 1 + 1e-9) exit 1; last = $1 }
+  END { exit !(last > 0 && last < planner) }' "$work/lc_s.csv" "$work/lc_path.csv"
+jerky_square=$(problem jerky_square.yaml "$(sed 's/^  acceleration: \[1.0, 1.0, 1.0\].*/&\n  jerk: [5, 5, 5]/' "$square")")
+expect 2 "jerk limits need a path with continuous q' and q''" -- optimise "$jerky_square" --objective path-min-time --output "$work/never_lc.csv"
+check "nothing written when jerk limits meet the arcs' curvature steps" test ! -e "$work/never_lc.csv"
 big=$(problem big_radius.yaml "$(sed 's/radius: 0.05/radius: 0.3/' "$square")")
 expect 2 "blend radius 0.3 does not fit at waypoints[1]" -- generate "$big" --output "$work/big.csv"
 check "nothing written for a radius that does not fit" test ! -e "$work/big.csv"
@@ -383,7 +393,7 @@ drivepath=$(problem drivepath.yaml 'robot: drives.yaml
 limits: {velocity: 3, acceleration: 20}
 waypoints: [{q: [-0.5, 1.5]}, {q: [0.3, 0.6]}, {q: [0.8, 0.3]}]
 optimise: {objective: path-min-time}')
-expect 0 "largest |tau| / limit at the samples: 1" -- optimise "$drivepath"
+expect 0 "largest |tau| / limit at the samples: 0.99999" -- optimise "$drivepath"  # binding, and held between the grid points
 weakpath=$(problem weakpath.yaml 'robot: weak.yaml
 limits: {velocity: 3, acceleration: 20}
 waypoints: [{q: [-0.5, 1.5]}, {q: [0.3, 0.6]}, {q: [0.8, 0.3]}]

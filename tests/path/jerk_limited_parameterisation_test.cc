@@ -52,7 +52,7 @@ TEST_CASE("jerk-limited path: one joint on a straight path, never faster than th
     o.jerk_grid_intervals = intervals;
     const TimeOptimalPath t = parameterise_path(path, limits, o);
     INFO(intervals << " intervals: " << t.duration() << " s against the optimum " << optimum << " s (TOPP-RA without "
-                   << "jerk " << t.jerk_stage.seed_duration << " s), slowed by " << t.jerk_stage.time_scale << ", "
+                   << "jerk " << t.jerk_stage.seed_duration << " s), slowed by " << t.time_scale << ", "
                    << t.jerk_stage.solver.status);
     REQUIRE(t.jerk_stage.ran);
     REQUIRE(t.jerk_stage.solver.termination == Termination::kSuccess);
@@ -88,7 +88,7 @@ TEST_CASE("jerk-limited path: the Panda along a joint spline under velocity, acc
   o.robot = &robot;
   const TimeOptimalPath t = parameterise_path(path, limits, o);
   INFO(t.duration() << " s, TOPP-RA without jerk " << t.jerk_stage.seed_duration << " s, slowed by "
-                    << t.jerk_stage.time_scale);
+                    << t.time_scale);
   REQUIRE(t.jerk_stage.solver.termination == Termination::kSuccess);
   CHECK(t.duration() > t.jerk_stage.seed_duration);
   CHECK(t.duration() < 1.1 * t.jerk_stage.seed_duration);

@@ -6,10 +6,13 @@
 #include <random>
 #include <sstream>
 
+#include "support/random_paths.h"
 #include "trajan/core/error.h"
 
 namespace trajan {
 namespace {
+
+using test::random_path;
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -151,23 +154,6 @@ TEST_CASE("linear-circular: a deviation bound, a radius that does not fit, strai
   CHECK_THROWS_WITH(LinearCircularTrajectory(line, axis_limits(Eigen::Vector2d(1.0, 1.0),
                                                                 Eigen::Vector2d(2.0, INFINITY))),
                     Contains("axis 2 has 1 and inf"));
-}
-
-// A random path: 3 to 8 points uniform in [-1, 1]^axes, per-axis velocity and acceleration limits in [0.3, 3].
-struct RandomPath {
-  Eigen::MatrixXd points;
-  Eigen::VectorXd velocity, acceleration;
-};
-RandomPath random_path(std::mt19937& rng, int axes) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0), limit(0.3, 3.0);
-  RandomPath r{Eigen::MatrixXd(3 + static_cast<int>(rng() % 6), axes), Eigen::VectorXd(axes), Eigen::VectorXd(axes)};
-  for (int k = 0; k < r.points.rows(); ++k)
-    for (int i = 0; i < axes; ++i) r.points(k, i) = u(rng);
-  for (int i = 0; i < axes; ++i) {
-    r.velocity[i] = limit(rng);
-    r.acceleration[i] = limit(rng);
-  }
-  return r;
 }
 
 TEST_CASE("linear-circular: random paths in R^2 .. R^6 keep every promise (300 cases)", "[profiles][linear-circular]") {

@@ -12,11 +12,12 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/path/jerk_limited_transcription.h"
 #include "trajan/path/path_grid.h"
+#include "trajan/path/uniform_slow_down.h"
 
 namespace trajan {
 namespace {
 
-// q(s(t)) and s(t) from the NLP's point, slowed down by `scale`.
+// q(s(t)) and s(t) from the NLP's point.
 std::pair<PiecewisePolynomial, PiecewisePolynomial> timed_path(const PiecewisePolynomial& path,
                                                                 const std::vector<GridPoint>& grid,
                                                                 const JerkLimitedTranscription& nlp, const Eigen::VectorXd& z) {
@@ -37,48 +38,6 @@ std::pair<PiecewisePolynomial, PiecewisePolynomial> timed_path(const PiecewisePo
   std::vector<double> timing_breaks = breaks;
   return {PiecewisePolynomial(std::move(breaks), n, 3 * path.degree(), std::move(coefficients)),
           PiecewisePolynomial(std::move(timing_breaks), 1, 3, std::move(timing))};
-}
-
-// The uniform slow-down the kinematic limits need: |qd|, |qdd|, |qddd| at the exact extrema of the polynomials
-// (by factor, factor^2, factor^3), and the path speed against options.speed_limit at the extrema of sdot (exact where
-// the speed limit is constant along each grid interval, as a feed along one G-code run). Computed once: a slow-down
-// scales each of them by its power exactly.
-double kinematic_scale(const PiecewisePolynomial& q, const PiecewisePolynomial& timing, const JointLimits& limits,
-                       const ParameterisationOptions& options) {
-  double scale = 1.0;
-  const std::vector<PeakValue> v = q.peak_abs(1), a = q.peak_abs(2), j = q.peak_abs(3);
-  for (int i = 0; i < q.num_joints(); ++i) {
-    scale = std::max({scale, v[i].value / limits.velocity[i], std::sqrt(a[i].value / limits.acceleration[i]),
-                      std::cbrt(j[i].value / limits.jerk[i])});
-  }
-  for (int k = 0; options.speed_limit && k < timing.num_segments(); ++k) {
-    const std::span<const double> c = timing.coefficients(k, 0);  // s = c0 + c1 tau + c2 tau^2 + c3 tau^3
-    const double length = timing.breaks()[k + 1] - timing.breaks()[k];
-    std::array<double, 3> at{0.0, length, 0.0};
-    const double peak = c[3] != 0.0 ? -c[2] / (3.0 * c[3]) : -1.0;  // where sddot = 2 c2 + 6 c3 tau vanishes
-    const int count = peak > 0.0 && peak < length ? 3 : 2;
-    at[2] = peak;
-    for (int m = 0; m < count; ++m) {
-      const double tau = at[m], speed = c[1] + tau * (2.0 * c[2] + 3.0 * c[3] * tau);
-      const double s = c[0] + tau * (c[1] + tau * (c[2] + tau * c[3]));
-      scale = std::max(scale, speed / options.speed_limit(s));
-    }
-  }
-  return scale;
-}
-
-// max |tau| / tau_max at the grid points and kTorqueChecksPerInterval points inside each interval.
-double torque_use(const PiecewisePolynomial& q, const Robot& robot) {
-  double use = 0.0;
-  for (int k = 0; k < q.num_segments(); ++k) {
-    for (int m = 0; m <= kTorqueChecksPerInterval; ++m) {
-      const double t = q.breaks()[k] + (q.breaks()[k + 1] - q.breaks()[k]) * m / (kTorqueChecksPerInterval + 1);
-      const Eigen::VectorXd tau = inverse_dynamics(robot, q.derivative_on_segment(k, t, 0),
-                                                   q.derivative_on_segment(k, t, 1), q.derivative_on_segment(k, t, 2));
-      for (int i = 0; i < q.num_joints(); ++i) use = std::max(use, std::abs(tau[i]) / robot.links[i].torque_limit);
-    }
-  }
-  return use;
 }
 
 // The stage's grid: uniform in TOPP-RA's time (a grid uniform in s leaves the start from rest one long interval of
@@ -135,35 +94,38 @@ TimeOptimalPath jerk_limited_parameterisation(const PiecewisePolynomial& path, c
     throw InvalidInput("path-min-time: jerk_grid_intervals = " + std::to_string(options.jerk_grid_intervals) +
                        " must lie in [2, 1e6]");
   }
+  for (int k = 1; k < path.num_segments(); ++k) {
+    if (!path_steps_at(path, k)) continue;
+    std::ostringstream m;
+    m << "path-min-time: the path's tangent or curvature steps at s = " << path.breaks()[k]
+      << " (e.g. where a line meets an arc), so the acceleration would step there, an infinite jerk, unless the "
+      << "motion stopped; jerk limits need a path with continuous q' and q'' (the quintic spline path), or give "
+      << "none";
+    throw InvalidInput(m.str());
+  }
   const std::vector<GridPoint> grid =
       path_grid_at(path, limits, options, time_uniform_grid(path, fastest, options));
   const JerkLimitedTranscription nlp(grid, limits, options.robot, seed_on(grid, fastest));
-  JerkStage stage{true, optimise::solve_with_ipopt(nlp, nlp_options), fastest.duration(), 1.0};
+  JerkStage stage{true, optimise::solve_with_ipopt(nlp, nlp_options), fastest.duration()};
   const Eigen::VectorXd& z = stage.solver.x;
   auto [q, timing] = timed_path(path, grid, nlp, z);
-  // The limits are collocated at the grid points: slow down uniformly until they hold everywhere (kinematic ones
-  // exactly, by their powers of the factor; the torque, whose gravity part does not scale, by repeated steps).
-  double scale = kinematic_scale(q, timing, limits, options);
-  for (int attempt = 0; options.robot != nullptr && attempt < 50; ++attempt) {
-    const double torque = torque_use(q.time_scaled(scale), *options.robot);
-    if (torque <= 1.0) break;
-    scale *= 1.0 + std::max(torque - 1.0, 1e-9);
-  }
-  stage.time_scale = scale;
   std::vector<double> s, x;
   for (int i = 0; i < static_cast<int>(grid.size()); ++i) {
     s.push_back(grid[i].s);
-    x.push_back(std::pow(z[nlp.v(i)] / scale, 2));
+    x.push_back(std::pow(z[nlp.v(i)], 2));
   }
-  return {q.time_scaled(scale), timing.time_scaled(scale), std::move(s), std::move(x), {}, fastest.friction_passes,
-          std::move(stage)};
+  TimeOptimalPath result{std::move(q), std::move(timing), std::move(s), std::move(x), {}, fastest.friction_passes,
+                         1.0, std::move(stage)};
+  slow_down_to_limits(result, limits, options);
+  return result;
 }
 
 TimeOptimalPath parameterise_path(const PiecewisePolynomial& path, const JointLimits& limits,
                                   const ParameterisationOptions& options, const optimise::NlpOptions& nlp) {
   TimeOptimalPath fastest = time_optimal_parameterisation(path, limits, options);
-  if (!limits.jerk.array().isFinite().any()) return fastest;
-  return jerk_limited_parameterisation(path, limits, options, fastest, nlp);
+  if (limits.jerk.array().isFinite().any()) return jerk_limited_parameterisation(path, limits, options, fastest, nlp);
+  slow_down_to_limits(fastest, limits, options);
+  return fastest;
 }
 
 }  // namespace trajan

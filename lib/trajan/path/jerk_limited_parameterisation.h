@@ -11,26 +11,25 @@
 //         0 <= sdot <= the velocity and speed limits' bound at every interval's midpoint too
 //
 // is solved by Ipopt from TOPP-RA's profile (exact Jacobian and Hessian), from rest to rest (sdot = sddot = 0 at
-// both ends). Its limits are collocated at the grid points; a uniform slow-down then makes every limit hold on the
-// written trajectory: velocity, acceleration and jerk at the exact extrema of its polynomials, torque at every grid
-// point and kTorqueChecksPerInterval points inside each interval.
+// both ends). Its limits are collocated at the grid points; a uniform slow-down (uniform_slow_down.h) then makes
+// every limit hold on the written trajectory.
 
 #include "trajan/optimise/nlp.h"
 #include "trajan/path/time_optimal_parameterisation.h"
 
 namespace trajan {
 
-inline constexpr int kTorqueChecksPerInterval = 4;
-
 // fastest: TOPP-RA's result (time_optimal_parameterisation) on the same path, limits and options. The stage's grid
 // has options.jerk_grid_intervals intervals uniform in its time, plus the path's breaks. Throws InvalidInput for
-// nonzero end speeds (the stage starts and ends at rest). Non-convergence is not an exception:
+// nonzero end speeds (the stage starts and ends at rest) and for a path whose q' or q'' steps at a break (the
+// joint jerk would be infinite there at any speed but zero). Non-convergence is not an exception:
 // result.jerk_stage.solver says how Ipopt ended. The result's s and x are on the stage's grid; x_max is empty.
 TimeOptimalPath jerk_limited_parameterisation(const PiecewisePolynomial& path, const JointLimits& limits,
                                               const ParameterisationOptions& options, const TimeOptimalPath& fastest,
                                               const optimise::NlpOptions& nlp = {});
 
-// TOPP-RA, then, where some joint has a finite jerk limit, the jerk-limited stage from its result.
+// TOPP-RA, then, where some joint has a finite jerk limit, the jerk-limited stage from its result; either slowed down
+// uniformly until every limit holds on the written trajectory (uniform_slow_down.h).
 TimeOptimalPath parameterise_path(const PiecewisePolynomial& path, const JointLimits& limits,
                                   const ParameterisationOptions& options, const optimise::NlpOptions& nlp = {});
 

@@ -7,6 +7,26 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 
 namespace trajan {
+namespace {
+
+constexpr double kStepTolerance = 1e-9;  // relative: a step in q' or q'' beyond rounding
+
+bool tangent_steps(const Eigen::VectorXd& dq, const Eigen::VectorXd& dq_before) {
+  return (dq - dq_before).norm() > kStepTolerance * std::max(dq.norm(), dq_before.norm());
+}
+
+}  // namespace
+
+bool path_steps_at(const PiecewisePolynomial& path, int k) {
+  const double at = path.breaks()[k];
+  const Eigen::VectorXd dq = path.derivative_on_segment(k, at, 1), dq_before = path.derivative_on_segment(k - 1, at, 1);
+  const Eigen::VectorXd ddq = path.derivative_on_segment(k, at, 2),
+                        ddq_before = path.derivative_on_segment(k - 1, at, 2);
+  const double shorter = std::min(path.breaks()[k + 1] - at, at - path.breaks()[k - 1]);
+  const double speed = std::max(dq.norm(), dq_before.norm());
+  return tangent_steps(dq, dq_before) ||
+         (ddq - ddq_before).norm() > kStepTolerance * std::max({ddq.norm(), ddq_before.norm(), speed / shorter});
+}
 
 std::vector<GridPoint> path_grid(const PiecewisePolynomial& path, const JointLimits& limits,
                                  const ParameterisationOptions& options) {
@@ -40,6 +60,12 @@ std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const Joint
     g.dq = path.derivative_on_segment(g.segment, at, 1);
     g.ddq = path.derivative_on_segment(g.segment, at, 2);
     g.dddq = path.derivative_on_segment(g.segment, at, 3);
+    const bool steps = g.segment > 0 && at == path.breaks()[g.segment] && path_steps_at(path, g.segment);
+    if (steps) {
+      g.dq_before = path.derivative_on_segment(g.segment - 1, at, 1);
+      g.ddq_before = path.derivative_on_segment(g.segment - 1, at, 2);
+      if (tangent_steps(g.dq, g.dq_before)) g.x_velocity = 0.0;  // a corner: passed at rest
+    }
     for (int i = 0; i < n; ++i) {
       if (g.dq[i] != 0.0) g.x_velocity = std::min(g.x_velocity, std::pow(limits.velocity[i] / g.dq[i], 2));
     }
@@ -47,6 +73,10 @@ std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const Joint
     if (rigid) {
       g.a = inverse_dynamics(*rigid, g.q, zero, g.dq);
       g.b = inverse_dynamics(*rigid, g.q, g.dq, g.ddq);
+      if (steps) {
+        g.a_before = inverse_dynamics(*rigid, g.q, zero, g.dq_before);
+        g.b_before = inverse_dynamics(*rigid, g.q, g.dq_before, g.ddq_before);
+      }
       g.c = gravity_torques(*options.robot, g.q);
       for (int i = 0; i < n; ++i) g.c[i] += options.robot->links[i].torque_offset;
     }

@@ -3,6 +3,7 @@
 #include "trajan/core/error.h"
 #include "trajan/path/jerk_limited_parameterisation.h"
 #include "trajan/path/joint_path.h"
+#include "trajan/path/linear_circular_path.h"
 
 namespace trajan {
 
@@ -19,7 +20,12 @@ TimeOptimalPath path_min_time(const Problem& problem, const Robot* robot, int gr
   ParameterisationOptions options;
   options.grid_intervals = grid_intervals;
   options.robot = robot;
-  return parameterise_path(joint_path(points), problem.limits, options);
+  const PiecewisePolynomial path =
+      problem.profile == "linear-circular"
+          ? polynomial_path(LinearCircularPath(problem.positions(), {.radius = problem.blend_radius,
+                                                                      .deviation = problem.blend_deviation}))
+          : joint_path(points);
+  return parameterise_path(path, problem.limits, options);
 }
 
 }  // namespace trajan

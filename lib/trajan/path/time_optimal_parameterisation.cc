@@ -93,7 +93,7 @@ class Parameterisation {
     for (const GridPoint& g : grid_) s.push_back(g.s);
     for (std::size_t i = 0; i + 1 < grid_.size(); ++i) u.push_back((x[i + 1] - x[i]) / (2.0 * step(i)));
     auto [q, timing] = trajectory(x, u);
-    return {std::move(q), std::move(timing), std::move(s), std::move(x), std::move(x_max), passes, {}};
+    return {std::move(q), std::move(timing), std::move(s), std::move(x), std::move(x_max), passes, 1.0, {}};
   }
 
  private:
@@ -125,39 +125,47 @@ class Parameterisation {
 
   double step(std::size_t i) const { return grid_[i + 1].s - grid_[i].s; }
 
-  // The rows of grid point i, with friction evaluated at the path speed `speed`.
-  std::vector<Row> rows(std::size_t i, double speed) const {
+  // The rows of grid point i, with friction evaluated at the path speed `speed`, on the side of the interval that
+  // uses them: where the path steps at i, the ending segment's for the interval that ends there (`before`), the
+  // starting one's for the interval that starts there (each interval has its own u).
+  std::vector<Row> rows(std::size_t i, double speed, bool before) const {
     const GridPoint& g = grid_[i];
     std::vector<Row> r;
     r.reserve(4 * n_ + 2);
     r.push_back({-1.0, 0.0, 0.0});  // x >= 0
     if (std::isfinite(g.x_velocity)) r.push_back({1.0, 0.0, g.x_velocity});
+    if (before && g.dq_before.size() > 0) add_side_rows(g, g.dq_before, g.ddq_before, g.a_before, g.b_before, speed, r);
+    else add_side_rows(g, g.dq, g.ddq, g.a, g.b, speed, r);
+    return r;
+  }
+
+  // The acceleration and torque rows of one side of grid point g (q' = dq, q'' = ddq and their a, b).
+  void add_side_rows(const GridPoint& g, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                     const Eigen::VectorXd& a, const Eigen::VectorXd& b, double speed, std::vector<Row>& r) const {
     for (int j = 0; j < n_; ++j) {
       const double A = limits_.acceleration[j];
       if (std::isfinite(A)) {
-        r.push_back({g.ddq[j], g.dq[j], A});
-        r.push_back({-g.ddq[j], -g.dq[j], A});
+        r.push_back({ddq[j], dq[j], A});
+        r.push_back({-ddq[j], -dq[j], A});
       }
     }
-    if (options_.robot != nullptr) {
-      for (int j = 0; j < n_; ++j) {
-        const double limit = options_.robot->links[j].torque_limit;
-        if (!std::isfinite(limit)) continue;
-        const double bias = g.c[j] + joint_friction(*options_.robot, j, g.dq[j] * speed);
-        r.push_back({g.b[j], g.a[j], limit - bias});
-        r.push_back({-g.b[j], -g.a[j], limit + bias});
-      }
+    if (options_.robot == nullptr) return;
+    for (int j = 0; j < n_; ++j) {
+      const double limit = options_.robot->links[j].torque_limit;
+      if (!std::isfinite(limit)) continue;
+      const double bias = g.c[j] + joint_friction(*options_.robot, j, dq[j] * speed);
+      r.push_back({b[j], a[j], limit - bias});
+      r.push_back({-b[j], -a[j], limit + bias});
     }
-    return r;
   }
 
   // The rows of interval i in (x_i, u_i): grid point i's, and grid point i+1's with x_{i+1} = x_i + 2 delta u_i
   // (TOPP-RA's first-order interpolation: the limits hold at both ends of every interval, so that between grid
   // points they are missed only to second order in the step).
   std::vector<Row> interval_rows(std::size_t i, const std::vector<double>& speeds) const {
-    std::vector<Row> r = rows(i, speeds[i]);
+    std::vector<Row> r = rows(i, speeds[i], false);
     const double twice_step = 2.0 * step(i);
-    for (const Row& next : rows(i + 1, speeds[i + 1])) {
+    for (const Row& next : rows(i + 1, speeds[i + 1], true)) {
       r.push_back({next.alpha, next.beta + twice_step * next.alpha, next.gamma});
     }
     return r;
@@ -168,7 +176,7 @@ class Parameterisation {
     const std::size_t last = grid_.size() - 1;
     std::vector<Interval> k(grid_.size());
     const double x_end = options_.end_speed * options_.end_speed;
-    k[last] = project(rows(last, speeds[last]), {x_end, x_end});
+    k[last] = project(rows(last, speeds[last], true), {x_end, x_end});
     if (k[last].empty()) fail(last, speeds[last], "the end speed");
     for (std::size_t i = last; i-- > 0;) {
       std::vector<Row> r = interval_rows(i, speeds);

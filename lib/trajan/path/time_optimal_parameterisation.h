@@ -43,7 +43,6 @@ struct JerkStage {
   bool ran = false;
   optimise::NlpResult solver;  // Ipopt's own status among it
   double seed_duration = 0.0;  // TOPP-RA's, without jerk limits [s]
-  double time_scale = 1.0;     // the uniform slow-down that made every limit hold between the grid points
   bool failed() const { return ran && solver.termination != Termination::kSuccess; }
 };
 
@@ -53,6 +52,9 @@ struct TimeOptimalPath {
   std::vector<double> s, x;        // the grid and sdot^2 at its points
   std::vector<double> x_max;       // the largest controllable sdot^2 at each grid point (TOPP-RA's backward pass)
   int friction_passes = 1;
+  // The uniform slow-down that made every limit hold between the grid points (path/uniform_slow_down.h): 1 as
+  // time_optimal_parameterisation returns it, its factor after parameterise_path.
+  double time_scale = 1.0;
   JerkStage jerk_stage;
   double duration() const { return trajectory.duration(); }
 };
