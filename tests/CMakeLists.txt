@@ -39,6 +39,7 @@ add_executable(trajan_tests
   robot/inverse_kinematics_test.cc
   robot/motor_rating_test.cc
   dynamics/dynamics_test.cc
+  dynamics/inverse_dynamics_derivatives_test.cc
   simulate/simulator_test.cc
   simulate/force_control_test.cc
   path/time_optimal_parameterisation_test.cc

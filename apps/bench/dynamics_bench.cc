@@ -1,6 +1,8 @@
 // Dynamics speed. Targets (issue 4): PUMA 560 inverse dynamics <= 0.5 us per call, mass matrix <= 1 us (orocos KDL
 // takes about 1.4 us and 1.8 us on this machine); a 10 s computed-torque simulation >= 100 times faster than real
-// time. Issue 20: forward dynamics by the articulated-body algorithm <= 0.8 us (PUMA). Issue 19: force control
+// time. Issue 20: forward dynamics by the articulated-body algorithm <= 0.8 us (PUMA); the analytic derivatives of
+// inverse dynamics in q and qd <= 5 us (6 joints), beside central differences (2 n calls of inverse dynamics each
+// way). Issue 19: force control
 // against an environment, measured as the real-time factor of the shipped table example.
 
 #include <benchmark/benchmark.h>
@@ -9,6 +11,7 @@
 
 #include "trajan/dynamics/forward_dynamics.h"
 #include "trajan/dynamics/inverse_dynamics.h"
+#include "trajan/dynamics/inverse_dynamics_derivatives.h"
 #include "trajan/dynamics/coriolis_matrix.h"
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/io/robot_file.h"
@@ -96,6 +99,39 @@ void BM_Panda_ForwardDynamics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Panda_ForwardDynamics);
+
+// Arg 0: the PUMA 560 (6 joints); 1: the Panda (7).
+void BM_InverseDynamicsDerivatives(benchmark::State& state) {
+  const Robot& robot = state.range(0) == 0 ? puma() : panda();
+  const States s = random_states(robot.num_joints());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    benchmark::DoNotOptimize(inverse_dynamics_derivatives(robot, s.q[i], s.qd[i], s.qdd[i]));
+  }
+}
+BENCHMARK(BM_InverseDynamicsDerivatives)->Arg(0)->Arg(1)->ArgName("panda");
+
+// The same by central differences, for comparison: 4 n calls of inverse dynamics.
+void BM_InverseDynamicsDerivatives_CentralDifferences(benchmark::State& state) {
+  const Robot& robot = state.range(0) == 0 ? puma() : panda();
+  const int n = robot.num_joints();
+  const States s = random_states(n);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    Eigen::MatrixXd d(n, 2 * n);
+    for (int j = 0; j < 2 * n; ++j) {
+      Eigen::VectorXd up_q = s.q[i], down_q = s.q[i], up_qd = s.qd[i], down_qd = s.qd[i];
+      (j < n ? up_q[j] : up_qd[j - n]) += 1e-6;
+      (j < n ? down_q[j] : down_qd[j - n]) -= 1e-6;
+      d.col(j) = (inverse_dynamics(robot, up_q, up_qd, s.qdd[i]) - inverse_dynamics(robot, down_q, down_qd, s.qdd[i])) /
+                 2e-6;
+    }
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_InverseDynamicsDerivatives_CentralDifferences)->Arg(0)->Arg(1)->ArgName("panda");
 
 // 10 s of computed-torque tracking (continuous control, or a 1 kHz zero-order hold), logged at 100 Hz.
 void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {

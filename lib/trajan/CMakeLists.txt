@@ -55,6 +55,7 @@ target_link_libraries(trajan_robot PUBLIC trajan_core trajan_lie)
 add_library(trajan_dynamics
   dynamics/inertial_parameters.cc
   dynamics/inverse_dynamics.cc
+  dynamics/inverse_dynamics_derivatives.cc
   dynamics/mass_matrix.cc
   dynamics/coriolis_matrix.cc
   dynamics/forward_dynamics.cc
