@@ -91,12 +91,7 @@ TEST_CASE("the recursive Coriolis matrix equals the Christoffel symbols', C qd b
     for (int trial = 0; trial < 300; ++trial) {
       const Eigen::VectorXd q = random_vector(rng, n, 3.0), qd = random_vector(rng, n, 2.0);
       const std::vector<Eigen::MatrixXd> dM = mass_matrix_derivatives(r, q);
-      Eigen::MatrixXd christoffel = Eigen::MatrixXd::Zero(n, n);
-      for (int k = 0; k < n; ++k) {
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < n; ++j) christoffel(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[k];
-        }
-      }
+      const Eigen::MatrixXd christoffel = christoffel_coriolis(dM, qd);
       const Eigen::MatrixXd C = coriolis_matrix(r, q, qd);
       CHECK((coriolis_torques(r, q, qd) - christoffel * qd).norm() <= 1e-10 * std::max(1.0, (christoffel * qd).norm()));
       INFO(name << " trial " << trial << ": q = " << q.transpose() << ", qd = " << qd.transpose() << "\nrecursive\n"
@@ -110,14 +105,7 @@ TEST_CASE("forward dynamics by the articulated-body algorithm equals M^-1 (tau -
           "Panda URDF; 500 random states each)",
           "[dynamics][random]") {
   for (const char* name : {"puma560.yaml", "twolink.yaml", "panda.urdf"}) {
-    Robot r = load_shipped_robot(name);
-    // Armature, friction and offsets on every joint, so that each enters the comparison.
-    for (int i = 0; i < r.num_joints(); ++i) {
-      r.links[i].armature += 0.05 * (i + 1);
-      r.links[i].viscous += 0.3;
-      r.links[i].coulomb += 0.2;
-      r.links[i].torque_offset = 0.1 * (i % 2 ? -1 : 1);
-    }
+    const Robot r = with_joint_losses(load_shipped_robot(name));
     const int n = r.num_joints();
     std::mt19937 rng(2201);
     for (int trial = 0; trial < 500; ++trial) {

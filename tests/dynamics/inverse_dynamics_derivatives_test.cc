@@ -29,16 +29,10 @@ TEST_CASE("inverse dynamics derivatives d tau / d q and d tau / d qd equal centr
           "URDF, two-link, Panda URDF, with friction and armature; 300 random states each)",
           "[dynamics][random]") {
   for (const char* name : {"puma560.yaml", "puma560.urdf", "twolink.yaml", "panda.urdf"}) {
-    Robot r = load_shipped_robot(name);
+    Robot r = with_joint_losses(load_shipped_robot(name));
     // Smoothed Coulomb friction as wide as 0.05 rad/s: the PUMA's own 1e-3 rad/s curves so sharply near rest that
     // central differences of step 1e-5 miss its slope there (its own slope is joint_friction_slope, tested apart).
     r.coulomb_smoothing = std::max(r.coulomb_smoothing, 0.05);
-    for (int i = 0; i < r.num_joints(); ++i) {
-      r.links[i].armature += 0.05 * (i + 1);
-      r.links[i].viscous += 0.3;
-      r.links[i].coulomb += 0.2;
-      r.links[i].torque_offset = 0.1 * (i % 2 ? -1 : 1);
-    }
     const int n = r.num_joints();
     std::mt19937 rng(2027);
     for (int trial = 0; trial < 300; ++trial) {
@@ -103,13 +97,9 @@ TEST_CASE("inverse dynamics derivatives against the exact dM/dq of forward-mode 
       INFO(name << " trial " << trial << ": q = " << q.transpose() << ", qd = " << qd.transpose()
                 << ", qdd = " << qdd.transpose());
       const std::vector<Eigen::MatrixXd> dM = mass_matrix_derivatives(r, q);
-      Eigen::MatrixXd dM_qdd(n, n), christoffel = Eigen::MatrixXd::Zero(n, n);
+      Eigen::MatrixXd dM_qdd(n, n);
       for (int j = 0; j < n; ++j) dM_qdd.col(j) = dM[j] * qdd;
-      for (int k = 0; k < n; ++k) {  // C_ij = sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k / 2
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < n; ++j) christoffel(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[k];
-        }
-      }
+      const Eigen::MatrixXd christoffel = christoffel_coriolis(dM, qd);
       const Eigen::MatrixXd by_q = inverse_dynamics_derivatives(r, q, zero, qdd).dtau_dq;
       const Eigen::MatrixXd by_qd = inverse_dynamics_derivatives(r, q, qd, zero).dtau_dqd;
       CHECK((by_q - dM_qdd).norm() <= 1e-10 * std::max(1.0, dM_qdd.norm()));

@@ -4,6 +4,7 @@
 
 #include <random>
 #include <string>
+#include <vector>
 
 #include "trajan/io/robot_file.h"
 
@@ -33,6 +34,30 @@ inline Robot twolink_with_drives() {
 inline Robot rigid(Robot robot) {
   for (Link& l : robot.links) l.viscous = l.coulomb = l.armature = 0.0;
   return robot;
+}
+
+// The robot with armature, friction and offsets on every joint, so that each enters a comparison.
+inline Robot with_joint_losses(Robot robot) {
+  for (int i = 0; i < robot.num_joints(); ++i) {
+    robot.links[i].armature += 0.05 * (i + 1);
+    robot.links[i].viscous += 0.3;
+    robot.links[i].coulomb += 0.2;
+    robot.links[i].torque_offset = 0.1 * (i % 2 ? -1 : 1);
+  }
+  return robot;
+}
+
+// The Coriolis matrix straight from its definition, C_ij = sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k / 2
+// (the Christoffel symbols of M), from dM/dq (mass_matrix_derivatives).
+inline Eigen::MatrixXd christoffel_coriolis(const std::vector<Eigen::MatrixXd>& dM, const Eigen::VectorXd& qd) {
+  const int n = static_cast<int>(qd.size());
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) C(i, j) += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[k];
+    }
+  }
+  return C;
 }
 
 }  // namespace trajan::test
