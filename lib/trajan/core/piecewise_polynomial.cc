@@ -170,15 +170,16 @@ TrajectorySamples PiecewisePolynomial::sample(double rate_hz) const {
 
 std::vector<PeakValue> PiecewisePolynomial::peak_abs(int order) const {
   std::vector<PeakValue> peaks(num_joints_);
+  std::vector<double> next(order_), candidates(order_ + 2);  // reused by every segment: no allocation inside
   for (int k = 0; k < num_segments(); ++k) {
     const double length = breaks_[k + 1] - breaks_[k];
     for (int i = 0; i < num_joints_; ++i) {
       const std::span<const double> c = coefficients(k, i);
-      const std::vector<double> next = polynomial::derivative(c, order + 1);
-      std::vector<double> candidates = polynomial::real_roots(next, 0.0, length);
-      candidates.push_back(0.0);
-      candidates.push_back(length);
-      for (double tau : candidates) {
+      const int terms = polynomial::derivative_into(c, order + 1, next);
+      int count = polynomial::real_roots_into(std::span<const double>(next).first(terms), 0.0, length, candidates);
+      candidates[count++] = 0.0;
+      candidates[count++] = length;
+      for (const double tau : std::span<const double>(candidates).first(count)) {
         const double v = std::abs(polynomial::evaluate(c, tau, order));
         if (v > peaks[i].value) peaks[i] = {v, breaks_[k] + tau};
       }

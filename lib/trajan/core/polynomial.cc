@@ -24,40 +24,23 @@ int degree_of(std::span<const double> c) {
   return -1;
 }
 
-// The unique root of a monotone p in [a, b] with p(a), p(b) of opposite signs, by bisection to the last bit.
-double bisect(std::span<const double> c, double a, double b, double pa) {
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const double m = 0.5 * (a + b);
-    if (m <= a || m >= b) break;  // no double left between a and b
-    const double pm = evaluate(c, m);
-    if (pm == 0.0) return m;
-    if ((pm < 0.0) == (pa < 0.0)) {
-      a = m;
-      pa = pm;
-    } else {
-      b = m;
-    }
-  }
-  return 0.5 * (a + b);
-}
-
-// Value and first derivative of p (degree <= 4, ascending) at x.
-inline void value_and_slope(const std::array<double, 5>& c, int degree, double x, double& p, double& dp) {
-  p = c[degree];
+// Value and first derivative of p (ascending coefficients, at least one) at x.
+inline void value_and_slope(std::span<const double> c, double x, double& p, double& dp) {
+  p = c.back();
   dp = 0.0;
-  for (int i = degree - 1; i >= 0; --i) {
+  for (int i = static_cast<int>(c.size()) - 2; i >= 0; --i) {
     dp = dp * x + p;
     p = p * x + c[i];
   }
 }
 
 // The root of p in [a, b], where p is monotone and pa, pb have opposite signs: Newton steps that stay inside the
-// bracket and halve it at least as fast as bisection, else a bisection step.
-double safeguarded_newton(const std::array<double, 5>& c, int degree, double a, double b, double pa) {
+// bracket and halve it at least as fast as bisection, else a bisection step; to the last bit.
+double safeguarded_newton(std::span<const double> c, double a, double b, double pa) {
   double x = 0.5 * (a + b), previous_step = b - a;
-  for (int iteration = 0; iteration < 100; ++iteration) {
+  for (int iteration = 0; iteration < 200; ++iteration) {
     double p, dp;
-    value_and_slope(c, degree, x, p, dp);
+    value_and_slope(c, x, p, dp);
     if (p == 0.0) return x;
     if ((p < 0.0) == (pa < 0.0)) {
       a = x;
@@ -110,15 +93,16 @@ int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, doubl
   for (int k = 0; k < nc; ++k) points[np++] = critical[k];
   points[np++] = hi;
   int count = 0;
+  const std::span<const double> p = std::span(c).first(static_cast<std::size_t>(degree) + 1);
   double pa, unused;
-  value_and_slope(c, degree, lo, pa, unused);
+  value_and_slope(p, lo, pa, unused);
   for (int k = 0; k + 1 < np; ++k) {
     double pb;
-    value_and_slope(c, degree, points[k + 1], pb, unused);
+    value_and_slope(p, points[k + 1], pb, unused);
     if (pa == 0.0) {
       if (count == 0 || roots[count - 1] != points[k]) roots[count++] = points[k];
     } else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) {
-      roots[count++] = safeguarded_newton(c, degree, points[k], points[k + 1], pa);
+      roots[count++] = safeguarded_newton(p, points[k], points[k + 1], pa);
     }
     pa = pb;
   }
@@ -222,7 +206,7 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
     double x = (y[k] - b4) * w;
     for (int i = 0; i < 2; ++i) {  // Newton on the original quartic
       double f, df;
-      value_and_slope(c, 4, x, f, df);
+      value_and_slope(c, x, f, df);
       if (df == 0.0 || f == 0.0) break;
       x -= f / df;
     }
@@ -245,9 +229,15 @@ double evaluate(std::span<const double> c, double x, int order) {
   return acc;
 }
 
+int derivative_into(std::span<const double> c, int order, std::span<double> out) {
+  int count = 0;
+  for (int i = order; i < static_cast<int>(c.size()); ++i) out[count++] = c[i] * falling_factorial(i, order);
+  return count;
+}
+
 std::vector<double> derivative(std::span<const double> c, int order) {
-  std::vector<double> d;
-  for (int i = order; i < static_cast<int>(c.size()); ++i) d.push_back(c[i] * falling_factorial(i, order));
+  std::vector<double> d(c.size());
+  d.resize(static_cast<std::size_t>(derivative_into(c, order, d)));
   return d;
 }
 
@@ -280,35 +270,66 @@ std::vector<double> shifted(std::span<const double> c, double shift) {
   return q;
 }
 
-std::vector<double> real_roots(std::span<const double> c, double lo, double hi) {
-  std::vector<double> roots;
-  const int degree = degree_of(c);
-  if (degree <= 0 || !(lo <= hi)) return roots;
-  const std::span<const double> p = c.first(degree + 1);
+namespace {
+
+// The doubles the root isolation of a degree-d polynomial needs beside its output: the derivative's d coefficients,
+// the critical points with both ends (d + 1), and the same for the derivative.
+constexpr std::size_t isolation_scratch(int degree) {
+  return degree <= 1 ? 0 : static_cast<std::size_t>(2 * degree + 1) + isolation_scratch(degree - 1);
+}
+
+// The real roots of p (exactly of its degree, >= 1) in [lo, hi], ascending, into `roots` (room for the degree):
+// p is monotone between consecutive critical points (the roots of p'), so each piece holds at most one root.
+int isolate_roots(std::span<const double> p, double lo, double hi, double* roots, double* scratch) {
+  const int degree = static_cast<int>(p.size()) - 1;
   if (degree == 1) {
     const double x = -p[0] / p[1];
-    if (x >= lo && x <= hi) roots.push_back(x);
-    return roots;
+    if (!(x >= lo && x <= hi)) return 0;
+    roots[0] = x;
+    return 1;
   }
-  // p is monotone between consecutive critical points, so each piece holds at most one root.
-  const std::vector<double> dp = derivative(p);
-  std::vector<double> points = real_roots(dp, lo, hi);
-  points.insert(points.begin(), lo);
-  points.push_back(hi);
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const double a = points[k];
-    const double b = points[k + 1];
-    const double pa = evaluate(p, a);
-    const double pb = evaluate(p, b);
-    if (pa == 0.0) {
-      roots.push_back(a);
-    } else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) {
-      roots.push_back(bisect(p, a, b, pa));
-    }
+  double* dp = scratch;
+  for (int i = 1; i <= degree; ++i) dp[i - 1] = i * p[i];
+  double* points = scratch + degree;
+  points[0] = lo;
+  const int critical = isolate_roots(std::span<const double>(dp, static_cast<std::size_t>(degree)), lo, hi,
+                                     points + 1, scratch + 2 * degree + 1);
+  points[critical + 1] = hi;
+  int count = 0;
+  const auto add = [&](double x) {
+    if (count == 0 || roots[count - 1] != x) roots[count++] = x;
+  };
+  double pa = evaluate(p, lo);
+  for (int k = 0; k <= critical; ++k) {
+    const double a = points[k], b = points[k + 1], pb = evaluate(p, b);
+    if (pa == 0.0) add(a);
+    else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) add(safeguarded_newton(p, a, b, pa));
+    pa = pb;
   }
-  if (evaluate(p, hi) == 0.0) roots.push_back(hi);
-  std::sort(roots.begin(), roots.end());
-  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  if (pa == 0.0) add(hi);
+  return count;
+}
+
+// Up to this degree the isolation runs in fixed storage (the trajectories' polynomials: degree 15 at most).
+constexpr int kInlineDegree = 24;
+
+}  // namespace
+
+int real_roots_into(std::span<const double> c, double lo, double hi, std::span<double> roots) {
+  const int degree = degree_of(c);
+  if (degree <= 0 || !(lo <= hi)) return 0;
+  const std::span<const double> p = c.first(static_cast<std::size_t>(degree) + 1);
+  if (degree <= kInlineDegree) {
+    std::array<double, isolation_scratch(kInlineDegree)> scratch;
+    return isolate_roots(p, lo, hi, roots.data(), scratch.data());
+  }
+  std::vector<double> scratch(isolation_scratch(degree));
+  return isolate_roots(p, lo, hi, roots.data(), scratch.data());
+}
+
+std::vector<double> real_roots(std::span<const double> c, double lo, double hi) {
+  std::vector<double> roots(c.size());
+  roots.resize(static_cast<std::size_t>(real_roots_into(c, lo, hi, roots)));
   return roots;
 }
 

@@ -14,6 +14,8 @@ double evaluate(std::span<const double> c, double x, int order = 0);
 
 // Coefficients of d^order p / dx^order (empty when order exceeds the degree).
 std::vector<double> derivative(std::span<const double> c, int order = 1);
+// The same into `out` (room for c.size() - order); returns how many.
+int derivative_into(std::span<const double> c, int order, std::span<double> out);
 
 // Coefficients of q(y) = p(y + shift): the same polynomial re-expanded about a new origin (Taylor shift).
 std::vector<double> shifted(std::span<const double> c, double shift);
@@ -23,10 +25,13 @@ std::vector<double> shifted(std::span<const double> c, double shift);
 std::vector<double> composed(std::span<const double> c, std::span<const double> inner);
 
 // Every real root of p in [lo, hi], ascending, each to machine precision. Isolates the roots between the real roots
-// of p' (where p is monotone) and bisects each sign change, so it works for any degree and clustered roots. A root
+// of p' (where p is monotone) and solves each sign change by Newton's method safeguarded with bisection, so it
+// works for any degree and clustered roots. A root
 // of even multiplicity (no sign change) is reported only where p evaluates to exactly zero; for extremum search this
 // is harmless, since p' keeps its sign there. The zero polynomial has no isolated roots: none are returned.
 std::vector<double> real_roots(std::span<const double> c, double lo, double hi);
+// The same into `roots` (room for the degree of p), without allocation up to degree 24; returns how many.
+int real_roots_into(std::span<const double> c, double lo, double hi, std::span<double> roots);
 
 // The same for a polynomial of degree at most 4, without allocation (the jerk-limited solver's inner loop): the roots
 // in [lo, hi], ascending, written to `roots`; returns how many. Degree 4 by Ferrari's closed form (the resolvent
