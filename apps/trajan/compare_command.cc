@@ -24,6 +24,7 @@
 #include "trajan/io/simulation_setup.h"
 #include "trajan/io/trajectory_csv.h"
 #include "trajan/optimise/optimiser.h"
+#include "trajan/path/linear_circular_path.h"
 #include "trajan/profiles/profile_registry.h"
 
 namespace trajan::cli {
@@ -54,6 +55,10 @@ Outcome run_profile(const Problem& problem, const std::string& name, const std::
                     const Robot* torque_robot) {
   Problem p = problem;
   try {
+    if (name == "linear-circular") {  // the lines and arcs at its speed law, in polynomials (arcs to 3e-13 r)
+      p.profile = name;
+      return {polynomial_trajectory(linear_circular(p)), "ok", ""};
+    }
     if (!is_objective(name)) {
       p.profile = name;
       return {generate(p), "ok", ""};
@@ -105,7 +110,7 @@ int run(const CompareOptions& o) {
   }
   problem.validate();
   for (const std::string& name : o.profiles) {
-    if (!is_objective(name)) (void)find_profile(name);  // a typing slip is an error, not a skipped row
+    if (!is_objective(name) && name != "linear-circular") (void)find_profile(name);  // a typing slip: an error
   }
 
   std::optional<io::SimulationSetup> setup;
@@ -225,7 +230,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                                                 "trajectories, plots and an HTML page");
   cmd->add_option("problem", o->problem, "Problem YAML")->required();
   cmd->add_option("--profiles", o->profiles,
-                  "Profiles and objectives to compare (generate --list-profiles, min-time, min-jerk, time-jerk, path-min-time)")
+                  "Profiles and objectives to compare (generate --list-profiles, linear-circular, min-time, "
+                  "min-jerk, time-jerk, path-min-time)")
       ->delimiter(',');
   cmd->add_option("--robot", o->robot, "Robot file for the torque columns (default: the problem's robot:)");
   cmd->add_option("--controller", o->controller, "Controller to simulate each profile with (default: the problem's "

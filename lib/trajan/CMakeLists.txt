@@ -65,7 +65,7 @@ target_link_libraries(trajan_dynamics PUBLIC trajan_robot)
 
 add_library(trajan_path path/joint_path.cc path/cartesian_path.cc path/path_grid.cc
   path/time_optimal_parameterisation.cc path/jerk_limited_transcription.cc path/jerk_limited_parameterisation.cc
-  path/linear_circular_path.cc path/uniform_slow_down.cc path/problem_path.cc)
+  path/linear_circular_path.cc path/timed_path.cc path/uniform_slow_down.cc path/problem_path.cc)
 target_link_libraries(trajan_path PUBLIC trajan_dynamics trajan_profiles trajan_optimise)
 
 add_library(trajan_control

@@ -91,6 +91,8 @@ check "path-min-time on the linear-circular square: faster than its feed planner
   FNR > 1 { for (i = 5; i <= 7; ++i) if ($i > 0.25 * (1 + 1e-9) || -$i > 0.25 * (1 + 1e-9)) exit 1
             for (i = 8; i <= 10; ++i) if ($i > 1 + 1e-9 || -$i > 1 + 1e-9) exit 1; last = $1 }
   END { exit !(last > 0 && last < planner) }' "$work/lc_s.csv" "$work/lc_path.csv"
+expect 0 "path-min-time     ok             4.899" -- compare "$square" --profiles linear-circular,path-min-time --out "$work/lc_compare"
+check "compare: the linear-circular row (its polynomials) is the feed planner's 4.944319 s" grep -q '^linear-circular,ok,4.944319' "$work/lc_compare/report.csv"
 jerky_square=$(problem jerky_square.yaml "$(sed 's/^  acceleration: \[1.0, 1.0, 1.0\].*/&\n  jerk: [5, 5, 5]/' "$square")")
 expect 2 "jerk limits need a path with continuous q' and q''" -- optimise "$jerky_square" --objective path-min-time --output "$work/never_lc.csv"
 check "nothing written when jerk limits meet the arcs' curvature steps" test ! -e "$work/never_lc.csv"
@@ -101,7 +103,6 @@ noblend=$(problem no_blend.yaml "$(grep -v '^blend:' "$square")")
 expect 2 "needs blend.radius or blend.deviation" -- generate "$noblend"
 both=$(problem both_blend.yaml "$(sed 's/radius: 0.05/radius: 0.05, deviation: 0.01/' "$square")")
 expect 2 "both_blend.yaml:14:8: blend: give one of duration, radius or deviation" -- generate "$both"
-expect 2 "profile linear-circular has circular arcs" -- compare "$square" --profiles linear-circular --out "$work/lc_cmp"
 expect 0 "--rate" -- generate --help
 expect 0 "" -- --version
 expect 0 "within every limit" -- generate "$source_dir/problems/default.yaml" --summary "$work/blend.csv"

@@ -211,3 +211,27 @@ TEST_CASE("path-min-time on a linear-circular path: a reversal is passed at rest
   CHECK_THROWS_WITH(parameterise_path(path, limits, {}), Contains("curvature steps at s = 1 ") &&
                                                              Contains("jerk limits need a path with continuous"));
 }
+
+TEST_CASE("the linear-circular trajectory in polynomials (compare's row) equals the exact one: position, velocity "
+          "and acceleration at 2,000 times each of 30 random paths",
+          "[path][linear-circular]") {
+  std::mt19937 rng(3003);
+  std::uniform_real_distribution<double> blend(0.01, 0.2);
+  for (int c = 0; c < 30; ++c) {
+    const auto [points, v, a] = random_path(rng, 2 + c % 5);
+    const CircularBlendSize size{.radius = {}, .deviation = blend(rng)};
+    const JointLimits limits = axis_limits(v, a);
+    INFO(describe(points, size, limits));
+    const LinearCircularTrajectory exact(LinearCircularPath(points, size), limits);
+    const PiecewisePolynomial timed = polynomial_trajectory(exact);
+    REQUIRE(timed.duration() == Approx(exact.duration()).epsilon(1e-14));
+    for (int k = 0; k <= 2000; ++k) {
+      const double t = exact.duration() * k / 2000.0;
+      const std::array<Eigen::VectorXd, 4> d = exact.derivatives(t);
+      INFO("t = " << t);
+      CHECK((timed.derivative(t, 0) - d[0]).norm() <= 1e-12);
+      CHECK((timed.derivative(t, 1) - d[1]).norm() <= 1e-9 * (1.0 + d[1].norm()));
+      CHECK((timed.derivative(t, 2) - d[2]).norm() <= 1e-6 * (1.0 + d[2].norm()));
+    }
+  }
+}

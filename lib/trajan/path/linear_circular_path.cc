@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "trajan/path/timed_path.h"
 #include "trajan/profiles/hermite_spline.h"
 
 namespace trajan {
@@ -26,6 +27,10 @@ PiecewisePolynomial polynomial_path(const LinearCircularPath& path) {
     whole = whole ? whole->followed_by(part) : part;
   }
   return *whole;
+}
+
+PiecewisePolynomial polynomial_trajectory(const LinearCircularTrajectory& trajectory) {
+  return compose_timing(polynomial_path(trajectory.path()), trajectory.arc_length());
 }
 
 }  // namespace trajan

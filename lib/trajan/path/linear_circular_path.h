@@ -20,4 +20,8 @@ inline constexpr double kArcPieceAngle = M_PI / 64.0;  // [rad]
 
 PiecewisePolynomial polynomial_path(const LinearCircularPath& path);
 
+// The linear-circular trajectory (its speed law along the path) in the same polynomials, for what takes piecewise
+// polynomials (compare): polynomial_path timed by the speed law's s(t) (timed_path.h).
+PiecewisePolynomial polynomial_trajectory(const LinearCircularTrajectory& trajectory);
+
 }  // namespace trajan

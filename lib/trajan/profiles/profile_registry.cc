@@ -317,8 +317,8 @@ const ProfileInfo& find_profile(const std::string& name) {
     if (p.name == name) return p;
   }
   if (name == "linear-circular") {
-    throw InvalidInput("profile linear-circular has circular arcs, not polynomials: trajan generate makes it (compare "
-                       "and optimise take the polynomial profiles)");
+    throw InvalidInput("profile linear-circular has circular arcs, not polynomials: trajan generate and compare make "
+                       "it (optimise takes the polynomial profiles; its path-min-time follows the lines and arcs)");
   }
   std::ostringstream m;
   m << "unknown profile '" << name << "'; known profiles:";
