@@ -12,32 +12,25 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/path/jerk_limited_transcription.h"
 #include "trajan/path/path_grid.h"
+#include "trajan/path/timed_path.h"
 #include "trajan/path/uniform_slow_down.h"
 
 namespace trajan {
 namespace {
 
-// q(s(t)) and s(t) from the NLP's point.
+// s(t) from the NLP's point, and q(s(t)) composed from it (timed_path.h).
 std::pair<PiecewisePolynomial, PiecewisePolynomial> timed_path(const PiecewisePolynomial& path,
                                                                 const std::vector<GridPoint>& grid,
                                                                 const JerkLimitedTranscription& nlp, const Eigen::VectorXd& z) {
-  const int n = path.num_joints(), intervals = static_cast<int>(grid.size()) - 1;
-  std::vector<double> breaks{0.0}, coefficients, timing;
+  const int intervals = static_cast<int>(grid.size()) - 1;
+  std::vector<double> breaks{0.0}, timing;
   for (int i = 0; i < intervals; ++i) {
-    const GridPoint& g = grid[i];
     const double t = z[nlp.h(i)], v = z[nlp.v(i)], w0 = z[nlp.w(i)], w1 = z[nlp.w(i + 1)];
     breaks.push_back(breaks.back() + t);
-    const double sigma0 = g.s - path.breaks()[g.segment];
-    const std::array<double, 4> sigma{sigma0, v, 0.5 * w0, (w1 - w0) / (6.0 * t)};
-    for (int j = 0; j < n; ++j) {
-      const std::vector<double> c = polynomial::composed(path.coefficients(g.segment, j), sigma);
-      coefficients.insert(coefficients.end(), c.begin(), c.end());
-    }
-    timing.insert(timing.end(), {g.s, v, 0.5 * w0, (w1 - w0) / (6.0 * t)});
+    timing.insert(timing.end(), {grid[i].s, v, 0.5 * w0, (w1 - w0) / (6.0 * t)});
   }
-  std::vector<double> timing_breaks = breaks;
-  return {PiecewisePolynomial(std::move(breaks), n, 3 * path.degree(), std::move(coefficients)),
-          PiecewisePolynomial(std::move(timing_breaks), 1, 3, std::move(timing))};
+  PiecewisePolynomial s_of_t(std::move(breaks), 1, 3, std::move(timing));
+  return {compose_timing(path, s_of_t), std::move(s_of_t)};
 }
 
 // The stage's grid: uniform in TOPP-RA's time (a grid uniform in s leaves the start from rest one long interval of

@@ -12,6 +12,7 @@
 #include "trajan/core/polynomial.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/path/path_grid.h"
+#include "trajan/path/timed_path.h"
 
 namespace trajan {
 namespace {
@@ -227,11 +228,10 @@ class Parameterisation {
     throw InvalidInput(m.str());
   }
 
-  // q(s(tau)) and s(tau) on each grid interval, sigma(tau) = sigma0 + v tau + u tau^2 / 2 composed into the path
-  // segment's polynomial: degree 2 d.
+  // s(tau) on each grid interval, sigma0 + v tau + u tau^2 / 2, and q(s(tau)) composed from it (timed_path.h).
   std::pair<PiecewisePolynomial, PiecewisePolynomial> trajectory(const std::vector<double>& x,
                                                                  const std::vector<double>& u) const {
-    std::vector<double> breaks{0.0}, coefficients, timing;
+    std::vector<double> breaks{0.0}, timing;
     for (std::size_t i = 0; i + 1 < grid_.size(); ++i) {
       const GridPoint& g = grid_[i];
       const double v = std::sqrt(std::max(x[i], 0.0)), v_next = std::sqrt(std::max(x[i + 1], 0.0));
@@ -242,17 +242,10 @@ class Parameterisation {
         throw InvalidInput(m.str());
       }
       breaks.push_back(breaks.back() + 2.0 * step(i) / (v + v_next));
-      const double sigma0 = g.s - path_.breaks()[g.segment];
-      const std::array<double, 3> sigma{sigma0, v, 0.5 * u[i]};
-      for (int j = 0; j < n_; ++j) {
-        const std::vector<double> c = polynomial::composed(path_.coefficients(g.segment, j), sigma);
-        coefficients.insert(coefficients.end(), c.begin(), c.end());
-      }
       timing.insert(timing.end(), {g.s, v, 0.5 * u[i]});
     }
-    std::vector<double> timing_breaks = breaks;
-    return {PiecewisePolynomial(std::move(breaks), n_, 2 * path_.degree(), std::move(coefficients)),
-            PiecewisePolynomial(std::move(timing_breaks), 1, 2, std::move(timing))};
+    PiecewisePolynomial s_of_t(std::move(breaks), 1, 2, std::move(timing));
+    return {compose_timing(path_, s_of_t), std::move(s_of_t)};
   }
 
   const PiecewisePolynomial& path_;

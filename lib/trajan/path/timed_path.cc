@@ -15,9 +15,10 @@ PiecewisePolynomial compose_timing(const PiecewisePolynomial& path, const Piecew
     const double from = s[0], to = polynomial::evaluate(s, length);
     // The times within the segment where s(t) crosses a break of the path.
     std::vector<double> cuts{0.0};
-    for (int b = 1; b < path.num_segments(); ++b) {
-      const double at = path.breaks()[b];
-      if (!(at > from && at < to)) continue;
+    const std::vector<double>& path_breaks = path.breaks();
+    for (auto b = std::upper_bound(path_breaks.begin(), path_breaks.end() - 1, from);
+         b < path_breaks.end() - 1 && *b < to; ++b) {
+      const double at = *b;
       std::vector<double> offset(s.begin(), s.end());
       offset[0] -= at;
       const std::vector<double> roots = polynomial::real_roots(offset, 0.0, length);
