@@ -20,6 +20,18 @@ std::map<std::string, TiXmlElement*> elements(TiXmlElement& robot, const char* k
   return out;
 }
 
+// The element urdfdom read as that link or joint. urdfdom and TinyXML can disagree on malformed XML (a broken
+// comment one of them skips): then the file cannot be rewritten safely.
+TiXmlElement& element(const std::map<std::string, TiXmlElement*>& found, const char* kind, const std::string& name,
+                      const std::string& source) {
+  const auto it = found.find(name);
+  if (it == found.end()) {
+    throw InvalidInput(source + ": " + kind + " '" + name + "' that urdfdom reads is not a <" + kind + "> element of " +
+                       "<robot> to TinyXML (malformed XML, e.g. a broken comment): the file cannot be rewritten");
+  }
+  return *it->second;
+}
+
 // The first child element of that name, created at the end when there is none.
 TiXmlElement& child(TiXmlElement& parent, const char* name) {
   if (TiXmlElement* e = parent.FirstChildElement(name)) return *e;
@@ -81,14 +93,14 @@ std::string robot_urdf(const Robot& robot, const std::string& original_xml, cons
                          l.name + "'");
     }
     // The moving link carries the whole rigid body; what its fixed attachments carried is in it now.
-    set_inertial(*links.at(m.child->name), l);
+    set_inertial(element(links, "link", m.child->name, source), l);
     for (const detail::UrdfAttachedLink& a : m.attached) {
-      TiXmlElement& attached = *links.at(a.link->name);
+      TiXmlElement& attached = element(links, "link", a.link->name, source);
       if (!attached.FirstChildElement("inertial")) continue;
       remove_children(attached, "inertial");
       attached.LinkEndChild(new TiXmlComment((" inertial merged into link " + m.child->name + " by trajan ").c_str()));
     }
-    TiXmlElement& joint = *joints.at(m.joint->name);
+    TiXmlElement& joint = element(joints, "joint", m.joint->name, source);
     TiXmlElement& dynamics = child(joint, "dynamics");
     dynamics.SetAttribute("damping", format_number(l.viscous));
     dynamics.SetAttribute("friction", format_number(l.coulomb));
