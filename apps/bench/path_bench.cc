@@ -62,12 +62,13 @@ void BM_Topp_Ur5_1000Points(benchmark::State& state) {
 }
 BENCHMARK(BM_Topp_Ur5_1000Points)->Arg(0)->Arg(1)->ArgName("torque")->Unit(benchmark::kMillisecond);
 
-// What path-min-time runs without jerk limits: TOPP-RA, then the uniform slow-down that makes the limits hold between
-// the grid points (torque checked at 5 points per interval), torque limits at 40 %.
+// path-min-time as it runs, torque limits at 40 %. Arg 0: no jerk limits, TOPP-RA then the uniform slow-down that
+// makes the limits hold between the grid points (torque checked at 5 points per interval). Arg 500: jerk limits of
+// 500 rad/s^3, the jerk-limited stage (issue 21, item 3) after TOPP-RA, its NLP on its default 100 intervals.
 void BM_PathMinTime_Ur5(benchmark::State& state) {
   const Robot ur5 = ur5_at_40_percent();
   const PiecewisePolynomial path = ur5_path();
-  const JointLimits limits = ur5_limits(ur5, INFINITY);
+  const JointLimits limits = ur5_limits(ur5, state.range(0) == 0 ? INFINITY : static_cast<double>(state.range(0)));
   ParameterisationOptions options;
   options.robot = &ur5;
   for (auto _ : state) {
@@ -75,9 +76,13 @@ void BM_PathMinTime_Ur5(benchmark::State& state) {
     benchmark::DoNotOptimize(t.trajectory);
     state.counters["duration_s"] = t.duration();
     state.counters["time_scale"] = t.time_scale;
+    if (t.jerk_stage.ran) {
+      state.counters["topp_ra_s"] = t.jerk_stage.seed_duration;
+      state.counters["iterations"] = t.jerk_stage.solver.iterations;
+    }
   }
 }
-BENCHMARK(BM_PathMinTime_Ur5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PathMinTime_Ur5)->Arg(0)->Arg(500)->ArgName("jerk")->Unit(benchmark::kMillisecond);
 
 // path-min-time along the shipped linear-circular square (R^3: lines and arcs of radius 0.05, 0.25 m/s, 1 m/s^2),
 // 1,000 intervals: the path built from the lines and arcs, TOPP-RA and the slow-down.
@@ -95,23 +100,5 @@ void BM_PathMinTime_LinearCircularSquare(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PathMinTime_LinearCircularSquare)->Unit(benchmark::kMillisecond);
-
-// The jerk-limited stage (issue 21, item 3) after TOPP-RA on the same path, torque limits at 40 %, jerk limits of
-// 500 rad/s^3: TOPP-RA plus the stage's NLP on its default 100 intervals.
-void BM_JerkLimitedPath_Ur5(benchmark::State& state) {
-  const Robot ur5 = ur5_at_40_percent();
-  const PiecewisePolynomial path = ur5_path();
-  const JointLimits limits = ur5_limits(ur5, 500.0);
-  ParameterisationOptions options;
-  options.robot = &ur5;
-  for (auto _ : state) {
-    const TimeOptimalPath t = parameterise_path(path, limits, options);
-    benchmark::DoNotOptimize(t.trajectory);
-    state.counters["duration_s"] = t.duration();
-    state.counters["topp_ra_s"] = t.jerk_stage.seed_duration;
-    state.counters["iterations"] = t.jerk_stage.solver.iterations;
-  }
-}
-BENCHMARK(BM_JerkLimitedPath_Ur5)->Unit(benchmark::kMillisecond);
 
 }  // namespace

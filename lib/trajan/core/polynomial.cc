@@ -63,19 +63,28 @@ double safeguarded_newton(std::span<const double> c, double a, double b, double 
   return x;
 }
 
-int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, double hi, std::array<double, 4>& roots) {
-  if (degree <= 0) return 0;
+// The doubles the root isolation of a degree-d polynomial needs beside its output: the derivative's d coefficients,
+// the critical points with both ends (d + 1), and the same for the derivative.
+constexpr std::size_t isolation_scratch(int degree) {
+  return degree <= 1 ? 0 : static_cast<std::size_t>(2 * degree + 1) + isolation_scratch(degree - 1);
+}
+
+// The real roots of p (exactly of its degree, >= 1) in [lo, hi], ascending, into `roots` (room for the degree):
+// p is monotone between consecutive critical points (the roots of p'), so each piece holds at most one root, solved
+// by safeguarded Newton; a quadratic in closed form.
+int isolate_roots(std::span<const double> p, double lo, double hi, double* roots, double* scratch) {
+  const int degree = static_cast<int>(p.size()) - 1;
   if (degree == 1) {
-    const double x = -c[0] / c[1];
+    const double x = -p[0] / p[1];
     if (!(x >= lo && x <= hi)) return 0;
     roots[0] = x;
     return 1;
   }
   if (degree == 2) {  // closed form, the root of larger magnitude first to avoid cancellation
-    const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+    const double disc = p[1] * p[1] - 4.0 * p[2] * p[0];
     if (disc < 0.0) return 0;
-    const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
-    std::array<double, 2> r{q / c[2], q != 0.0 ? c[0] / q : q / c[2]};
+    const double q = -0.5 * (p[1] + std::copysign(std::sqrt(disc), p[1]));
+    std::array<double, 2> r{q / p[2], q != 0.0 ? p[0] / q : q / p[2]};
     if (r[0] > r[1]) std::swap(r[0], r[1]);
     int count = 0;
     for (int k = 0; k < 2; ++k) {
@@ -83,31 +92,36 @@ int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, doubl
     }
     return count;
   }
-  std::array<double, 5> d{};
-  for (int i = 1; i <= degree; ++i) d[i - 1] = c[i] * i;
-  std::array<double, 4> critical{};
-  const int nc = roots_of_degree(d, degree - 1, lo, hi, critical);
-  std::array<double, 6> points{};
-  int np = 0;
-  points[np++] = lo;
-  for (int k = 0; k < nc; ++k) points[np++] = critical[k];
-  points[np++] = hi;
+  double* dp = scratch;
+  for (int i = 1; i <= degree; ++i) dp[i - 1] = i * p[i];
+  double* points = scratch + degree;
+  points[0] = lo;
+  const int critical = isolate_roots(std::span<const double>(dp, static_cast<std::size_t>(degree)), lo, hi,
+                                     points + 1, scratch + 2 * degree + 1);
+  points[critical + 1] = hi;
   int count = 0;
-  const std::span<const double> p = std::span(c).first(static_cast<std::size_t>(degree) + 1);
-  double pa, unused;
-  value_and_slope(p, lo, pa, unused);
-  for (int k = 0; k + 1 < np; ++k) {
-    double pb;
-    value_and_slope(p, points[k + 1], pb, unused);
-    if (pa == 0.0) {
-      if (count == 0 || roots[count - 1] != points[k]) roots[count++] = points[k];
-    } else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) {
-      roots[count++] = safeguarded_newton(p, points[k], points[k + 1], pa);
-    }
+  const auto add = [&](double x) {
+    if (count == 0 || roots[count - 1] != x) roots[count++] = x;
+  };
+  double pa = evaluate(p, lo);
+  for (int k = 0; k <= critical; ++k) {
+    const double a = points[k], b = points[k + 1], pb = evaluate(p, b);
+    if (pa == 0.0) add(a);
+    else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) add(safeguarded_newton(p, a, b, pa));
     pa = pb;
   }
-  if (pa == 0.0 && (count == 0 || roots[count - 1] != hi) && count < 4) roots[count++] = hi;
+  if (pa == 0.0) add(hi);
   return count;
+}
+
+// Up to this degree the isolation runs in fixed storage (the trajectories' polynomials: degree 15 at most).
+constexpr int kInlineDegree = 24;
+
+// The roots of c (degree <= 3 here) in [lo, hi], without allocation: the quartic's lower-degree cases.
+int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, double hi, std::array<double, 4>& roots) {
+  if (degree <= 0) return 0;
+  std::array<double, isolation_scratch(4)> scratch;
+  return isolate_roots(std::span(c).first(static_cast<std::size_t>(degree) + 1), lo, hi, roots.data(), scratch.data());
 }
 
 // The largest real root of the monic cubic x^3 + a x^2 + b x + c (trigonometric form when three are real, Cardano
@@ -269,51 +283,6 @@ std::vector<double> shifted(std::span<const double> c, double shift) {
   }
   return q;
 }
-
-namespace {
-
-// The doubles the root isolation of a degree-d polynomial needs beside its output: the derivative's d coefficients,
-// the critical points with both ends (d + 1), and the same for the derivative.
-constexpr std::size_t isolation_scratch(int degree) {
-  return degree <= 1 ? 0 : static_cast<std::size_t>(2 * degree + 1) + isolation_scratch(degree - 1);
-}
-
-// The real roots of p (exactly of its degree, >= 1) in [lo, hi], ascending, into `roots` (room for the degree):
-// p is monotone between consecutive critical points (the roots of p'), so each piece holds at most one root.
-int isolate_roots(std::span<const double> p, double lo, double hi, double* roots, double* scratch) {
-  const int degree = static_cast<int>(p.size()) - 1;
-  if (degree == 1) {
-    const double x = -p[0] / p[1];
-    if (!(x >= lo && x <= hi)) return 0;
-    roots[0] = x;
-    return 1;
-  }
-  double* dp = scratch;
-  for (int i = 1; i <= degree; ++i) dp[i - 1] = i * p[i];
-  double* points = scratch + degree;
-  points[0] = lo;
-  const int critical = isolate_roots(std::span<const double>(dp, static_cast<std::size_t>(degree)), lo, hi,
-                                     points + 1, scratch + 2 * degree + 1);
-  points[critical + 1] = hi;
-  int count = 0;
-  const auto add = [&](double x) {
-    if (count == 0 || roots[count - 1] != x) roots[count++] = x;
-  };
-  double pa = evaluate(p, lo);
-  for (int k = 0; k <= critical; ++k) {
-    const double a = points[k], b = points[k + 1], pb = evaluate(p, b);
-    if (pa == 0.0) add(a);
-    else if (pb != 0.0 && (pa < 0.0) != (pb < 0.0)) add(safeguarded_newton(p, a, b, pa));
-    pa = pb;
-  }
-  if (pa == 0.0) add(hi);
-  return count;
-}
-
-// Up to this degree the isolation runs in fixed storage (the trajectories' polynomials: degree 15 at most).
-constexpr int kInlineDegree = 24;
-
-}  // namespace
 
 int real_roots_into(std::span<const double> c, double lo, double hi, std::span<double> roots) {
   const int degree = degree_of(c);

@@ -1,15 +1,11 @@
 #include "trajan/path/jerk_limited_parameterisation.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <span>
 #include <sstream>
 #include <utility>
 
 #include "trajan/core/error.h"
-#include "trajan/core/polynomial.h"
-#include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/path/jerk_limited_transcription.h"
 #include "trajan/path/path_grid.h"
 #include "trajan/path/timed_path.h"

@@ -15,17 +15,22 @@ bool tangent_steps(const Eigen::VectorXd& dq, const Eigen::VectorXd& dq_before) 
   return (dq - dq_before).norm() > kStepTolerance * std::max(dq.norm(), dq_before.norm());
 }
 
-}  // namespace
-
-bool path_steps_at(const PiecewisePolynomial& path, int k) {
+// The step test of path_steps_at on both sides' derivatives at break k.
+bool steps(const PiecewisePolynomial& path, int k, const Eigen::VectorXd& dq, const Eigen::VectorXd& dq_before,
+           const Eigen::VectorXd& ddq, const Eigen::VectorXd& ddq_before) {
   const double at = path.breaks()[k];
-  const Eigen::VectorXd dq = path.derivative_on_segment(k, at, 1), dq_before = path.derivative_on_segment(k - 1, at, 1);
-  const Eigen::VectorXd ddq = path.derivative_on_segment(k, at, 2),
-                        ddq_before = path.derivative_on_segment(k - 1, at, 2);
   const double shorter = std::min(path.breaks()[k + 1] - at, at - path.breaks()[k - 1]);
   const double speed = std::max(dq.norm(), dq_before.norm());
   return tangent_steps(dq, dq_before) ||
          (ddq - ddq_before).norm() > kStepTolerance * std::max({ddq.norm(), ddq_before.norm(), speed / shorter});
+}
+
+}  // namespace
+
+bool path_steps_at(const PiecewisePolynomial& path, int k) {
+  const double at = path.breaks()[k];
+  return steps(path, k, path.derivative_on_segment(k, at, 1), path.derivative_on_segment(k - 1, at, 1),
+               path.derivative_on_segment(k, at, 2), path.derivative_on_segment(k - 1, at, 2));
 }
 
 std::vector<GridPoint> path_grid(const PiecewisePolynomial& path, const JointLimits& limits,
@@ -60,11 +65,14 @@ std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const Joint
     g.dq = path.derivative_on_segment(g.segment, at, 1);
     g.ddq = path.derivative_on_segment(g.segment, at, 2);
     g.dddq = path.derivative_on_segment(g.segment, at, 3);
-    const bool steps = g.segment > 0 && at == path.breaks()[g.segment] && path_steps_at(path, g.segment);
-    if (steps) {
-      g.dq_before = path.derivative_on_segment(g.segment - 1, at, 1);
-      g.ddq_before = path.derivative_on_segment(g.segment - 1, at, 2);
-      if (tangent_steps(g.dq, g.dq_before)) g.x_velocity = 0.0;  // a corner: passed at rest
+    if (g.segment > 0 && at == path.breaks()[g.segment]) {  // on a break: the ending segment's side too
+      const Eigen::VectorXd dq = path.derivative_on_segment(g.segment - 1, at, 1);
+      const Eigen::VectorXd ddq = path.derivative_on_segment(g.segment - 1, at, 2);
+      if (steps(path, g.segment, g.dq, dq, g.ddq, ddq)) {
+        g.dq_before = dq;
+        g.ddq_before = ddq;
+        if (tangent_steps(g.dq, g.dq_before)) g.x_velocity = 0.0;  // a corner: passed at rest
+      }
     }
     for (int i = 0; i < n; ++i) {
       if (g.dq[i] != 0.0) g.x_velocity = std::min(g.x_velocity, std::pow(limits.velocity[i] / g.dq[i], 2));
@@ -73,7 +81,7 @@ std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const Joint
     if (rigid) {
       g.a = inverse_dynamics(*rigid, g.q, zero, g.dq);
       g.b = inverse_dynamics(*rigid, g.q, g.dq, g.ddq);
-      if (steps) {
+      if (g.dq_before.size() > 0) {
         g.a_before = inverse_dynamics(*rigid, g.q, zero, g.dq_before);
         g.b_before = inverse_dynamics(*rigid, g.q, g.dq_before, g.ddq_before);
       }
