@@ -55,7 +55,7 @@ Outcome run_profile(const Problem& problem, const std::string& name, const std::
                     const Robot* torque_robot) {
   Problem p = problem;
   try {
-    if (name == "linear-circular") {  // the lines and arcs at its speed law, in polynomials (arcs to 3e-13 r)
+    if (name == "linear-circular") {  // the lines and arcs at its speed law, in polynomials (arcs to 1e-12 r)
       p.profile = name;
       return {polynomial_trajectory(linear_circular(p)), "ok", ""};
     }
