@@ -40,6 +40,7 @@ add_executable(trajan_tests
   robot/motor_rating_test.cc
   dynamics/dynamics_test.cc
   dynamics/inverse_dynamics_derivatives_test.cc
+  dynamics/rigid_body_model_test.cc
   simulate/simulator_test.cc
   simulate/force_control_test.cc
   path/time_optimal_parameterisation_test.cc

@@ -35,6 +35,17 @@ const Robot& panda() {
   return robot;
 }
 
+// The precomputed chains repeated calls use (a simulation, a path grid, a controller).
+const RigidBodyModel& puma_model() {
+  static const RigidBodyModel model(puma());
+  return model;
+}
+
+const RigidBodyModel& panda_model() {
+  static const RigidBodyModel model(panda());
+  return model;
+}
+
 struct States {
   std::vector<Eigen::VectorXd> q, qd, qdd;
 };
@@ -58,15 +69,25 @@ void BM_Puma560_InverseDynamics(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(inverse_dynamics(puma(), s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(inverse_dynamics(puma_model(), s.q[i], s.qd[i], s.qdd[i]));
   }
 }
 BENCHMARK(BM_Puma560_InverseDynamics);
 
+void BM_Panda_InverseDynamics(benchmark::State& state) {
+  const States s = random_states(7);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 255;
+    benchmark::DoNotOptimize(inverse_dynamics(panda_model(), s.q[i], s.qd[i], s.qdd[i]));
+  }
+}
+BENCHMARK(BM_Panda_InverseDynamics);
+
 void BM_Puma560_MassMatrix(benchmark::State& state) {
   const States s = random_states();
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(mass_matrix(puma(), s.q[k++ & 255]));
+  for (auto _ : state) benchmark::DoNotOptimize(mass_matrix(puma_model(), s.q[k++ & 255]));
 }
 BENCHMARK(BM_Puma560_MassMatrix);
 
@@ -85,7 +106,7 @@ void BM_Puma560_ForwardDynamics(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(forward_dynamics(puma(), s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(forward_dynamics(puma_model(), s.q[i], s.qd[i], s.qdd[i]));
   }
 }
 BENCHMARK(BM_Puma560_ForwardDynamics);
@@ -95,7 +116,7 @@ void BM_Panda_ForwardDynamics(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(forward_dynamics(panda(), s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(forward_dynamics(panda_model(), s.q[i], s.qd[i], s.qdd[i]));
   }
 }
 BENCHMARK(BM_Panda_ForwardDynamics);

@@ -53,6 +53,7 @@ Robot rigid_body(Robot robot) {
 
 struct Case {
   Robot robot;
+  RigidBodyModel model{Robot{}};  // trajan's precomputed chain, as KDL's solvers keep theirs
   KDL::Chain chain;
   KDL::Vector gravity;
   std::vector<Eigen::VectorXd> q, qd, qdd;
@@ -64,6 +65,7 @@ const Case& robot_case(const std::string& file) {
   if (it != cases.end()) return it->second;
   Case c;
   c.robot = rigid_body(io::load_robot(std::string(TRAJAN_SOURCE_DIR) + "/data/robots/" + file));
+  c.model = RigidBodyModel(c.robot);
   c.chain = to_kdl(c.robot);
   c.gravity = KDL::Vector(c.robot.gravity.x(), c.robot.gravity.y(), c.robot.gravity.z());
   std::mt19937 rng(5);
@@ -116,7 +118,7 @@ void BM_Trajan_InverseDynamics(benchmark::State& state, const char* file) {
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(inverse_dynamics(c.robot, c.q[i], c.qd[i], c.qdd[i]));
+    benchmark::DoNotOptimize(inverse_dynamics(c.model, c.q[i], c.qd[i], c.qdd[i]));
   }
 }
 BENCHMARK_CAPTURE(BM_Trajan_InverseDynamics, puma560, "puma560.yaml");
@@ -145,7 +147,7 @@ BENCHMARK_CAPTURE(BM_Kdl_MassMatrix, panda, "panda.urdf");
 void BM_Trajan_MassMatrix(benchmark::State& state, const char* file) {
   const Case& c = robot_case(file);
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(mass_matrix(c.robot, c.q[k++ & 255]));
+  for (auto _ : state) benchmark::DoNotOptimize(mass_matrix(c.model, c.q[k++ & 255]));
 }
 BENCHMARK_CAPTURE(BM_Trajan_MassMatrix, puma560, "puma560.yaml");
 BENCHMARK_CAPTURE(BM_Trajan_MassMatrix, panda, "panda.urdf");
@@ -182,7 +184,7 @@ void BM_Trajan_ForwardDynamics(benchmark::State& state, const char* file) {
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(forward_dynamics(c.robot, c.q[i], c.qd[i], tau[i]));
+    benchmark::DoNotOptimize(forward_dynamics(c.model, c.q[i], c.qd[i], tau[i]));
   }
 }
 BENCHMARK_CAPTURE(BM_Trajan_ForwardDynamics, puma560, "puma560.yaml");

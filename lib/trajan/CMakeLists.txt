@@ -54,6 +54,7 @@ target_link_libraries(trajan_robot PUBLIC trajan_core trajan_lie)
 
 add_library(trajan_dynamics
   dynamics/inertial_parameters.cc
+  dynamics/rigid_body_model.cc
   dynamics/inverse_dynamics.cc
   dynamics/inverse_dynamics_derivatives.cc
   dynamics/mass_matrix.cc

@@ -6,8 +6,8 @@ namespace {
 
 class ComputedTorque : public Controller {
  public:
-  ComputedTorque(Robot model, Eigen::VectorXd kp, Eigen::VectorXd kv)
-      : model_(std::move(model)), kp_(std::move(kp)), kv_(std::move(kv)) {}
+  ComputedTorque(const Robot& model, Eigen::VectorXd kp, Eigen::VectorXd kv)
+      : model_(model), kp_(std::move(kp)), kv_(std::move(kv)) {}
   std::string name() const override { return "computed-torque"; }
   Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d&,
                          const DesiredState& d, const Eigen::VectorXd&) const override {
@@ -17,7 +17,7 @@ class ComputedTorque : public Controller {
   }
 
  private:
-  Robot model_;
+  RigidBodyModel model_;
   Eigen::VectorXd kp_, kv_;
 };
 

@@ -14,7 +14,7 @@ namespace {
 
 class ForceControl : public Controller {
  public:
-  ForceControl(Robot model, const ControllerSettings& s) : model_(std::move(model)), s_(s) {}
+  ForceControl(Robot model, const ControllerSettings& s) : model_(std::move(model)), dynamics_(model_), s_(s) {}
   std::string name() const override { return "force"; }
   bool reads_force() const override { return true; }
   Eigen::VectorXd initial_states() const override { return Eigen::VectorXd::Zero(s_.task_axes.size()); }
@@ -25,8 +25,8 @@ class ForceControl : public Controller {
     const Eigen::VectorXd F = on_axes(force, s_.task_axes), F_d = on_axes(d.force, s_.task_axes);
     const Eigen::VectorXd push =
         F_d + s_.force_gain * (F_d - F) + s_.force_integral_gain * z + s_.kv.cwiseProduct(tool.xd);
-    return gravity_torques(model_, q) + joint_side_torques(model_, qd) - tool.J.transpose() * push +
-           null_space_posture(mass_matrix(model_, q), tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
+    return gravity_torques(dynamics_, q) + joint_side_torques(dynamics_, qd) - tool.J.transpose() * push +
+           null_space_posture(mass_matrix(dynamics_, q), tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
   }
 
   Eigen::VectorXd state_derivative(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
@@ -37,6 +37,7 @@ class ForceControl : public Controller {
 
  private:
   Robot model_;
+  RigidBodyModel dynamics_;  // model_'s, built once for every call
   ControllerSettings s_;
 };
 

@@ -16,7 +16,7 @@ namespace {
 
 class HybridConstrained : public Controller {
  public:
-  HybridConstrained(Robot model, const ControllerSettings& s) : model_(std::move(model)), s_(s) {}
+  HybridConstrained(Robot model, const ControllerSettings& s) : model_(std::move(model)), dynamics_(model_), s_(s) {}
   std::string name() const override { return "hybrid-constrained"; }
   bool reads_force() const override { return true; }
 
@@ -27,11 +27,12 @@ class HybridConstrained : public Controller {
     const double lambda = n.dot(force), lambda_d = n.dot(d.force);
     const Eigen::MatrixXd J = task_state(model_, {0, 1, 2}, q, qd).J;
     const Eigen::VectorXd At = J.transpose() * n;
-    return inverse_dynamics(model_, q, qd, a) - At * (lambda_d + s_.force_gain * (lambda_d - lambda));
+    return inverse_dynamics(dynamics_, q, qd, a) - At * (lambda_d + s_.force_gain * (lambda_d - lambda));
   }
 
  private:
   Robot model_;
+  RigidBodyModel dynamics_;  // model_'s, built once for every call
   ControllerSettings s_;
 };
 

@@ -15,7 +15,7 @@ namespace {
 class HybridSelection : public Controller {
  public:
   HybridSelection(Robot model, const ControllerSettings& s)
-      : model_(std::move(model)), s_(s), normal_(on_axes(s.surface_normal, s.task_axes)) {}
+      : model_(std::move(model)), dynamics_(model_), s_(s), normal_(on_axes(s.surface_normal, s.task_axes)) {}
   std::string name() const override { return "hybrid-selection"; }
   bool reads_force() const override { return true; }
   Eigen::VectorXd initial_states() const override { return Eigen::VectorXd::Zero(1); }
@@ -31,8 +31,8 @@ class HybridSelection : public Controller {
         S * (s_.kp.cwiseProduct(target.x - tool.x) + s_.kv.cwiseProduct(target.xd - tool.xd)) -
         normal_ * (normal_.dot(s_.kv.cwiseProduct(tool.xd)) + f_d + s_.force_gain * (f_d - f) +
                    s_.force_integral_gain * z[0]);
-    return gravity_torques(model_, q) + joint_side_torques(model_, qd) + tool.J.transpose() * command +
-           null_space_posture(mass_matrix(model_, q), tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
+    return gravity_torques(dynamics_, q) + joint_side_torques(dynamics_, qd) + tool.J.transpose() * command +
+           null_space_posture(mass_matrix(dynamics_, q), tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
   }
 
   Eigen::VectorXd state_derivative(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
@@ -43,6 +43,7 @@ class HybridSelection : public Controller {
 
  private:
   Robot model_;
+  RigidBodyModel dynamics_;  // model_'s, built once for every call
   ControllerSettings s_;
   Eigen::VectorXd normal_;  // on the task axes
 };

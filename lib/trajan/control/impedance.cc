@@ -14,7 +14,7 @@ namespace {
 
 class Impedance : public Controller {
  public:
-  Impedance(Robot model, const ControllerSettings& s) : model_(std::move(model)), s_(s) {}
+  Impedance(Robot model, const ControllerSettings& s) : model_(std::move(model)), dynamics_(model_), s_(s) {}
   std::string name() const override { return "impedance"; }
   bool reads_force() const override { return true; }
 
@@ -27,15 +27,16 @@ class Impedance : public Controller {
     const Eigen::VectorXd xdd_d = target.J * d.qdd + target.Jdot * d.qd;
     const Eigen::VectorXd a =
         xdd_d + (F - s_.kv.cwiseProduct(edot) - s_.kp.cwiseProduct(e)).cwiseQuotient(s_.impedance_mass);
-    const Eigen::MatrixXd M = mass_matrix(model_, q);
+    const Eigen::MatrixXd M = mass_matrix(dynamics_, q);
     const Eigen::VectorXd qdd_c = dynamically_consistent_inverse(M, tool.J) * (a - tool.Jdot * qd);
-    const Eigen::VectorXd h = inverse_dynamics(model_, q, qd, Eigen::VectorXd::Zero(q.size()));
+    const Eigen::VectorXd h = inverse_dynamics(dynamics_, q, qd, Eigen::VectorXd::Zero(q.size()));
     return M * qdd_c + h - tool.J.transpose() * F +
            null_space_posture(M, tool.J, q, qd, d, s_.posture_kp, s_.posture_kv);
   }
 
  private:
   Robot model_;
+  RigidBodyModel dynamics_;  // model_'s, built once for every call
   ControllerSettings s_;  // kp: the target stiffness K_d, kv: its damping D_d, impedance_mass: M_d
 };
 

@@ -1,64 +1,67 @@
 #pragma once
 
 // The composite-rigid-body algorithm (Walker & Orin 1982; Featherstone 2008 §6.2) as a template on the scalar type,
-// shared by mass_matrix (double) and the Coriolis matrix (ceres::Jet, for exact dM/dq). Internal header.
+// for mass_matrix (double) and its exact derivatives (ceres::Jet), on the precomputed chain (rigid_body_model.h).
+// Internal header.
 
+#include <array>
 #include <vector>
 
-#include "trajan/dynamics/inertial_parameters.h"
-#include "trajan/robot/kinematics.h"
+#include "trajan/dynamics/rigid_body_model.h"
 
 namespace trajan::detail {
 
-// M(q) for the robot's kinematics with the given inertial parameters and armatures.
+// M(q) for the model's bodies and armatures.
 template <typename S>
-Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> composite_rigid_body(const Robot& robot,
-                                                                      const std::vector<InertialParameters>& params,
-                                                                      const Eigen::VectorXd& armature,
-                                                                      const VecX<S>& q) {
-  const int n = robot.num_joints();
-  std::vector<Frame<S>> T(n);
-  // Composite inertia of links i..n about link i's origin, in link i's coordinates: (m, h, I_o).
-  std::vector<S> m(n);
-  std::vector<Vec3<S>> h(n);
-  std::vector<Mat3<S>> I(n);
-  std::vector<Vec3<S>> s_w(n), s_v(n);
-  for (int i = 0; i < n; ++i) {
-    T[i] = link_transform(robot.links[i], q[i]);
-    const InertialParameters& p = params[i];
-    m[i] = S(p.mass);
-    h[i] = p.first_moment.cast<S>();
-    I[i] = p.inertia.cast<S>();
-    const MotionSubspace s = motion_subspace(robot.links[i]);
-    s_w[i] = s.angular.cast<S>();
-    s_v[i] = s.linear.cast<S>();
-  }
-  auto skew = [](const Vec3<S>& x) {
-    Mat3<S> k;
-    k << S(0), -x.z(), x.y(), x.z(), S(0), -x.x(), -x.y(), x.x(), S(0);
-    return k;
+Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> composite_rigid_body(const RigidBodyModel& model, const VecX<S>& q) {
+  const int n = model.num_joints();
+  struct Composite {
+    Frame<S> T;  // the body's joint frame in its parent's
+    S m;         // composite inertia of bodies i..n about this joint frame's origin, in its coordinates
+    Vec3<S> h;
+    Mat3<S> I;
   };
+  constexpr int kInline = 12;  // fixed storage for the usual chain lengths
+  std::array<Composite, kInline> inline_bodies;
+  std::vector<Composite> heap_bodies(n > kInline ? n : 0);
+  Composite* c = n > kInline ? heap_bodies.data() : inline_bodies.data();
+  for (int i = 0; i < n; ++i) {
+    const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
+    c[i] = {body.transform(q[i]), S(body.inertia.mass), body.inertia.first_moment.cast<S>(),
+            body.inertia.inertia.cast<S>()};
+  }
   for (int i = n - 1; i > 0; --i) {
-    // Express the composite body in the parent's frame: h' = R h + m p, I' = R I R^T - (p^ (Rh)^ + (Rh)^ p^) - m p^ p^.
-    const Mat3<S>& R = T[i].R;
-    const Vec3<S>& p = T[i].p;
-    const Vec3<S> Rh = R * h[i];
-    const Mat3<S> P = skew(p), H = skew(Rh);
-    m[i - 1] += m[i];
-    h[i - 1] += Rh + m[i] * p;
-    I[i - 1] += R * I[i] * R.transpose() - (P * H + H * P) - m[i] * (P * P);
+    S m = c[i].m;
+    Vec3<S> h = c[i].h;
+    Mat3<S> I = c[i].I;
+    shift_inertia(c[i].T.R, c[i].T.p, m, h, I);
+    c[i - 1].m += m;
+    c[i - 1].h += h;
+    c[i - 1].I += I;
   }
   Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> M(n, n);
+  // S_j^T [n; f] in joint frames: the z component of the moment (revolute) or of the force (prismatic).
+  const auto joint_component = [&](int j, const Vec3<S>& moment, const Vec3<S>& force) {
+    return model.bodies[static_cast<std::size_t>(j)].prismatic ? force.z() : moment.z();
+  };
   for (int i = 0; i < n; ++i) {
-    // F = I^c_i S_i, then carried down to each ancestor j: M_ij = S_j . F.
-    Vec3<S> fn = I[i] * s_w[i] + h[i].cross(s_v[i]);
-    Vec3<S> ff = m[i] * s_v[i] - h[i].cross(s_w[i]);
-    M(i, i) = s_w[i].dot(fn) + s_v[i].dot(ff) + S(armature[i]);
+    // F = I^c_i S_i with I [w; v] = [I w + h x v; m v - h x w] and S_i = (z, 0) or (0, z); then carried down to
+    // each ancestor j: M_ij = S_j . F.
+    const Composite& b = c[i];
+    Vec3<S> fn, ff;
+    if (model.bodies[static_cast<std::size_t>(i)].prismatic) {
+      fn << b.h.y(), -b.h.x(), S(0);  // h x z
+      ff << S(0), S(0), b.m;
+    } else {
+      fn = b.I.col(2);
+      ff << -b.h.y(), b.h.x(), S(0);  // -h x z
+    }
+    M(i, i) = joint_component(i, fn, ff) + S(model.bodies[static_cast<std::size_t>(i)].armature);
     for (int j = i; j > 0; --j) {
-      const Vec3<S> f = T[j].R * ff;
-      fn = T[j].R * fn + T[j].p.cross(f);
+      const Vec3<S> f = c[j].T.R * ff;
+      fn = c[j].T.R * fn + c[j].T.p.cross(f);
       ff = f;
-      M(i, j - 1) = M(j - 1, i) = s_w[j - 1].dot(fn) + s_v[j - 1].dot(ff);
+      M(i, j - 1) = M(j - 1, i) = joint_component(j - 1, fn, ff);
     }
   }
   return M;

@@ -8,11 +8,15 @@
 #include <vector>
 
 #include "trajan/dynamics/inertial_parameters.h"
+#include "trajan/dynamics/rigid_body_model.h"
 #include "trajan/robot/robot_model.h"
 
 namespace trajan {
 
-// tau = M qdd + C qd + N + viscous qd + coulomb coulomb_shape(qd) + armature qdd + torque_offset.
+// tau = M qdd + C qd + N + viscous qd + coulomb coulomb_shape(qd) + armature qdd + torque_offset. The model's
+// version is the one for repeated calls; the robot's builds the model first.
+Eigen::VectorXd inverse_dynamics(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& qdd);
 Eigen::VectorXd inverse_dynamics(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                  const Eigen::VectorXd& qdd);
 
@@ -23,16 +27,20 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
                                    const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 
 // Gravity torques N(q).
+Eigen::VectorXd gravity_torques(const RigidBodyModel& model, const Eigen::VectorXd& q);
 Eigen::VectorXd gravity_torques(const Robot& robot, const Eigen::VectorXd& q);
 // C(q, qd) qd by Newton-Euler (no gravity, no acceleration), where the matrix (coriolis_matrix.h) is not needed.
 Eigen::VectorXd coriolis_torques(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
 // What each joint adds to the rigid body's torque at velocity qd: friction, viscous qd + coulomb coulomb_shape(qd),
 // and the constant torque offset.
+Eigen::VectorXd joint_side_torques(const RigidBodyModel& model, const Eigen::VectorXd& qd);
 Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd);
-// qd / sqrt(qd^2 + eps^2) with eps = robot.coulomb_smoothing, or sign(qd) when eps is 0 (sign(0) = 0).
+// qd / sqrt(qd^2 + eps^2) with eps = the Coulomb smoothing, or sign(qd) when eps is 0 (sign(0) = 0).
+double coulomb_shape(double smoothing, double qd);
 double coulomb_shape(const Robot& robot, double qd);
 // Friction torque of one joint: viscous qd + coulomb coulomb_shape(qd).
+double joint_friction(const RigidBodyModel& model, int joint, double qd);
 double joint_friction(const Robot& robot, int joint, double qd);
 // Its first and second derivatives in qd: viscous + coulomb eps^2 / r^3 and -3 coulomb eps^2 qd / r^5 with
 // r = sqrt(qd^2 + eps^2) (viscous and 0 where eps = 0, away from rest).

@@ -21,9 +21,8 @@ InverseDynamicsDerivatives derivatives(const Robot& robot, const Eigen::VectorXd
                                        const Eigen::VectorXd& qdd) {
   const int n = robot.num_joints(), m = 2 * n;
   std::vector<detail::LinkMotion> links(static_cast<std::size_t>(n));
-  detail::link_motions(robot, q, qd, qdd, robot.gravity, links.data());
-  std::vector<InertialParameters> parameters;
-  for (const Link& l : robot.links) parameters.push_back(inertial_parameters(l));
+  const RigidBodyModel model(robot);
+  detail::link_motions(model, q, qd, qdd, robot.gravity, links.data());
 
   // Forward: the derivatives of each link's velocity and acceleration, and of the wrench its own body needs. Link i
   // depends on the first i + 1 joints only: with the columns interleaved (q_j in 2j, qd_j in 2j + 1), on the first
@@ -46,7 +45,7 @@ InverseDynamicsDerivatives derivatives(const Robot& robot, const Eigen::VectorXd
     previous_dw = s.dw, previous_dv = s.dv;
     // body_wrench differentiated: n = I dw + h x dv + w x Iw + v x Iv, f = m dv - h x dw + w x Iv, with
     // Iw = I w + h x v and Iv = m v - h x w, collected by the derivative each term multiplies.
-    const InertialParameters& body = parameters[static_cast<std::size_t>(i)];
+    const InertialParameters& body = model.bodies[static_cast<std::size_t>(i)].inertia;
     const Eigen::Matrix3d H = skew(body.first_moment), W = skew(w), V = skew(v);
     const Eigen::Vector3d Iw = body.inertia * w + body.first_moment.cross(v);
     const Eigen::Vector3d Iv = body.mass * v - body.first_moment.cross(w);
@@ -78,14 +77,14 @@ InverseDynamicsDerivatives derivatives(const Robot& robot, const Eigen::VectorXd
   for (int i = n - 1; i >= 0; --i) {
     const detail::LinkMotion& s = links[static_cast<std::size_t>(i)];
     Eigen::Vector3d moment, force;
-    detail::body_wrench(parameters[static_cast<std::size_t>(i)], s, moment, force);
+    detail::body_wrench(model.bodies[static_cast<std::size_t>(i)].inertia, s, moment, force);
     moment += n_child;
     force += f_child;
     const Eigen::Matrix3d P = skew(s.p);
     for (int k = 0; k < m; ++k) {
       Eigen::Vector3d d_moment = own_moment[static_cast<std::size_t>(i)].col(k) + child_moment.col(k);
       Eigen::Vector3d d_force = own_force[static_cast<std::size_t>(i)].col(k) + child_force.col(k);
-      derivative(i, k) = s.s_w.dot(d_moment) + s.s_v.dot(d_force);
+      derivative(i, k) = detail::joint_torque(s, d_moment, d_force);
       // X_i^T (dF_i + S_i x* F_i dq_i): the transform to the parent turns with q_i.
       if (k == 2 * i) {
         d_moment += s.s_w.cross(moment) + s.s_v.cross(force);

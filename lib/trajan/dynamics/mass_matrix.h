@@ -2,11 +2,15 @@
 
 #include <Eigen/Core>
 
-#include "trajan/robot/robot_model.h"
+#include <vector>
+
+#include "trajan/dynamics/rigid_body_model.h"
 
 namespace trajan {
 
-// M(q), symmetric positive definite, including the armature on the diagonal (composite rigid body algorithm).
+// M(q), symmetric positive definite, including the armature on the diagonal (composite rigid body algorithm). The
+// model's version is the one for repeated calls; the robot's builds the model first.
+Eigen::MatrixXd mass_matrix(const RigidBodyModel& model, const Eigen::VectorXd& q);
 Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& q);
 
 // M(q) with the dynamic parameters pi of parameter_vector (13 per link) in place of the robot's own.

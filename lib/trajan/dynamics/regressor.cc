@@ -13,8 +13,11 @@ Eigen::MatrixXd regressor(const Robot& robot, const Eigen::VectorXd& q, const Ei
   Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(n, kParametersPerLink * n);
   // One forward pass; then each unit parameter's wrench on its link, carried down the chain to every joint it
   // loads (the Newton-Euler backward pass, one column at a time): O(n^2) instead of 10 n Newton-Euler calls.
+  // The pass runs in joint frames (rigid_body_model.h); a unit parameter of the link frame is, in its joint frame,
+  // that unit set shifted by link_in_joint (the parameters enter linearly, so the column is that set's wrench).
+  const RigidBodyModel model(robot);
   std::vector<detail::LinkMotion> links(n);
-  detail::link_motions(robot, q, qd, qdd, robot.gravity, links.data());
+  detail::link_motions(model, q, qd, qdd, robot.gravity, links.data());
   static const int rows[6] = {0, 0, 0, 1, 1, 2}, cols[6] = {0, 1, 2, 1, 2, 2};  // Ixx, Ixy, Ixz, Iyy, Iyz, Izz
   for (int link = 0; link < n; ++link) {
     for (int k = 0; k < 10; ++k) {
@@ -22,10 +25,12 @@ Eigen::MatrixXd regressor(const Robot& robot, const Eigen::VectorXd& q, const Ei
       if (k == 0) p.mass = 1.0;
       if (k >= 1 && k <= 3) p.first_moment[k - 1] = 1.0;
       if (k >= 4) p.inertia(rows[k - 4], cols[k - 4]) = p.inertia(cols[k - 4], rows[k - 4]) = 1.0;
+      const Frame<double>& L = model.bodies[static_cast<std::size_t>(link)].link_in_joint;
+      shift_inertia(L.R, L.p, p.mass, p.first_moment, p.inertia);
       Eigen::Vector3d moment, force;
       detail::body_wrench(p, links[link], moment, force);
       for (int i = link; i >= 0; --i) {
-        Y(i, kParametersPerLink * link + k) = links[i].s_w.dot(moment) + links[i].s_v.dot(force);
+        Y(i, kParametersPerLink * link + k) = detail::joint_torque(links[i], moment, force);
         if (i > 0) detail::to_parent(links[i], moment, force);
       }
     }

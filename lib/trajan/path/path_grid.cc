@@ -49,11 +49,13 @@ std::vector<GridPoint> path_grid(const PiecewisePolynomial& path, const JointLim
 std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const JointLimits& limits,
                                     const ParameterisationOptions& options, const std::vector<double>& s) {
   const int n = path.num_joints();
-  std::optional<Robot> rigid;  // the robot without gravity, friction and offsets: a = M q', b = M q'' + C q'
+  // The robot without gravity, friction and offsets: a = M q', b = M q'' + C q'; and with them for c.
+  std::optional<RigidBodyModel> rigid, full;
   if (options.robot != nullptr) {
-    rigid = *options.robot;
+    full.emplace(*options.robot);
+    rigid = full;
     rigid->gravity.setZero();
-    for (Link& l : rigid->links) l.viscous = l.coulomb = l.torque_offset = 0.0;
+    for (RigidBody& b : rigid->bodies) b.viscous = b.coulomb = b.torque_offset = 0.0;
   }
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   std::vector<GridPoint> grid;
@@ -85,8 +87,8 @@ std::vector<GridPoint> path_grid_at(const PiecewisePolynomial& path, const Joint
         g.a_before = inverse_dynamics(*rigid, g.q, zero, g.dq_before);
         g.b_before = inverse_dynamics(*rigid, g.q, g.dq_before, g.ddq_before);
       }
-      g.c = gravity_torques(*options.robot, g.q);
-      for (int i = 0; i < n; ++i) g.c[i] += options.robot->links[i].torque_offset;
+      g.c = gravity_torques(*full, g.q);
+      for (int i = 0; i < n; ++i) g.c[i] += full->bodies[static_cast<std::size_t>(i)].torque_offset;
     }
     grid.push_back(std::move(g));
   }

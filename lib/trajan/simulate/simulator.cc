@@ -28,6 +28,7 @@ namespace {
 // What the right-hand side needs; CVODES passes it back as user data.
 struct Context {
   const Robot* plant;
+  const RigidBodyModel* dynamics;  // the plant's, built once for every right-hand side
   const Controller* controller;
   const PiecewisePolynomial* desired;
   const Environment* environment;
@@ -106,7 +107,7 @@ Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
       external = tool.J.transpose() * e.force;
     }
     e.tau = c.held_torque ? *c.held_torque : saturated(c, c.controller->torque(q, qd, e.force, d, s));
-    e.qdd = forward_dynamics(*c.plant, q, qd, e.tau + external);
+    e.qdd = forward_dynamics(*c.dynamics, q, qd, e.tau + external);
   }
   e.state_rate = c.controller->state_derivative(q, qd, e.qdd, e.force, d, s);
   return e;
@@ -257,7 +258,8 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   const Environment& environment = options.environment;
   const bool compliant = environment.type == Environment::Type::kCompliantPlane;
   const ToolMotion start_tool = tool_motion(plant, y0.data());
-  Context context{&plant,      &controller, &desired, &environment, t0, options.saturate_torque,
+  const RigidBodyModel dynamics(plant);
+  Context context{&plant, &dynamics, &controller, &desired, &environment, t0, options.saturate_torque,
                   compliant && starts_in_contact(environment, start_tool.x, start_tool.xd), std::nullopt, {}, {}};
   SimulationResult result;
   SimulationSummary& summary = result.summary;
