@@ -96,7 +96,7 @@ void BM_Puma560_CoriolisMatrix(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(coriolis_matrix(puma(), s.q[i], s.qd[i]));
+    benchmark::DoNotOptimize(coriolis_matrix(puma_model(), s.q[i], s.qd[i]));
   }
 }
 BENCHMARK(BM_Puma560_CoriolisMatrix);

@@ -8,20 +8,19 @@ namespace {
 
 class AugmentedPd : public Controller {
  public:
-  AugmentedPd(Robot model, Eigen::VectorXd kp, Eigen::VectorXd kv)
-      : model_(std::move(model)), dynamics_(model_), kp_(std::move(kp)), kv_(std::move(kv)) {}
+  AugmentedPd(const Robot& model, Eigen::VectorXd kp, Eigen::VectorXd kv)
+      : dynamics_(model), kp_(std::move(kp)), kv_(std::move(kv)) {}
   std::string name() const override { return "augmented-pd"; }
   Eigen::VectorXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d&,
                          const DesiredState& d, const Eigen::VectorXd&) const override {
     // M(q) qdd_d + C(q, qd) qd_d + N(q): the closed loop is M edd + C edot + Kv edot + Kp e = 0 (Proposition 4).
-    const Eigen::VectorXd feedforward = mass_matrix(dynamics_, q) * d.qdd + coriolis_matrix(model_, q, qd) * d.qd +
+    const Eigen::VectorXd feedforward = mass_matrix(dynamics_, q) * d.qdd + coriolis_matrix(dynamics_, q, qd) * d.qd +
                                         gravity_torques(dynamics_, q) + joint_side_torques(dynamics_, qd);
     return feedforward + kv_.cwiseProduct(d.qd - qd) + kp_.cwiseProduct(d.q - q);
   }
 
  private:
-  Robot model_;
-  RigidBodyModel dynamics_;  // model_'s, built once for every call
+  RigidBodyModel dynamics_;
   Eigen::VectorXd kp_, kv_;
 };
 

@@ -1,9 +1,7 @@
 #include "trajan/dynamics/coriolis_matrix.h"
 
+#include <array>
 #include <vector>
-
-#include "trajan/dynamics/inertial_parameters.h"
-#include "trajan/robot/kinematics.h"
 
 namespace trajan {
 namespace {
@@ -45,62 +43,76 @@ Matrix6 force_cross_bar(const Vector6& f) {
   return X;
 }
 
-// A link's spatial inertia about the base origin in base coordinates, from (m, h, I_o) about its own origin in its
-// own coordinates, the link at (R, p): [I_O, h_O x; -h_O x, m 1] with h_O = R h + m p and I_O = R I_o R^T -
-// (p^ (Rh)^ + (Rh)^ p^) - m p^ p^ (the parallel-axis step of the composite-rigid-body algorithm).
-Matrix6 spatial_inertia(const InertialParameters& link, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d Rh = R * link.first_moment;
-  const Eigen::Matrix3d P = skew(p), H = skew(Rh), h_O = skew(Rh + link.mass * p);
+// A body's spatial inertia about the base origin in base coordinates, from (m, h, I_o) about its own origin in its
+// own coordinates, the body at (R, p): [I_O, h_O x; -h_O x, m 1] with (m, h_O, I_O) shifted there (shift_inertia).
+Matrix6 spatial_inertia(const InertialParameters& body, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  double mass = body.mass;
+  Eigen::Vector3d h = body.first_moment;
+  Eigen::Matrix3d I_O = body.inertia;
+  shift_inertia(R, p, mass, h, I_O);
+  const Eigen::Matrix3d H = skew(h);
   Matrix6 I;
-  I.topLeftCorner<3, 3>() = R * link.inertia * R.transpose() - (P * H + H * P) - link.mass * (P * P);
-  I.topRightCorner<3, 3>() = h_O;
-  I.bottomLeftCorner<3, 3>() = -h_O;
-  I.bottomRightCorner<3, 3>() = link.mass * Eigen::Matrix3d::Identity();
+  I << I_O, H, -H, mass * Eigen::Matrix3d::Identity();
   return I;
 }
 
 }  // namespace
 
-Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const int n = robot.num_joints();
-  std::vector<Vector6> S(n), Sdot(n);  // joint motion subspaces and their rates d S / dt = v_i x S_i
-  std::vector<Matrix6> Ic(n), Bc(n);   // composite inertias and body factors of each joint's subtree
+Eigen::MatrixXd coriolis_matrix(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const int n = model.num_joints();
+  // Per joint: its motion subspace and rate d S / dt = v_i x S_i, the composite inertia and body factor of its
+  // subtree, and Ic S, Bc^T S. Fixed storage for the usual chain lengths.
+  struct Joint {
+    Vector6 S, Sdot, a, b;
+    Matrix6 Ic, Bc;
+  };
+  constexpr int kInline = 12;
+  std::array<Joint, kInline> inline_joints;
+  std::vector<Joint> heap_joints(n > kInline ? n : 0);
+  Joint* J = n > kInline ? heap_joints.data() : inline_joints.data();
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Vector6 v = Vector6::Zero();
   for (int i = 0; i < n; ++i) {
-    const Link& link = robot.links[i];
-    const Frame<double> T = link_transform(link, q[i]);
+    const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
+    const Frame<double> T = body.transform(q[i]);
     p += R * T.p;
     R = R * T.R;
-    const MotionSubspace s = motion_subspace(link);
-    const Eigen::Vector3d w = R * s.angular;
-    S[i] << w, R * s.linear + p.cross(w);  // moved from the link origin p to the base origin
-    v += S[i] * qd[i];
-    Sdot[i] = cross(v, S[i]);
-    Ic[i] = spatial_inertia(inertial_parameters(link), R, p);
+    // The joint frame's z axis, moved from its origin p to the base origin.
+    const Eigen::Vector3d z = R.col(2);
+    if (body.prismatic) {
+      J[i].S << Eigen::Vector3d::Zero(), z;
+    } else {
+      J[i].S << z, p.cross(z);
+    }
+    v += J[i].S * qd[i];
+    J[i].Sdot = cross(v, J[i].S);
+    J[i].Ic = spatial_inertia(body.inertia, R, p);
     // (v x*) I - I (v x) = -(I (v x))^T - I (v x), as v x* = -(v x)^T and I is symmetric.
-    const Matrix6 G = Ic[i] * motion_cross(v);
-    Bc[i] = 0.5 * (force_cross_bar(Ic[i] * v) - G - G.transpose());
+    const Matrix6 G = J[i].Ic * motion_cross(v);
+    J[i].Bc = 0.5 * (force_cross_bar(J[i].Ic * v) - G - G.transpose());
   }
   for (int i = n - 2; i >= 0; --i) {
-    Ic[i] += Ic[i + 1];
-    Bc[i] += Bc[i + 1];
+    J[i].Ic += J[i + 1].Ic;
+    J[i].Bc += J[i + 1].Bc;
   }
   // C_kj = S_k . (Ic_d Sdot_j + Bc_d S_j) over the links both joints move, those of the deeper joint d = max(k, j):
   // for k <= j one force per column, for k > j (Ic_k S_k) . Sdot_j + (Bc_k^T S_k) . S_j.
   Eigen::MatrixXd C(n, n);
-  std::vector<Vector6> a(n), b(n);
   for (int k = 0; k < n; ++k) {
-    a[k] = Ic[k] * S[k];
-    b[k] = Bc[k].transpose() * S[k];
+    J[k].a = J[k].Ic * J[k].S;
+    J[k].b = J[k].Bc.transpose() * J[k].S;
   }
   for (int j = 0; j < n; ++j) {
-    const Vector6 f = Ic[j] * Sdot[j] + Bc[j] * S[j];
-    for (int k = 0; k <= j; ++k) C(k, j) = S[k].dot(f);
-    for (int k = j + 1; k < n; ++k) C(k, j) = a[k].dot(Sdot[j]) + b[k].dot(S[j]);
+    const Vector6 f = J[j].Ic * J[j].Sdot + J[j].Bc * J[j].S;
+    for (int k = 0; k <= j; ++k) C(k, j) = J[k].S.dot(f);
+    for (int k = j + 1; k < n; ++k) C(k, j) = J[k].a.dot(J[j].Sdot) + J[k].b.dot(J[j].S);
   }
   return C;
+}
+
+Eigen::MatrixXd coriolis_matrix(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  return coriolis_matrix(RigidBodyModel(robot), q, qd);
 }
 
 }  // namespace trajan

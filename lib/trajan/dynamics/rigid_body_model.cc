@@ -22,6 +22,7 @@ RigidBodyModel::RigidBodyModel(const Robot& robot, const std::vector<InertialPar
     : gravity(robot.gravity), coulomb_smoothing(robot.coulomb_smoothing) {
   const bool own = link_parameters.empty();
   Frame<double> parent_link_in_joint;  // the base: F_{-1} = G_{-1}
+  bodies.reserve(robot.links.size());
   for (int i = 0; i < robot.num_joints(); ++i) {
     const Link& link = robot.links[static_cast<std::size_t>(i)];
     const Frame<double> Q{z_onto(link.axis.normalized()), Eigen::Vector3d::Zero()};
@@ -36,7 +37,7 @@ RigidBodyModel::RigidBodyModel(const Robot& robot, const std::vector<InertialPar
     b.viscous = link.viscous;
     b.coulomb = link.coulomb;
     b.torque_offset = link.torque_offset;
-    bodies.push_back(b);
+    bodies.push_back(std::move(b));
     parent_link_in_joint = b.link_in_joint;
   }
 }

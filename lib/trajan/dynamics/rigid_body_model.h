@@ -42,17 +42,14 @@ struct RigidBodyModel {
 };
 
 // (m, h, I_o) of a body about its frame's origin, expressed about the origin of the frame (R, p) it sits in:
-// h' = R h + m p, I' = R I R^T - (p^ (R h)^ + (R h)^ p^) - m p^ p^ (the parallel-axis theorem in first-moment form).
+// h' = R h + m p, I' = R I R^T - (p^ (R h)^ + (R h)^ p^) - m p^ p^ (the parallel-axis theorem in first-moment form),
+// with a^ b^ = b a^T - (a . b) 1 written out.
 template <typename S>
 void shift_inertia(const Mat3<S>& R, const Vec3<S>& p, S& mass, Vec3<S>& first_moment, Mat3<S>& inertia) {
   const Vec3<S> Rh = R * first_moment;
-  const auto skew = [](const Vec3<S>& x) {
-    Mat3<S> k;
-    k << S(0), -x.z(), x.y(), x.z(), S(0), -x.x(), -x.y(), x.x(), S(0);
-    return k;
-  };
-  const Mat3<S> P = skew(p), H = skew(Rh);
-  inertia = R * inertia * R.transpose() - (P * H + H * P) - mass * (P * P);
+  const Mat3<S> cross_terms = p * Rh.transpose() + Rh * p.transpose() + mass * (p * p.transpose());
+  inertia = R * inertia * R.transpose() - cross_terms;
+  inertia.diagonal().array() += S(2) * p.dot(Rh) + mass * p.squaredNorm();
   first_moment = Rh + mass * p;
 }
 

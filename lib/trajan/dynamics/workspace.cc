@@ -34,10 +34,11 @@ WorkspaceDynamics workspace_dynamics(const Robot& robot, const TaskAxes& axes, c
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(s.J);
   const Eigen::MatrixXd Jinv = lu.inverse();
   const Eigen::MatrixXd JinvT = Jinv.transpose();
-  const Eigen::MatrixXd M = mass_matrix(robot, q);
+  const RigidBodyModel model(robot);
+  const Eigen::MatrixXd M = mass_matrix(model, q);
   const Eigen::MatrixXd dJinv = -Jinv * s.Jdot * Jinv;  // d/dt(J^-1) = -J^-1 Jdot J^-1
-  return {JinvT * M * Jinv, JinvT * (coriolis_matrix(robot, q, qd) * Jinv + M * dJinv),
-          JinvT * gravity_torques(robot, q)};
+  return {JinvT * M * Jinv, JinvT * (coriolis_matrix(model, q, qd) * Jinv + M * dJinv),
+          JinvT * gravity_torques(model, q)};
 }
 
 }  // namespace trajan

@@ -10,8 +10,8 @@
 
 namespace trajan {
 
-ConstrainedMotion plane_constrained_motion(const Robot& plant, const Environment& plane, const Eigen::VectorXd& q,
-                                           const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
+ConstrainedMotion plane_constrained_motion(const Robot& plant, const RigidBodyModel& dynamics, const Environment& plane,
+                                           const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
                                            const Eigen::VectorXd& tau_per_force) {
   const TaskState tool = task_state(plant, {0, 1, 2}, q, qd);
   const Eigen::RowVectorXd A = plane.normal.transpose() * tool.J;
@@ -20,8 +20,8 @@ ConstrainedMotion plane_constrained_motion(const Robot& plant, const Environment
   m.drift_rate = A * qd;
   const double alpha = plane.stabilisation;
   const double b = -plane.normal.dot(tool.Jdot * qd) - 2.0 * alpha * m.drift_rate - alpha * alpha * m.drift;
-  const Eigen::LLT<Eigen::MatrixXd> M(mass_matrix(plant, q));
-  const Eigen::VectorXd h = inverse_dynamics(plant, q, qd, Eigen::VectorXd::Zero(q.size()));
+  const Eigen::LLT<Eigen::MatrixXd> M(mass_matrix(dynamics, q));
+  const Eigen::VectorXd h = inverse_dynamics(dynamics, q, qd, Eigen::VectorXd::Zero(q.size()));
   const Eigen::VectorXd free_qdd = M.solve(tau0 - h);
   const Eigen::VectorXd qdd_per_force = M.solve(A.transpose() + tau_per_force);
   const double gain = A.dot(qdd_per_force);

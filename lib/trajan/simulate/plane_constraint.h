@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "trajan/dynamics/rigid_body_model.h"
 #include "trajan/robot/robot_model.h"
 #include "trajan/simulate/environment.h"
 
@@ -23,9 +24,10 @@ struct ConstrainedMotion {
 
 // The motion under the torque tau0 + tau_per_force * lambda: a controller that reads the contact force makes the
 // torque depend on lambda, affinely, and lambda on the torque; both are solved together, exactly. Throws
-// std::runtime_error when A M^-1 (A^T + tau_per_force) is not positive (the constraint cannot be held).
-ConstrainedMotion plane_constrained_motion(const Robot& plant, const Environment& plane, const Eigen::VectorXd& q,
-                                           const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
+// std::runtime_error when A M^-1 (A^T + tau_per_force) is not positive (the constraint cannot be held). dynamics is
+// the plant's precomputed chain.
+ConstrainedMotion plane_constrained_motion(const Robot& plant, const RigidBodyModel& dynamics, const Environment& plane,
+                                           const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
                                            const Eigen::VectorXd& tau_per_force);
 
 }  // namespace trajan

@@ -78,13 +78,13 @@ void evaluate_on_rigid_plane(const Context& c, const Eigen::VectorXd& q, const E
     tau0 = c.controller->torque(q, qd, Eigen::Vector3d::Zero(), d, s);
     if (c.controller->reads_force()) per_force = c.controller->torque(q, qd, plane.normal, d, s) - tau0;
   }
-  ConstrainedMotion m = plane_constrained_motion(*c.plant, plane, q, qd, tau0, per_force);
+  ConstrainedMotion m = plane_constrained_motion(*c.plant, *c.dynamics, plane, q, qd, tau0, per_force);
   e.tau = tau0 + m.multiplier * per_force;
   if (!c.held_torque) {
     const Eigen::VectorXd clamped = saturated(c, e.tau);
     if (clamped != e.tau) {  // the drives give less: the plane's force follows the torque actually applied
       e.tau = clamped;
-      m = plane_constrained_motion(*c.plant, plane, q, qd, e.tau, Eigen::VectorXd::Zero(n));
+      m = plane_constrained_motion(*c.plant, *c.dynamics, plane, q, qd, e.tau, Eigen::VectorXd::Zero(n));
     }
   }
   e.qdd = m.qdd;
