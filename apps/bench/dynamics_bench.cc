@@ -123,20 +123,20 @@ BENCHMARK(BM_Panda_ForwardDynamics);
 
 // Arg 0: the PUMA 560 (6 joints); 1: the Panda (7).
 void BM_InverseDynamicsDerivatives(benchmark::State& state) {
-  const Robot& robot = state.range(0) == 0 ? puma() : panda();
-  const States s = random_states(robot.num_joints());
+  const RigidBodyModel& model = state.range(0) == 0 ? puma_model() : panda_model();
+  const States s = random_states(model.num_joints());
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ & 255;
-    benchmark::DoNotOptimize(inverse_dynamics_derivatives(robot, s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(inverse_dynamics_derivatives(model, s.q[i], s.qd[i], s.qdd[i]));
   }
 }
 BENCHMARK(BM_InverseDynamicsDerivatives)->Arg(0)->Arg(1)->ArgName("panda");
 
 // The same by central differences, for comparison: 4 n calls of inverse dynamics.
 void BM_InverseDynamicsDerivatives_CentralDifferences(benchmark::State& state) {
-  const Robot& robot = state.range(0) == 0 ? puma() : panda();
-  const int n = robot.num_joints();
+  const RigidBodyModel& model = state.range(0) == 0 ? puma_model() : panda_model();
+  const int n = model.num_joints();
   const States s = random_states(n);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -146,7 +146,7 @@ void BM_InverseDynamicsDerivatives_CentralDifferences(benchmark::State& state) {
       Eigen::VectorXd up_q = s.q[i], down_q = s.q[i], up_qd = s.qd[i], down_qd = s.qd[i];
       (j < n ? up_q[j] : up_qd[j - n]) += 1e-6;
       (j < n ? down_q[j] : down_qd[j - n]) -= 1e-6;
-      d.col(j) = (inverse_dynamics(robot, up_q, up_qd, s.qdd[i]) - inverse_dynamics(robot, down_q, down_qd, s.qdd[i])) /
+      d.col(j) = (inverse_dynamics(model, up_q, up_qd, s.qdd[i]) - inverse_dynamics(model, down_q, down_qd, s.qdd[i])) /
                  2e-6;
     }
     benchmark::DoNotOptimize(d);

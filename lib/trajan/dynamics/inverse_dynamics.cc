@@ -68,12 +68,22 @@ double joint_friction(const Robot& robot, int joint, double qd) {
   return friction(l.viscous, l.coulomb, robot.coulomb_smoothing, qd);
 }
 
+namespace {
+FrictionSlope friction_slope(double viscous, double coulomb, double eps, double qd) {
+  if (eps == 0.0) return {viscous, 0.0};
+  const double r2 = qd * qd + eps * eps, r3 = r2 * std::sqrt(r2);
+  return {viscous + coulomb * eps * eps / r3, -3.0 * coulomb * eps * eps * qd / (r3 * r2)};
+}
+}  // namespace
+
+FrictionSlope joint_friction_slope(const RigidBodyModel& model, int joint, double qd) {
+  const RigidBody& b = model.bodies[static_cast<std::size_t>(joint)];
+  return friction_slope(b.viscous, b.coulomb, model.coulomb_smoothing, qd);
+}
+
 FrictionSlope joint_friction_slope(const Robot& robot, int joint, double qd) {
   const Link& l = robot.links[joint];
-  const double eps = robot.coulomb_smoothing;
-  if (eps == 0.0) return {l.viscous, 0.0};
-  const double r2 = qd * qd + eps * eps, r3 = r2 * std::sqrt(r2);
-  return {l.viscous + l.coulomb * eps * eps / r3, -3.0 * l.coulomb * eps * eps * qd / (r3 * r2)};
+  return friction_slope(l.viscous, l.coulomb, robot.coulomb_smoothing, qd);
 }
 
 Eigen::VectorXd joint_side_torques(const RigidBodyModel& model, const Eigen::VectorXd& qd) {

@@ -47,6 +47,7 @@ double joint_friction(const Robot& robot, int joint, double qd);
 struct FrictionSlope {
   double first = 0.0, second = 0.0;
 };
+FrictionSlope joint_friction_slope(const RigidBodyModel& model, int joint, double qd);
 FrictionSlope joint_friction_slope(const Robot& robot, int joint, double qd);
 
 }  // namespace trajan

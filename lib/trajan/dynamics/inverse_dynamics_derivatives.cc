@@ -17,12 +17,11 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
 
 // Directions: 3 x 2n, one column per direction, q_1..q_n then qd_1..qd_n.
 template <typename Directions>
-InverseDynamicsDerivatives derivatives(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+InverseDynamicsDerivatives derivatives(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                        const Eigen::VectorXd& qdd) {
-  const int n = robot.num_joints(), m = 2 * n;
+  const int n = model.num_joints(), m = 2 * n;
   std::vector<detail::LinkMotion> links(static_cast<std::size_t>(n));
-  const RigidBodyModel model(robot);
-  detail::link_motions(model, q, qd, qdd, robot.gravity, links.data());
+  detail::link_motions(model, q, qd, qdd, model.gravity, links.data());
 
   // Forward: the derivatives of each link's velocity and acceleration, and of the wrench its own body needs. Link i
   // depends on the first i + 1 joints only: with the columns interleaved (q_j in 2j, qd_j in 2j + 1), on the first
@@ -31,7 +30,7 @@ InverseDynamicsDerivatives derivatives(const Robot& robot, const Eigen::VectorXd
              ddv = Directions::Zero(3, m);
   std::vector<Directions> own_moment(static_cast<std::size_t>(n), Directions::Zero(3, m)),
       own_force(static_cast<std::size_t>(n), Directions::Zero(3, m));
-  Eigen::Vector3d previous_dw = Eigen::Vector3d::Zero(), previous_dv = -robot.gravity;  // the base's
+  Eigen::Vector3d previous_dw = Eigen::Vector3d::Zero(), previous_dv = -model.gravity;  // the base's
   for (int i = 0; i < n; ++i) {
     const detail::LinkMotion& s = links[static_cast<std::size_t>(i)];
     const int c = 2 * (i + 1), by_q = 2 * i, by_qd = 2 * i + 1;
@@ -102,7 +101,7 @@ InverseDynamicsDerivatives derivatives(const Robot& robot, const Eigen::VectorXd
     result.dtau_dq.col(j) = derivative.col(2 * j);
     result.dtau_dqd.col(j) = derivative.col(2 * j + 1);
   }
-  for (int i = 0; i < n; ++i) result.dtau_dqd(i, i) += joint_friction_slope(robot, i, qd[i]).first;
+  for (int i = 0; i < n; ++i) result.dtau_dqd(i, i) += joint_friction_slope(model, i, qd[i]).first;
   return result;
 }
 
@@ -112,10 +111,15 @@ using InlineDirections = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajo
 
 }  // namespace
 
+InverseDynamicsDerivatives inverse_dynamics_derivatives(const RigidBodyModel& model, const Eigen::VectorXd& q,
+                                                        const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+  if (model.num_joints() <= kInlineJoints) return derivatives<InlineDirections>(model, q, qd, qdd);
+  return derivatives<Eigen::Matrix<double, 3, Eigen::Dynamic>>(model, q, qd, qdd);
+}
+
 InverseDynamicsDerivatives inverse_dynamics_derivatives(const Robot& robot, const Eigen::VectorXd& q,
                                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
-  if (robot.num_joints() <= kInlineJoints) return derivatives<InlineDirections>(robot, q, qd, qdd);
-  return derivatives<Eigen::Matrix<double, 3, Eigen::Dynamic>>(robot, q, qd, qdd);
+  return inverse_dynamics_derivatives(RigidBodyModel(robot), q, qd, qdd);
 }
 
 }  // namespace trajan
