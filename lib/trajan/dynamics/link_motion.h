@@ -34,15 +34,15 @@ inline void link_motions(const RigidBodyModel& model, const Eigen::VectorXd& q, 
     const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), zero = Eigen::Vector3d::Zero();
     s.s_w = body.prismatic ? zero : z;
     s.s_v = body.prismatic ? z : zero;
+    // X: transfer to this body's origin and coordinates.
     const Eigen::Matrix3d Rt = s.R.transpose();
-    // x x (a z), for the joint's motion along z.
-    const auto times_z = [](const Eigen::Vector3d& x, double a) { return Eigen::Vector3d(a * x.y(), -a * x.x(), 0.0); };
     v = Rt * (v + w.cross(s.p));
     dv = Rt * (dv + dw.cross(s.p));
     w = Rt * w;
     dw = Rt * dw;
-    // X: transfer to this body's origin and coordinates (above); then add the joint's own motion S qd, with
-    // A_i = X A_{i-1} + S qdd + V_i x (S qd), spatial (not classical) acceleration.
+    // Then the joint's own motion S qd along z, with A_i = X A_{i-1} + S qdd + V_i x (S qd), spatial (not classical)
+    // acceleration; times_z(x, a) = x x (a z).
+    const auto times_z = [](const Eigen::Vector3d& x, double a) { return Eigen::Vector3d(a * x.y(), -a * x.x(), 0.0); };
     if (body.prismatic) {
       v.z() += qd[i];
       dv += times_z(w, qd[i]);

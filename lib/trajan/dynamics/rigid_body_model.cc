@@ -37,8 +37,8 @@ RigidBodyModel::RigidBodyModel(const Robot& robot, const std::vector<InertialPar
     b.viscous = link.viscous;
     b.coulomb = link.coulomb;
     b.torque_offset = link.torque_offset;
-    bodies.push_back(std::move(b));
     parent_link_in_joint = b.link_in_joint;
+    bodies.push_back(b);
   }
 }
 
