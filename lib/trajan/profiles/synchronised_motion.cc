@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <limits>
@@ -211,14 +212,20 @@ PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion) {
   // Union of the joints' breaks.
   std::size_t phases = 0;
   for (const JointMotion& j : motion.joints) phases += j.phases().size();
-  std::vector<double> breaks;
+  // Each joint's breaks are sorted already: merged joint by joint (linear, where a sort of them all is not).
+  std::vector<double> breaks, merged;
   breaks.reserve(phases + 2);
+  merged.reserve(phases + 2);
   breaks.push_back(0.0);
   for (const JointMotion& j : motion.joints) {
+    const std::size_t sorted = breaks.size();
     double t = 0.0;
     for (const MotionPhase& p : j.phases()) breaks.push_back(t += p.duration);
+    merged.clear();
+    std::merge(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(sorted),
+               breaks.begin() + static_cast<std::ptrdiff_t>(sorted), breaks.end(), std::back_inserter(merged));
+    breaks.swap(merged);
   }
-  std::sort(breaks.begin(), breaks.end());
   const double tolerance = kBreakMergeTolerance * std::max(1.0, T);
   std::size_t kept = 1;
   for (std::size_t k = 1; k < breaks.size(); ++k) {
