@@ -4,9 +4,7 @@
 // for mass_matrix (double) and its exact derivatives (ceres::Jet), on the precomputed chain (rigid_body_model.h).
 // Internal header.
 
-#include <array>
-#include <vector>
-
+#include "trajan/dynamics/chain_storage.h"
 #include "trajan/dynamics/rigid_body_model.h"
 
 namespace trajan::detail {
@@ -21,10 +19,7 @@ Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> composite_rigid_body(const Rigi
     Vec3<S> h;
     Mat3<S> I;
   };
-  constexpr int kInline = 12;  // fixed storage for the usual chain lengths
-  std::array<Composite, kInline> inline_bodies;
-  std::vector<Composite> heap_bodies(n > kInline ? n : 0);
-  Composite* c = n > kInline ? heap_bodies.data() : inline_bodies.data();
+  ChainStorage<Composite> c(n);
   for (int i = 0; i < n; ++i) {
     const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
     c[i] = {body.transform(q[i]), S(body.inertia.mass), body.inertia.first_moment.cast<S>(),

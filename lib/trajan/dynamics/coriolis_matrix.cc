@@ -1,7 +1,6 @@
 #include "trajan/dynamics/coriolis_matrix.h"
 
-#include <array>
-#include <vector>
+#include "trajan/dynamics/chain_storage.h"
 
 namespace trajan {
 namespace {
@@ -61,15 +60,12 @@ Matrix6 spatial_inertia(const InertialParameters& body, const Eigen::Matrix3d& R
 Eigen::MatrixXd coriolis_matrix(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   const int n = model.num_joints();
   // Per joint: its motion subspace and rate d S / dt = v_i x S_i, the composite inertia and body factor of its
-  // subtree, and Ic S, Bc^T S. Fixed storage for the usual chain lengths.
+  // subtree, and Ic S, Bc^T S.
   struct Joint {
     Vector6 S, Sdot, a, b;
     Matrix6 Ic, Bc;
   };
-  constexpr int kInline = 12;
-  std::array<Joint, kInline> inline_joints;
-  std::vector<Joint> heap_joints(n > kInline ? n : 0);
-  Joint* J = n > kInline ? heap_joints.data() : inline_joints.data();
+  detail::ChainStorage<Joint> J(n);
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Vector6 v = Vector6::Zero();

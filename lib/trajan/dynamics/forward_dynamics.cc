@@ -1,8 +1,6 @@
 #include "trajan/dynamics/forward_dynamics.h"
 
-#include <array>
-#include <vector>
-
+#include "trajan/dynamics/chain_storage.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/lie/so3.h"
 
@@ -101,16 +99,12 @@ struct ArticulatedBody {
   double D = 0, u = 0;
 };
 
-constexpr int kInline = 12;  // fixed storage for the usual chain lengths (it runs in every simulation step)
-
 }  // namespace
 
 Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                  const Eigen::VectorXd& tau) {
   const int n = model.num_joints();
-  std::array<ArticulatedBody, kInline> inline_bodies;
-  std::vector<ArticulatedBody> heap_bodies(n > kInline ? n : 0);
-  ArticulatedBody* L = n > kInline ? heap_bodies.data() : inline_bodies.data();
+  detail::ChainStorage<ArticulatedBody> L(n);
   // Pass 1, outwards: velocities, velocity products, the bodies' own inertias and bias forces (7.1)-(7.3). In joint
   // frames S is a unit vector: S qd is one entry, I S one column.
   Vector6 v_parent = Vector6::Zero();

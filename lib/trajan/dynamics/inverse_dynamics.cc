@@ -1,25 +1,20 @@
 #include "trajan/dynamics/inverse_dynamics.h"
 
-#include <array>
 #include <cmath>
 
+#include "trajan/dynamics/chain_storage.h"
 #include "trajan/dynamics/link_motion.h"
 
 namespace trajan {
 
 namespace {
 
-// Fixed storage for the usual chain lengths: Newton-Euler runs in every right-hand side of a simulation.
-constexpr int kInline = 12;
-
 // Newton-Euler: the rigid-body torques of the model's bodies under the given gravity.
 Eigen::VectorXd newton_euler(const RigidBodyModel& model, const Eigen::Vector3d& gravity, const Eigen::VectorXd& q,
                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   const int n = model.num_joints();
-  std::array<detail::LinkMotion, kInline> inline_links;
-  std::vector<detail::LinkMotion> heap_links(n > kInline ? n : 0);
-  detail::LinkMotion* links = n > kInline ? heap_links.data() : inline_links.data();
-  detail::link_motions(model, q, qd, qdd, gravity, links);
+  detail::ChainStorage<detail::LinkMotion> links(n);
+  detail::link_motions(model, q, qd, qdd, gravity, links.data());
   Eigen::VectorXd tau(n);
   Eigen::Vector3d n_child = Eigen::Vector3d::Zero(), f_child = Eigen::Vector3d::Zero();  // from body i+1, in i
   for (int i = n - 1; i >= 0; --i) {
@@ -95,7 +90,9 @@ Eigen::VectorXd joint_side_torques(const RigidBodyModel& model, const Eigen::Vec
 }
 
 Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd) {
-  return joint_side_torques(RigidBodyModel(robot), qd);
+  Eigen::VectorXd tau(robot.num_joints());  // the joints' own terms: no chain to build
+  for (int i = 0; i < robot.num_joints(); ++i) tau[i] = joint_friction(robot, i, qd[i]) + robot.links[i].torque_offset;
+  return tau;
 }
 
 Eigen::VectorXd inverse_dynamics(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

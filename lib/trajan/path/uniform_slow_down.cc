@@ -49,8 +49,8 @@ double torque_use(const PiecewisePolynomial& q, const Robot& robot) {
   for (int k = 0; k < q.num_segments(); ++k) {
     for (int m = 0; m <= kTorqueChecksPerInterval + 1; ++m) {
       const double t = q.breaks()[k] + (q.breaks()[k + 1] - q.breaks()[k]) * m / (kTorqueChecksPerInterval + 1);
-      const Eigen::VectorXd tau = inverse_dynamics(dynamics, q.derivative_on_segment(k, t, 0), q.derivative_on_segment(k, t, 1),
-                                                   q.derivative_on_segment(k, t, 2));
+      const Eigen::VectorXd tau = inverse_dynamics(dynamics, q.derivative_on_segment(k, t, 0),
+                                                   q.derivative_on_segment(k, t, 1), q.derivative_on_segment(k, t, 2));
       for (int i = 0; i < q.num_joints(); ++i) use = std::max(use, std::abs(tau[i]) / robot.links[i].torque_limit);
     }
   }

@@ -10,8 +10,9 @@
 
 namespace trajan {
 
-ConstrainedMotion plane_constrained_motion(const Robot& plant, const RigidBodyModel& dynamics, const Environment& plane,
-                                           const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
+ConstrainedMotion plane_constrained_motion(const Robot& plant, const RigidBodyModel& dynamics,
+                                           const Environment& plane, const Eigen::VectorXd& q,
+                                           const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
                                            const Eigen::VectorXd& tau_per_force) {
   const TaskState tool = task_state(plant, {0, 1, 2}, q, qd);
   const Eigen::RowVectorXd A = plane.normal.transpose() * tool.J;

@@ -26,8 +26,9 @@ struct ConstrainedMotion {
 // torque depend on lambda, affinely, and lambda on the torque; both are solved together, exactly. Throws
 // std::runtime_error when A M^-1 (A^T + tau_per_force) is not positive (the constraint cannot be held). dynamics is
 // the plant's precomputed chain.
-ConstrainedMotion plane_constrained_motion(const Robot& plant, const RigidBodyModel& dynamics, const Environment& plane,
-                                           const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
+ConstrainedMotion plane_constrained_motion(const Robot& plant, const RigidBodyModel& dynamics,
+                                           const Environment& plane, const Eigen::VectorXd& q,
+                                           const Eigen::VectorXd& qd, const Eigen::VectorXd& tau0,
                                            const Eigen::VectorXd& tau_per_force);
 
 }  // namespace trajan
