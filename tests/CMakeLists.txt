@@ -42,6 +42,7 @@ add_executable(trajan_tests
   dynamics/inverse_dynamics_derivatives_test.cc
   dynamics/rigid_body_model_test.cc
   simulate/simulator_test.cc
+  simulate/stiffness_guarded_runge_kutta_test.cc
   simulate/force_control_test.cc
   path/time_optimal_parameterisation_test.cc
   path/jerk_limited_parameterisation_test.cc

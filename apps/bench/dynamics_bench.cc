@@ -154,7 +154,8 @@ void BM_InverseDynamicsDerivatives_CentralDifferences(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamicsDerivatives_CentralDifferences)->Arg(0)->Arg(1)->ArgName("panda");
 
-// 10 s of computed-torque tracking (continuous control, or a 1 kHz zero-order hold), logged at 100 Hz.
+// 10 s of computed-torque tracking (continuous control, or a 1 kHz zero-order hold integrated by CVODES's BDF or by
+// the Runge-Kutta periods), logged at 100 Hz.
 void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
   Eigen::VectorXd from(6), to(6);
@@ -167,15 +168,23 @@ void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
   const auto controller = make_controller(settings, puma());
   SimulationOptions options;
   options.control_rate = static_cast<double>(state.range(0));
+  if (state.range(1) == 1) options.method = SimulationOptions::Method::kRungeKutta4;
   std::vector<double> t;
   for (int k = 0; k <= 1000; ++k) t.push_back(0.01 * k);
   for (auto _ : state) {
     const SimulationResult r = simulate(puma(), *controller, desired, t, options);
     if (r.summary.termination != Termination::kSuccess) state.SkipWithError(r.summary.message.c_str());
     state.counters["real_time_factor"] = 10.0 / r.summary.wall_time;
+    state.counters["steps"] = static_cast<double>(r.summary.steps);
+    state.counters["rejected"] = static_cast<double>(r.summary.error_test_failures);
   }
 }
-BENCHMARK(BM_Puma560_ComputedTorque_10s)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond)->ArgName("control_hz");
+BENCHMARK(BM_Puma560_ComputedTorque_10s)
+    ->Args({0, 0})
+    ->Args({1000, 0})
+    ->Args({1000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->ArgNames({"control_hz", "rk4"});
 
 // problems/puma560_table.yaml's settings (hybrid-selection at a 1 kHz hold on a compliant table, 5 % model error),
 // or the same line on a rigid table under hybrid-constrained: 3 s drawing 10 cm in joint space, logged at 100 Hz.

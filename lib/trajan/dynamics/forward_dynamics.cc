@@ -101,8 +101,9 @@ struct ArticulatedBody {
 
 }  // namespace
 
-Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                 const Eigen::VectorXd& tau) {
+Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                 const Eigen::Ref<const Eigen::VectorXd>& tau) {
   const int n = model.num_joints();
   detail::ChainStorage<ArticulatedBody> L(n);
   // Pass 1, outwards: velocities, velocity products, the bodies' own inertias and bias forces (7.1)-(7.3). In joint

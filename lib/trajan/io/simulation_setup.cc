@@ -145,8 +145,16 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   if (sim["saturate"]) o.saturate_torque = sim["saturate"].as<bool>();
   if (sim["method"]) {
     const std::string method = sim["method"].as<std::string>();
-    if (method != "bdf" && method != "adams") r.fail(sim["method"], "simulate.method", "'" + method + "' is not bdf or adams");
-    o.method = method == "bdf" ? SimulationOptions::Method::kBdf : SimulationOptions::Method::kAdams;
+    using Method = SimulationOptions::Method;
+    if (method == "bdf") {
+      o.method = Method::kBdf;
+    } else if (method == "adams") {
+      o.method = Method::kAdams;
+    } else if (method == "rk4") {
+      o.method = Method::kRungeKutta4;
+    } else {
+      r.fail(sim["method"], "simulate.method", "'" + method + "' is not bdf, adams or rk4");
+    }
   }
   if (sim["rtol"]) o.relative_tolerance = r.finite(sim["rtol"], "simulate.rtol");
   if (sim["atol"]) o.absolute_tolerance = r.finite(sim["atol"], "simulate.atol");

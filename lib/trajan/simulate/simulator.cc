@@ -9,10 +9,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "trajan/core/error.h"
 #include "trajan/core/interruption.h"
@@ -21,6 +22,7 @@
 #include "trajan/dynamics/workspace.h"
 #include "trajan/robot/kinematics.h"
 #include "trajan/simulate/plane_constraint.h"
+#include "trajan/simulate/stiffness_guarded_runge_kutta.h"
 
 namespace trajan {
 namespace {
@@ -92,25 +94,36 @@ void evaluate_on_rigid_plane(const Context& c, const Eigen::VectorXd& q, const E
   e.force = m.multiplier * plane.normal;
 }
 
+// Evaluated in every right-hand side: the state's parts are views, copied only where a function takes vectors.
 Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
   const int n = c.plant->num_joints();
-  const Eigen::VectorXd q = y.head(n), qd = y.segment(n, n), s = y.tail(y.size() - 2 * n);
-  const DesiredState d = desired_at(c, t);
+  const auto q = y.head(n), qd = y.segment(n, n), s = y.tail(y.size() - 2 * n);
+  // A held torque needs the desired state only for the controller's own states.
+  const DesiredState d = c.held_torque && s.size() == 0 ? DesiredState{} : desired_at(c, t);
   Evaluation e;
   if (c.environment->type == Environment::Type::kRigidPlane) {
     evaluate_on_rigid_plane(c, q, qd, s, d, e);
-  } else {
-    Eigen::VectorXd external = Eigen::VectorXd::Zero(n);  // J^T F
-    if (c.in_contact) {
-      const TaskState tool = task_state(*c.plant, {0, 1, 2}, q, qd);
-      e.force = compliant_contact_force(*c.environment, tool.x, tool.xd);
-      external = tool.J.transpose() * e.force;
-    }
+  } else if (c.in_contact) {
+    const TaskState tool = task_state(*c.plant, {0, 1, 2}, q, qd);
+    e.force = compliant_contact_force(*c.environment, tool.x, tool.xd);
     e.tau = c.held_torque ? *c.held_torque : saturated(c, c.controller->torque(q, qd, e.force, d, s));
-    e.qdd = forward_dynamics(*c.dynamics, q, qd, e.tau + external);
+    e.qdd = forward_dynamics(*c.dynamics, q, qd, e.tau + tool.J.transpose() * e.force);  // tau + J^T F
+  } else {
+    e.tau = c.held_torque ? *c.held_torque : saturated(c, c.controller->torque(q, qd, e.force, d, s));
+    e.qdd = forward_dynamics(*c.dynamics, q, qd, e.tau);
   }
   e.state_rate = c.controller->state_derivative(q, qd, e.qdd, e.force, d, s);
   return e;
+}
+
+// The torque a control instant holds, computed from the state there as a continuous controller's (saturated); in
+// free space without evaluating the plant's acceleration.
+Eigen::VectorXd commanded_torque(Context& c, double t, const Eigen::VectorXd& y) {
+  c.held_torque.reset();
+  if (c.environment->present()) return evaluate(c, t, y).tau;  // the force the controller reads depends on it
+  const int n = c.plant->num_joints();
+  return saturated(c, c.controller->torque(y.head(n), y.segment(n, n), Eigen::Vector3d::Zero(), desired_at(c, t),
+                                           y.tail(y.size() - 2 * n)));
 }
 
 struct ToolMotion {
@@ -140,17 +153,22 @@ bool contact_after_root(bool in_contact, const int crossing[2], double signed_di
   return in_contact;                                            // the force crossed zero out of contact
 }
 
+// d/dt of (q, qd, controller states).
+void state_rate(Context& c, double t, const Eigen::VectorXd& state, Eigen::Ref<Eigen::VectorXd> rate) {
+  const int n = c.plant->num_joints();
+  const Evaluation e = evaluate(c, t, state);
+  rate.head(n) = state.segment(n, n);
+  rate.segment(n, n) = e.qdd;
+  if (state.size() > 2 * n) rate.tail(state.size() - 2 * n) = e.state_rate;
+}
+
 int right_hand_side(double t, N_Vector y, N_Vector ydot, void* user_data) {
   Context& c = *static_cast<Context*>(user_data);
-  const int n = c.plant->num_joints();
   const long size = N_VGetLength_Serial(y);
   const Eigen::Map<const Eigen::VectorXd> state(N_VGetArrayPointer_Serial(y), size);
   Eigen::Map<Eigen::VectorXd> rate(N_VGetArrayPointer_Serial(ydot), size);
   try {
-    const Evaluation e = evaluate(c, t, state);
-    rate.head(n) = state.segment(n, n);
-    rate.segment(n, n) = e.qdd;
-    if (size > 2 * n) rate.tail(size - 2 * n) = e.state_rate;
+    state_rate(c, t, state, rate);
   } catch (const std::exception& ex) {
     c.error = ex.what();
     return -1;  // unrecoverable: CVODES stops with CV_RHSFUNC_FAIL
@@ -175,6 +193,28 @@ struct Solver {
     if (context) SUNContext_Free(&context);
   }
 };
+
+// CVODES's memory for the run, its method and tolerances from the options; CVODES's flag.
+int set_up_cvodes(Solver& solver, Context& context, const SimulationOptions& options, double t0, bool compliant) {
+  const bool bdf = options.method == SimulationOptions::Method::kBdf;
+  solver.cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, solver.context);
+  int flag = CVodeInit(solver.cvode, right_hand_side, t0, solver.y);
+  if (flag == CV_SUCCESS) flag = CVodeSetUserData(solver.cvode, &context);
+  if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(solver.cvode, keep_cvodes_message, &context);
+  if (flag == CV_SUCCESS) flag = CVodeSStolerances(solver.cvode, options.relative_tolerance, options.absolute_tolerance);
+  if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(solver.cvode, options.max_steps);
+  if (flag == CV_SUCCESS && compliant) flag = CVodeRootInit(solver.cvode, 2, contact_roots);
+  const long size = N_VGetLength_Serial(solver.y);
+  if (flag == CV_SUCCESS && bdf) {
+    solver.A = SUNDenseMatrix(size, size, solver.context);
+    solver.linear = SUNLinSol_Dense(solver.y, solver.A, solver.context);
+    flag = CVodeSetLinearSolver(solver.cvode, solver.linear, solver.A);
+  } else if (flag == CV_SUCCESS) {
+    solver.nonlinear = SUNNonlinSol_FixedPoint(solver.y, 0, solver.context);
+    flag = CVodeSetNonlinearSolver(solver.cvode, solver.nonlinear);
+  }
+  return flag;
+}
 
 // The force and free-direction position errors of SimulationSummary, over the log rows.
 void add_contact_figures(const Environment& environment, const SimulationLog& log, SimulationSummary& summary) {
@@ -212,6 +252,12 @@ void SimulationOptions::validate(int num_joints) const {
     throw InvalidInput("simulate.control_rate = " + std::to_string(control_rate) + " Hz must lie in [0, 1e6] (0: continuous)");
   }
   if (max_steps < 1) throw InvalidInput("simulate.max_steps must be at least 1");
+  if (method == Method::kRungeKutta4 && control_rate == 0.0) {
+    throw InvalidInput("simulate.method rk4 integrates the periods of a zero-order hold: give simulate.control_rate");
+  }
+  if (method == Method::kRungeKutta4 && environment.type == Environment::Type::kCompliantPlane) {
+    throw InvalidInput("simulate.method rk4 does not locate contact changes on a compliant plane: use bdf or adams");
+  }
   for (const auto* v : {&initial_q, &initial_qd}) {
     if (*v && ((*v)->size() != num_joints || !(*v)->allFinite())) {
       throw InvalidInput("simulate initial state must have " + std::to_string(num_joints) + " finite entries");
@@ -277,22 +323,8 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   SUNContext_Create(nullptr, &solver.context);
   solver.y = N_VNew_Serial(y0.size(), solver.context);
   std::copy(y0.data(), y0.data() + y0.size(), N_VGetArrayPointer_Serial(solver.y));
-  const bool bdf = options.method == SimulationOptions::Method::kBdf;
-  solver.cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, solver.context);
-  int flag = CVodeInit(solver.cvode, right_hand_side, t0, solver.y);
-  if (flag == CV_SUCCESS) flag = CVodeSetUserData(solver.cvode, &context);
-  if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(solver.cvode, keep_cvodes_message, &context);
-  if (flag == CV_SUCCESS) flag = CVodeSStolerances(solver.cvode, options.relative_tolerance, options.absolute_tolerance);
-  if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(solver.cvode, options.max_steps);
-  if (flag == CV_SUCCESS && compliant) flag = CVodeRootInit(solver.cvode, 2, contact_roots);
-  if (flag == CV_SUCCESS && bdf) {
-    solver.A = SUNDenseMatrix(y0.size(), y0.size(), solver.context);
-    solver.linear = SUNLinSol_Dense(solver.y, solver.A, solver.context);
-    flag = CVodeSetLinearSolver(solver.cvode, solver.linear, solver.A);
-  } else if (flag == CV_SUCCESS) {
-    solver.nonlinear = SUNNonlinSol_FixedPoint(solver.y, 0, solver.context);
-    flag = CVodeSetNonlinearSolver(solver.cvode, solver.nonlinear);
-  }
+  const bool one_step = options.method == SimulationOptions::Method::kRungeKutta4;
+  int flag = one_step ? CV_SUCCESS : set_up_cvodes(solver, context, options, t0, compliant);
   if (flag != CV_SUCCESS) {
     fail("CVODES set-up", flag);
     return result;
@@ -328,6 +360,7 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   };
   // Banks CVODES's counters before CVodeReInit zeroes them.
   auto bank_counters = [&] {
+    if (one_step) return;
     long steps = 0, rhs = 0, rejected = 0;
     CVodeGetNumSteps(solver.cvode, &steps);
     CVodeGetNumRhsEvals(solver.cvode, &rhs);
@@ -337,10 +370,12 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     summary.error_test_failures += rejected;
   };
   // Holds the torque computed from the state at the start of a control period (saturated like a continuous one).
-  auto hold = [&](double t) {
-    context.held_torque.reset();
-    context.held_torque = evaluate(context, t, y).tau;
-  };
+  auto hold = [&](double t) { context.held_torque = commanded_torque(context, t, y); };
+  std::optional<StiffnessGuardedRungeKutta> one_step_method;
+  if (one_step) one_step_method.emplace(static_cast<int>(y0.size()), period, options.max_steps);
+  const StiffnessGuardedRungeKutta::Rate rate = [&context](double t, const Eigen::VectorXd& state,
+                                                           Eigen::VectorXd& ydot) { state_rate(context, t, state, ydot); };
+  const Eigen::Map<Eigen::VectorXd> state(N_VGetArrayPointer_Serial(solver.y), y0.size());
 
   double t = t0;
   long next_control = 1;  // index of the next control instant t0 + k / rate (computed, never accumulated)
@@ -355,10 +390,14 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
         const double control = t0 + static_cast<double>(next_control) * period;
         const bool control_now = period > 0.0 && control <= target + same_instant;
         if (control_now && control < target - same_instant) target = control;
-        if (period > 0.0) CVodeSetStopTime(solver.cvode, target);
-        if (compliant) CVodeSetStopTime(solver.cvode, target);  // never integrate past a log time into a kink
-        flag = CVode(solver.cvode, target, solver.y, &t, CV_NORMAL);
-        if (flag < 0) break;
+        if (one_step) {
+          if (!one_step_method->advance(rate, t, target, state)) break;
+        } else {
+          if (period > 0.0) CVodeSetStopTime(solver.cvode, target);
+          if (compliant) CVodeSetStopTime(solver.cvode, target);  // never integrate past a log time into a kink
+          flag = CVode(solver.cvode, target, solver.y, &t, CV_NORMAL);
+          if (flag < 0) break;
+        }
         if (flag == CV_ROOT_RETURN) {  // contact made or broken at t: the force has a kink, restart there
           int crossing[2] = {0, 0};
           CVodeGetRootInfo(solver.cvode, crossing);
@@ -375,12 +414,13 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
         if (control_now) {
           hold(t);
           ++next_control;
+          if (one_step) continue;  // a one-step method has no history to restart
           bank_counters();
           flag = CVodeReInit(solver.cvode, t, solver.y);  // the torque steps: restart the multistep history
           if (flag < 0) break;
         }
       }
-      if (flag < 0) break;
+      if (flag < 0 || t < log_times[k]) break;
       record(log_times[k]);
       summary.final_time = log_times[k];
       if (stop_requested()) {
@@ -399,12 +439,21 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
       fail("CVode", flag);
       summary.final_time = t;
       summary.message += " at t = " + std::to_string(t) + " s";
+    } else if (one_step && !one_step_method->failure().empty()) {
+      summary.termination = Termination::kFailure;
+      summary.final_time = t;
+      summary.message = one_step_method->failure();
     }
   } catch (const std::exception& e) {  // the controller or dynamics failed while recording
     summary.termination = Termination::kFailure;
     summary.message = std::string("at t = ") + std::to_string(t) + " s: " + e.what();
   }
   bank_counters();
+  if (one_step) {
+    summary.steps = one_step_method->steps();
+    summary.rhs_evaluations = one_step_method->rate_evaluations();
+    summary.error_test_failures = one_step_method->rejected_steps();
+  }
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   const SimulationLog& log = result.log;

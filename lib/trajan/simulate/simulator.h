@@ -19,13 +19,17 @@
 namespace trajan {
 
 struct SimulationOptions {
-  enum class Method { kBdf, kAdams };
-  Method method = Method::kBdf;       // BDF with Newton and a dense linear solver; Adams with fixed-point iteration
+  // CVODES: BDF with Newton and a dense linear solver, or Adams with fixed-point iteration; or, with a zero-order
+  // hold and no compliant contact, the classic Runge-Kutta method on each control period, its step bounded by its
+  // stiffness estimate (stiffness_guarded_runge_kutta.h: no restart at the torque steps; rtol and atol do not
+  // apply to it).
+  enum class Method { kBdf, kAdams, kRungeKutta4 };
+  Method method = Method::kBdf;
   double relative_tolerance = 1e-8;   // CVODES local error test, relative part
   double absolute_tolerance = 1e-10;  // ... absolute part [rad, rad/s]
   double control_rate = 0.0;          // [Hz] 0: continuous control; > 0: torque held over each period (ZOH)
   bool saturate_torque = true;        // clamp |tau_i| to the plant's torque limit
-  long max_steps = 100000;            // CVODES steps between two consecutive output times
+  long max_steps = 100000;            // integrator steps between two consecutive output times
   double max_wall_time = 600.0;       // [s]
   std::optional<Eigen::VectorXd> initial_q, initial_qd;  // default: the desired trajectory's first state
   Environment environment;            // none by default: free motion
@@ -46,10 +50,10 @@ struct SimulationLog {
 
 struct SimulationSummary {
   Termination termination = Termination::kSuccess;
-  std::string message;  // CVODES's own flag name on failure, with the time reached
+  std::string message;  // CVODES's own flag name (or the rk4 integrator's reason) on failure, with the time reached
   double final_time = 0.0;
   long steps = 0, rhs_evaluations = 0;
-  long error_test_failures = 0;       // CVODES steps rejected by its local error test
+  long error_test_failures = 0;       // CVODES steps rejected by its local error test (rk4: by its stiffness bound)
   double wall_time = 0.0;             // [s]
   Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| over the log
   Eigen::VectorXd max_torque, max_torque_ratio;  // per joint, max |tau| and its ratio to the torque limit

@@ -1,0 +1,189 @@
+#include "trajan/simulate/stiffness_guarded_runge_kutta.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/robots.h"
+#include "support/time_grid.h"
+#include "trajan/control/controller.h"
+#include "trajan/core/error.h"
+#include "trajan/dynamics/forward_dynamics.h"
+#include "trajan/profiles/quintic.h"
+#include "trajan/simulate/simulator.h"
+
+using Catch::Matchers::Contains;
+using namespace trajan;
+using namespace trajan::test;
+
+namespace {
+
+// y' = A y for a 2 x 2 A: the exact solution by the matrix exponential's eigen-decomposition is not needed, the
+// cases below are a decay (diagonal) and a rotation.
+StiffnessGuardedRungeKutta::Rate linear(const Eigen::Matrix2d& A) {
+  return [A](double, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) { ydot = A * y; };
+}
+
+// The plain classic Runge-Kutta method, `steps` equal steps per control period, the torque held at each instant:
+// the reference the issue names, written apart from the simulator.
+std::vector<Eigen::VectorXd> fixed_step_reference(const Robot& plant, const Controller& controller,
+                                                  const PiecewisePolynomial& desired, double period, int steps,
+                                                  const std::vector<double>& log_times) {
+  const int n = plant.num_joints();
+  const RigidBodyModel model(plant);
+  Eigen::VectorXd y(2 * n);
+  y << desired_state(desired, 0.0).q, desired_state(desired, 0.0).qd;
+  std::vector<Eigen::VectorXd> q{y.head(n)};
+  const long periods = std::lround(log_times.back() / period);
+  const long per_log = std::lround((log_times[1] - log_times[0]) / period);
+  for (long k = 0; k < periods; ++k) {
+    const Eigen::VectorXd tau = controller.torque(y.head(n), y.tail(n), Eigen::Vector3d::Zero(),
+                                                  desired_state(desired, static_cast<double>(k) * period), {});
+    auto f = [&](const Eigen::VectorXd& x) {
+      Eigen::VectorXd r(2 * n);
+      r << x.tail(n), forward_dynamics(model, x.head(n), x.tail(n), tau);
+      return r;
+    };
+    const double h = period / steps;
+    for (int s = 0; s < steps; ++s) {
+      const Eigen::VectorXd k1 = f(y), k2 = f(y + 0.5 * h * k1), k3 = f(y + 0.5 * h * k2), k4 = f(y + h * k3);
+      y += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    if ((k + 1) % per_log == 0) q.push_back(y.head(n));
+  }
+  return q;
+}
+
+ControllerSettings computed_torque(int n) {
+  ControllerSettings s;
+  s.kp = Eigen::VectorXd::Constant(n, 400.0);
+  s.kv = Eigen::VectorXd::Constant(n, 40.0);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Runge-Kutta periods: fourth order on a smooth motion, one step per period", "[simulate]") {
+  Eigen::Matrix2d rotation;
+  rotation << 0, 1, -1, 0;  // y = (cos t, -sin t)
+  double previous_error = 0.0;
+  for (const double period : {0.1, 0.05, 0.025}) {
+    StiffnessGuardedRungeKutta rk(2, period, 1000);
+    Eigen::VectorXd y = Eigen::Vector2d(1.0, 0.0);
+    double t = 0.0;
+    for (int k = 1; k <= std::lround(2.0 / period); ++k) REQUIRE(rk.advance(linear(rotation), t, k * period, y));
+    const double error = (y - Eigen::Vector2d(std::cos(2.0), -std::sin(2.0))).norm();
+    INFO("period " << period << ": error " << error << ", " << rk.steps() << " steps");
+    CHECK(rk.steps() == std::lround(2.0 / period));  // h rho = h: never shortened
+    if (previous_error > 0.0) CHECK(previous_error / error == Approx(16.0).epsilon(0.05));
+    previous_error = error;
+  }
+}
+
+TEST_CASE("Runge-Kutta periods: a stiff decay shortens the step to the bound and stays bounded", "[simulate]") {
+  Eigen::Matrix2d decay = Eigen::Vector2d(-1e4, -1.0).asDiagonal();
+  StiffnessGuardedRungeKutta rk(2, 1e-3, 100000);
+  Eigen::VectorXd y = Eigen::Vector2d(1.0, 1.0);
+  double t = 0.0;
+  double largest_stiff_after = 0.0;  // |y0| once exp(-1e4 t) is below 1e-20
+  for (int k = 1; k <= 100; ++k) {
+    REQUIRE(rk.advance(linear(decay), t, k * 1e-3, y));
+    if (k >= 5) largest_stiff_after = std::max(largest_stiff_after, std::abs(y[0]));
+  }
+  INFO(rk.steps() << " steps, " << rk.rejected_steps() << " rejected; stiff part up to " << largest_stiff_after);
+  CHECK(t == 0.1);
+  CHECK(std::abs(y[1] - std::exp(-0.1)) < 1e-12);
+  // While it shows, every step keeps h 1e4 <= 0.25 (the first millisecond: at least 40 steps); once it has decayed
+  // below what rho sees, the step grows and the mode is held at about rho^-2 = 1e-8 of the slow part (RK4 at
+  // h = 1 ms multiplies it by |R(-10)| = 291 per step).
+  CHECK(rk.steps() >= 40);
+  CHECK(rk.steps() < 4000);
+  CHECK(largest_stiff_after < 1e-6);
+}
+
+TEST_CASE("Runge-Kutta periods: failures say why and where", "[simulate]") {
+  Eigen::Matrix2d decay = Eigen::Vector2d(-1e6, -1.0).asDiagonal();
+  StiffnessGuardedRungeKutta rk(2, 1e-3, 50);
+  Eigen::VectorXd y = Eigen::Vector2d(1.0, 1.0);
+  double t = 0.0;
+  CHECK_FALSE(rk.advance(linear(decay), t, 1e-3, y));
+  CHECK_THAT(rk.failure(), Contains("more than max_steps = 50 steps"));
+  CHECK(t < 1e-3);
+
+  StiffnessGuardedRungeKutta blow_up(1, 1e-3, 50);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
+  t = 0.0;
+  const auto nan_after = [](double s, const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+    r = s > 2e-3 ? Eigen::VectorXd::Constant(1, std::nan("")) : v;
+  };
+  CHECK_FALSE(blow_up.advance(nan_after, t, 5e-3, x));
+  CHECK_THAT(blow_up.failure(), Contains("not finite"));
+  CHECK(t == Approx(2e-3));
+  CHECK(std::isfinite(x[0]));
+}
+
+TEST_CASE("rk4 sampled-data simulation agrees with a fixed-step RK4 reference within 1e-8 rad", "[simulate]") {
+  // The PUMA 560 (Coulomb friction: stiff near rest) starting and ending at rest, 1 kHz hold.
+  const Robot plant = load_shipped_robot("puma560.yaml");
+  Eigen::VectorXd from(6), to(6);
+  from << 0, 0.8, -3.1, 0, 0.8, 0;
+  to << 1.5, 0.5, -2.5, 0.5, -0.5, 3.0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  const PiecewisePolynomial desired = quintic(from, to, zero, zero, zero, zero, 2.0);
+  const auto controller = make_controller(computed_torque(6), plant);
+  const std::vector<double> t = time_grid(0.0, 2.5, 0.01);
+  SimulationOptions options;
+  options.control_rate = 1000.0;
+  options.method = SimulationOptions::Method::kRungeKutta4;
+  const SimulationResult run = simulate(plant, *controller, desired, t, options);
+  INFO(run.summary.brief_report());
+  REQUIRE(run.summary.termination == Termination::kSuccess);
+  const std::vector<Eigen::VectorXd> reference = fixed_step_reference(plant, *controller, desired, 1e-3, 32, t);
+  REQUIRE(reference.size() == t.size());
+  double gap = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) gap = std::max(gap, (run.log.q[k] - reference[k]).cwiseAbs().maxCoeff());
+  INFO("largest gap to the reference " << gap << " rad");
+  CHECK(gap < 1e-8);
+  // BDF on the same hold agrees to its tolerances.
+  options.method = SimulationOptions::Method::kBdf;
+  const SimulationResult bdf = simulate(plant, *controller, desired, t, options);
+  double bdf_gap = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) bdf_gap = std::max(bdf_gap, (bdf.log.q[k] - reference[k]).cwiseAbs().maxCoeff());
+  INFO("BDF's gap " << bdf_gap << " rad");
+  CHECK(bdf_gap < 1e-5);  // measured 1.6e-6 at rtol 1e-8, atol 1e-10
+}
+
+TEST_CASE("rk4 integrates the controller's own states (adaptive computed torque) as BDF does", "[simulate]") {
+  const Robot plant = load_shipped_robot("twolink.yaml");
+  ControllerSettings s = computed_torque(2);
+  s.type = "adaptive-computed-torque";
+  const auto controller = make_controller(s, plant);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  const PiecewisePolynomial desired = quintic(zero, Eigen::Vector2d(1.0, -0.5), zero, zero, zero, zero, 2.0);
+  SimulationOptions options;
+  options.control_rate = 500.0;
+  options.initial_q = Eigen::Vector2d(0.05, 0.0);
+  options.method = SimulationOptions::Method::kRungeKutta4;
+  const std::vector<double> t = time_grid(0.0, 2.0, 0.02);
+  const SimulationResult a = simulate(plant, *controller, desired, t, options);
+  options.method = SimulationOptions::Method::kBdf;
+  const SimulationResult b = simulate(plant, *controller, desired, t, options);
+  REQUIRE(a.summary.termination == Termination::kSuccess);
+  REQUIRE(b.summary.termination == Termination::kSuccess);
+  double gap = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    gap = std::max(gap, (a.log.q[k] - b.log.q[k]).cwiseAbs().maxCoeff());
+    gap = std::max(gap, (a.log.controller_states[k] - b.log.controller_states[k]).cwiseAbs().maxCoeff());
+  }
+  INFO("largest gap " << gap);
+  CHECK(gap < 1e-6);
+  CHECK(a.log.controller_states.back().size() > 0);
+}
+
+TEST_CASE("rk4 needs a zero-order hold and no compliant contact", "[simulate]") {
+  SimulationOptions o;
+  o.method = SimulationOptions::Method::kRungeKutta4;
+  CHECK_THROWS_WITH(o.validate(2), Contains("give simulate.control_rate"));
+  o.control_rate = 1000.0;
+  o.environment.type = Environment::Type::kCompliantPlane;
+  CHECK_THROWS_WITH(o.validate(2), Contains("compliant plane"));
+}
