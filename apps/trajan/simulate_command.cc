@@ -65,7 +65,7 @@ int run_simulate(const SimulateOptions& o) {
     for (int i = 1; i <= n; ++i) {
       for (const char* c : {"rms_error", "max_error", "max_torque", "ratio_tau"}) csv += "," + std::string(c) + std::to_string(i);
     }
-    csv += ",energy,steps,rhs_evaluations,wall_time";
+    csv += ",energy,integrator,steps,rhs_evaluations,wall_time";
     if (s.has_environment) {
       csv += ",force_rms_error,force_max_error,free_rms_error,free_max_error,max_drift,contact_losses";
     }
@@ -74,8 +74,8 @@ int run_simulate(const SimulateOptions& o) {
     for (int i = 0; i < n; ++i) {
       for (double x : {s.rms_error[i], s.max_error[i], s.max_torque[i], s.max_torque_ratio[i]}) csv += "," + io::format_number(x);
     }
-    csv += "," + io::format_number(s.energy) + "," + std::to_string(s.steps) + "," + std::to_string(s.rhs_evaluations) +
-           "," + io::format_number(s.wall_time);
+    csv += "," + io::format_number(s.energy) + "," + s.integrator + "," + std::to_string(s.steps) + "," +
+           std::to_string(s.rhs_evaluations) + "," + io::format_number(s.wall_time);
     if (s.has_environment) {
       for (double x : {s.force_rms_error, s.force_max_error, s.free_rms_error, s.free_max_error, s.max_drift}) {
         csv += "," + io::format_number(x);
@@ -149,7 +149,7 @@ int run_torques(const std::string& trajectory, const std::string& robot_path, co
 
 void add_simulate_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the closed loop (SUNDIALS CVODES) tracking a trajectory CSV");
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the closed loop (SUNDIALS CVODES; RK4 per period of a zero-order hold) tracking a trajectory CSV");
   cmd->add_option("problem", o->problem, "Problem YAML with robot: and simulate: sections")->required();
   cmd->add_option("--trajectory", o->trajectory, "Trajectory CSV to track (t, q, qd, optional qdd)")->required();
   cmd->add_option("--controller", o->controller, "Controller, overriding simulate.controller (default computed-torque)");

@@ -187,3 +187,14 @@ TEST_CASE("rk4 needs a zero-order hold and no compliant contact", "[simulate]") 
   o.environment.type = Environment::Type::kCompliantPlane;
   CHECK_THROWS_WITH(o.validate(2), Contains("compliant plane"));
 }
+
+TEST_CASE("the automatic method: RK4 for a hold in free space, BDF otherwise", "[simulate]") {
+  SimulationOptions o;
+  CHECK(o.resolved_method() == SimulationOptions::Method::kBdf);  // continuous control
+  o.control_rate = 1000.0;
+  CHECK(o.resolved_method() == SimulationOptions::Method::kRungeKutta4);
+  o.environment.type = Environment::Type::kRigidPlane;
+  CHECK(o.resolved_method() == SimulationOptions::Method::kBdf);
+  o.method = SimulationOptions::Method::kAdams;
+  CHECK(o.resolved_method() == SimulationOptions::Method::kAdams);
+}

@@ -146,14 +146,16 @@ SimulationSetup parse_setup(const std::string& problem_path, const std::string& 
   if (sim["method"]) {
     const std::string method = sim["method"].as<std::string>();
     using Method = SimulationOptions::Method;
-    if (method == "bdf") {
+    if (method == "auto") {
+      o.method = Method::kAutomatic;
+    } else if (method == "bdf") {
       o.method = Method::kBdf;
     } else if (method == "adams") {
       o.method = Method::kAdams;
     } else if (method == "rk4") {
       o.method = Method::kRungeKutta4;
     } else {
-      r.fail(sim["method"], "simulate.method", "'" + method + "' is not bdf, adams or rk4");
+      r.fail(sim["method"], "simulate.method", "'" + method + "' is not auto, bdf, adams or rk4");
     }
   }
   if (sim["rtol"]) o.relative_tolerance = r.finite(sim["rtol"], "simulate.rtol");

@@ -196,7 +196,7 @@ struct Solver {
 
 // CVODES's memory for the run, its method and tolerances from the options; CVODES's flag.
 int set_up_cvodes(Solver& solver, Context& context, const SimulationOptions& options, double t0, bool compliant) {
-  const bool bdf = options.method == SimulationOptions::Method::kBdf;
+  const bool bdf = options.resolved_method() == SimulationOptions::Method::kBdf;
   solver.cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, solver.context);
   int flag = CVodeInit(solver.cvode, right_hand_side, t0, solver.y);
   if (flag == CV_SUCCESS) flag = CVodeSetUserData(solver.cvode, &context);
@@ -266,9 +266,15 @@ void SimulationOptions::validate(int num_joints) const {
   environment.validate();
 }
 
+SimulationOptions::Method SimulationOptions::resolved_method() const {
+  if (method != Method::kAutomatic) return method;
+  return control_rate > 0.0 && !environment.present() ? Method::kRungeKutta4 : Method::kBdf;
+}
+
 std::string SimulationSummary::brief_report() const {
   std::ostringstream m;
-  m << "simulation " << to_string(termination) << " at t = " << final_time << " s: " << steps << " steps ("
+  m << "simulation " << to_string(termination) << " at t = " << final_time << " s: " << integrator << ", " << steps
+    << " steps ("
     << error_test_failures << " rejected), " << rhs_evaluations << " right-hand sides, " << wall_time << " s wall";
   if (!message.empty()) m << "; " << message;
   return m.str();
@@ -323,7 +329,10 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   SUNContext_Create(nullptr, &solver.context);
   solver.y = N_VNew_Serial(y0.size(), solver.context);
   std::copy(y0.data(), y0.data() + y0.size(), N_VGetArrayPointer_Serial(solver.y));
-  const bool one_step = options.method == SimulationOptions::Method::kRungeKutta4;
+  const SimulationOptions::Method method = options.resolved_method();
+  const bool one_step = method == SimulationOptions::Method::kRungeKutta4;
+  summary.integrator = one_step ? "RK4 per control period"
+                                : method == SimulationOptions::Method::kBdf ? "CVODES BDF" : "CVODES Adams";
   int flag = one_step ? CV_SUCCESS : set_up_cvodes(solver, context, options, t0, compliant);
   if (flag != CV_SUCCESS) {
     fail("CVODES set-up", flag);

@@ -22,9 +22,11 @@ struct SimulationOptions {
   // CVODES: BDF with Newton and a dense linear solver, or Adams with fixed-point iteration; or, with a zero-order
   // hold and no compliant contact, the classic Runge-Kutta method on each control period, its step bounded by its
   // stiffness estimate (stiffness_guarded_runge_kutta.h: no restart at the torque steps; rtol and atol do not
-  // apply to it).
-  enum class Method { kBdf, kAdams, kRungeKutta4 };
-  Method method = Method::kBdf;
+  // apply to it). Automatic: RK4 for a hold in free space (faster and closer to a fine reference there), BDF
+  // otherwise.
+  enum class Method { kAutomatic, kBdf, kAdams, kRungeKutta4 };
+  Method method = Method::kAutomatic;
+  Method resolved_method() const;
   double relative_tolerance = 1e-8;   // CVODES local error test, relative part
   double absolute_tolerance = 1e-10;  // ... absolute part [rad, rad/s]
   double control_rate = 0.0;          // [Hz] 0: continuous control; > 0: torque held over each period (ZOH)
@@ -52,6 +54,7 @@ struct SimulationSummary {
   Termination termination = Termination::kSuccess;
   std::string message;  // CVODES's own flag name (or the rk4 integrator's reason) on failure, with the time reached
   double final_time = 0.0;
+  std::string integrator;  // "CVODES BDF", "CVODES Adams" or "RK4 per control period"
   long steps = 0, rhs_evaluations = 0;
   long error_test_failures = 0;       // CVODES steps rejected by its local error test (rk4: by its stiffness bound)
   double wall_time = 0.0;             // [s]
