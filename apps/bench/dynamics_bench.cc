@@ -168,7 +168,7 @@ void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
   const auto controller = make_controller(settings, puma());
   SimulationOptions options;
   options.control_rate = static_cast<double>(state.range(0));
-  if (state.range(1) == 1) options.method = SimulationOptions::Method::kRungeKutta4;
+  options.method = state.range(1) == 1 ? SimulationOptions::Method::kRungeKutta4 : SimulationOptions::Method::kBdf;
   std::vector<double> t;
   for (int k = 0; k <= 1000; ++k) t.push_back(0.01 * k);
   for (auto _ : state) {
