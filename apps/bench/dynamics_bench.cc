@@ -154,30 +154,36 @@ void BM_InverseDynamicsDerivatives_CentralDifferences(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamicsDerivatives_CentralDifferences)->Arg(0)->Arg(1)->ArgName("panda");
 
-// 10 s of computed-torque tracking (continuous control, or a 1 kHz zero-order hold integrated by CVODES's BDF or by
-// the Runge-Kutta periods), logged at 100 Hz.
-void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
-  Eigen::VectorXd from(6), to(6);
-  from << 0, 0.8, -3.1, 0, 0.8, 0;
-  to << 1.5, 0.5, -2.5, 0.5, -0.5, 3.0;
+// 10 s of computed-torque tracking (kp 400, kv 40) of a quintic from `from` to `to`, logged at 100 Hz.
+void computed_torque_10s(benchmark::State& state, const Robot& robot, const Eigen::VectorXd& from,
+                         const Eigen::VectorXd& to, const SimulationOptions& options) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(from.size());
   const PiecewisePolynomial desired = quintic(from, to, zero, zero, zero, zero, 10.0);
   ControllerSettings settings;
-  settings.kp = Eigen::VectorXd::Constant(6, 400.0);
-  settings.kv = Eigen::VectorXd::Constant(6, 40.0);
-  const auto controller = make_controller(settings, puma());
-  SimulationOptions options;
-  options.control_rate = static_cast<double>(state.range(0));
-  options.method = state.range(1) == 1 ? SimulationOptions::Method::kRungeKutta4 : SimulationOptions::Method::kBdf;
+  settings.kp = Eigen::VectorXd::Constant(from.size(), 400.0);
+  settings.kv = Eigen::VectorXd::Constant(from.size(), 40.0);
+  const auto controller = make_controller(settings, robot);
   std::vector<double> t;
   for (int k = 0; k <= 1000; ++k) t.push_back(0.01 * k);
   for (auto _ : state) {
-    const SimulationResult r = simulate(puma(), *controller, desired, t, options);
+    const SimulationResult r = simulate(robot, *controller, desired, t, options);
     if (r.summary.termination != Termination::kSuccess) state.SkipWithError(r.summary.message.c_str());
     state.counters["real_time_factor"] = 10.0 / r.summary.wall_time;
     state.counters["steps"] = static_cast<double>(r.summary.steps);
     state.counters["rejected"] = static_cast<double>(r.summary.error_test_failures);
   }
+}
+
+// The PUMA 560: continuous control, or a 1 kHz zero-order hold integrated by CVODES's BDF or by the Runge-Kutta
+// periods.
+void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
+  Eigen::VectorXd from(6), to(6);
+  from << 0, 0.8, -3.1, 0, 0.8, 0;
+  to << 1.5, 0.5, -2.5, 0.5, -0.5, 3.0;
+  SimulationOptions options;
+  options.control_rate = static_cast<double>(state.range(0));
+  options.method = state.range(1) == 1 ? SimulationOptions::Method::kRungeKutta4 : SimulationOptions::Method::kBdf;
+  computed_torque_10s(state, puma(), from, to, options);
 }
 BENCHMARK(BM_Puma560_ComputedTorque_10s)
     ->Args({0, 0})
@@ -185,6 +191,18 @@ BENCHMARK(BM_Puma560_ComputedTorque_10s)
     ->Args({1000, 1})
     ->Unit(benchmark::kMillisecond)
     ->ArgNames({"control_hz", "rk4"});
+
+// The Panda URDF (viscous friction only: not stiff at rest), 1 kHz hold, RK4 per period.
+void BM_Panda_ComputedTorque_10s(benchmark::State& state) {
+  Eigen::VectorXd from(7), to(7);
+  from << 0, -0.5, 0, -2.0, 0, 1.5, 0.8;
+  to << 1.0, 0.3, 0.5, -1.2, 0.5, 2.2, -0.4;
+  SimulationOptions options;
+  options.control_rate = 1000.0;
+  options.method = SimulationOptions::Method::kRungeKutta4;
+  computed_torque_10s(state, panda(), from, to, options);
+}
+BENCHMARK(BM_Panda_ComputedTorque_10s)->Unit(benchmark::kMillisecond);
 
 // problems/puma560_table.yaml's settings (hybrid-selection at a 1 kHz hold on a compliant table, 5 % model error),
 // or the same line on a rigid table under hybrid-constrained: 3 s drawing 10 cm in joint space, logged at 100 Hz.
