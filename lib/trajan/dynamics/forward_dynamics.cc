@@ -3,13 +3,16 @@
 #include "trajan/dynamics/chain_storage.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/lie/so3.h"
+#include "trajan/robot/kinematics.h"
 
 namespace trajan {
 namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-// Spatial vectors are [angular; linear] at the joint frame origin in its coordinates (as link_motion.h).
+// Spatial vectors are [angular; linear] about the base origin in base coordinates (Featherstone 2008, §2.9 and the
+// base-coordinate form of §7.3): the bodies then share one frame, so no articulated inertia is moved from a body to
+// its parent, the costliest step of the body-coordinate algorithm; each body's own inertia is moved once, to the base.
 // v x m u and v x* f (Featherstone (2.31), (2.32)).
 Vector6 cross_motion(const Vector6& v, const Vector6& u) {
   Vector6 r;
@@ -22,7 +25,7 @@ Vector6 cross_force(const Vector6& v, const Vector6& f) {
   return r;
 }
 
-// A spatial inertia [A B; B^T C] (A and C symmetric) about a frame's origin in its axes, held as its 3 x 3 blocks:
+// A spatial inertia [A B; B^T C] (A and C symmetric) about the base origin in base axes, held as its 3 x 3 blocks:
 // the 6 x 6 products of the algorithm reduce to 3 x 3 ones (Featherstone 2008, §2.13).
 struct BlockInertia {
   Eigen::Matrix3d A, B, C;
@@ -32,70 +35,42 @@ struct BlockInertia {
     r << A * m.head<3>() + B * m.tail<3>(), B.transpose() * m.head<3>() + C * m.tail<3>();
     return r;
   }
-  // Column k: the force that the unit motion e_k needs.
-  Vector6 column(int k) const {
-    Vector6 r;
-    if (k < 3) {
-      r << A.col(k), B.row(k).transpose();
-    } else {
-      r << B.col(k - 3), C.col(k - 3);
-    }
-    return r;
-  }
   BlockInertia& operator+=(const BlockInertia& o) {
     A += o.A, B += o.B, C += o.C;
     return *this;
   }
-  // I - U U^T / D.
-  BlockInertia minus_outer(const Vector6& U, double D) const {
-    const Eigen::Vector3d n = U.head<3>() / D, f = U.tail<3>() / D;
+  // I - U U^T / D, given 1 / D.
+  BlockInertia minus_outer(const Vector6& U, double inverse_D) const {
+    const Eigen::Vector3d n = U.head<3>() * inverse_D, f = U.tail<3>() * inverse_D;
     return {A - n * U.head<3>().transpose(), B - n * U.tail<3>().transpose(), C - f * U.tail<3>().transpose()};
   }
 };
 
-// The body's own spatial inertia from (m, h, I_o): I [w; v] = [I_o w + h x v; m v - h x w].
-BlockInertia spatial_inertia(const InertialParameters& p) {
-  return {p.inertia, so3::hat(p.first_moment), p.mass * Eigen::Matrix3d::Identity()};
+// A body's (m, h, I_o) about its joint frame's origin in that frame's axes, the frame at (R, p), moved to the base
+// origin and axes (shift_inertia).
+InertialParameters in_base(const InertialParameters& body, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  InertialParameters b = body;
+  shift_inertia(R, p, b.mass, b.first_moment, b.inertia);
+  return b;
 }
 
-// Body i's origin and axes in its parent's (R, p). A motion vector into the body: w' = R^T w, v' = R^T (v - p x w);
-// a force vector to the parent: n' = R n + p x (R f), f' = R f (the transpose: Featherstone (2.24)).
-Vector6 motion_to_body(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Vector6& m) {
+// Its spatial inertia I [w; u] = [I_O w + h x u; m u - h x w] as blocks, and I v without them (a third of the work).
+BlockInertia spatial_inertia(const InertialParameters& b) {
+  return {b.inertia, so3::hat(b.first_moment), b.mass * Eigen::Matrix3d::Identity()};
+}
+Vector6 momentum(const InertialParameters& b, const Vector6& v) {
+  const Eigen::Vector3d w = v.head<3>(), u = v.tail<3>();
   Vector6 r;
-  r << R.transpose() * m.head<3>(), R.transpose() * (m.tail<3>() - p.cross(m.head<3>()));
+  r << b.inertia * w + b.first_moment.cross(u), b.mass * u - b.first_moment.cross(w);
   return r;
-}
-Vector6 force_to_parent(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const Vector6& f) {
-  const Eigen::Vector3d force = R * f.tail<3>();
-  Vector6 r;
-  r << R * f.head<3>() + p.cross(force), force;
-  return r;
-}
-
-// [p] M, column by column p x M_j: a third of the multiplications of the 3 x 3 product.
-Eigen::Matrix3d cross_columns(const Eigen::Vector3d& p, const Eigen::Matrix3d& M) {
-  Eigen::Matrix3d r;
-  for (int j = 0; j < 3; ++j) r.col(j) = p.cross(M.col(j));
-  return r;
-}
-
-// X^T I X: an inertia in body coordinates about the body origin, expressed in the parent's about its origin. Each
-// block rotated by R, then shifted by P = [p]: A - B P + P B^T - P C P, B + P C, C (Featherstone (2.66)), with
-// -B P = (P B^T)^T and -P C P = (P (P C)^T)^T.
-BlockInertia inertia_to_parent(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, const BlockInertia& I) {
-  const Eigen::Matrix3d A = R * I.A * R.transpose(), B = R * I.B * R.transpose(), C = R * I.C * R.transpose();
-  const Eigen::Matrix3d PC = cross_columns(p, C), PBt = cross_columns(p, B.transpose());
-  return {A + PBt + PBt.transpose() + cross_columns(p, PC.transpose()).transpose(), B + PC, C};
 }
 
 struct ArticulatedBody {
-  Eigen::Matrix3d R;  // the body's joint frame in its parent's
-  Eigen::Vector3d p;  // its origin there
-  int axis = 2;       // the motion subspace is the unit vector e_axis: 2 revolute (about z), 5 prismatic (along z)
-  Vector6 v, c;       // velocity, velocity-product acceleration v x m (S qd)
-  BlockInertia IA;    // articulated inertia
-  Vector6 pA;         // articulated bias force
-  Vector6 U;          // IA S
+  Vector6 S;        // motion subspace: revolute [z; p x z], prismatic [0; z] (z the joint axis, p its frame origin)
+  Vector6 v, c;     // velocity, velocity-product acceleration v x m (S qd)
+  BlockInertia IA;  // articulated inertia
+  Vector6 pA;       // articulated bias force
+  Vector6 U;        // IA S
   double D = 0, u = 0;
 };
 
@@ -106,47 +81,54 @@ Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::Ref<c
                                  const Eigen::Ref<const Eigen::VectorXd>& tau) {
   const int n = model.num_joints();
   detail::ChainStorage<ArticulatedBody> L(n);
-  // Pass 1, outwards: velocities, velocity products, the bodies' own inertias and bias forces (7.1)-(7.3). In joint
-  // frames S is a unit vector: S qd is one entry, I S one column.
-  Vector6 v_parent = Vector6::Zero();
+  // Pass 1, outwards: the joint frames, velocities, velocity products, the bodies' own inertias and bias forces
+  // (7.1)-(7.3).
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Vector6 v = Vector6::Zero();
   for (int i = 0; i < n; ++i) {
     ArticulatedBody& a = L[i];
     const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
     const Frame<double> T = body.transform(q[i]);
-    a.R = T.R, a.p = T.p;
-    a.axis = body.prismatic ? 5 : 2;
-    Vector6 joint = Vector6::Zero();
-    joint[a.axis] = qd[i];
-    a.v = motion_to_body(a.R, a.p, v_parent) + joint;
-    a.c = cross_motion(a.v, joint);
-    a.IA = spatial_inertia(body.inertia);
-    a.pA = cross_force(a.v, a.IA * a.v);
-    v_parent = a.v;
+    p += R * T.p;
+    R = R * T.R;
+    const Eigen::Vector3d z = R.col(2);
+    if (body.prismatic) {
+      a.S << Eigen::Vector3d::Zero(), z;
+    } else {
+      a.S << z, p.cross(z);
+    }
+    const Vector6 joint = a.S * qd[i];
+    v += joint;
+    a.v = v;
+    a.c = cross_motion(v, joint);
+    const InertialParameters own = in_base(body.inertia, R, p);
+    a.IA = spatial_inertia(own);
+    a.pA = cross_force(v, momentum(own, v));
   }
-  // Pass 2, inwards: articulated inertias and bias forces, each handed to the parent (7.4)-(7.7).
+  // Pass 2, inwards: articulated inertias and bias forces, each added to the parent's (7.4)-(7.7).
   for (int i = n - 1; i >= 0; --i) {
     ArticulatedBody& a = L[i];
     const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
-    a.U = a.IA.column(a.axis);
-    a.D = a.U[a.axis] + body.armature;
-    a.u = tau[i] - joint_friction(model, i, qd[i]) - body.torque_offset - a.pA[a.axis];
+    a.U = a.IA * a.S;
+    a.D = a.S.dot(a.U) + body.armature;
+    a.u = tau[i] - joint_friction(model, i, qd[i]) - body.torque_offset - a.S.dot(a.pA);
     if (i > 0) {
-      const BlockInertia Ia = a.IA.minus_outer(a.U, a.D);
-      const Vector6 pa = a.pA + Ia * a.c + a.U * (a.u / a.D);
-      L[i - 1].IA += inertia_to_parent(a.R, a.p, Ia);
-      L[i - 1].pA += force_to_parent(a.R, a.p, pa);
+      const double inverse_D = 1.0 / a.D;
+      const BlockInertia Ia = a.IA.minus_outer(a.U, inverse_D);
+      L[i - 1].IA += Ia;
+      L[i - 1].pA += a.pA + Ia * a.c + a.U * (a.u * inverse_D);
     }
   }
   // Pass 3, outwards: accelerations, the base accelerating upwards at -g (gravity for every body at no cost).
-  Vector6 a_parent;
-  a_parent << Eigen::Vector3d::Zero(), -model.gravity;
+  Vector6 acceleration;
+  acceleration << Eigen::Vector3d::Zero(), -model.gravity;
   Eigen::VectorXd qdd(n);
   for (int i = 0; i < n; ++i) {
     const ArticulatedBody& a = L[i];
-    Vector6 a_in = motion_to_body(a.R, a.p, a_parent) + a.c;
-    qdd[i] = (a.u - a.U.dot(a_in)) / a.D;
-    a_in[a.axis] += qdd[i];
-    a_parent = a_in;
+    acceleration += a.c;
+    qdd[i] = (a.u - a.U.dot(acceleration)) / a.D;
+    acceleration += a.S * qdd[i];
   }
   return qdd;
 }
