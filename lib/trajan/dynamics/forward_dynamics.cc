@@ -48,8 +48,17 @@ struct BlockInertia {
 
 // A body's (m, h, I_o) about its joint frame's origin in that frame's axes, the frame at (R, p), moved to the base
 // origin and axes (shift_inertia).
-InertialParameters in_base(const InertialParameters& body, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-  InertialParameters b = body;
+InertialParameters in_base(const RigidBody& body, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  InertialParameters b;
+  if (body.inertia.mass > 0.0) {
+    const Eigen::Vector3d c = p + R * body.centre_of_mass;
+    b.mass = body.inertia.mass;
+    b.first_moment = b.mass * c;
+    b.inertia = R * body.inertia_about_centre * R.transpose() - b.first_moment * c.transpose();
+    b.inertia.diagonal().array() += b.first_moment.dot(c);
+    return b;
+  }
+  b = body.inertia;
   shift_inertia(R, p, b.mass, b.first_moment, b.inertia);
   return b;
 }
@@ -67,7 +76,7 @@ Vector6 momentum(const InertialParameters& b, const Vector6& v) {
 
 struct ArticulatedBody {
   Vector6 S;        // motion subspace: revolute [z; p x z], prismatic [0; z] (z the joint axis, p its frame origin)
-  Vector6 v, c;     // velocity, velocity-product acceleration v x m (S qd)
+  Vector6 c;        // velocity-product acceleration v x m (S qd)
   BlockInertia IA;  // articulated inertia
   Vector6 pA;       // articulated bias force
   Vector6 U;        // IA S
@@ -90,8 +99,12 @@ Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::Ref<c
     ArticulatedBody& a = L[i];
     const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
     const Frame<double> T = body.transform(q[i]);
-    p += R * T.p;
-    R = R * T.R;
+    if (i == 0) {  // the base frame is the identity
+      R = T.R, p = T.p;
+    } else {
+      p += R * T.p;
+      R = R * T.R;
+    }
     const Eigen::Vector3d z = R.col(2);
     if (body.prismatic) {
       a.S << Eigen::Vector3d::Zero(), z;
@@ -100,9 +113,8 @@ Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::Ref<c
     }
     const Vector6 joint = a.S * qd[i];
     v += joint;
-    a.v = v;
     a.c = cross_motion(v, joint);
-    const InertialParameters own = in_base(body.inertia, R, p);
+    const InertialParameters own = in_base(body, R, p);
     a.IA = spatial_inertia(own);
     a.pA = cross_force(v, momentum(own, v));
   }

@@ -38,29 +38,11 @@ Eigen::VectorXd rigid_body_torques(const Robot& robot, const std::vector<Inertia
                       qdd);
 }
 
-double coulomb_shape(double smoothing, double qd) {
-  // The algebraic sigmoid qd / sqrt(qd^2 + eps^2): as smooth as tanh(qd / eps), with the same slope at rest, and
-  // several times cheaper (it runs in every right-hand side of a simulation).
-  if (smoothing > 0.0) return qd / std::sqrt(qd * qd + smoothing * smoothing);
-  return static_cast<double>((qd > 0.0) - (qd < 0.0));
-}
-
 double coulomb_shape(const Robot& robot, double qd) { return coulomb_shape(robot.coulomb_smoothing, qd); }
-
-namespace {
-double friction(double viscous, double coulomb, double smoothing, double qd) {
-  return viscous * qd + coulomb * coulomb_shape(smoothing, qd);
-}
-}  // namespace
-
-double joint_friction(const RigidBodyModel& model, int joint, double qd) {
-  const RigidBody& b = model.bodies[static_cast<std::size_t>(joint)];
-  return friction(b.viscous, b.coulomb, model.coulomb_smoothing, qd);
-}
 
 double joint_friction(const Robot& robot, int joint, double qd) {
   const Link& l = robot.links[joint];
-  return friction(l.viscous, l.coulomb, robot.coulomb_smoothing, qd);
+  return friction_torque(l.viscous, l.coulomb, robot.coulomb_smoothing, qd);
 }
 
 namespace {

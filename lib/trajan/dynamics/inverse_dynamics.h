@@ -5,6 +5,7 @@
 // ch. 5) in link coordinates.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "trajan/dynamics/inertial_parameters.h"
@@ -36,11 +37,22 @@ Eigen::VectorXd coriolis_torques(const Robot& robot, const Eigen::VectorXd& q, c
 // and the constant torque offset.
 Eigen::VectorXd joint_side_torques(const RigidBodyModel& model, const Eigen::VectorXd& qd);
 Eigen::VectorXd joint_side_torques(const Robot& robot, const Eigen::VectorXd& qd);
-// qd / sqrt(qd^2 + eps^2) with eps = the Coulomb smoothing, or sign(qd) when eps is 0 (sign(0) = 0).
-double coulomb_shape(double smoothing, double qd);
+// qd / sqrt(qd^2 + eps^2) with eps = the Coulomb smoothing, or sign(qd) when eps is 0 (sign(0) = 0): an algebraic
+// sigmoid as smooth as tanh(qd / eps), with the same slope at rest, and several times cheaper; inline, as the
+// friction below, for it runs in every right-hand side of a simulation.
+inline double coulomb_shape(double smoothing, double qd) {
+  if (smoothing > 0.0) return qd / std::sqrt(qd * qd + smoothing * smoothing);
+  return static_cast<double>((qd > 0.0) - (qd < 0.0));
+}
 double coulomb_shape(const Robot& robot, double qd);
 // Friction torque of one joint: viscous qd + coulomb coulomb_shape(qd).
-double joint_friction(const RigidBodyModel& model, int joint, double qd);
+inline double friction_torque(double viscous, double coulomb, double smoothing, double qd) {
+  return viscous * qd + coulomb * coulomb_shape(smoothing, qd);
+}
+inline double joint_friction(const RigidBodyModel& model, int joint, double qd) {
+  const RigidBody& b = model.bodies[static_cast<std::size_t>(joint)];
+  return friction_torque(b.viscous, b.coulomb, model.coulomb_smoothing, qd);
+}
 double joint_friction(const Robot& robot, int joint, double qd);
 // Its first and second derivatives in qd: viscous + coulomb eps^2 / r^3 and -3 coulomb eps^2 qd / r^5 with
 // r = sqrt(qd^2 + eps^2) (viscous and 0 where eps = 0, away from rest).

@@ -33,6 +33,11 @@ RigidBodyModel::RigidBodyModel(const Robot& robot, const std::vector<InertialPar
     b.offset = link.offset;
     b.inertia = own ? inertial_parameters(link) : link_parameters[static_cast<std::size_t>(i)];
     shift_inertia(b.link_in_joint.R, b.link_in_joint.p, b.inertia.mass, b.inertia.first_moment, b.inertia.inertia);
+    if (b.inertia.mass > 0.0) {
+      const Eigen::Vector3d& c = b.centre_of_mass = b.inertia.first_moment / b.inertia.mass;
+      b.inertia_about_centre =
+          b.inertia.inertia - b.inertia.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    }
     b.armature = own ? link.armature : armature[i];
     b.viscous = link.viscous;
     b.coulomb = link.coulomb;

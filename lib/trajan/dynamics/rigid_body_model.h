@@ -20,6 +20,9 @@ struct RigidBody {
   bool prismatic = false;
   double offset = 0.0;           // joint coordinate = q + offset
   InertialParameters inertia;    // about G_i's origin, in G_i's axes
+  // The same about the centre of mass (for a positive mass): its position in G_i and the inertia about it.
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_about_centre = Eigen::Matrix3d::Zero();
   double armature = 0.0, viscous = 0.0, coulomb = 0.0, torque_offset = 0.0;
 
   // G_i in G_{i-1} at joint coordinate q.

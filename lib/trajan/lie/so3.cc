@@ -36,12 +36,6 @@ Coefficients coefficients(double t) {
 
 }  // namespace
 
-Eigen::Matrix3d hat(const Eigen::Vector3d& r) {
-  Eigen::Matrix3d m;
-  m << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
-  return m;
-}
-
 Eigen::Vector3d vee(const Eigen::Matrix3d& m) {
   return 0.5 * Eigen::Vector3d(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1));
 }

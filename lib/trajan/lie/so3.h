@@ -9,7 +9,12 @@
 
 namespace trajan::so3 {
 
-Eigen::Matrix3d hat(const Eigen::Vector3d& r);  // r^ with r^ x = r cross x
+// r^ with r^ x = r cross x (inline: the dynamics build one per body in every call).
+inline Eigen::Matrix3d hat(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d m;
+  m << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+  return m;
+}
 Eigen::Vector3d vee(const Eigen::Matrix3d& m);  // inverse of hat (the skew part of m)
 Eigen::Matrix3d exp(const Eigen::Vector3d& r);  // Rodrigues' formula
 // The rotation vector of R with angle in [0, pi] (at exactly pi either of the two opposite axes).
