@@ -14,7 +14,9 @@
 
 namespace trajan {
 
-struct RigidBody {
+// Each body starts a cache line: with its 3 x 3 blocks straddling lines, as the heap happened to place them, the
+// articulated-body algorithm ran 10 % slower (880 against 795 ns on the PUMA 560, same code).
+struct alignas(64) RigidBody {
   Frame<double> fixed;           // G_i before its motion, in G_{i-1}: link_in_joint_{i-1} before_i Q_i
   Frame<double> link_in_joint;   // F_i in G_i: Q_i^T after_i
   bool prismatic = false;
