@@ -3,7 +3,6 @@
 #include "trajan/dynamics/chain_storage.h"
 #include "trajan/dynamics/inverse_dynamics.h"
 #include "trajan/lie/so3.h"
-#include "trajan/robot/kinematics.h"
 
 namespace trajan {
 namespace {
@@ -47,7 +46,9 @@ struct BlockInertia {
 };
 
 // A body's (m, h, I_o) about its joint frame's origin in that frame's axes, the frame at (R, p), moved to the base
-// origin and axes (shift_inertia).
+// origin and axes: where it has a centre of mass c' = p + R c, as I_O = R I_c R^T + m (|c'|^2 1 - c' c'^T) written
+// out (shift_inertia with no first moment to carry, but 7 % of the whole algorithm slower through it), else by
+// shift_inertia.
 InertialParameters in_base(const RigidBody& body, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
   InertialParameters b;
   if (body.inertia.mass > 0.0) {

@@ -33,10 +33,12 @@ RigidBodyModel::RigidBodyModel(const Robot& robot, const std::vector<InertialPar
     b.offset = link.offset;
     b.inertia = own ? inertial_parameters(link) : link_parameters[static_cast<std::size_t>(i)];
     shift_inertia(b.link_in_joint.R, b.link_in_joint.p, b.inertia.mass, b.inertia.first_moment, b.inertia.inertia);
-    if (b.inertia.mass > 0.0) {
-      const Eigen::Vector3d& c = b.centre_of_mass = b.inertia.first_moment / b.inertia.mass;
-      b.inertia_about_centre =
-          b.inertia.inertia - b.inertia.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    if (b.inertia.mass > 0.0) {  // the same about the centre of mass: the body's frame sits at -c from there
+      b.centre_of_mass = b.inertia.first_moment / b.inertia.mass;
+      InertialParameters about_centre = b.inertia;
+      shift_inertia(Eigen::Matrix3d::Identity().eval(), Eigen::Vector3d(-b.centre_of_mass), about_centre.mass,
+                    about_centre.first_moment, about_centre.inertia);
+      b.inertia_about_centre = about_centre.inertia;
     }
     b.armature = own ? link.armature : armature[i];
     b.viscous = link.viscous;

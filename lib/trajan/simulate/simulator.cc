@@ -94,6 +94,15 @@ void evaluate_on_rigid_plane(const Context& c, const Eigen::VectorXd& q, const E
   e.force = m.multiplier * plane.normal;
 }
 
+// The torque applied at state y: the one held over the period, else the controller's, saturated as the drives
+// deliver it (the state's parts are copied for the controller only).
+Eigen::VectorXd applied_torque(const Context& c, const Eigen::VectorXd& y, const Eigen::Vector3d& force,
+                               const DesiredState& d) {
+  if (c.held_torque) return *c.held_torque;
+  const int n = c.plant->num_joints();
+  return saturated(c, c.controller->torque(y.head(n), y.segment(n, n), force, d, y.tail(y.size() - 2 * n)));
+}
+
 // Evaluated in every right-hand side: the state's parts are views, copied only where a function takes vectors.
 Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
   const int n = c.plant->num_joints();
@@ -106,24 +115,22 @@ Evaluation evaluate(Context& c, double t, const Eigen::VectorXd& y) {
   } else if (c.in_contact) {
     const TaskState tool = task_state(*c.plant, {0, 1, 2}, q, qd);
     e.force = compliant_contact_force(*c.environment, tool.x, tool.xd);
-    e.tau = c.held_torque ? *c.held_torque : saturated(c, c.controller->torque(q, qd, e.force, d, s));
+    e.tau = applied_torque(c, y, e.force, d);
     e.qdd = forward_dynamics(*c.dynamics, q, qd, e.tau + tool.J.transpose() * e.force);  // tau + J^T F
   } else {
-    e.tau = c.held_torque ? *c.held_torque : saturated(c, c.controller->torque(q, qd, e.force, d, s));
+    e.tau = applied_torque(c, y, e.force, d);
     e.qdd = forward_dynamics(*c.dynamics, q, qd, e.tau);
   }
   e.state_rate = c.controller->state_derivative(q, qd, e.qdd, e.force, d, s);
   return e;
 }
 
-// The torque a control instant holds, computed from the state there as a continuous controller's (saturated); in
-// free space without evaluating the plant's acceleration.
+// The torque a control instant holds, computed from the state there as a continuous controller's; in free space
+// without evaluating the plant's acceleration.
 Eigen::VectorXd commanded_torque(Context& c, double t, const Eigen::VectorXd& y) {
   c.held_torque.reset();
   if (c.environment->present()) return evaluate(c, t, y).tau;  // the force the controller reads depends on it
-  const int n = c.plant->num_joints();
-  return saturated(c, c.controller->torque(y.head(n), y.segment(n, n), Eigen::Vector3d::Zero(), desired_at(c, t),
-                                           y.tail(y.size() - 2 * n)));
+  return applied_torque(c, y, Eigen::Vector3d::Zero(), desired_at(c, t));
 }
 
 struct ToolMotion {
@@ -367,9 +374,16 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
       log.free_error.push_back((x_error - normal.dot(x_error) * normal).norm());
     }
   };
-  // Banks CVODES's counters before CVodeReInit zeroes them.
+  std::optional<StiffnessGuardedRungeKutta> one_step_method;
+  if (one_step) one_step_method.emplace(static_cast<int>(y0.size()), period, options.max_steps);
+  // Banks the integrator's counters: CVODES's before CVodeReInit zeroes them.
   auto bank_counters = [&] {
-    if (one_step) return;
+    if (one_step) {  // the one-step method counts over the whole run
+      summary.steps = one_step_method->steps();
+      summary.rhs_evaluations = one_step_method->rate_evaluations();
+      summary.error_test_failures = one_step_method->rejected_steps();
+      return;
+    }
     long steps = 0, rhs = 0, rejected = 0;
     CVodeGetNumSteps(solver.cvode, &steps);
     CVodeGetNumRhsEvals(solver.cvode, &rhs);
@@ -380,8 +394,6 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
   };
   // Holds the torque computed from the state at the start of a control period (saturated like a continuous one).
   auto hold = [&](double t) { context.held_torque = commanded_torque(context, t, y); };
-  std::optional<StiffnessGuardedRungeKutta> one_step_method;
-  if (one_step) one_step_method.emplace(static_cast<int>(y0.size()), period, options.max_steps);
   const StiffnessGuardedRungeKutta::Rate rate = [&context](double t, const Eigen::VectorXd& state,
                                                            Eigen::VectorXd& ydot) { state_rate(context, t, state, ydot); };
   const Eigen::Map<Eigen::VectorXd> state(N_VGetArrayPointer_Serial(solver.y), y0.size());
@@ -458,11 +470,6 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
     summary.message = std::string("at t = ") + std::to_string(t) + " s: " + e.what();
   }
   bank_counters();
-  if (one_step) {
-    summary.steps = one_step_method->steps();
-    summary.rhs_evaluations = one_step_method->rate_evaluations();
-    summary.error_test_failures = one_step_method->rejected_steps();
-  }
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   const SimulationLog& log = result.log;

@@ -55,7 +55,7 @@ bool StiffnessGuardedRungeKutta::advance(const Rate& rate, double& t, double tar
     t = landing ? target : t + h;
     ++steps_;
     // A step shortened only to land on target does not shorten the next one.
-    step_ = std::min({longest_step_, 2.0 * std::max(h, step_), fitting});
+    step_ = std::min({longest_step_, 2.0 * step_, fitting});
   }
   return true;
 }
