@@ -171,11 +171,12 @@ void computed_torque_10s(benchmark::State& state, const Robot& robot, const Eige
     state.counters["real_time_factor"] = 10.0 / r.summary.wall_time;
     state.counters["steps"] = static_cast<double>(r.summary.steps);
     state.counters["rejected"] = static_cast<double>(r.summary.error_test_failures);
+    state.counters["split"] = static_cast<double>(r.summary.split_periods);
   }
 }
 
 // The PUMA 560: continuous control, or a 1 kHz zero-order hold integrated by CVODES's BDF or by the Runge-Kutta
-// periods.
+// periods (split at the friction's stiff part near rest).
 void BM_Puma560_ComputedTorque_10s(benchmark::State& state) {
   Eigen::VectorXd from(6), to(6);
   from << 0, 0.8, -3.1, 0, 0.8, 0;

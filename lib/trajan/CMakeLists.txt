@@ -84,7 +84,7 @@ add_library(trajan_control
 target_link_libraries(trajan_control PUBLIC trajan_dynamics)
 
 add_library(trajan_simulate simulate/simulator.cc simulate/environment.cc simulate/plane_constraint.cc
-  simulate/stiffness_guarded_runge_kutta.cc)
+  simulate/stiffness_guarded_runge_kutta.cc simulate/frozen_friction.cc)
 target_link_libraries(trajan_simulate PUBLIC trajan_control
   PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)

@@ -53,6 +53,26 @@ std::vector<Eigen::VectorXd> fixed_step_reference(const Robot& plant, const Cont
   return q;
 }
 
+// y = (x, z): x' = -lambda (x - sin t) + cos t, z' = x, from (1, 0): x = sin t + exp(-lambda t),
+// z = 1 - cos t + (1 - exp(-lambda t)) / lambda. The stiff part is (-lambda x, x), the rest (lambda sin t + cos t, 0).
+struct StiffRelaxation final : StiffnessGuardedRungeKutta::StiffPart {
+  double lambda;
+  explicit StiffRelaxation(double l) : lambda(l) {}
+  void freeze(const Eigen::VectorXd&) override {}
+  void rate(const Eigen::VectorXd& y, Eigen::VectorXd& ydot) const override { ydot << -lambda * y[0], y[0]; }
+  StiffnessGuardedRungeKutta::Rate full() const {
+    return [l = lambda](double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
+      ydot << -l * (y[0] - std::sin(t)) + std::cos(t), y[0];
+    };
+  }
+};
+
+double largest_gap(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
+  double gap = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) gap = std::max(gap, (a[k] - b[k]).cwiseAbs().maxCoeff());
+  return gap;
+}
+
 ControllerSettings computed_torque(int n) {
   ControllerSettings s;
   s.kp = Eigen::VectorXd::Constant(n, 400.0);
@@ -92,12 +112,40 @@ TEST_CASE("Runge-Kutta periods: a stiff decay shortens the step to the bound and
   INFO(rk.steps() << " steps, " << rk.rejected_steps() << " rejected; stiff part up to " << largest_stiff_after);
   CHECK(t == 0.1);
   CHECK(std::abs(y[1] - std::exp(-0.1)) < 1e-12);
-  // While it shows, every step keeps h 1e4 <= 0.25 (the first millisecond: at least 40 steps); once it has decayed
+  // While it shows, every step keeps h 1e4 <= 0.125 (the first millisecond: at least 80 steps); once it has decayed
   // below what rho sees, the step grows and the mode is held at about rho^-2 = 1e-8 of the slow part (RK4 at
   // h = 1 ms multiplies it by |R(-10)| = 291 per step).
-  CHECK(rk.steps() >= 40);
+  CHECK(rk.steps() >= 80);
   CHECK(rk.steps() < 4000);
   CHECK(largest_stiff_after < 1e-6);
+}
+
+TEST_CASE("Runge-Kutta periods: a stiff period is split, the stiff part stepped alone, the rest trapezoidal",
+          "[simulate]") {
+  const double lambda = 1e4, period = 1e-3;
+  StiffRelaxation stiff(lambda);
+  StiffnessGuardedRungeKutta split(2, period, 100000, &stiff);
+  StiffnessGuardedRungeKutta plain(2, period, 100000);
+  Eigen::VectorXd y = Eigen::Vector2d(1.0, 0.0), x = y;
+  double t = 0.0, s = 0.0, largest_error = 0.0;
+  for (int k = 1; k <= 1000; ++k) {
+    REQUIRE(split.advance(stiff.full(), t, k * period, y));
+    REQUIRE(plain.advance(stiff.full(), s, k * period, x));
+    const Eigen::Vector2d exact(std::sin(t) + std::exp(-lambda * t),
+                                1.0 - std::cos(t) + (1.0 - std::exp(-lambda * t)) / lambda);
+    largest_error = std::max(largest_error, (y - exact).cwiseAbs().maxCoeff());
+  }
+  INFO("split: " << split.split_periods() << " periods split, " << split.rate_evaluations() << " rates, "
+                 << split.stiff_part_evaluations() << " stiff parts; plain: " << plain.rate_evaluations()
+                 << " rates; largest error " << largest_error);
+  CHECK(t == 1.0);
+  CHECK(split.split_periods() == 1000);  // h lambda = 10 at every period: split from the first on
+  CHECK(split.rate_evaluations() <= 4 + 2 * 1000);  // the first full step's trial, then two per period
+  CHECK(split.stiff_part_evaluations() > 80 * 1000);  // h lambda <= 0.125 in the corrector pass
+  // The rest's curvature lambda sin t against its chord: at most h^2 lambda / 8 = 1.25e-3, which x follows as
+  // 1.25e-3 / lambda; z integrates the difference between the ends of a period, where the chord is exact.
+  CHECK(largest_error < 2e-7);
+  CHECK((y - x).cwiseAbs().maxCoeff() < 2e-7);
 }
 
 TEST_CASE("Runge-Kutta periods: failures say why and where", "[simulate]") {
@@ -142,7 +190,8 @@ TEST_CASE("rk4 sampled-data simulation agrees with a fixed-step RK4 reference wi
   double gap = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) gap = std::max(gap, (run.log.q[k] - reference[k]).cwiseAbs().maxCoeff());
   INFO("largest gap to the reference " << gap << " rad");
-  CHECK(gap < 1e-8);
+  CHECK(gap < 1e-8);  // measured 1.9e-10
+  CHECK(run.summary.split_periods > 0);  // near rest the friction's stiff part is split off
   // BDF on the same hold agrees to its tolerances.
   options.method = SimulationOptions::Method::kBdf;
   const SimulationResult bdf = simulate(plant, *controller, desired, t, options);
@@ -150,6 +199,29 @@ TEST_CASE("rk4 sampled-data simulation agrees with a fixed-step RK4 reference wi
   for (std::size_t k = 0; k < t.size(); ++k) bdf_gap = std::max(bdf_gap, (bdf.log.q[k] - reference[k]).cwiseAbs().maxCoeff());
   INFO("BDF's gap " << bdf_gap << " rad");
   CHECK(bdf_gap < 1e-5);  // measured 1.6e-6 at rtol 1e-8, atol 1e-10
+}
+
+TEST_CASE("rk4 split periods: a joint reversing while the others move agrees with the reference", "[simulate]") {
+  // Joint 1 ends at -1 rad/s: it turns back near t = 1.3 s at speed on the other joints, where its friction is
+  // stiff while q moves by 1e-3 rad per period (the slow part's chord then carries M(q)'s change).
+  const Robot plant = load_shipped_robot("puma560.yaml");
+  Eigen::VectorXd from(6), to(6), end_speed = Eigen::VectorXd::Constant(6, 0.5);
+  from << 0, 0.8, -3.1, 0, 0.8, 0;
+  to << 0.5, 0.5, -2.5, 0.5, -0.5, 1.0;
+  end_speed[0] = -1.0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  const PiecewisePolynomial desired = quintic(from, to, zero, end_speed, zero, zero, 2.0);
+  const auto controller = make_controller(computed_torque(6), plant);
+  const std::vector<double> t = time_grid(0.0, 2.0, 0.01);
+  SimulationOptions options;
+  options.control_rate = 1000.0;
+  const SimulationResult run = simulate(plant, *controller, desired, t, options);
+  INFO(run.summary.brief_report());
+  REQUIRE(run.summary.termination == Termination::kSuccess);
+  const double gap = largest_gap(run.log.q, fixed_step_reference(plant, *controller, desired, 1e-3, 32, t));
+  INFO("largest gap to the reference " << gap << " rad");
+  CHECK(gap < 1e-8);  // measured 8.1e-9 (the same against 256 steps per period; 2.6e-8 at a bound of 0.25)
+  CHECK(run.summary.split_periods > 0);
 }
 
 TEST_CASE("rk4 integrates the controller's own states (adaptive computed torque) as BDF does", "[simulate]") {

@@ -21,6 +21,7 @@
 #include "trajan/dynamics/mass_matrix.h"
 #include "trajan/dynamics/workspace.h"
 #include "trajan/robot/kinematics.h"
+#include "trajan/simulate/frozen_friction.h"
 #include "trajan/simulate/plane_constraint.h"
 #include "trajan/simulate/stiffness_guarded_runge_kutta.h"
 
@@ -282,7 +283,9 @@ std::string SimulationSummary::brief_report() const {
   std::ostringstream m;
   m << "simulation " << to_string(termination) << " at t = " << final_time << " s: " << integrator << ", " << steps
     << " steps ("
-    << error_test_failures << " rejected), " << rhs_evaluations << " right-hand sides, " << wall_time << " s wall";
+    << error_test_failures << " rejected), " << rhs_evaluations << " right-hand sides, ";
+  if (split_periods > 0) m << split_periods << " periods split at the friction's stiff part, ";
+  m << wall_time << " s wall";
   if (!message.empty()) m << "; " << message;
   return m.str();
 }
@@ -374,14 +377,22 @@ SimulationResult simulate(const Robot& plant, const Controller& controller, cons
       log.free_error.push_back((x_error - normal.dot(x_error) * normal).norm());
     }
   };
+  // Near rest the friction's stiff part is split off (free space, no controller states: there the rest of the rate
+  // varies slowly within a period).
+  FrozenFriction frozen_friction(dynamics);
+  const bool split_friction = !environment.present() && y0.size() == 2 * n;
   std::optional<StiffnessGuardedRungeKutta> one_step_method;
-  if (one_step) one_step_method.emplace(static_cast<int>(y0.size()), period, options.max_steps);
+  if (one_step) {
+    one_step_method.emplace(static_cast<int>(y0.size()), period, options.max_steps,
+                            split_friction ? &frozen_friction : nullptr);
+  }
   // Banks the integrator's counters: CVODES's before CVodeReInit zeroes them.
   auto bank_counters = [&] {
     if (one_step) {  // the one-step method counts over the whole run
       summary.steps = one_step_method->steps();
       summary.rhs_evaluations = one_step_method->rate_evaluations();
       summary.error_test_failures = one_step_method->rejected_steps();
+      summary.split_periods = one_step_method->split_periods();
       return;
     }
     long steps = 0, rhs = 0, rejected = 0;

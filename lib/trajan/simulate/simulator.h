@@ -57,6 +57,7 @@ struct SimulationSummary {
   std::string integrator;  // "CVODES BDF", "CVODES Adams" or "RK4 per control period"
   long steps = 0, rhs_evaluations = 0;
   long error_test_failures = 0;       // CVODES steps rejected by its local error test (rk4: by its stiffness bound)
+  long split_periods = 0;             // rk4: periods split at the friction's stiff part (near rest)
   double wall_time = 0.0;             // [s]
   Eigen::VectorXd rms_error, max_error;  // per joint, |q_desired - q| over the log
   Eigen::VectorXd max_torque, max_torque_ratio;  // per joint, max |tau| and its ratio to the torque limit
