@@ -80,6 +80,23 @@ ControllerSettings computed_torque(int n) {
   return s;
 }
 
+// The PUMA 560 (Coulomb friction: stiff near rest) under computed torque held at 1 kHz.
+struct PumaHeldAt1kHz {
+  Robot plant = load_shipped_robot("puma560.yaml");
+  std::unique_ptr<Controller> controller = make_controller(computed_torque(6), plant);
+
+  SimulationResult run(const PiecewisePolynomial& desired, const std::vector<double>& t,
+                       SimulationOptions::Method method) const {
+    SimulationOptions options;
+    options.control_rate = 1000.0;
+    options.method = method;
+    return simulate(plant, *controller, desired, t, options);
+  }
+  std::vector<Eigen::VectorXd> reference(const PiecewisePolynomial& desired, const std::vector<double>& t) const {
+    return fixed_step_reference(plant, *controller, desired, 1e-3, 32, t);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("Runge-Kutta periods: fourth order on a smooth motion, one step per period", "[simulate]") {
@@ -170,57 +187,46 @@ TEST_CASE("Runge-Kutta periods: failures say why and where", "[simulate]") {
 }
 
 TEST_CASE("rk4 sampled-data simulation agrees with a fixed-step RK4 reference within 1e-8 rad", "[simulate]") {
-  // The PUMA 560 (Coulomb friction: stiff near rest) starting and ending at rest, 1 kHz hold.
-  const Robot plant = load_shipped_robot("puma560.yaml");
+  // Starting and ending at rest.
+  const PumaHeldAt1kHz puma;
   Eigen::VectorXd from(6), to(6);
   from << 0, 0.8, -3.1, 0, 0.8, 0;
   to << 1.5, 0.5, -2.5, 0.5, -0.5, 3.0;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
   const PiecewisePolynomial desired = quintic(from, to, zero, zero, zero, zero, 2.0);
-  const auto controller = make_controller(computed_torque(6), plant);
   const std::vector<double> t = time_grid(0.0, 2.5, 0.01);
-  SimulationOptions options;
-  options.control_rate = 1000.0;
-  options.method = SimulationOptions::Method::kRungeKutta4;
-  const SimulationResult run = simulate(plant, *controller, desired, t, options);
+  const SimulationResult run = puma.run(desired, t, SimulationOptions::Method::kRungeKutta4);
   INFO(run.summary.brief_report());
   REQUIRE(run.summary.termination == Termination::kSuccess);
-  const std::vector<Eigen::VectorXd> reference = fixed_step_reference(plant, *controller, desired, 1e-3, 32, t);
+  const std::vector<Eigen::VectorXd> reference = puma.reference(desired, t);
   REQUIRE(reference.size() == t.size());
-  double gap = 0.0;
-  for (std::size_t k = 0; k < t.size(); ++k) gap = std::max(gap, (run.log.q[k] - reference[k]).cwiseAbs().maxCoeff());
+  const double gap = largest_gap(run.log.q, reference);
   INFO("largest gap to the reference " << gap << " rad");
   CHECK(gap < 1e-8);  // measured 1.9e-10
   CHECK(run.summary.split_periods > 0);  // near rest the friction's stiff part is split off
   // BDF on the same hold agrees to its tolerances.
-  options.method = SimulationOptions::Method::kBdf;
-  const SimulationResult bdf = simulate(plant, *controller, desired, t, options);
-  double bdf_gap = 0.0;
-  for (std::size_t k = 0; k < t.size(); ++k) bdf_gap = std::max(bdf_gap, (bdf.log.q[k] - reference[k]).cwiseAbs().maxCoeff());
+  const double bdf_gap = largest_gap(puma.run(desired, t, SimulationOptions::Method::kBdf).log.q, reference);
   INFO("BDF's gap " << bdf_gap << " rad");
   CHECK(bdf_gap < 1e-5);  // measured 1.6e-6 at rtol 1e-8, atol 1e-10
 }
 
 TEST_CASE("rk4 split periods: a joint reversing while the others move agrees with the reference", "[simulate]") {
-  // Joint 1 ends at -1 rad/s: it turns back near t = 1.3 s at speed on the other joints, where its friction is
-  // stiff while q moves by 1e-3 rad per period (the slow part's chord then carries M(q)'s change).
-  const Robot plant = load_shipped_robot("puma560.yaml");
+  // Joint 1 ends at -1 rad/s: it turns back near t = 1.48 s, its friction stiff while the other joints move about
+  // 5e-4 rad per period (the slow part's chord then carries M(q)'s change).
+  const PumaHeldAt1kHz puma;
   Eigen::VectorXd from(6), to(6), end_speed = Eigen::VectorXd::Constant(6, 0.5);
   from << 0, 0.8, -3.1, 0, 0.8, 0;
   to << 0.5, 0.5, -2.5, 0.5, -0.5, 1.0;
   end_speed[0] = -1.0;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
   const PiecewisePolynomial desired = quintic(from, to, zero, end_speed, zero, zero, 2.0);
-  const auto controller = make_controller(computed_torque(6), plant);
   const std::vector<double> t = time_grid(0.0, 2.0, 0.01);
-  SimulationOptions options;
-  options.control_rate = 1000.0;
-  const SimulationResult run = simulate(plant, *controller, desired, t, options);
+  const SimulationResult run = puma.run(desired, t, SimulationOptions::Method::kAutomatic);
   INFO(run.summary.brief_report());
   REQUIRE(run.summary.termination == Termination::kSuccess);
-  const double gap = largest_gap(run.log.q, fixed_step_reference(plant, *controller, desired, 1e-3, 32, t));
+  const double gap = largest_gap(run.log.q, puma.reference(desired, t));
   INFO("largest gap to the reference " << gap << " rad");
-  CHECK(gap < 1e-8);  // measured 8.1e-9 (the same against 256 steps per period; 2.6e-8 at a bound of 0.25)
+  CHECK(gap < 1e-8);  // measured 8.0e-9 (the same against 256 steps per period; 2.6e-8 at a bound of 0.25)
   CHECK(run.summary.split_periods > 0);
 }
 
