@@ -1,8 +1,8 @@
 #include "trajan/profiles/synchronised_motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <limits>
@@ -209,54 +209,63 @@ PiecewisePolynomial motion_polynomial(const SynchronisedMotion& motion) {
   double T = motion.duration;
   for (const JointMotion& j : motion.joints) T = std::max(T, j.duration());
   if (!(T > 0.0)) throw InvalidInput("the motion takes no time (every joint starts at its goal, at rest)");
-  // Union of the joints' breaks.
+  // The union of the joints' breaks, each tagged with its joint; each joint's are sorted already, so they are
+  // merged joint by joint (linear, where a sort of them all is not).
+  struct JointBreak {
+    double time;
+    int joint;
+  };
   std::size_t phases = 0;
   for (const JointMotion& j : motion.joints) phases += j.phases().size();
-  // Each joint's breaks are sorted already: merged joint by joint (linear, where a sort of them all is not).
-  std::vector<double> breaks, merged;
-  breaks.reserve(phases + 2);
-  merged.reserve(phases + 2);
-  breaks.push_back(0.0);
-  for (const JointMotion& j : motion.joints) {
-    const std::size_t sorted = breaks.size();
+  std::vector<JointBreak> all, merged;
+  all.reserve(phases);
+  merged.reserve(phases);
+  for (int i = 0; i < n; ++i) {
+    const std::size_t sorted = all.size();
     double t = 0.0;
-    for (const MotionPhase& p : j.phases()) breaks.push_back(t += p.duration);
-    merged.clear();
-    std::merge(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(sorted),
-               breaks.begin() + static_cast<std::ptrdiff_t>(sorted), breaks.end(), std::back_inserter(merged));
-    breaks.swap(merged);
+    for (const MotionPhase& p : motion.joints[i].phases()) all.push_back({t += p.duration, i});
+    merged.resize(all.size());
+    const auto middle = all.begin() + static_cast<std::ptrdiff_t>(sorted);
+    std::merge(all.begin(), middle, middle, all.end(), merged.begin(),
+               [](const JointBreak& a, const JointBreak& b) { return a.time < b.time; });
+    all.swap(merged);
   }
+  // The breaks kept (apart by more than the tolerance, inside (0, T)), and per kept break and joint how many of
+  // the joint's phase ends fall on it: a joint's phase at a segment is then a running sum, without a search (whose
+  // data-dependent branches cost more than the arithmetic). A phase end at or past T - tolerance is no break: the
+  // joint's last phase runs to T.
   const double tolerance = kBreakMergeTolerance * std::max(1.0, T);
-  std::size_t kept = 1;
-  for (std::size_t k = 1; k < breaks.size(); ++k) {
-    if (breaks[k] > breaks[kept - 1] + tolerance && breaks[k] < T - tolerance) breaks[kept++] = breaks[k];
+  std::vector<double> breaks{0.0};
+  breaks.reserve(phases + 2);
+  std::vector<unsigned char> phase_ends(static_cast<std::size_t>(n) * (phases + 1), 0);
+  for (const JointBreak& b : all) {
+    if (b.time >= T - tolerance) break;
+    if (b.time > breaks.back() + tolerance) breaks.push_back(b.time);
+    ++phase_ends[(breaks.size() - 1) * static_cast<std::size_t>(n) + static_cast<std::size_t>(b.joint)];
   }
-  breaks.resize(kept);
   breaks.push_back(T);
   const std::size_t segments = breaks.size() - 1;
   std::vector<double> c(segments * n * 4);
   for (int i = 0; i < n; ++i) {
-    const std::span<const MotionPhase> phases = motion.joints[i].phases();
-    std::size_t phase = 0;
-    double phase_start = 0.0;
+    const JointMotion& joint = motion.joints[i];
+    const std::span<const MotionPhase> own = joint.phases();
+    const int count = static_cast<int>(own.size());
+    std::array<double, JointMotion::kMaxPhases + 1> phase_start{};
+    for (int p = 0; p < count; ++p) phase_start[p + 1] = phase_start[p] + own[p].duration;
+    int phase = 0;
     for (std::size_t k = 0; k < segments; ++k) {
-      const double mid = 0.5 * (breaks[k] + breaks[k + 1]);
-      while (phase + 1 < phases.size() && mid > phase_start + phases[phase].duration) {
-        phase_start += phases[phase].duration;
-        ++phase;
-      }
+      phase += phase_ends[k * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)];
       double* out = &c[(k * n + i) * 4];
-      if (phases.empty()) {
-        const MotionState& s = motion.joints[i].start();
-        out[0] = s.position, out[1] = 0.0, out[2] = 0.0, out[3] = 0.0;
+      if (count == 0) {
+        out[0] = joint.start().position, out[1] = 0.0, out[2] = 0.0, out[3] = 0.0;
         continue;
       }
       // Past its own end (shorter than T by the fixed-duration search's tolerance) a joint holds its end
       // acceleration: zero jerk, so the acceleration stays continuous into whatever follows.
-      const MotionPhase& p = phases[phase];
-      const bool past_end = mid > phase_start + p.duration;
-      const MotionState& s = past_end ? motion.joints[i].end() : p.start;
-      const double tau = breaks[k] - (past_end ? motion.joints[i].duration() : phase_start);
+      const bool past_end = phase >= count;
+      const MotionPhase& p = own[std::min(phase, count - 1)];
+      const MotionState& s = past_end ? joint.end() : p.start;
+      const double tau = breaks[k] - (past_end ? joint.duration() : phase_start[phase]);
       const double j = past_end ? 0.0 : p.jerk;
       out[0] = s.position + tau * (s.velocity + tau * (s.acceleration / 2.0 + tau * j / 6.0));
       out[1] = s.velocity + tau * (s.acceleration + tau * j / 2.0);
