@@ -64,9 +64,10 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
   // descent the optimiser missed. At 100 steps per segment (the default grid) the bound is within 0.1 % of the
   // optimum; it is computed in CI for the 2- and 3-joint problems (8 of 20, a few seconds each) and for all 20 with
   // TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies 0.05-0.74 % above the optimum.
-  // Measured against the 100-step bound: -0.062 % to +0.013 % (problem 17, 4 joints, 5 via points: a local
-  // minimum of the exact search, 6.81420 s where the grid reaches 6.81332 s; issue 14), so the bound at 100 steps
-  // is held to +0.02 %. The NLP alone (via points at zero acceleration) ended 0.7-12 % above the bound.
+  // Measured against the 100-step bound: -0.062 % to -0.004 % (problem 17, 4 joints, 5 via points, had ended
+  // 0.047 % above it before the second search started from a grid near the first one's result), so the bound at
+  // 100 steps is held to 1e-6 above, as the 30-step one. The NLP alone (via points at zero acceleration) ended
+  // 0.7-12 % above the bound.
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {
@@ -82,13 +83,8 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
     REQUIRE(b.feasible);
     const double gap = r.trajectory.duration() / b.duration - 1.0;
     worst_above = std::max(worst_above, gap);
-    if (fine) {
-      CHECK(gap <= 2e-4);
-      CHECK(gap >= -1e-3);
-    } else {
-      CHECK(gap <= 1e-6);
-      CHECK(gap >= -1e-2);
-    }
+    CHECK(gap <= 1e-6);
+    CHECK(gap >= (fine ? -1e-3 : -1e-2));
     CHECK(r.trajectory.duration() <= *r.nlp_duration);
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }

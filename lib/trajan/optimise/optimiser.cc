@@ -118,23 +118,15 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
   return r;
 }
 
-// From each start the exact search between two polishes (via_state_polish.h: the search ends on kinks, the polish
-// descends along them; the search after it leaves the polish's choice of constrained joints), the lowest total kept.
-// Measured on the 20 random problems of the tests: up to 0.03 % lower than the search alone, the last of them below
-// the 100-step grid bound.
-WaypointStates exact_via_states(const Problem& problem, const std::vector<WaypointStates>& starts,
-                                const NlpOptions& options, int& evaluations) {
-  NlpOptions share = options;
-  share.max_seconds = options.max_seconds / static_cast<double>(starts.size());
-  std::optional<ViaStatePolish> best;
-  for (const WaypointStates& start : starts) {
-    const ViaStatePolish first = polish_via_states(problem, start, share);
-    const ViaStateSearch search = search_via_states(problem, {first.states}, share);
-    evaluations += search.evaluations;
-    ViaStatePolish last = polish_via_states(problem, search.states, share);
-    if (!best || last.duration < best->duration) best = std::move(last);
-  }
-  return best->states;
+// From a start the exact search between two polishes (via_state_polish.h: the search ends on kinks, the polish
+// descends along them; the search after it leaves the polish's choice of constrained joints). Measured on the 20
+// random problems of the tests: up to 0.03 % lower than the search alone.
+ViaStatePolish exact_via_states(const Problem& problem, const WaypointStates& start, const NlpOptions& options,
+                                int& evaluations) {
+  const ViaStatePolish first = polish_via_states(problem, start, options);
+  const ViaStateSearch search = search_via_states(problem, {first.states}, options);
+  evaluations += search.evaluations;
+  return polish_via_states(problem, search.states, options);
 }
 
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
@@ -156,19 +148,27 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   // eight rounds, each longer).
   if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
     r.nlp_duration = r.trajectory.duration();
-    // Two starts: the NLP's via states, and a coarse grid optimum's (grid_bound.h, 16 steps per segment), which
-    // finds the basin of the global optimum where the NLP's structure does not (measured: 1.6 % lower on a random
-    // 2-joint, 3-via problem; at 8 steps two of the 20 random problems of the tests stayed 0.1-0.9 % above the
-    // bound). The stopping states as a start gained nothing on 25 random problems.
+    // Two starts, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h, 16
+    // steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
+    // which the exact search reaches basins the first did not. Measured on the 20 random problems of the tests
+    // against the former second start, a 16-step grid from the stopping seed, in the same total time: problem 17
+    // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
+    // +0.003 / -0.003 %; at 8 steps the grid gained nothing. The stopping states as a start gained nothing on 25
+    // random problems.
     const auto began = std::chrono::steady_clock::now();
-    std::vector<WaypointStates> starts{states_along(r.trajectory, problem)};
+    NlpOptions half = options;
+    half.max_seconds = options.max_seconds / 2.0;
+    ViaStatePolish best = exact_via_states(problem, states_along(r.trajectory, problem), half, r.search_evaluations);
     NlpOptions quiet = options;
     quiet.on_iteration = nullptr;
-    const GridBound coarse = grid_bound(problem, kSeedGridSteps, quiet);
-    if (coarse.solver.termination == Termination::kSuccess) starts.push_back(coarse.states);
-    const WaypointStates best = exact_via_states(problem, starts, options, r.search_evaluations);
+    const GridBound coarse =
+        grid_bound(problem, kSeedGridSteps, quiet, jerk_limited_trajectory(problem, best.states));
+    if (coarse.solver.termination == Termination::kSuccess) {
+      ViaStatePolish second = exact_via_states(problem, coarse.states, half, r.search_evaluations);
+      if (second.duration < best.duration) best = std::move(second);
+    }
     r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    PiecewisePolynomial searched = jerk_limited_trajectory(problem, best);
+    PiecewisePolynomial searched = jerk_limited_trajectory(problem, best.states);
     if (searched.duration() < r.trajectory.duration()) r.trajectory = std::move(searched);
   }
   r.solver.objective = r.trajectory.duration();
