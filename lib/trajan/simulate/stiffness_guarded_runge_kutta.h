@@ -16,8 +16,9 @@
 // (a multirate step): f(t, y) = s(t, y) + phi(y) exactly, phi being the stiff part frozen at the period's start and
 // s = f - phi the rest, which varies slowly. s is evaluated at the period's two ends only (the end from a predictor
 // pass) and taken linear in between (the trapezoidal rule's error, h^3 s'' / 12, for the slow part), while
-// y' = s(t) + phi(y) is integrated by the guarded steps above, each evaluating phi only. Splitting goes on while
-// the stiff part's rho stays above the bound at a full period.
+// y' = s(t) + phi(y) is integrated by the guarded steps above, each evaluating phi only. With a stiff part a period
+// is one full step or split (a full step is never shortened), and splitting goes on while the stiff part's rho
+// stays above the bound at a full period.
 
 #include <Eigen/Core>
 #include <functional>
