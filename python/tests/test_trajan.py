@@ -220,6 +220,9 @@ def test_simulate_and_identify_equal_the_cli(tmp_path):
         assert s.rms_error[i] == float(expected[f"rms_error{i + 1}"])
         assert s.max_torque[i] == float(expected[f"max_torque{i + 1}"])
     assert s.energy == float(expected["energy"])
+    # The 1 kHz hold runs RK4 per period, split at the friction near rest (the PUMA's Coulomb friction).
+    assert s.integrator == expected["integrator"] == "RK4 per control period"
+    assert s.steps == int(expected["steps"]) and s.split_periods > 0
     log = np.loadtxt(tmp_path / "log.csv", delimiter=",", skiprows=1)
     assert np.array_equal(result.t, log[:, 0]) and np.array_equal(result.tau, log[:, 19:25])
     # The simulated log identified: the CLI's report and the module's estimate, parameter by parameter.
