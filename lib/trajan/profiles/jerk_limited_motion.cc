@@ -294,8 +294,7 @@ void trapezoid(const Frame& f, const Tolerance& tol, Collector& out) {
   out.record(c, f.dir);
 }
 
-void collect(const Frame& f, Collector& out) {
-  const Tolerance tol = tolerance_of(f);
+void collect(const Frame& f, const Tolerance& tol, Collector& out) {
   if (!std::isfinite(f.J)) {
     trapezoid(f, tol, out);
     return;
@@ -437,8 +436,9 @@ Solved solve(const MotionState& from, const MotionState& to, const MotionLimits&
   Solved s{JointMotion(from), {}};
   brake(s.braked, l);
   const Frame f = frame_of(s.braked.end(), to, l);
-  collect(f, s.collector);
-  collect(mirrored(f), s.collector);
+  const Tolerance tol = tolerance_of(f);  // of magnitudes only: the mirrored frame's are the same
+  collect(f, tol, s.collector);
+  collect(mirrored(f), tol, s.collector);
   if (!s.collector.found) {
     // Every family was tried; reaching here means a case the enumeration misses, which is a defect to report.
     throw std::logic_error("jerk-limited motion: no profile found from (" + number(from.position) + ", " +
