@@ -81,7 +81,7 @@ struct ArticulatedBody {
   BlockInertia IA;  // articulated inertia
   Vector6 pA;       // articulated bias force
   Vector6 U;        // IA S
-  double D = 0, u = 0;
+  double inverse_D = 0, u = 0;  // 1 / (S^T U + armature)
 };
 
 }  // namespace
@@ -124,13 +124,12 @@ Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::Ref<c
     ArticulatedBody& a = L[i];
     const RigidBody& body = model.bodies[static_cast<std::size_t>(i)];
     a.U = a.IA * a.S;
-    a.D = a.S.dot(a.U) + body.armature;
+    a.inverse_D = 1.0 / (a.S.dot(a.U) + body.armature);
     a.u = tau[i] - joint_friction(model, i, qd[i]) - body.torque_offset - a.S.dot(a.pA);
     if (i > 0) {
-      const double inverse_D = 1.0 / a.D;
-      const BlockInertia Ia = a.IA.minus_outer(a.U, inverse_D);
+      const BlockInertia Ia = a.IA.minus_outer(a.U, a.inverse_D);
       L[i - 1].IA += Ia;
-      L[i - 1].pA += a.pA + Ia * a.c + a.U * (a.u * inverse_D);
+      L[i - 1].pA += a.pA + Ia * a.c + a.U * (a.u * a.inverse_D);
     }
   }
   // Pass 3, outwards: accelerations, the base accelerating upwards at -g (gravity for every body at no cost).
@@ -140,7 +139,7 @@ Eigen::VectorXd forward_dynamics(const RigidBodyModel& model, const Eigen::Ref<c
   for (int i = 0; i < n; ++i) {
     const ArticulatedBody& a = L[i];
     acceleration += a.c;
-    qdd[i] = (a.u - a.U.dot(acceleration)) / a.D;
+    qdd[i] = (a.u - a.U.dot(acceleration)) * a.inverse_D;  // a product: pass 3 is a chain, a division its latency
     acceleration += a.S * qdd[i];
   }
   return qdd;
