@@ -119,10 +119,8 @@ bool StiffnessGuardedRungeKutta::split_period(const Rate& rate, double& t, doubl
   t = time;
   if (outcome != Outcome::kReached) return false;
   ++split_periods_;
-  if (longest_step_ * largest_rho <= stiffness_bound_) {  // no longer stiff at a full period
-    splitting_ = false;
-    step_ = longest_step_;
-  }
+  // No longer stiff at a full period (step_ is the period still: with a stiff part full steps never shorten).
+  if (longest_step_ * largest_rho <= stiffness_bound_) splitting_ = false;
   return true;
 }
 
