@@ -200,10 +200,27 @@ void both_acceleration_limits(const Frame& f, const Tolerance& tol, Collector& o
   }
 }
 
+// The sign of the hold of ACC0 and ACC1 before their quartic is solved. The final velocity gives the hold at +A
+// (ACC0) as t1 = (R + (m^2 - A^2) / J) / A and the hold at -A (ACC1) as t5 = (-R + (p^2 - A^2) / J) / A, with
+// R = vf - v0 + (a0^2 - af^2) / (2 J) and |m|, |p| <= A: so ACC0 needs R >= 0 and ACC1 R <= 0, in each frame one of
+// the two. The margin covers consider()'s time tolerance and the rounding of R, so that no solution it would accept
+// is skipped (the results are bitwise those of solving both).
+enum class HoldSign { positive, negative, either };
+
+HoldSign hold_sign(const Frame& f, const Tolerance& tol) {
+  const double J = f.J, A = f.A;
+  const double R = f.vf - f.v0 + (f.a0 * f.a0 - f.af * f.af) / (2.0 * J);
+  const double margin = 3.0 * A * tol.time +
+                        1e-10 * (std::abs(f.v0) + std::abs(f.vf) + (f.a0 * f.a0 + f.af * f.af + 2.0 * A * A) / J);
+  if (R < -margin) return HoldSign::negative;
+  if (R > margin) return HoldSign::positive;
+  return HoldSign::either;
+}
+
 // ACC0: a0 -> A (hold t1) -> m -> af with the middle ramp t = (A - m) / J; the final velocity fixes t1, and the
 // displacement is the quartic below (times 12 J^4; derived by integrating the phases).
 void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
-  if (!std::isfinite(f.A)) return;
+  if (!std::isfinite(f.A) || hold_sign(f, tol) == HoldSign::negative) return;
   const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
   const double e = 12 * A * A * J * v0 - 12 * A * A * J * vf - 6 * A * A * a0 * a0 + 6 * A * A * af * af -
                    24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * (a0 * a0 * a0) -
@@ -224,7 +241,7 @@ void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& o
 
 // ACC1: a0 -> p -> -A (hold t5) -> af with the middle ramp t = (p + A) / J; the mirror of ACC0.
 void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
-  if (!std::isfinite(f.A)) return;
+  if (!std::isfinite(f.A) || hold_sign(f, tol) == HoldSign::positive) return;
   const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
   const double e = -12 * A * A * J * v0 + 12 * A * A * J * vf + 6 * A * A * a0 * a0 - 6 * A * A * af * af -
                    24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * (a0 * a0 * a0) -
