@@ -135,8 +135,10 @@ double largest_cubic_root(double a, double b, double c) {
     const double cosine = std::clamp(3.0 * q / (2.0 * p * r), -1.0, 1.0);
     y = 2.0 * r * std::cos(std::acos(cosine) / 3.0);
   } else {
+    // Cardano: y = u + v with u v = -p / 3; u the cube root of larger magnitude (no cancellation), v from it.
     const double d = std::sqrt(q * q / 4.0 + p * p * p / 27.0);
-    y = std::cbrt(-q / 2.0 + d) + std::cbrt(-q / 2.0 - d);
+    const double u = std::cbrt(-q / 2.0 - std::copysign(d, q));
+    y = u != 0.0 ? u - p / (3.0 * u) : 0.0;
   }
   double x = y - a3;
   for (int i = 0; i < 2; ++i) {
@@ -166,6 +168,28 @@ int quadratic_roots(double s, double t, double scale, std::array<double, 2>& r) 
   return 2;
 }
 
+// The sign variations of the Taylor coefficients (p, p', p''/2, p'''/6, 1) of the monic quartic
+// p(u) = u^4 + b u^3 + c u^2 + d u + e at x (by repeated synthetic division), or -1 where one of them is within
+// rounding of zero, so that its sign, and the count, cannot be trusted.
+int taylor_sign_variations(double b, double c, double d, double e, double x) {
+  if (x == std::numeric_limits<double>::infinity()) return 0;
+  if (x == -std::numeric_limits<double>::infinity()) return 4;
+  std::array<double, 5> value{1.0, b, c, d, e}, size{1.0, std::abs(b), std::abs(c), std::abs(d), std::abs(e)};
+  const double ax = std::abs(x);
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 1; i <= 4 - k; ++i) {
+      value[i] += value[i - 1] * x;
+      size[i] += size[i - 1] * ax;
+    }
+  }
+  int variations = 0;
+  for (int i = 1; i <= 4; ++i) {
+    if (!(std::abs(value[i]) > 1e-12 * size[i])) return -1;
+    variations += (value[i] > 0.0) != (value[i - 1] > 0.0);
+  }
+  return variations;
+}
+
 }  // namespace
 
 int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots) {
@@ -185,6 +209,10 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
                                   -255, 255);
   const double w = power_of_two(exponent), w1 = power_of_two(-exponent), w2 = w1 * w1;
   const double b = b0 * w1, cc = c0 * w2, d = d0 * w2 * w1, e = e0 * w2 * w2;
+  // Budan-Fourier: p has at most V(lo) - V(hi) roots in (lo, hi], none where the counts agree (the jerk-limited
+  // solver asks on ranges that mostly hold none: this skips the closed form in most of its calls).
+  const int at_lo = taylor_sign_variations(b, cc, d, e, lo * w1), at_hi = taylor_sign_variations(b, cc, d, e, hi * w1);
+  if (at_lo >= 0 && at_lo == at_hi) return 0;
   // Ferrari: u = y - b/4 gives y^4 + p y^2 + q y + r.
   const double b4 = b / 4.0, b2 = b * b;
   const double p = cc - 3.0 * b2 / 8.0, q = d - b * cc / 2.0 + b2 * b / 8.0,
@@ -216,8 +244,12 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
   }
   int count = 0;
   std::array<double, 4> found{};
+  // Only roots near [lo, hi] are polished: two Newton steps move even a root of a near-multiple cluster (closed-form
+  // error up to about eps^(1/4) of the scale w) by far less than 1e-3 w.
+  const double reach = 1e-3 * w;
   for (int k = 0; k < n; ++k) {
     double x = (y[k] - b4) * w;
+    if (!(x >= lo - reach && x <= hi + reach)) continue;
     for (int i = 0; i < 2; ++i) {  // Newton on the original quartic
       double f, df;
       value_and_slope(c, x, f, df);

@@ -200,35 +200,96 @@ void both_acceleration_limits(const Frame& f, const Tolerance& tol, Collector& o
   }
 }
 
-// The sign of the hold of ACC0 and ACC1 before their quartic is solved. The final velocity gives the hold at +A
-// (ACC0) as t1 = (R + (m^2 - A^2) / J) / A and the hold at -A (ACC1) as t5 = (-R + (p^2 - A^2) / J) / A, with
-// R = vf - v0 + (a0^2 - af^2) / (2 J) and |m|, |p| <= A: so ACC0 needs R >= 0 and ACC1 R <= 0, in each frame one of
-// the two. The margin covers consider()'s time tolerance and the rounding of R, so that no solution it would accept
-// is skipped (the results are bitwise those of solving both).
-enum class HoldSign { positive, negative, either };
+// The range of a quartic family's middle ramp outside which consider() rejects every candidate, from the phase
+// durations and limits alone: the quartic is solved only there, and not at all where the range is empty (98 % of
+// the calls on random states: consider() keeps a solution in about 2 % of them). Every inequality is relaxed by
+// consider()'s own tolerances and the range widened by 1e-6 of the ramp scale A / J, so that no solution it would
+// accept is skipped; the results are bitwise those of solving every family on the whole range.
+struct RampRange {
+  double lo, hi;  // [s]; empty when !(lo <= hi)
+  bool empty() const { return !(lo <= hi); }
+};
 
-HoldSign hold_sign(const Frame& f, const Tolerance& tol) {
-  const double J = f.J, A = f.A;
-  const double R = f.vf - f.v0 + (f.a0 * f.a0 - f.af * f.af) / (2.0 * J);
-  const double margin = 3.0 * A * tol.time +
-                        1e-10 * (std::abs(f.v0) + std::abs(f.vf) + (f.a0 * f.a0 + f.af * f.af + 2.0 * A * A) / J);
-  if (R < -margin) return HoldSign::negative;
-  if (R > margin) return HoldSign::positive;
-  return HoldSign::either;
+// The hull of the levels x in [low, -s] u [s, high] (s >= 0), empty when both pieces are.
+RampRange hull_outside(double low, double high, double s) {
+  const bool lower = low <= -s, upper = s <= high;
+  if (!lower && !upper) return {1.0, 0.0};
+  return {lower ? low : s, upper ? high : -s};
+}
+
+// K = J (vf - v0) + (a0^2 - af^2) / 2: what the final velocity leaves to the middle of the profile (p^2 - m^2 for
+// NONE, A (J t1) + m^2 - A^2 for ACC0).
+double middle_velocity_term(const Frame& f) { return f.J * (f.vf - f.v0) + (f.a0 * f.a0 - f.af * f.af) / 2.0; }
+
+// ACC0 (a0 -> A, hold t1, -> m -> af, ramp t = (A - m) / J): m <= af (the last ramp) and m >= -A; the hold
+// t1 = (K + m^2 - A^2) / (J A) >= 0, so |m| >= s = sqrt(A^2 - K); below zero the velocity peaks at
+// vf + (m^2 - af^2 / 2) / J <= V. ACC1 (a0 -> p -> -A, hold t5, -> af, ramp t = (p + A) / J) is its mirror:
+// p >= a0, p <= A, t5 = (p^2 - A^2 - K) / (J A) >= 0, above zero the peak v0 + (p^2 - a0^2 / 2) / J <= V.
+RampRange acceleration_limit_range(const Frame& f, const Tolerance& tol, bool first) {
+  const double J = f.J, A = f.A, K = middle_velocity_term(f);
+  const double slack = J * tol.time + 2.0 * tol.acceleration;
+  const double s2 = A * A + (first ? -K : K) - J * A * tol.time;
+  const double s = s2 > 0.0 ? std::sqrt(s2) : 0.0;
+  const double peak2 = first ? J * (f.V + 2.0 * tol.velocity - f.vf) + f.af * f.af / 2.0
+                             : J * (f.V + 2.0 * tol.velocity - f.v0) + f.a0 * f.a0 / 2.0;  // inf where V is
+  const double deepest = std::min(A + slack, std::sqrt(std::max(peak2, 0.0)));
+  const double widen = tol.time + 1e-6 * A / J;
+  if (first) {  // the level m
+    const RampRange m = hull_outside(-deepest, f.af + slack, s);
+    return m.empty() ? m : RampRange{(A - m.hi) / J - widen, (A - m.lo) / J + widen};
+  }
+  const RampRange p = hull_outside(f.a0 - slack, deepest, s);  // the level p
+  return p.empty() ? p : RampRange{(p.lo + A) / J - widen, (p.hi + A) / J + widen};
+}
+
+// NONE (a0 -> p -> m -> af, u = J t = p - m, p + m = K / u): p >= a0 and m <= af exclude the u between the roots of
+// u^2 - 2 a0 u + K and of u^2 + 2 af u - K; p <= A and m >= -A keep u between the roots of u^2 - 2 A u + K and of
+// u^2 - 2 A u - K (so |K| <= A^2).
+RampRange no_limit_range(const Frame& f, const Tolerance& tol) {
+  const double J = f.J, K = middle_velocity_term(f);
+  const double slack = J * tol.time + 2.0 * tol.acceleration;
+  double lo = std::max(0.0, f.a0 - f.af - 2.0 * slack), hi = kInfinity;
+  if (std::isfinite(f.A)) {
+    const double A = f.A + slack;
+    for (const double k : {K, -K}) {  // u^2 - 2 A u + k <= 0
+      const double d = A * A - k;
+      if (d < 0.0) return {1.0, 0.0};
+      const double root = std::sqrt(d);
+      lo = std::max(lo, k / (A + root));  // A - root without cancellation
+      hi = std::min(hi, A + root);
+    }
+  }
+  // The excluded gaps (centre -+ sqrt(centre^2 - k)) of u^2 - 2 centre u + k >= 0, applied twice (one may move an
+  // end into the other).
+  const std::array<std::array<double, 2>, 2> gaps{{{f.a0 - slack, K}, {-(f.af + slack), -K}}};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& [centre, k] : gaps) {
+      const double d = centre * centre - k;
+      if (d <= 0.0) continue;
+      const double root = std::sqrt(d), g0 = centre - root, g1 = centre + root;
+      if (lo > g0 && lo < g1) lo = g1;
+      if (hi > g0 && hi < g1) hi = g0;
+    }
+  }
+  if (!(lo <= hi)) return {1.0, 0.0};
+  const double widen = tol.time + 1e-6 * (std::isfinite(f.A) ? f.A : hi) / J;
+  return {lo / J - widen, hi / J + widen};
 }
 
 // ACC0: a0 -> A (hold t1) -> m -> af with the middle ramp t = (A - m) / J; the final velocity fixes t1, and the
 // displacement is the quartic below (times 12 J^4; derived by integrating the phases).
 void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
-  if (!std::isfinite(f.A) || hold_sign(f, tol) == HoldSign::negative) return;
+  if (!std::isfinite(f.A)) return;
+  const RampRange range = acceleration_limit_range(f, tol, true);
+  if (range.empty()) return;
   const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
   const double e = 12 * A * A * J * v0 - 12 * A * A * J * vf - 6 * A * A * a0 * a0 + 6 * A * A * af * af -
                    24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * (a0 * a0 * a0) -
                    8 * A * (af * af * af) - 12 * J * J * v0 * v0 + 12 * J * J * vf * vf + 12 * J * a0 * a0 * v0 -
                    12 * J * af * af * vf - 3 * (a0 * a0 * a0 * a0) + 3 * (af * af * af * af);
   const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * vf - af * af) / (J * J), c0 = e / (12.0 * (J * J * J * J));
-  const double lo = (A - af) / J;
-  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo - tol.time, ramp_bound(f, c0, 0.0, c2, c3))) {
+  const double lo = std::max((A - af) / J - tol.time, range.lo);
+  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
     const double m = A - J * t;
     Candidate c;
     c.add((A - a0) / J, J);
@@ -241,15 +302,17 @@ void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& o
 
 // ACC1: a0 -> p -> -A (hold t5) -> af with the middle ramp t = (p + A) / J; the mirror of ACC0.
 void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
-  if (!std::isfinite(f.A) || hold_sign(f, tol) == HoldSign::positive) return;
+  if (!std::isfinite(f.A)) return;
+  const RampRange range = acceleration_limit_range(f, tol, false);
+  if (range.empty()) return;
   const double A = f.A, J = f.J, v0 = f.v0, vf = f.vf, a0 = f.a0, af = f.af, h = f.h;
   const double e = -12 * A * A * J * v0 + 12 * A * A * J * vf + 6 * A * A * a0 * a0 - 6 * A * A * af * af -
                    24 * A * J * J * h - 24 * A * J * a0 * v0 + 24 * A * J * af * vf + 8 * A * (a0 * a0 * a0) -
                    8 * A * (af * af * af) + 12 * J * J * v0 * v0 - 12 * J * J * vf * vf - 12 * J * a0 * a0 * v0 +
                    12 * J * af * af * vf + 3 * (a0 * a0 * a0 * a0) - 3 * (af * af * af * af);
   const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * v0 - a0 * a0) / (J * J), c0 = e / (12.0 * (J * J * J * J));
-  const double lo = (a0 + A) / J;
-  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo - tol.time, ramp_bound(f, c0, 0.0, c2, c3))) {
+  const double lo = std::max((a0 + A) / J - tol.time, range.lo);
+  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
     const double p = J * t - A;
     Candidate c;
     c.add((p - a0) / J, J);
@@ -263,16 +326,17 @@ void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& 
 // NONE: a0 -> p -> m -> af with no limit reached. With the middle ramp t = (p - m) / J the final velocity gives
 // p + m = K / (J t), K = J (vf - v0) + (a0^2 - af^2) / 2, and the displacement the quartic below (times 3 J^4).
 void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
+  const RampRange range = no_limit_range(f, tol);
   const double J = f.J, v0 = f.v0, a0 = f.a0, af = f.af, h = f.h;
-  const double K = J * (f.vf - v0) + (a0 * a0 - af * af) / 2.0;
+  const double K = middle_velocity_term(f);
   const double c2 = 4.0 * (2.0 * J * v0 + K - a0 * a0) / (J * J);
   const double c1 = -2.0 *
                     (6 * J * J * h + 6 * J * a0 * v0 - 6 * J * af * v0 - 6 * K * af - 2 * (a0 * a0 * a0) +
                      3 * a0 * a0 * af - (af * af * af)) /
                     (3.0 * (J * J * J));
   const double c0 = -K * K / (J * J * J * J);
-  const double lo = std::max(0.0, (a0 - af) / J);
-  for (const double t : quartic_roots(c0, c1, c2, 0.0, lo, ramp_bound(f, c0, c1, c2, 0.0))) {
+  const double lo = std::max({0.0, (a0 - af) / J, range.lo}), hi = std::min(ramp_bound(f, c0, c1, c2, 0.0), range.hi);
+  for (const double t : range.empty() ? Roots{} : quartic_roots(c0, c1, c2, 0.0, lo, hi)) {
     if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
     const double p = (J * t + K / (J * t)) / 2.0, m = (K / (J * t) - J * t) / 2.0;
     Candidate c;
