@@ -91,3 +91,57 @@ TEST_CASE("quartic roots are found at any scale of the roots (the closed form's 
     for (int k = 0; k < 4; ++k) CHECK_THAT(found[k], WithinAbs(roots[k], 1e-12 * scale));
   }
 }
+
+TEST_CASE("quartic roots on an interval: every root inside is found, also where the interval holds none",
+          "[polynomial][random]") {
+  // The solver returns at once where the Budan-Fourier sign counts at the interval's ends agree: a known factorisation
+  // (real roots and complex pairs) on random intervals checks that no root inside is lost by that shortcut.
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> real_count(0, 2);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double scale = std::pow(10.0, 3.0 * unit(rng));
+    std::vector<double> real_roots;
+    std::array<double, 5> c{1.0, 0.0, 0.0, 0.0, 0.0};
+    int degree = 0;
+    const auto multiply = [&](double f0, double f1, double f2) {  // c <- c * (f0 + f1 x + f2 x^2)
+      std::array<double, 5> out{};
+      for (int i = 0; i <= degree; ++i) {
+        out[i] += c[i] * f0;
+        out[i + 1] += c[i] * f1;
+        if (f2 != 0.0) out[i + 2] += c[i] * f2;
+      }
+      c = out;
+      degree += f2 != 0.0 ? 2 : 1;
+    };
+    const int pairs_of_real = real_count(rng);
+    for (int k = 0; k < 2; ++k) {
+      const double centre = 3.0 * unit(rng) * scale;
+      if (k < pairs_of_real) {
+        const double half = (0.05 + std::abs(unit(rng))) * scale;
+        real_roots.push_back(centre - half);
+        real_roots.push_back(centre + half);
+        multiply((centre - half) * (centre + half), -2.0 * centre, 1.0);
+      } else {
+        const double imaginary = (0.01 + std::abs(unit(rng))) * scale;  // x^2 - 2 re x + re^2 + im^2
+        multiply(centre * centre + imaginary * imaginary, -2.0 * centre, 1.0);
+      }
+    }
+    double lo = 4.0 * unit(rng) * scale, hi = 4.0 * unit(rng) * scale;
+    if (lo > hi) std::swap(lo, hi);
+    std::vector<double> inside;
+    bool near_an_end = false;
+    for (const double r : real_roots) {
+      if (r >= lo && r <= hi) inside.push_back(r);
+      near_an_end |= std::min(std::abs(r - lo), std::abs(r - hi)) < 1e-9 * scale;
+    }
+    if (near_an_end) continue;
+    std::sort(inside.begin(), inside.end());
+    std::array<double, 4> found{};
+    const int n = poly::real_roots_quartic(c, lo, hi, found);
+    INFO("trial " << trial << ", coefficients " << c[0] << " " << c[1] << " " << c[2] << " " << c[3] << " " << c[4]
+                  << ", interval [" << lo << ", " << hi << "]");
+    REQUIRE(n == static_cast<int>(inside.size()));
+    for (int k = 0; k < n; ++k) CHECK_THAT(found[k], WithinAbs(inside[k], 1e-9 * scale));
+  }
+}
