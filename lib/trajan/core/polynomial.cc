@@ -135,10 +135,8 @@ double largest_cubic_root(double a, double b, double c) {
     const double cosine = std::clamp(3.0 * q / (2.0 * p * r), -1.0, 1.0);
     y = 2.0 * r * std::cos(std::acos(cosine) / 3.0);
   } else {
-    // Cardano: y = u + v with u v = -p / 3; u the cube root of larger magnitude (no cancellation), v from it.
     const double d = std::sqrt(q * q / 4.0 + p * p * p / 27.0);
-    const double u = std::cbrt(-q / 2.0 - std::copysign(d, q));
-    y = u != 0.0 ? u - p / (3.0 * u) : 0.0;
+    y = std::cbrt(-q / 2.0 + d) + std::cbrt(-q / 2.0 - d);
   }
   double x = y - a3;
   for (int i = 0; i < 2; ++i) {
