@@ -525,6 +525,51 @@ TEST_CASE("cruise family: its fastest member and members of longer durations rea
   CHECK(slowed > n / 2);
 }
 
+TEST_CASE("cruise family of a given duration: found wherever a dense scan of cruise velocities finds one",
+          "[profiles][jerk][random]") {
+  // Independent of the solver's structure (concave change durations, a miss rising in vc where the changes fit): 4,000
+  // cruise velocities over [-V, V], the members whose changes fit in T, a sign change of the miss between
+  // neighbours. Where the scan finds one the search must return a member of exactly T that ends at the goal.
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> stretch(0.0, 2.0);
+  int bracketed = 0, found = 0;
+  const int n = random_cases(2000);
+  for (int k = 0; k < n; ++k) {
+    const Case c = random_case(rng);
+    const double T = fastest_cruise(c.from, c.to, c.limits).duration() * (1.0 + stretch(rng));
+    const double V = c.limits.velocity;
+    constexpr int kSamples = 4000;
+    bool scan_found = false, have_previous = false;
+    double previous_miss = 0.0;
+    for (int s = 0; s <= kSamples && !scan_found; ++s) {
+      const double vc = -V + 2.0 * V * s / kSamples;
+      const VelocityChange start = velocity_change(c.from.velocity, c.from.acceleration, vc, c.limits);
+      const VelocityChange end = velocity_change(c.to.velocity, -c.to.acceleration, vc, c.limits);
+      const double cruise = T - start.duration - end.duration;
+      if (cruise < 0.0) {
+        have_previous = false;
+        continue;
+      }
+      const double miss = c.from.position + start.displacement + vc * cruise + end.displacement - c.to.position;
+      scan_found = have_previous && (miss > 0.0) != (previous_miss > 0.0);
+      previous_miss = miss;
+      have_previous = true;
+    }
+    if (!scan_found) continue;
+    ++bracketed;
+    const std::optional<CruiseMotion> member = cruise_of_duration(c.from, c.to, c.limits, T, -kInf);
+    if (!member) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: none found");
+    const JointMotion m = cruise_motion(JointMotion(c.from), *member, c.limits);
+    if (std::abs(m.duration() - T) > 1e-9 * T) FAIL("case " << k << ": takes " << m.duration() << " not " << T);
+    const std::string f = check_motion(m, c.to, c.limits);
+    if (!f.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: " << f);
+    ++found;
+  }
+  INFO(bracketed << " of " << n << " cases bracketed by the scan");
+  CHECK(bracketed > n / 2);
+  CHECK(found == bracketed);
+}
+
 TEST_CASE("synchronised motion: random 6-joint cases finish together at the smallest common duration",
           "[profiles][jerk][random]") {
   // 10,000 cases in CI (TRAJAN_RANDOM_SCALE=10: 100,000). No shorter common duration is feasible: below the result,

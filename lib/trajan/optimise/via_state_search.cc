@@ -18,11 +18,15 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kUnreachable = 1e30;  // F where a via state cannot be reached or left within the limits
 // Budgets, measured on 25 random 2-6-joint problems with 1-5 via points: 400 evaluations per variable and 8
-// restarts end 0.1-0.2 % lower than 100 and 3, in 3-8 times the time.
-constexpr int kEvaluationsPerVariable = 100;
+// restarts end 0.1-0.2 % lower than 100 and 3, in 3-8 times the time. 200 and 6 since the jerk-limited solver became
+// twice as fast: with 100 and 3 a 2-joint, 2-via problem (the Ipopt / NLopt agreement test) ended 0.8 % above its
+// grid bound once the cruise search found members it had missed; with 200 and 6 the 20 random problems of the bound
+// test all end below their 100-step bounds. Not a cure: F has local minima within about 0.02 % of each other
+// (problem 17 ends between 6.8126 and 6.8140 s as rounding or the budgets change, 1,000 and 20 giving 6.8140).
+constexpr int kEvaluationsPerVariable = 200;
 constexpr double kInitialStep = 0.1;   // of each variable's limit
 constexpr double kTolerance = 1e-10;   // on each variable, relative to its limit
-constexpr int kMaxRestarts = 3;
+constexpr int kMaxRestarts = 6;
 constexpr double kRestartGain = 1e-6;  // a restart that gains less (relative) ends the search from that start
 
 // A via state must be reachable and leavable within the limits (the solver would brake a start beyond them).

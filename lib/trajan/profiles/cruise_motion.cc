@@ -8,6 +8,20 @@
 namespace trajan {
 namespace {
 
+// The pulse of the fastest change of velocity from (v, a) to (target, 0) under a finite jerk limit: its sign s, its
+// peak acceleration alpha and the hold there (velocity_change).
+struct Pulse {
+  double sign, peak, hold;
+};
+
+Pulse fastest_pulse(double v, double a, double target, const MotionLimits& l) {
+  const double J = l.jerk, A = l.acceleration;
+  const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
+  const double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0));
+  if (alpha <= A) return {s, alpha, 0.0};
+  return {s, A, (s * (target - v) - (2.0 * A * A - a * a) / (2.0 * J)) / A};
+}
+
 // The cruise family at duration T for the cruise velocity vc, and how far it ends from the goal.
 struct CruiseMove {
   CruiseMotion motion;
@@ -42,101 +56,105 @@ double bisect(F f, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
-// The root of f on [a, b] given fa = f(a), fb = f(b) of opposite signs: regula falsi with the Illinois correction
-// (superlinear, the bracket kept), to a few bits of the bracket's own magnitude: a cruise velocity near zero is
-// resolved relative to itself, since its error is multiplied by the cruise time in the end position (a long
-// motion's root lies near d / T, and an absolute 1e-15 left it 1e-6 off at T = 1e9 s).
-template <typename F>
-double illinois(F f, double a, double b, double fa, double fb) {
-  int side = 0;
-  for (int i = 0; i < 200; ++i) {
-    const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
-    if (std::abs(b - a) <= std::max(tolerance, std::numeric_limits<double>::min())) break;
-    const double c = (a * fb - b * fa) / (fb - fa);
-    const double fc = f(c);
-    if (fc == 0.0) return c;
-    if ((fc > 0.0) == (fb > 0.0)) {
-      b = c, fb = fc;
-      if (side == -1) fa /= 2.0;
-      side = -1;
-    } else {
-      a = c, fa = fc;
-      if (side == 1) fb /= 2.0;
-      side = 1;
-    }
-  }
-  return std::abs(fa) < std::abs(fb) ? a : b;
+// The duration of the fastest change of velocity from (v, a) to (vc, 0) and its slope in vc: s / alpha, alpha the
+// pulse's peak acceleration (A when held), infinite where alpha = 0. The change's displacement has the slope
+// vc dt/dvc + alpha / (2 J): lengthening the pulse's last ramp (alpha free) or its hold by the time that adds dvc ends
+// it dvc faster and alpha dvc / (2 J) further on.
+std::array<double, 2> change_duration(double v, double a, double vc, const MotionLimits& l) {
+  if (!std::isfinite(l.jerk)) return {std::abs(vc - v) / l.acceleration, (vc >= v ? 1.0 : -1.0) / l.acceleration};
+  const Pulse p = fastest_pulse(v, a, vc, l);
+  return {(2.0 * p.peak - p.sign * a) / l.jerk + p.hold,
+          p.peak > 0.0 ? p.sign / p.peak : p.sign * std::numeric_limits<double>::infinity()};
 }
 
-// The cruise velocities whose velocity changes fit in T form an interval about the vc of the quickest changes (the
-// change durations fall towards it from either side); it is found first, then the miss is scanned over it for a sign
-// change, from the end nearer `preferred`.
+// The root of a monotone f on [a, b] (f(a), f(b) of opposite signs; f returns {value, slope}) by Newton steps kept
+// inside the bracket, else bisection, from the end nearer the root; to a few bits of the bracket's own magnitude: a
+// cruise velocity near zero is resolved relative to itself, since its error is multiplied by the cruise time in the
+// end position (a long motion's root lies near d / T, and an absolute 1e-15 left it 1e-6 off at T = 1e9 s).
+template <typename F>
+double newton_root(F f, double a, double b, std::array<double, 2> at_a, std::array<double, 2> at_b) {
+  const bool a_negative = at_a[0] < 0.0;
+  const auto& [value, slope] = std::abs(at_a[0]) < std::abs(at_b[0]) ? at_a : at_b;
+  double x = (std::abs(at_a[0]) < std::abs(at_b[0]) ? a : b) - value / slope;
+  for (int i = 0; i < 200; ++i) {
+    if (!(x > std::min(a, b) && x < std::max(a, b))) x = 0.5 * (a + b);
+    const auto [fx, dfx] = f(x);
+    if (fx == 0.0) return x;
+    ((fx < 0.0) == a_negative ? a : b) = x;
+    const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
+    if (std::abs(b - a) <= std::max(tolerance, std::numeric_limits<double>::min())) break;
+    x -= fx / dfx;
+  }
+  return x;
+}
+
+// The cruise family at duration T, solved on its exact structure. Each change's duration is concave in vc on either
+// side of its kink w (where the pulse changes sign: w = v + a |a| / (2 J), the velocity reached by ramping a to zero;
+// the slope s / alpha falls as alpha grows), so the changes' total t(vc) falls below min(w0, w1), rises above
+// max(w0, w1) and is concave between, peaking where both pulses have the same alpha: the cruise velocities whose
+// changes fit in T (t <= T) form at most two intervals, ends solved by Newton. On them the miss (end position minus
+// goal) has the slope (T - t) + (alpha0 + alpha1) / (2 J) >= 0: at most one root in each, by Newton again. The
+// interval nearer `preferred` is tried first.
 std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionState& to, const MotionLimits& l,
                                           double T, double preferred) {
   const double v_bound = cruise_bound(from, to, l, T);
-  const auto changes = [&](double vc) { return T - cruise_move(from, to, l, T, vc).motion.cruise_time; };
-  // The quickest changes lie between the velocities each change reaches by ramping its acceleration to zero.
-  const double w0 = velocity_overshoot(from.velocity, from.acceleration, l.jerk),
-               w1 = velocity_overshoot(to.velocity, -to.acceleration, l.jerk);
-  double lo = std::clamp(std::min(w0, w1), -v_bound, v_bound), hi = std::clamp(std::max(w0, w1), -v_bound, v_bound);
-  // Golden section towards the quickest changes, stopping at the first cruise velocity whose changes fit in T.
-  double quickest = 0.5 * (lo + hi);
-  for (int i = 0; i < 100 && changes(quickest) > T && hi - lo > 1e-15 * std::max(1.0, v_bound); ++i) {
-    const double a = lo + 0.381966 * (hi - lo), b = hi - 0.381966 * (hi - lo);
-    const double ca = changes(a), cb = changes(b);
-    if (ca < cb) {
-      hi = b;
-      quickest = a;
-    } else {
-      lo = a;
-      quickest = b;
-    }
-    if (std::min(ca, cb) <= T) break;
-  }
-  if (changes(quickest) > T) return std::nullopt;
-  const auto fits = [&](double vc) { return changes(vc) - T; };
-  const double at_quickest = fits(quickest), at_low = fits(-v_bound), at_high = fits(v_bound);
-  const double low_end = at_low <= 0.0 ? -v_bound : illinois(fits, -v_bound, quickest, at_low, at_quickest);
-  const double high_end = at_high <= 0.0 ? v_bound : illinois(fits, quickest, v_bound, at_quickest, at_high);
-  // From `preferred` (clamped into the interval) towards the far side of zero first (slowing down), then the rest.
-  const double start = std::clamp(preferred, low_end, high_end);
-  const double towards = preferred > 0.0 ? low_end : high_end, away = towards == low_end ? high_end : low_end;
-  // The change durations need not be unimodal in vc: samples (and roots) whose cruise would be negative are skipped.
-  const auto miss = [&](double vc) { return cruise_move(from, to, l, T, vc).miss; };
-  const double t_tol = 1e-12 * std::max(1.0, T);
-  // From `start` towards each end: the first sign change of the miss between samples whose cruise is not negative,
-  // its root by Illinois.
-  const auto scan = [&](int samples) -> std::optional<CruiseMotion> {
-    for (const auto& [first, last] : {std::pair{start, towards}, std::pair{start, away}}) {
-      if (first == last) continue;
-      double previous_vc = first, previous_miss = 0.0;
-      bool have_previous = false;
-      for (int k = 0; k <= samples; ++k) {
-        const double vc = k == samples ? last : first + (last - first) * k / samples;
-        const CruiseMove sample = cruise_move(from, to, l, T, vc);
-        if (sample.motion.cruise_time < -t_tol) {
-          have_previous = false;
-          continue;
-        }
-        const double m = sample.miss;
-        if (m == 0.0 || (have_previous && (m > 0.0) != (previous_miss > 0.0))) {
-          const double root = m == 0.0 ? vc : illinois(miss, previous_vc, vc, previous_miss, m);
-          CruiseMotion best = cruise_move(from, to, l, T, root).motion;
-          if (best.cruise_time >= -t_tol) {
-            best.cruise_time = std::max(best.cruise_time, 0.0);
-            return best;
-          }
-        }
-        previous_vc = vc;
-        previous_miss = m;
-        have_previous = true;
-      }
-    }
-    return std::nullopt;
+  // The end change is the start change of the time-reversed motion, from (v1, -a1).
+  const double v1 = to.velocity, a1 = -to.acceleration;
+  const auto excess = [&](double vc) {  // t(vc) - T and its slope
+    const std::array<double, 2> c0 = change_duration(from.velocity, from.acceleration, vc, l),
+                                c1 = change_duration(v1, a1, vc, l);
+    return std::array<double, 2>{c0[0] + c1[0] - T, c0[1] + c1[1]};
   };
-  // A coarse scan first (the miss is mostly monotone there), a fine one where it finds no sign change.
-  if (std::optional<CruiseMotion> found = scan(4)) return found;
-  return scan(32);
+  const double w0 = velocity_overshoot(from.velocity, from.acceleration, l.jerk), w1 = velocity_overshoot(v1, a1, l.jerk);
+  const double low = std::clamp(std::min(w0, w1), -v_bound, v_bound), high = std::clamp(std::max(w0, w1), -v_bound, v_bound);
+  // The middle's peak: alpha_up^2 = J (vc - v_up) + a_up^2 / 2 equal to alpha_down^2 = J (v_down - vc) + a_down^2 / 2.
+  const bool first_rises = w0 <= w1;
+  const double v_up = first_rises ? from.velocity : v1, a_up = first_rises ? from.acceleration : a1;
+  const double v_down = first_rises ? v1 : from.velocity, a_down = first_rises ? a1 : from.acceleration;
+  const double peak = std::isfinite(l.jerk)
+                          ? std::clamp((v_up + v_down) / 2.0 + (a_down * a_down - a_up * a_up) / (4.0 * l.jerk), low, high)
+                          : 0.5 * (low + high);
+  const std::array<double, 2> at_low = excess(low), at_high = low == high ? at_low : excess(high);
+  const std::array<double, 2> at_peak = peak == low ? at_low : peak == high ? at_high : excess(peak);
+  // The ends of the fit beyond the kinks: the bounds themselves where the changes fit there.
+  const auto left_end = [&] {
+    const std::array<double, 2> at_bound = excess(-v_bound);
+    return at_bound[0] <= 0.0 ? -v_bound : newton_root(excess, low, -v_bound, at_low, at_bound);
+  };
+  const auto right_end = [&] {
+    const std::array<double, 2> at_bound = excess(v_bound);
+    return at_bound[0] <= 0.0 ? v_bound : newton_root(excess, high, v_bound, at_high, at_bound);
+  };
+  std::array<std::array<double, 2>, 2> intervals{};
+  int count = 0;
+  if (at_peak[0] <= 0.0) {
+    intervals[count++] = {left_end(), right_end()};
+  } else {
+    if (at_low[0] <= 0.0) intervals[count++] = {left_end(), newton_root(excess, low, peak, at_low, at_peak)};
+    if (at_high[0] <= 0.0) intervals[count++] = {newton_root(excess, peak, high, at_peak, at_high), right_end()};
+  }
+  if (count == 2 && std::abs(preferred - intervals[1][0]) < std::abs(preferred - intervals[0][1])) {
+    std::swap(intervals[0], intervals[1]);
+  }
+  // The miss and its slope: the last ramp of a pulse lasts alpha / J (nothing where J is infinite).
+  const auto miss = [&](double vc) {
+    const CruiseMove m = cruise_move(from, to, l, T, vc);
+    return std::array<double, 2>{
+        m.miss, m.motion.cruise_time + (m.motion.start.phases[2].duration + m.motion.end.phases[2].duration) / 2.0};
+  };
+  const double t_tol = 1e-12 * std::max(1.0, T);
+  for (int k = 0; k < count; ++k) {
+    const auto [lo, hi] = intervals[k];
+    const std::array<double, 2> at_lo = miss(lo), at_hi = miss(hi);
+    if (at_lo[0] > 0.0 || at_hi[0] < 0.0) continue;
+    const double root = at_lo[0] == 0.0 ? lo : at_hi[0] == 0.0 ? hi : newton_root(miss, lo, hi, at_lo, at_hi);
+    CruiseMotion best = cruise_move(from, to, l, T, root).motion;
+    if (best.cruise_time >= -t_tol) {
+      best.cruise_time = std::max(best.cruise_time, 0.0);
+      return best;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -155,12 +173,7 @@ VelocityChange velocity_change(double v, double a, double target, const MotionLi
     change.displacement = t * (v + target) / 2.0;
     return change;
   }
-  const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
-  double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0)), hold = 0.0;
-  if (alpha > A) {
-    alpha = A;
-    hold = (s * (target - v) - (2.0 * A * A - a * a) / (2.0 * J)) / A;
-  }
+  const auto [s, alpha, hold] = fastest_pulse(v, a, target, l);
   change.phases = {{{(alpha - s * a) / J, s * J}, {hold, 0.0}, {alpha / J, -s * J}}};
   MotionState st{0.0, v, a};
   for (const ConstantJerkPhase<double>& p : change.phases) {
