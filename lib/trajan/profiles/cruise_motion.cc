@@ -81,9 +81,16 @@ double newton_root(F f, double a, double b, std::array<double, 2> at_a, std::arr
     const auto [fx, dfx] = f(x);
     if (fx == 0.0) return x;
     ((fx < 0.0) == a_negative ? a : b) = x;
-    const double tolerance = 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
-    if (std::abs(b - a) <= std::max(tolerance, std::numeric_limits<double>::min())) break;
-    x -= fx / dfx;
+    const double tolerance = std::max(4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b)),
+                                      std::numeric_limits<double>::min());
+    if (std::abs(b - a) <= tolerance) break;
+    const double step = fx / dfx;
+    x -= step;
+    // Converged: a step within rounding of x itself (not of the bracket, whose far end may be much larger).
+    if (std::abs(step) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(x) && x > std::min(a, b) &&
+        x < std::max(a, b)) {
+      break;
+    }
   }
   return x;
 }
