@@ -352,6 +352,22 @@ TEST_CASE("jerk-limited motion: never slower than an independent generic optimis
   CHECK(matched >= n / 2);
 }
 
+TEST_CASE("jerk-limited motion: a quartic root off by its rounded coefficients is refined, not lost",
+          "[profiles][jerk]") {
+  // From the 100,000-case synchronisation suite (TRAJAN_RANDOM_SCALE=10): the only valid family's root missed the
+  // end position by 5.1e-9 against a tolerance of 3.2e-9, and the solver found no profile. The same problem rounded
+  // to 12 digits passes without the refinement: the two durations agree.
+  const MotionState from{1.8140665282986284, -2.2993118063583267, -0.44990491456458703};
+  const MotionState to{-1.0039917214034557, 0.25041078482613133, 2.5986992050812705};
+  const MotionLimits limits{3.5320234560003207, 6.3697805886111247, 2.1121984782088128};
+  const JointMotion m = time_optimal_motion(from, to, limits);
+  CHECK(check_motion(m, to, limits).empty());
+  const JointMotion rounded = time_optimal_motion({1.8140665283, -2.29931180636, -0.449904914565},
+                                                  {-1.0039917214, 0.250410784826, 2.59869920508},
+                                                  {3.532023456, 6.36978058861, 2.11219847821});
+  CHECK_THAT(m.duration(), WithinAbs(rounded.duration(), 1e-8));
+}
+
 TEST_CASE("jerk-limited motion: a start beyond the limits is braked into them first", "[profiles][jerk]") {
   const MotionLimits l{1.0, 2.0, 10.0};
   struct Start {

@@ -98,10 +98,13 @@ struct Collector {
 
 // Integrates the candidate and keeps it when every duration is non-negative, the final state is the target and
 // |v| <= V, |a| <= A hold at every extremum (v at each zero of the acceleration inside a ramp, a at the phase ends).
-void consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out) {
+// Returns the end position's miss where only that failed (a root from rounded coefficients may lie that far off,
+// refine_root below), else NaN.
+double consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out) {
+  constexpr double kNotAMiss = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < c.count; ++k) {
     auto& [t, jerk] = c.phase[k];
-    if (!(t >= -tol.time)) return;  // also rejects NaN
+    if (!(t >= -tol.time)) return kNotAMiss;  // also rejects NaN
     t = std::max(t, 0.0);
   }
   c.duration = 0.0;
@@ -111,16 +114,36 @@ void consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out)
     c.duration += t;
     if (jerk != 0.0) {
       const double tz = -s.acceleration / jerk;  // the acceleration's zero, where the velocity peaks
-      if (tz > 0.0 && tz < t && std::abs(advanced(s, tz, jerk).velocity) > f.V + tol.velocity) return;
+      if (tz > 0.0 && tz < t && std::abs(advanced(s, tz, jerk).velocity) > f.V + tol.velocity) return kNotAMiss;
     }
     s = advanced(s, t, jerk);
-    if (std::abs(s.velocity) > f.V + tol.velocity || std::abs(s.acceleration) > f.A + tol.acceleration) return;
+    if (std::abs(s.velocity) > f.V + tol.velocity || std::abs(s.acceleration) > f.A + tol.acceleration) {
+      return kNotAMiss;
+    }
   }
-  if (std::abs(s.position - f.h) > tol.position || std::abs(s.velocity - f.vf) > tol.velocity ||
-      std::abs(s.acceleration - f.af) > tol.acceleration) {
-    return;
+  if (std::abs(s.velocity - f.vf) > tol.velocity || std::abs(s.acceleration - f.af) > tol.acceleration) {
+    return kNotAMiss;
   }
+  if (std::abs(s.position - f.h) > tol.position) return s.position - f.h;
   out.record(c, f.dir);
+  return 0.0;
+}
+
+// Considers the candidate of a quartic family at the root t of its ramp, `candidate(t)` building it. The quartic's
+// coefficients are rounded sums of terms far larger than the displacement in some problems, and its root can then
+// miss the end position by more than the verification allows (a random 6-joint case: 5.1e-9 against 3.2e-9, the
+// only valid family of that joint): where only the position failed, by less than 1e4 times its tolerance, the root
+// is refined by up to two secant steps on the integrated end position and considered again.
+template <typename Build>
+void consider_root(const Build& candidate, double t, const Frame& f, const Tolerance& tol, Collector& out) {
+  double miss = consider(candidate(t), f, tol, out);
+  for (int step = 0; step < 2 && miss != 0.0 && std::abs(miss) < 1e4 * tol.position; ++step) {
+    const double dt = 1e-7 * std::max(t, 1e3 * tol.time);
+    const double slope = (end_of(candidate(t + dt), f.v0, f.a0).position - f.h - miss) / dt;
+    if (!(slope != 0.0)) return;
+    t -= miss / slope;
+    miss = consider(candidate(t), f, tol, out);
+  }
 }
 
 // Real roots in [lo, hi] of the monic quartic t^4 + c3 t^3 + c2 t^2 + c1 t + c0.
@@ -289,14 +312,17 @@ void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& o
                    12 * J * af * af * vf - 3 * (a0 * a0 * a0 * a0) + 3 * (af * af * af * af);
   const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * vf - af * af) / (J * J), c0 = e / (12.0 * (J * J * J * J));
   const double lo = std::max((A - af) / J - tol.time, range.lo);
-  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
+  const auto candidate = [&](double t) {
     const double m = A - J * t;
     Candidate c;
     c.add((A - a0) / J, J);
     c.add((vf - v0 + (a0 * a0 - af * af) / (2.0 * J) + (m * m - A * A) / J) / A, 0.0);
     c.add(t, -J);
     c.add((af - m) / J, J);
-    consider(c, f, tol, out);
+    return c;
+  };
+  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
+    consider_root(candidate, t, f, tol, out);
   }
 }
 
@@ -312,14 +338,17 @@ void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& 
                    12 * J * af * af * vf + 3 * (a0 * a0 * a0 * a0) - 3 * (af * af * af * af);
   const double c3 = -2.0 * A / J, c2 = (A * A + 2.0 * J * v0 - a0 * a0) / (J * J), c0 = e / (12.0 * (J * J * J * J));
   const double lo = std::max((a0 + A) / J - tol.time, range.lo);
-  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
+  const auto candidate = [&](double t) {
     const double p = J * t - A;
     Candidate c;
     c.add((p - a0) / J, J);
     c.add(t, -J);
     c.add((v0 - vf + (af * af - a0 * a0) / (2.0 * J) + (p * p - A * A) / J) / A, 0.0);
     c.add((af + A) / J, J);
-    consider(c, f, tol, out);
+    return c;
+  };
+  for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
+    consider_root(candidate, t, f, tol, out);
   }
 }
 
@@ -336,14 +365,17 @@ void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
                     (3.0 * (J * J * J));
   const double c0 = -K * K / (J * J * J * J);
   const double lo = std::max({0.0, (a0 - af) / J, range.lo}), hi = std::min(ramp_bound(f, c0, c1, c2, 0.0), range.hi);
-  for (const double t : range.empty() ? Roots{} : quartic_roots(c0, c1, c2, 0.0, lo, hi)) {
-    if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
+  const auto candidate = [&](double t) {
     const double p = (J * t + K / (J * t)) / 2.0, m = (K / (J * t) - J * t) / 2.0;
     Candidate c;
     c.add((p - a0) / J, J);
     c.add(t, -J);
     c.add((af - m) / J, J);
-    consider(c, f, tol, out);
+    return c;
+  };
+  for (const double t : range.empty() ? Roots{} : quartic_roots(c0, c1, c2, 0.0, lo, hi)) {
+    if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
+    consider_root(candidate, t, f, tol, out);
   }
   Candidate ramp;  // a0 -> af in one ramp (K = 0)
   ramp.add((af - a0) / J, J);
