@@ -193,6 +193,13 @@ void velocity_limited(const Frame& f, const Tolerance& tol, Collector& out) {
   c.add(-m / f.J, -f.J);
   c.add(hold1, 0.0);
   c.add((f.af - m) / f.J, f.J);
+  // The pulses never run slower than the lowest of the boundary velocities and the dips below them where a boundary
+  // acceleration first ramps away from the pulse (v - a^2 / (2 J)): where even that covers more than h the cruise is
+  // negative, and consider() would refuse it (the mirrored frame's usual case); the pulses are not integrated then.
+  const double lowest = std::min({f.v0, f.vf, f.a0 < 0.0 ? f.v0 - f.a0 * f.a0 / (2.0 * f.J) : f.v0,
+                                  f.af > 0.0 ? f.vf - f.af * f.af / (2.0 * f.J) : f.vf});
+  const double covered = lowest * c.duration;
+  if (f.h - covered < -f.V * tol.time - 1e-12 * (std::abs(f.h) + std::abs(covered))) return;
   c.phase[3][0] = (f.h - end_of(c, f.v0, f.a0).position) / f.V;
   consider(c, f, tol, out);
 }
