@@ -99,7 +99,7 @@ struct Collector {
 // Integrates the candidate and keeps it when every duration is non-negative, the final state is the target and
 // |v| <= V, |a| <= A hold at every extremum (v at each zero of the acceleration inside a ramp, a at the phase ends).
 // Returns the end position's miss where only that failed (a root from rounded coefficients may lie that far off,
-// refine_root below), else NaN.
+// consider_root below), else NaN.
 double consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& out) {
   constexpr double kNotAMiss = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < c.count; ++k) {
@@ -248,7 +248,7 @@ RampRange hull_outside(double low, double high, double s) {
 }
 
 // K = J (vf - v0) + (a0^2 - af^2) / 2: what the final velocity leaves to the middle of the profile (p^2 - m^2 for
-// NONE, A (J t1) + m^2 - A^2 for ACC0).
+// NONE, J A t1 + A^2 - m^2 for ACC0).
 double middle_velocity_term(const Frame& f) { return f.J * (f.vf - f.v0) + (f.a0 * f.a0 - f.af * f.af) / 2.0; }
 
 // ACC0 (a0 -> A, hold t1, -> m -> af, ramp t = (A - m) / J): m <= af (the last ramp) and m >= -A; the hold
