@@ -9,9 +9,10 @@
 // cruise at v = +-V with a = 0. Away from the velocity limit the two middle ramps merge, and the acceleration runs
 // a0 -> peak p -> trough m -> a1 (p = A with a hold, m = -A with a hold, or neither). Each of these families has as
 // many unknowns as equations (final v and q; the final a fixes the ramps): VEL is closed form, ACC0_ACC1 a
-// quadratic, ACC0, ACC1 and NONE a quartic in the middle ramp's duration (the derivation is in the .cc). All roots of
-// all families for both signs of j are verified by integrating their phases; the fastest valid one is the optimum,
-// and the others are the ends of the blocked intervals of durations (Kroeger 2010, Berscheid & Kroeger 2021).
+// quadratic, ACC0, ACC1 and NONE a quartic in the middle ramp's duration (the derivation is in the .cc), solved only
+// on the range of that ramp its phase durations and limits admit. All roots of all families for both signs of j are
+// verified by integrating their phases; the fastest valid one is the optimum, and the others are the ends of the
+// blocked intervals of durations (Kroeger 2010, Berscheid & Kroeger 2021).
 //
 // A start state beyond the limits (|v0| > V, |a0| > A, or an acceleration that will carry the velocity past V before
 // it can be brought to zero) is first braked into them by the fastest admissible profile (full jerk against the
