@@ -16,6 +16,8 @@ struct Pulse {
 
 Pulse fastest_pulse(double v, double a, double target, const MotionLimits& l) {
   const double J = l.jerk, A = l.acceleration;
+  // The kink velocity_overshoot(v, a, J) without its test for an infinite J (here finite): 4 % of a 6-joint
+  // synchronisation when written as the call.
   const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
   const double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0));
   if (alpha <= A) return {s, alpha, 0.0};

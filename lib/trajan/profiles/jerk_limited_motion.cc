@@ -196,8 +196,8 @@ void velocity_limited(const Frame& f, const Tolerance& tol, Collector& out) {
   // The pulses never run slower than the lowest of the boundary velocities and the dips below them where a boundary
   // acceleration first ramps away from the pulse (v - a^2 / (2 J)): where even that covers more than h the cruise is
   // negative, and consider() would refuse it (the mirrored frame's usual case); the pulses are not integrated then.
-  const double lowest = std::min({f.v0, f.vf, f.a0 < 0.0 ? f.v0 - f.a0 * f.a0 / (2.0 * f.J) : f.v0,
-                                  f.af > 0.0 ? f.vf - f.af * f.af / (2.0 * f.J) : f.vf});
+  const double lowest = std::min(f.a0 < 0.0 ? f.v0 - f.a0 * f.a0 / (2.0 * f.J) : f.v0,
+                                 f.af > 0.0 ? f.vf - f.af * f.af / (2.0 * f.J) : f.vf);
   const double covered = lowest * c.duration;
   if (f.h - covered < -f.V * tol.time - 1e-12 * (std::abs(f.h) + std::abs(covered))) return;
   c.phase[3][0] = (f.h - end_of(c, f.v0, f.a0).position) / f.V;
@@ -238,12 +238,13 @@ void both_acceleration_limits(const Frame& f, const Tolerance& tol, Collector& o
 struct RampRange {
   double lo, hi;  // [s]; empty when !(lo <= hi)
   bool empty() const { return !(lo <= hi); }
+  static RampRange none() { return {1.0, 0.0}; }
 };
 
 // The hull of the levels x in [low, -s] u [s, high] (s >= 0), empty when both pieces are.
 RampRange hull_outside(double low, double high, double s) {
   const bool lower = low <= -s, upper = s <= high;
-  if (!lower && !upper) return {1.0, 0.0};
+  if (!lower && !upper) return RampRange::none();
   return {lower ? low : s, upper ? high : -s};
 }
 
@@ -283,7 +284,7 @@ RampRange no_limit_range(const Frame& f, const Tolerance& tol) {
     const double A = f.A + slack;
     for (const double k : {K, -K}) {  // u^2 - 2 A u + k <= 0
       const double d = A * A - k;
-      if (d < 0.0) return {1.0, 0.0};
+      if (d < 0.0) return RampRange::none();
       const double root = std::sqrt(d);
       lo = std::max(lo, k / (A + root));  // A - root without cancellation
       hi = std::min(hi, A + root);
@@ -301,7 +302,7 @@ RampRange no_limit_range(const Frame& f, const Tolerance& tol) {
       if (hi > g0 && hi < g1) hi = g0;
     }
   }
-  if (!(lo <= hi)) return {1.0, 0.0};
+  if (!(lo <= hi)) return RampRange::none();
   const double widen = tol.time + 1e-6 * (std::isfinite(f.A) ? f.A : hi) / J;
   return {lo / J - widen, hi / J + widen};
 }
