@@ -142,6 +142,8 @@ waypoints: [{q: [0], t: 0}, {q: [1], t: 2}, {q: [2], t: 1}]' 'waypoints[2].t = 1
 bad lfpb.yaml 'profile: lfpb
 limits: {acceleration: 0.1}
 waypoints: [{q: [0], t: 0}, {q: [10], t: 1}]' 'below 4|h|/td^2'
+bad lfpb_fast.yaml "$(sed 's/blend_acceleration: \[4\]/blend_acceleration: [7.8e49]/' "$source_dir/problems/notes_lfpb_via_points.yaml")" \
+  'joint 1: the blend at t = 0 s lasts 1.28205e-50 s, too short for the time axis there'
 bad rate.yaml 'sample_rate: 1e30
 waypoints: [{q: [0]}, {q: [1]}]' 'sample_rate: 1e+30 Hz must lie in (0, 1e6]'
 bad one.yaml 'waypoints: [{q: [0]}]' 'waypoints: must be a list of at least two waypoints'

@@ -6,6 +6,7 @@
 #include "support/trajectory_checks.h"
 
 using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace trajan;
 using namespace trajan::test;
@@ -19,6 +20,16 @@ TEST_CASE("LFPB blend time (5.1.3) and its lower bound on the acceleration (5.1.
   CHECK_THAT(triangle.value(2.0)[0], WithinRel(1.0, 1e-15));
   CHECK_THROWS_WITH(lfpb(0.0, 1.0, 2.0, 0.99), Contains("below 4|h|/td^2 = 1 (5.1.4)"));
   CHECK_THROWS_WITH(lfpb(0.0, 1.0, -2.0, 1.0), Contains("duration -2 s must be positive"));
+}
+
+TEST_CASE("LFPB with a very high blend acceleration: t_b ~ |h| / (|qdd_b| td) or a clear error", "[lfpb]") {
+  // (5.1.3) in its difference form cancels to t_b = 0 here; 1 - sqrt(1 - r) ~ r / 2 with r = 4|h| / (|qdd_b| td^2).
+  CHECK_THAT(lfpb_blend_time(1.0, 2.0, 1e20), WithinRel(5e-21, 1e-12));
+  const PiecewisePolynomial fast = lfpb(0.0, 1.0, 2.0, 1e6);  // t_b = 5e-7 s is resolved at t = 2 s
+  CHECK_THAT(fast.derivative(2.0, 1)[0], WithinAbs(0.0, 1e-9));
+  // The same blend at t = 1000 s: an ulp of t (1.1e-13 s) moves the end velocity by 1e6 ulp, above rounding.
+  CHECK_THROWS_WITH(lfpb(0.0, 1.0, 2.0, 1e6, 1000.0), Contains("too short for the time axis"));
+  CHECK_THROWS_WITH(lfpb(0.0, 1.0, 2.0, 1e60), Contains("the blend at t = 0 s lasts 5e-61 s"));
 }
 
 TEST_CASE("LFPB on 1,000 random cases", "[lfpb][random]") {

@@ -53,6 +53,19 @@ TEST_CASE("LFPB via points: blend acceleration too low is an error naming the se
   CHECK_THROWS_WITH(plan_lfpb_via_points({0, 1, 2, 3}, {0.0, 1.0, -1.0, 0.0}, 2.5), Contains("overlap on segment"));
 }
 
+TEST_CASE("LFPB via points: a blend the time axis cannot resolve is an error, a negligible one is kept",
+          "[lfpb-via]") {
+  // The notes' 3-via example with |qdd_b| = 7.8e49 (found by fuzzing `trajan generate`): t_b0 = 1.3e-50 s would leave
+  // the velocity jumping from 0 to 1 at the start.
+  const std::vector<double> t{0, 1, 2, 3, 4}, q{1.0, 2.0, 0.8, 1.2, 2.5};
+  CHECK_THROWS_WITH(lfpb_via_points(t, q, 7.8e49), Contains("the blend at t = 0 s lasts 1.28205e-50 s"));
+  CHECK_THROWS_WITH(lfpb_via_points(t, q, 1e13), Contains("too short for the time axis"));
+  // Two lines of almost the same speed: the via blend lasts 1e-16 s and is dropped, its change within rounding.
+  const PiecewisePolynomial p = lfpb_via_points({0, 1, 2}, {0.0, 1.0, 2.0 + 1e-16}, 10.0);
+  CHECK_THAT(p.value(2.0)[0], WithinAbs(2.0, 1e-12));
+  CHECK_THAT(p.derivative(2.0, 1)[0], WithinAbs(0.0, 1e-9));
+}
+
 TEST_CASE("LFPB through via points on 1,000 random cases", "[lfpb-via][random]") {
   std::mt19937 rng(404);
   std::uniform_real_distribution<double> q(-5.0, 5.0), d(0.5, 3.0);

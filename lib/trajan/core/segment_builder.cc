@@ -7,7 +7,7 @@
 namespace trajan {
 
 void SegmentBuilder::add(double duration, std::initializer_list<double> coefficients) {
-  if (!(duration > min_duration_)) return;
+  if (!keeps(duration)) return;
   if (coefficients.size() > kOrder) throw InvalidInput("SegmentBuilder takes polynomials of degree 5 at most");
   breaks_.push_back(breaks_.back() + duration);
   std::vector<double> padded(kOrder, 0.0);

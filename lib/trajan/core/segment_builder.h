@@ -22,6 +22,8 @@ class SegmentBuilder {
     add(duration, {q, v, a / 2.0, j / 6.0});
   }
 
+  // Whether add() keeps a segment of this duration (longer than the minimum).
+  bool keeps(double duration) const { return duration > min_duration_; }
   bool empty() const { return breaks_.size() < 2; }
   double end_time() const { return breaks_.back(); }
   PiecewisePolynomial build() const;

@@ -1,5 +1,6 @@
 #include "trajan/profiles/lfpb_via_points.h"
 
+#include "trajan/profiles/lfpb.h"
 #include "trajan/profiles/quintic.h"
 
 #include <algorithm>
@@ -7,7 +8,6 @@
 #include <sstream>
 
 #include "trajan/core/error.h"
-#include "trajan/core/segment_builder.h"
 
 namespace trajan {
 namespace {
@@ -19,6 +19,15 @@ double sign(double x) { return (x > 0.0) - (x < 0.0); }
   m << "LFPB blend acceleration " << blend_acceleration << " is too low for the " << where << ": it needs at least "
     << needed;
   throw InvalidInput(m.str());
+}
+
+// (5.1.6) / (5.1.7): t_b = d - sqrt(d^2 - x), x = 2|h| / |qdd_b|, written x / (d + sqrt(d^2 - x)): the difference
+// form cancels to 0 for a high blend acceleration. Throws where x > d^2 (the blend cannot reach its line).
+double end_blend_duration(double d, double h, double blend_acceleration, const char* where) {
+  const double x = 2.0 * std::abs(h) / blend_acceleration;
+  const double radicand = d * d - x;
+  if (radicand < 0.0) throw_too_low(where, blend_acceleration, 2.0 * std::abs(h) / (d * d));
+  return x / (d + std::sqrt(radicand));
 }
 
 // The lines' durations between the blends; a negative one means neighbouring blends overlap.
@@ -66,9 +75,7 @@ LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const s
     const double a = sign(h) * ab;
     plan.blend_acceleration[0] = a;
     if (h != 0.0) {
-      const double radicand = d[0] * d[0] - 2.0 * h / a;
-      if (radicand < 0.0) throw_too_low("first segment (5.1.6)", ab, 2.0 * std::abs(h) / (d[0] * d[0]));
-      plan.blend_duration[0] = d[0] - std::sqrt(radicand);
+      plan.blend_duration[0] = end_blend_duration(d[0], h, ab, "first segment (5.1.6)");
       plan.linear_velocity[0] = h / (d[0] - plan.blend_duration[0] / 2.0);
     }
   }
@@ -78,9 +85,7 @@ LfpbViaPointsPlan plan_lfpb_via_points(const std::vector<double>& times, const s
     const double a = sign(-h) * ab;
     plan.blend_acceleration[n] = a;
     if (h != 0.0) {
-      const double radicand = d[n - 1] * d[n - 1] + 2.0 * h / a;
-      if (radicand < 0.0) throw_too_low("last segment (5.1.7)", ab, 2.0 * std::abs(h) / (d[n - 1] * d[n - 1]));
-      plan.blend_duration[n] = d[n - 1] - std::sqrt(radicand);
+      plan.blend_duration[n] = end_blend_duration(d[n - 1], h, ab, "last segment (5.1.7)");
       plan.linear_velocity[n - 1] = h / (d[n - 1] - plan.blend_duration[n] / 2.0);
     }
   }
@@ -169,7 +174,10 @@ PiecewisePolynomial lines_and_blends(const std::vector<double>& times, const std
     return q[anchor] + plan.linear_velocity[k] * (t - times[anchor]);
   };
   SegmentBuilder b(times[0]);
+  double velocity_scale = 0.0;
+  for (double v : plan.linear_velocity) velocity_scale = std::max(velocity_scale, std::abs(v));
   const auto blend = [&](double duration, double q0, double v_in, double v_out, double acceleration) {
+    require_resolved_blend(b, duration, v_out - v_in, velocity_scale);
     if (shape == BlendShape::kParabolic) {
       b.add(duration, {q0, v_in, acceleration / 2.0});
     } else if (duration > 0.0) {

@@ -197,7 +197,7 @@ PiecewisePolynomial generate_lfpb(const Problem& p) {
   if (p.blend_duration) return blends_of_given_duration(p, "lfpb", BlendShape::kParabolic);
   const Eigen::VectorXd ab = blend_accelerations(p, "lfpb");
   return timed_blends(p, "lfpb", [&](int i, const std::vector<double>& t, const std::vector<double>& q) {
-    return q.size() == 2 ? lfpb(q[0], q[1], t[1] - t[0], ab[i]).shifted_to(t[0]) : lfpb_via_points(t, q, ab[i]);
+    return q.size() == 2 ? lfpb(q[0], q[1], t[1] - t[0], ab[i], t[0]) : lfpb_via_points(t, q, ab[i]);
   });
 }
 
