@@ -67,7 +67,7 @@ void require_resolved_blend(const SegmentBuilder& b, double duration, double vel
   std::ostringstream m;
   m << "the blend at t = " << b.end_time() << " s lasts " << duration
     << " s, too short for the time axis there: its velocity change " << velocity_change << " would be off by "
-    << velocity_error << "; lower the blend acceleration";
+    << velocity_error << "; lengthen the blend (a lower blend acceleration or a longer blend duration)";
   throw InvalidInput(m.str());
 }
 
