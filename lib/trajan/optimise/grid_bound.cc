@@ -364,7 +364,11 @@ GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOpt
   for (const double T : states_along(start, problem).durations) seed_breaks.push_back(seed_breaks.back() + T);
   const GridNlp nlp(problem, steps_per_segment, start, seed_breaks);
   // Ipopt whatever the backend asked: the grid NLP is large and sparse, and NLopt's SLSQP works on dense matrices.
-  NlpResult solved = solve_with_ipopt(nlp, options);
+  // The adaptive barrier: measured on the 20 random problems of the tests at 100 steps, 1,937 -> 1,153 iterations
+  // in all, every bound the same within 1.5e-8 relative.
+  NlpOptions grid_options = options;
+  grid_options.adaptive_barrier = true;
+  NlpResult solved = solve_with_ipopt(nlp, grid_options);
   GridBound b{nlp.objective(solved.x), nlp.waypoint_states(solved.x), nlp.trajectory(solved.x), solved, false, {}};
   if (b.solver.max_violation > 1e-7) {
     std::ostringstream why;

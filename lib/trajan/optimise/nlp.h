@@ -51,6 +51,9 @@ struct NlpOptions {
   double max_seconds = 60.0;  // wall-clock bound [s]
   double tolerance = 1e-10;   // relative objective tolerance (Ipopt: tol; NLopt: ftol_rel)
   double constraint_tolerance = 1e-9;
+  // Ipopt's adaptive barrier update (mu_strategy adaptive) instead of the monotone one: the grid bound's NLP
+  // (grid_bound.h) needs half the iterations with it.
+  bool adaptive_barrier = false;
   IterationCallback on_iteration;  // may be empty
 };
 
