@@ -1,6 +1,7 @@
 #include "trajan/profiles/lfpb_via_points.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "support/trajectory_checks.h"
@@ -60,8 +61,9 @@ TEST_CASE("LFPB via points: a blend the time axis cannot resolve is an error, a 
   const std::vector<double> t{0, 1, 2, 3, 4}, q{1.0, 2.0, 0.8, 1.2, 2.5};
   CHECK_THROWS_WITH(lfpb_via_points(t, q, 7.8e49), Contains("the blend at t = 0 s lasts 1.28205e-50 s"));
   CHECK_THROWS_WITH(lfpb_via_points(t, q, 1e13), Contains("too short for the time axis"));
-  // Two lines of almost the same speed: the via blend lasts 1e-16 s and is dropped, its change within rounding.
-  const PiecewisePolynomial p = lfpb_via_points({0, 1, 2}, {0.0, 1.0, 2.0 + 1e-16}, 10.0);
+  // Two lines of almost the same speed (the goal one ulp above 2): the via blend lasts 4.4e-17 s and is dropped, its
+  // velocity change of 4.4e-16 within rounding.
+  const PiecewisePolynomial p = lfpb_via_points({0, 1, 2}, {0.0, 1.0, std::nextafter(2.0, 3.0)}, 10.0);
   CHECK_THAT(p.value(2.0)[0], WithinAbs(2.0, 1e-12));
   CHECK_THAT(p.derivative(2.0, 1)[0], WithinAbs(0.0, 1e-9));
 }

@@ -52,7 +52,7 @@ struct NlpOptions {
   double tolerance = 1e-10;   // relative objective tolerance (Ipopt: tol; NLopt: ftol_rel)
   double constraint_tolerance = 1e-9;
   // Ipopt's adaptive barrier update (mu_strategy adaptive) instead of the monotone one: the grid bound's NLP
-  // (grid_bound.h) needs half the iterations with it.
+  // (grid_bound.h) needs about 40 % fewer iterations with it.
   bool adaptive_barrier = false;
   IterationCallback on_iteration;  // may be empty
 };

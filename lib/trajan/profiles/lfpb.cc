@@ -21,23 +21,20 @@ double lfpb_blend_time(double h, double duration, double blend_acceleration) {
   }
   if (h == 0.0) return 0.0;
   const double minimum = 4.0 * std::abs(h) / (duration * duration);  // (5.1.4)
-  // (5.1.3) as t_b = (td / 2) (1 - sqrt(1 - r)), r = 4|h| / (|qdd_b| td^2) <= 1, written (td / 2) r / (1 + sqrt(1 - r)):
-  // the difference form cancels to 0 for a high blend acceleration.
-  const double r = minimum / blend_acceleration;
-  double one_minus_r = 1.0 - r;
-  if (one_minus_r < 0.0) {
-    // At equality in (5.1.4) rounding may leave 1 - r slightly negative: that is the triangle, t_b = td / 2.
-    if (blend_acceleration >= minimum * (1.0 - 1e-12)) {
-      one_minus_r = 0.0;
-    } else {
-      std::ostringstream m;
-      m << "LFPB blend acceleration " << blend_acceleration << " is below 4|h|/td^2 = " << minimum
-        << " (5.1.4) for displacement " << h << " over " << duration << " s: the blends cannot meet";
-      throw InvalidInput(m.str());
-    }
+  // (5.1.3): t_b = td / 2 - sqrt(td^2 / 4 - |h| / |qdd_b|).
+  const double half = duration / 2.0, x = std::abs(h) / blend_acceleration;
+  if (x > half * half) {
+    // At equality in (5.1.4) rounding may leave x slightly above (td / 2)^2: that is the triangle, t_b = td / 2.
+    if (blend_acceleration >= minimum * (1.0 - 1e-12)) return half;
+    std::ostringstream m;
+    m << "LFPB blend acceleration " << blend_acceleration << " is below 4|h|/td^2 = " << minimum
+      << " (5.1.4) for displacement " << h << " over " << duration << " s: the blends cannot meet";
+    throw InvalidInput(m.str());
   }
-  return duration / 2.0 * r / (1.0 + std::sqrt(one_minus_r));
+  return blend_before_line(half, x);
 }
+
+double blend_before_line(double d, double x) { return x / (d + std::sqrt(d * d - x)); }
 
 PiecewisePolynomial lfpb(double q0, double q1, double duration, double blend_acceleration, double start_time) {
   const double h = q1 - q0;

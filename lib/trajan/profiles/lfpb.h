@@ -11,6 +11,9 @@ namespace trajan {
 // Starts at `start_time` (built there rather than shifted, so that require_resolved_blend judges the blends on the
 // time axis they end up on).
 double lfpb_blend_time(double h, double duration, double blend_acceleration);
+// d - sqrt(d^2 - x) for 0 <= x <= d^2, the form of the blend durations (5.1.3), (5.1.6), (5.1.7), written
+// x / (d + sqrt(d^2 - x)): the difference cancels to 0 where x << d^2 (a high blend acceleration).
+double blend_before_line(double d, double x);
 PiecewisePolynomial lfpb(double q0, double q1, double duration, double blend_acceleration, double start_time = 0.0);
 
 // Throws InvalidInput where the blend appended next to `b` is too short for the time axis to resolve its velocity

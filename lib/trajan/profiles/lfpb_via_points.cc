@@ -21,13 +21,12 @@ double sign(double x) { return (x > 0.0) - (x < 0.0); }
   throw InvalidInput(m.str());
 }
 
-// (5.1.6) / (5.1.7): t_b = d - sqrt(d^2 - x), x = 2|h| / |qdd_b|, written x / (d + sqrt(d^2 - x)): the difference
-// form cancels to 0 for a high blend acceleration. Throws where x > d^2 (the blend cannot reach its line).
+// (5.1.6) / (5.1.7): t_b = d - sqrt(d^2 - x), x = 2|h| / |qdd_b|. Throws where x > d^2 (the blend cannot reach its
+// line).
 double end_blend_duration(double d, double h, double blend_acceleration, const char* where) {
   const double x = 2.0 * std::abs(h) / blend_acceleration;
-  const double radicand = d * d - x;
-  if (radicand < 0.0) throw_too_low(where, blend_acceleration, 2.0 * std::abs(h) / (d * d));
-  return x / (d + std::sqrt(radicand));
+  if (x > d * d) throw_too_low(where, blend_acceleration, 2.0 * std::abs(h) / (d * d));
+  return blend_before_line(d, x);
 }
 
 // The lines' durations between the blends; a negative one means neighbouring blends overlap.
