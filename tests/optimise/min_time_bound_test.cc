@@ -1,6 +1,7 @@
 // Issue 14: min-time through via points with the via states free, checked against the independent grid bound.
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <sstream>
@@ -63,11 +64,11 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
   // 2-6 joints, 1-5 via points. The grid bound is started from the optimum, so a grid optimum below it shows a
   // descent the optimiser missed. At 100 steps per segment (the default grid) the bound is within 0.1 % of the
   // optimum; it is computed in CI for the 2- and 3-joint problems (8 of 20, a few seconds each) and for all 20 with
-  // TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies 0.05-0.74 % above the optimum.
-  // Measured against the 100-step bound: -0.062 % to -0.004 % (problem 17, 4 joints, 5 via points, had ended
-  // 0.047 % above it before the second search started from a grid near the first one's result), so the bound at
-  // 100 steps is held to 1e-6 above, as the 30-step one. The NLP alone (via points at zero acceleration) ended
-  // 0.7-12 % above the bound.
+  // TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies 0.04-0.18 % above the optimum.
+  // Measured against the 100-step bound: -0.018 % to -0.002 % (problem 17, 4 joints, 5 via points, ended 0.003 %
+  // above it with the second search started from a 16-step grid, below it from a 20-step one), so the bound at 100
+  // steps is held to 1e-6 above, as the 30-step one. The NLP alone (via points at zero acceleration) ended 0.7-12 %
+  // above the bound.
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {
@@ -89,6 +90,55 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }
   WARN("optimum against the grid bound: at most " << 100.0 * worst_above << " % above it");
+}
+
+TEST_CASE("grid bound under a real arm's limits: the Panda, jerk limits 500 times its acceleration limits",
+          "[optimise][grid_bound]") {
+  // Franka's published joint limits, through three postures. Ramps of A / J = 2 ms in segments of half a second: a
+  // coarse grid's steps are far longer than any ramp. With the velocity kept below V - J h^2 / 8 at the nodes (the
+  // former rows) the 20-step grid was infeasible (Ipopt: Infeasible_Problem_Detected after 2,927 iterations, 31 s;
+  // the optimiser spent 17 s in it) and the 100-step bound lay 1.18 % above the optimum.
+  Eigen::VectorXd a(7), b(7), c(7);
+  a << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  b << 1.2, -0.3, 0.4, -1.8, 0.3, 1.9, 0.2;
+  c << 2.0, 0.4, -0.2, -1.2, -0.4, 2.4, 1.2;
+  Problem p = test::problem_through({a, b, c}, 1.0, 1.0, 1.0);
+  p.limits.velocity << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61;
+  p.limits.acceleration << 15, 7.5, 10, 12.5, 15, 20, 20;
+  p.limits.jerk << 7500, 3750, 5000, 6250, 7500, 10000, 10000;
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  const double optimum = r.trajectory.duration();
+  for (const int steps : {20, kDefaultGridSteps}) {
+    const GridBound g = grid_bound(p, steps, solver_options("ipopt"));
+    INFO(steps << " steps: " << g.duration << " s (" << g.solver.status << ", " << g.solver.iterations
+                << " iterations) " << g.infeasibility << "; optimum " << optimum << " s");
+    REQUIRE(g.solver.termination == Termination::kSuccess);
+    REQUIRE(g.feasible);
+    CHECK(g.duration >= optimum * (1.0 - 1e-6));
+    // Measured: 2.5 % above the optimum at 20 steps, 0.32 % at 100 (the 2 ms ramps are what is left unresolved).
+    CHECK(g.duration <= optimum * (steps == 20 ? 1.03 : 1.005));
+  }
+}
+
+TEST_CASE("via-state search: ends no worse than its start, at a total its trajectory takes", "[optimise]") {
+  // From the stopping states. Problem 10 of the bound test (2 joints, 3 via points) ended every search on a point
+  // whose timed total tied the best but whose fixed-duration motions missed: the search returned an unreachable
+  // result (infinite duration) from every start.
+  for (const unsigned seed : {710U, 700U, 703U, 706U}) {
+    const Problem p = random_via_problem(seed == 710U ? 2 : 3, seed == 710U ? 3 : 2, seed);
+    const WaypointStates start = stopping_states(p);
+    double before = 0.0;
+    for (const double T : least_durations(p, start)) before += T;
+    const ViaStateSearch s = search_via_states(p, {start}, solver_options("ipopt"));
+    INFO(describe(p) << ": from " << before << " s to " << s.duration << " s in " << s.evaluations
+                     << " evaluations");
+    REQUIRE(std::isfinite(s.duration));
+    CHECK(s.duration <= before);
+    double exact = 0.0;
+    for (const double T : least_durations(p, s.states)) exact += T;
+    CHECK_THAT(exact, WithinRel(s.duration, 1e-12));
+    CHECK_THAT(jerk_limited_trajectory(p, s.states).duration(), WithinRel(s.duration, 1e-9));
+  }
 }
 
 TEST_CASE("via-state polish: never raises the exact total, which the trajectory then takes", "[optimise]") {

@@ -18,8 +18,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Variables: every step's length h_m (equal within a segment, T_k = N h), then every node's (q, v, a) per joint, then
 // every step's jerk per joint. Rows: per step and joint the three integration equalities, then per step and joint
-// the velocity rows of its two nodes (upper and lower, for each node whose velocity is free), then the equalities
-// h_m+1 = h_m within each segment, then the tool-speed rows. A step length per step (rather than one T_k in every
+// the velocity row -V <= v_m + a_m h_m / 2 <= V (grid_bound.h), then the equalities h_m+1 = h_m within each segment,
+// then the tool-speed rows. A step length per step (rather than one T_k in every
 // row of its segment) keeps the KKT matrix banded: a shared variable would be a dense row that fills the
 // factorisation in.
 class GridNlp final : public Nlp {
@@ -31,13 +31,6 @@ class GridNlp final : public Nlp {
         N_(steps),
         nodes_(K_ * N_ + 1),
         steps_(K_ * N_) {
-    fixed_velocity_.assign(static_cast<std::size_t>(nodes_ * n_), false);
-    for (int w = 0; w <= K_; ++w) {
-      const Waypoint& wp = p_.waypoints[static_cast<std::size_t>(w)];
-      for (int i = 0; i < n_; ++i) {
-        fixed_velocity_[static_cast<std::size_t>(w * N_ * n_ + i)] = w == 0 || w == K_ || wp.qd.has_value();
-      }
-    }
     build_structure();
     start_ = Eigen::VectorXd::Zero(num_variables());
     for (int k = 0; k < K_; ++k) {
@@ -112,10 +105,11 @@ class GridNlp final : public Nlp {
   void constraint_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
     lo = Eigen::VectorXd::Zero(rows_);
     hi = Eigen::VectorXd::Zero(rows_);
-    for (const VelocityRow& r : velocity_rows_) {
-      const double V = p_.limits.velocity[r.joint];
-      lo[r.row] = r.sign > 0 ? -kInfinity : -V;
-      hi[r.row] = r.sign > 0 ? V : kInfinity;
+    for (int m = 0; m < steps_; ++m) {
+      for (int i = 0; i < n_; ++i) {
+        lo[velocity_row(m, i)] = -p_.limits.velocity[i];
+        hi[velocity_row(m, i)] = p_.limits.velocity[i];
+      }
     }
     for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
       const double limit = p_.optimise.via_speed_limits[r].limit;
@@ -142,11 +136,8 @@ class GridNlp final : public Nlp {
         g[r] = x[e] - q - h * (v + h * (a / 2.0 + h * j / 6.0));
         g[r + 1] = x[e + 1] - v - h * (a + h * j / 2.0);
         g[r + 2] = x[e + 2] - a - h * j;
+        g[velocity_row(m, i)] = v + a * h / 2.0;
       }
-    }
-    for (const VelocityRow& r : velocity_rows_) {
-      const double h = x[r.step];
-      g[r.row] = x[q_index(r.node, r.joint) + 1] + r.sign * margin(r.joint) * h * h;
     }
     for (int m = 0; m < steps_; ++m) {
       if (m % N_ != N_ - 1) g[equal_row_ + m - m / N_] = x[m + 1] - x[m];
@@ -176,11 +167,9 @@ class GridNlp final : public Nlp {
         for (const double d : {1.0, -1.0, -h, -h * h / 2.0, -(a + h * j)}) values[nz++] = d;
         // a row: a', a, j, h
         for (const double d : {1.0, -1.0, -h, -j}) values[nz++] = d;
+        // velocity row: v, a, h
+        for (const double d : {1.0, h / 2.0, a / 2.0}) values[nz++] = d;
       }
-    }
-    for (const VelocityRow& r : velocity_rows_) {
-      values[nz++] = 1.0;
-      values[nz++] = 2.0 * r.sign * margin(r.joint) * x[r.step];
     }
     for (int m = 0; m < steps_; ++m) {
       if (m % N_ == N_ - 1) continue;
@@ -198,8 +187,8 @@ class GridNlp final : public Nlp {
   std::vector<std::pair<int, int>> hessian_structure() const override { return hessian_; }
 
   // Second derivatives: q row -(h v + h^2 a / 2 + h^3 j / 6): d2/dh2 = -(a + h j), d2/dhdv = -1, d2/dhda = -h,
-  // d2/dhdj = -h^2 / 2; v row -(h a + h^2 j / 2): -j, -1 (a), -h (j); a row -h j: -1 (j); velocity rows +-c h^2: +-2c;
-  // tool rows |Jv|^2: 2 J^T J.
+  // d2/dhdj = -h^2 / 2; v row -(h a + h^2 j / 2): -j, -1 (a), -h (j); a row -h j: -1 (j); velocity row a h / 2:
+  // 1/2 (a); tool rows |Jv|^2: 2 J^T J.
   Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double, const Eigen::VectorXd& lambda) const override {
     Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_.size()));
     for (int m = 0; m < steps_; ++m) {
@@ -207,15 +196,14 @@ class GridNlp final : public Nlp {
       for (int i = 0; i < n_; ++i) {
         const int r = step_row(m, i), s = q_index(m, i);
         const double a = x[s + 2], j = x[j_index(m, i)];
-        const double lq = lambda[r], lv = lambda[r + 1], la = lambda[r + 2];
+        const double lq = lambda[r], lv = lambda[r + 1], la = lambda[r + 2], lpeak = lambda[velocity_row(m, i)];
         const int base = hessian_step_[static_cast<std::size_t>(m * n_ + i)];  // entries (v,h), (a,h), (j,h)
         values[base] += -lq;
-        values[base + 1] += -lq * h - lv;
+        values[base + 1] += -lq * h - lv + lpeak / 2.0;
         values[base + 2] += -lq * h * h / 2.0 - lv * h - la;
         values[m] += -lq * (a + h * j) - lv * j;  // (h, h): the first `steps_` entries
       }
     }
-    for (const VelocityRow& r : velocity_rows_) values[r.step] += lambda[r.row] * 2.0 * r.sign * margin(r.joint);
     int nz = hessian_tool_;
     for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
       const Eigen::MatrixXd JtJ = 2.0 * lambda[tool_row_ + static_cast<int>(r)] *
@@ -256,17 +244,12 @@ class GridNlp final : public Nlp {
   }
 
  private:
-  struct VelocityRow {
-    int row, node, joint, step;
-    double sign;  // +1: v + c h^2 <= V; -1: v - c h^2 >= -V
-  };
-
   int q_index(int m, int i) const { return steps_ + (m * n_ + i) * 3; }
   int j_index(int m, int i) const { return steps_ + 3 * nodes_ * n_ + m * n_ + i; }
+  // The integration rows of step m for joint i (q, v, a), each step's and joint's velocity row after all of them.
   int step_row(int m, int i) const { return (m * n_ + i) * 3; }
+  int velocity_row(int m, int i) const { return 3 * steps_ * n_ + m * n_ + i; }
   int segment_of(int step) const { return std::min(step / N_, K_ - 1); }
-  // J h^2 / 8 = c h^2: how far the velocity can rise above its node values within a step.
-  double margin(int i) const { return p_.limits.jerk[i] / 8.0; }
   Eigen::VectorXd via_velocity(const Eigen::VectorXd& x, std::size_t r) const {
     Eigen::VectorXd v(n_);
     for (int i = 0; i < n_; ++i) v[i] = x[q_index(p_.optimise.via_speed_limits[r].waypoint * N_, i) + 1];
@@ -281,22 +264,10 @@ class GridNlp final : public Nlp {
         for (const int c : {e, s, s + 1, s + 2, j, T}) jacobian_.push_back({r, c});
         for (const int c : {e + 1, s + 1, s + 2, j, T}) jacobian_.push_back({r + 1, c});
         for (const int c : {e + 2, s + 2, j, T}) jacobian_.push_back({r + 2, c});
+        for (const int c : {s + 1, s + 2, T}) jacobian_.push_back({velocity_row(m, i), c});
       }
     }
-    int row = step_row(nodes_ - 1, 0);
-    for (int m = 0; m + 1 < nodes_; ++m) {
-      for (int i = 0; i < n_; ++i) {
-        for (const int node : {m, m + 1}) {
-          if (fixed_velocity_[static_cast<std::size_t>(node * n_ + i)]) continue;
-          for (const double sign : {1.0, -1.0}) {
-            velocity_rows_.push_back({row, node, i, m, sign});
-            jacobian_.push_back({row, q_index(node, i) + 1});
-            jacobian_.push_back({row, m});
-            ++row;
-          }
-        }
-      }
-    }
+    int row = velocity_row(steps_, 0);
     equal_row_ = row;
     for (int m = 0; m < steps_; ++m, ++row) {
       if (m % N_ == N_ - 1) {
@@ -331,10 +302,8 @@ class GridNlp final : public Nlp {
 
   const Problem& p_;
   int n_, K_, N_, nodes_, steps_;
-  std::vector<bool> fixed_velocity_;
   Eigen::VectorXd start_;
   std::vector<std::pair<int, int>> jacobian_, hessian_;
-  std::vector<VelocityRow> velocity_rows_;
   std::vector<int> hessian_step_;
   int hessian_tool_ = 0, equal_row_ = 0, tool_row_ = 0, rows_ = 0;
 };

@@ -5,16 +5,18 @@
 //
 //   minimise sum_k T_k  over T_k, every node's (q, v, a) and every step's jerk j, with h_k = T_k / N:
 //     q' = q + h v + h^2 a / 2 + h^3 j / 6,   v' = v + h a + h^2 j / 2,   a' = a + h j    (exact integration)
-//     |j| <= J, |a| <= A at the nodes (a is piecewise linear: exact), |v| <= V - J h_k^2 / 8 at the nodes,
+//     |j| <= J, |a| <= A at the nodes (a is piecewise linear: exact), |v| <= V at the nodes and
+//     |v_m + a_m h_k / 2| <= V for every step m,
 //     positions at the waypoint nodes, boundary (and given via) states.
 //
-// Within a step the velocity can rise above its larger node value only where the acceleration changes sign, by at
-// most J h^2 / 8, so every feasible point of the grid problem is a trajectory within the limits: the grid optimum
-// is an upper bound on the true minimum time, and it approaches it as N grows (the switching instants are then
-// resolved ever finer). For fixed T_k the problem is a linear program; with T_k free Ipopt solves it with the exact
-// Hessian, by default from the stopping seed (every segment's jerk-limited moves stopping at each waypoint), so it
-// shares nothing with the optimiser's search. Its trajectory is checked at exact extrema before the bound is
-// reported.
+// Within a step the velocity is quadratic; an interior extremum lies where the acceleration, linear from a_m, reaches
+// zero at some 0 < t* < h, and is v_m + a_m t* / 2, between v_m and v_m + a_m h / 2. So every feasible point of the
+// grid problem is a trajectory within the limits: the grid optimum is an upper bound on the true minimum time. It
+// loses at most J h^2 / 8 of velocity at an extremum inside a step, none at a cruise on the limit, and approaches
+// the minimum as N grows (the switching instants are then resolved ever finer). For fixed T_k the problem is a linear
+// program; with T_k free Ipopt solves it with the exact Hessian, by default from the stopping seed (every segment's
+// jerk-limited moves stopping at each waypoint), so it shares nothing with the optimiser's search. Its trajectory is
+// checked at exact extrema before the bound is reported.
 
 #include <string>
 #include <vector>

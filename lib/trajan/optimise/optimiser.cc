@@ -22,8 +22,10 @@ namespace {
 
 // Relative tolerance of the verification at exact extrema (issue 3).
 constexpr double kLimitTolerance = 1e-6;
-// Steps per segment of the coarse grid optimum that starts the second via-state search.
-constexpr int kSeedGridSteps = 16;
+// Steps per segment of the coarse grid optimum that starts the second via-state search, and its Ipopt iterations at
+// most (measured: 13-60 on the tests' random problems and the Panda's published limits).
+constexpr int kSeedGridSteps = 20;
+constexpr int kSeedGridIterations = 500;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -148,19 +150,22 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   // eight rounds, each longer).
   if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
     r.nlp_duration = r.trajectory.duration();
-    // Two starts, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h, 16
+    // Two starts, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h, 20
     // steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
     // which the exact search reaches basins the first did not. Measured on the 20 random problems of the tests
     // against the former second start, a 16-step grid from the stopping seed, in the same total time: problem 17
     // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
-    // +0.003 / -0.003 %; at 8 steps the grid gained nothing. The stopping states as a start gained nothing on 25
-    // random problems.
+    // +0.003 / -0.003 %; at 8 steps the grid gained nothing. From a 16-step grid problem 17 ends 0.003 % above its
+    // 100-step bound, from a 20-step one 0.002 % below, the others within +0.003 / -0.003 %. The stopping states as
+    // a start gained nothing on 25 random problems. The grid is only a start: one that has not converged within
+    // kSeedGridIterations is not used.
     const auto began = std::chrono::steady_clock::now();
     NlpOptions half = options;
     half.max_seconds = options.max_seconds / 2.0;
     ViaStatePolish best = exact_via_states(problem, states_along(r.trajectory, problem), half, r.search_evaluations);
     NlpOptions quiet = options;
     quiet.on_iteration = nullptr;
+    quiet.max_iterations = kSeedGridIterations;
     const GridBound coarse =
         grid_bound(problem, kSeedGridSteps, quiet, jerk_limited_trajectory(problem, best.states));
     if (coarse.solver.termination == Termination::kSuccess) {

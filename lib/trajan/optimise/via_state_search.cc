@@ -133,6 +133,11 @@ class Objective {
     }
     double f = 0.0;
     for (std::size_t k = 0; k < durations_.size(); ++k) f += timed_duration(k);
+    // A tie is no gain, and is not offered as one: a step that moves only joints which are not the slowest leaves
+    // the timed total at the best, and as an equal value the simplex could end on it unverified, where a
+    // fixed-duration motion can miss (a random 2-joint, 3-via problem ended every search on such a point,
+    // unreachable). Verifying ties instead costs twice the time on the 20 random problems of the bound test.
+    if (f == best_) return std::nextafter(f, kInfinity);
     if (f < best_) {
       f = 0.0;
       for (std::size_t k = 0; k < durations_.size(); ++k) f += exact_duration(k);
