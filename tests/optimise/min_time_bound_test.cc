@@ -120,6 +120,49 @@ TEST_CASE("grid bound under a real arm's limits: the Panda, jerk limits 500 time
   }
 }
 
+TEST_CASE("grid bound at coarse grids, jerk limits 10 to 1,000 times the acceleration limits: every solved grid "
+          "within the limits at exact extrema, every rest-to-rest one solved",
+          "[optimise][grid_bound]") {
+  // 4-12 steps per segment, 1-4 joints, 0-2 via points; every other problem starts and ends in a random state that
+  // can be held within the limits. The velocity rows are only sufficient, so a solved grid breaking a limit between
+  // its nodes would show them wrong. A grid from a boundary state near the velocity limit with an acceleration
+  // towards it can be infeasible (v0 + a0 h / 2 > V where the true peak v0 + a0^2 / (2 J) is not): 6 of the 30 here.
+  // With the former rows (|v| <= V - J h^2 / 8 at the nodes) 54 of the 60 were infeasible.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), r(0.0, 1.0);
+  int solved = 0;
+  for (int c = 0; c < 60; ++c) {
+    const int joints = 1 + c % 4, vias = c % 3, steps = 4 + c % 9;
+    Problem p = random_via_problem(joints, std::max(vias, 1), 3000 + static_cast<unsigned>(c));
+    if (vias == 0) p.waypoints.erase(p.waypoints.begin() + 1);
+    for (int i = 0; i < joints; ++i) p.limits.jerk[i] = std::pow(10.0, 1.0 + 2.0 * r(rng)) * p.limits.acceleration[i];
+    const bool moving_ends = c % 2 == 1;
+    Eigen::VectorXd v0(joints), a0(joints), v1(joints), a1(joints);
+    for (int i = 0; i < joints; ++i) {
+      const double V = p.limits.velocity[i], A = p.limits.acceleration[i], J = p.limits.jerk[i];
+      do {
+        v0[i] = 0.8 * V * u(rng), a0[i] = A * u(rng);
+      } while (std::abs(velocity_overshoot(v0[i], a0[i], J)) > V);
+      do {
+        v1[i] = 0.8 * V * u(rng), a1[i] = A * u(rng);
+      } while (std::abs(velocity_overshoot(v1[i], -a1[i], J)) > V);
+    }
+    if (moving_ends) {
+      p.waypoints.front().qd = v0, p.waypoints.front().qdd = a0;
+      p.waypoints.back().qd = v1, p.waypoints.back().qdd = a1;
+    }
+    const GridBound g = grid_bound(p, steps, solver_options("ipopt"));
+    INFO("case " << c << ", " << steps << " steps: " << describe(p) << (moving_ends ? "moving ends" : "at rest")
+                 << ": " << g.solver.status << " " << g.duration << " s " << g.infeasibility);
+    if (!moving_ends) REQUIRE(g.solver.termination == Termination::kSuccess);
+    if (g.solver.termination != Termination::kSuccess) continue;
+    ++solved;
+    CHECK(g.feasible);
+    CHECK(limit_violation(g.trajectory, p) <= 1e-8);
+  }
+  CHECK(solved >= 50);  // measured: 54
+}
+
 TEST_CASE("via-state search: ends no worse than its start, at a total its trajectory takes", "[optimise]") {
   // From the stopping states. Problem 10 of the bound test (2 joints, 3 via points) ended every search on a point
   // whose timed total tied the best but whose fixed-duration motions missed: the search returned an unreachable
