@@ -51,6 +51,10 @@ struct NlpOptions {
   double max_seconds = 60.0;  // wall-clock bound [s]
   double tolerance = 1e-10;   // relative objective tolerance (Ipopt: tol; NLopt: ftol_rel)
   double constraint_tolerance = 1e-9;
+  // Ipopt also stops after `acceptable_iterations` consecutive iterates within `acceptable_tolerance` (its
+  // acceptable_tol, acceptable_iter): a start for another search needs no more (optimiser.cc's seed grid).
+  double acceptable_tolerance = 1e-7;
+  int acceptable_iterations = 15;  // Ipopt's default
   // Ipopt's adaptive barrier update (mu_strategy adaptive) instead of the monotone one: the grid bound's NLP
   // (grid_bound.h) needs about 40 % fewer iterations with it.
   bool adaptive_barrier = false;

@@ -22,10 +22,15 @@ namespace {
 
 // Relative tolerance of the verification at exact extrema (issue 3).
 constexpr double kLimitTolerance = 1e-6;
-// Steps per segment of the coarse grid optimum that starts the second via-state search, and its Ipopt iterations at
-// most (measured: 13-60 on the tests' random problems and the Panda's published limits).
+// Steps per segment of the coarse grid optimum that starts the second via-state search, its Ipopt iterations at most
+// (measured: 12-43 on the tests' random problems, 43 under the Panda's published limits) and its tolerances: it is
+// only a start, and solved to 1e-10 the benchmark's 10-via grid took 76 iterations, 50 of them on digits the search
+// does not need (stopping at the first iterate within 1e-5: 15 iterations, the 20 random problems' results within
+// 5e-6 relative of those from the fully solved grid, all still below their 100-step bounds).
 constexpr int kSeedGridSteps = 20;
 constexpr int kSeedGridIterations = 500;
+constexpr double kSeedGridTolerance = 1e-6;
+constexpr double kSeedGridAcceptable = 1e-5;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -166,6 +171,9 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     NlpOptions quiet = options;
     quiet.on_iteration = nullptr;
     quiet.max_iterations = kSeedGridIterations;
+    quiet.tolerance = kSeedGridTolerance;
+    quiet.acceptable_tolerance = kSeedGridAcceptable;
+    quiet.acceptable_iterations = 1;
     const GridBound coarse =
         grid_bound(problem, kSeedGridSteps, quiet, jerk_limited_trajectory(problem, best.states));
     if (coarse.solver.termination == Termination::kSuccess) {
