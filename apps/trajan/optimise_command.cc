@@ -120,6 +120,13 @@ optimise::GridBound print_bound(const Problem& p, const PiecewisePolynomial& opt
             << std::abs(gap) << (gap <= 0.0 ? " % below" : " % above") << " the bound";
   if (gap > 1e-4) std::cout << ": a shorter trajectory exists (the search ended in a local minimum)";
   std::cout << "\n";
+  const std::vector<double>& segments = bound.states.durations;
+  const int resolving = optimise::ramp_resolving_steps(p, *std::max_element(segments.begin(), segments.end()));
+  if (steps < resolving) {
+    std::cout << "the grid's steps are longer than the shortest jerk ramp (A/J of a joint), so the bound may lie "
+                 "well above the minimum; --grid-steps "
+              << resolving << " resolves the ramps (and takes longer)\n";
+  }
   return bound;
 }
 

@@ -378,6 +378,12 @@ expect 0 "grid bound, 20 constant-jerk steps per segment" -- optimise "$source_d
 check "--verify adds the grid-bound row, at least the optimum's duration" awk -F, '$1 == "min-time" { t = $2 } $1 == "grid-bound" { b = $2 } END { exit !(b > 0 && b >= t * (1 - 1e-2)) }' "$work/verify.csv"
 expect 2 "--verify bounds the minimum time; the objective is min-jerk" -- optimise "$source_dir/problems/default.yaml" --objective min-jerk --duration 3 --verify --quiet
 expect 2 "--grid-steps" -- optimise "$source_dir/problems/default.yaml" --verify --grid-steps 0 --quiet
+# A grid whose steps are longer than the shortest jerk ramp says so, and how many steps resolve the ramps (A/J = 2 ms,
+# segments of about 0.6 s); the default problem's ramps (A/J >= 0.1 s) are resolved at 20 steps, and nothing is said.
+ramps=$(problem ramps.yaml 'limits: {velocity: 2, acceleration: 10, jerk: 5000}
+waypoints: [{q: [0]}, {q: [1]}, {q: [0]}]')
+expect 0 "resolves the ramps" -- optimise "$ramps" --quiet --verify --grid-steps 10
+check "no ramp note where the steps resolve the ramps" bash -c "! '$trajan' optimise '$source_dir/problems/default.yaml' --quiet --verify --grid-steps 20 | grep -q 'resolves the ramps'"
 expect 0 "1.7542" -- optimise "$source_dir/problems/biagiotti_ex_3_12.yaml" --quiet
 # Issue 21: time-optimal motion along the path (TOPP-RA), torque limits from the problem's robot.
 expect 0 "path-min-time (reachability analysis, TOPP-RA)" -- optimise "$source_dir/problems/default.yaml" --objective path-min-time --output "$work/path.csv" --summary "$work/path_s.csv"

@@ -318,6 +318,14 @@ std::string check_trajectory(const PiecewisePolynomial& t, const Problem& proble
 
 }  // namespace
 
+int ramp_resolving_steps(const Problem& problem, double longest_segment) {
+  double shortest_ramp = kInfinity;
+  for (int i = 0; i < problem.num_joints(); ++i) {
+    shortest_ramp = std::min(shortest_ramp, problem.limits.acceleration[i] / problem.limits.jerk[i]);
+  }
+  return static_cast<int>(std::min(std::ceil(longest_segment / shortest_ramp), 1e9));
+}
+
 GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   return grid_bound(problem, steps_per_segment, options, jerk_limited_trajectory(problem, stopping_states(problem)));
