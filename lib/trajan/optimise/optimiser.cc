@@ -24,9 +24,9 @@ namespace {
 constexpr double kLimitTolerance = 1e-6;
 // Steps per segment of the coarse grid optimum that starts the second via-state search, its Ipopt iterations at most
 // (measured: 12-43 on the tests' random problems, 43 under the Panda's published limits) and its tolerances: it is
-// only a start, and solved to 1e-10 the benchmark's 10-via grid took 76 iterations, 50 of them on digits the search
-// does not need (stopping at the first iterate within 1e-5: 15 iterations, the 20 random problems' results within
-// 5e-6 relative of those from the fully solved grid, all still below their 100-step bounds).
+// only a start, and solved to 1e-10 the benchmark's 10-via grid took 68 iterations, half of them on digits the
+// search does not need (stopping at the first iterate within 1e-5: 34 iterations, the 20 random problems' results
+// within 5e-6 relative of those from the fully solved grid, all still below their 100-step bounds).
 constexpr int kSeedGridSteps = 20;
 constexpr int kSeedGridIterations = 500;
 constexpr double kSeedGridTolerance = 1e-6;
