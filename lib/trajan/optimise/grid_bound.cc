@@ -19,9 +19,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Variables: every step's length h_m (equal within a segment, T_k = N h), then every node's (q, v, a) per joint, then
 // every step's jerk per joint. Rows: per step and joint the three integration equalities, then per step and joint
 // the velocity row -V <= v_m + a_m h_m / 2 <= V (grid_bound.h), then the equalities h_m+1 = h_m within each segment,
-// then the tool-speed rows. A step length per step (rather than one T_k in every
-// row of its segment) keeps the KKT matrix banded: a shared variable would be a dense row that fills the
-// factorisation in.
+// then the tool-speed rows. A step length per step (rather than one T_k in every row of its segment) keeps the KKT
+// matrix banded: a shared variable would be a dense row that fills the factorisation in.
 class GridNlp final : public Nlp {
  public:
   GridNlp(const Problem& problem, int steps, const PiecewisePolynomial& seed, const std::vector<double>& seed_breaks)

@@ -33,7 +33,8 @@ constexpr int kDefaultGridSteps = 100;  // per segment
 // The steps per segment that make a step no longer than the shortest jerk ramp of any joint, A_i / J_i, at a longest
 // segment of `longest_segment` [s]. A grid that does not resolve the ramps lies well above the minimum: under the
 // Panda's published limits (ramps of 2 ms in half-second segments) 100 steps lie 0.32 % above the optimum, 200
-// 0.068 %, 300 0.016 % (but take minutes for a few via points).
+// 0.068 %, 300 0.016 %; the solve grows faster than the steps (three via points: 28 s for --verify's two grids at
+// 200 steps, minutes at 391).
 int ramp_resolving_steps(const Problem& problem, double longest_segment);
 
 struct GridBound {
