@@ -31,6 +31,9 @@ constexpr int kSeedGridSteps = 20;
 constexpr int kSeedGridIterations = 500;
 constexpr double kSeedGridTolerance = 1e-6;
 constexpr double kSeedGridAcceptable = 1e-5;
+// The seed grid is solved for the joints within this fraction of the slowest of some segment alone (as the polish
+// constrains them, via_state_polish.h): the others have slack everywhere and keep their via states.
+constexpr double kSeedGridNearlySlowest = 0.05;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -125,6 +128,64 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
   return r;
 }
 
+// The problem for the joints `joints` alone, in that order.
+Problem with_joints(const Problem& problem, const std::vector<int>& joints) {
+  const auto pick = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y(static_cast<Eigen::Index>(joints.size()));
+    for (std::size_t k = 0; k < joints.size(); ++k) y[static_cast<Eigen::Index>(k)] = x[joints[k]];
+    return y;
+  };
+  Problem p = problem;
+  p.limits = {pick(problem.limits.velocity), pick(problem.limits.acceleration), pick(problem.limits.jerk)};
+  for (Waypoint& w : p.waypoints) {
+    w.q = pick(w.q);
+    if (w.qd) w.qd = pick(*w.qd);
+    if (w.qdd) w.qdd = pick(*w.qdd);
+  }
+  return p;
+}
+
+// The second start: a coarse grid optimum (grid_bound.h) from the trajectory of `states`, solved for the joints
+// within kSeedGridNearlySlowest of the slowest of some segment alone, the others keeping their via states; none where
+// Ipopt does not converge. Measured: on the benchmark's 2-via problem 2 of the 6 joints, the grid 150 -> 40 ms and
+// the result 4.93741 -> 4.93737 s; on its 10-via problem all 6; on the 20 random problems of the tests 58 of their
+// 80 joints, every result within 4e-6 relative of the whole grid's start and below its 100-step bound.
+std::optional<WaypointStates> seed_grid_states(const Problem& problem, const WaypointStates& states,
+                                               const NlpOptions& options) {
+  const Eigen::MatrixXd least = joint_least_durations(problem, states);
+  std::vector<int> joints;
+  for (int i = 0; i < problem.num_joints(); ++i) {
+    for (int k = 0; k < least.rows(); ++k) {
+      if (least(k, i) >= (1.0 - kSeedGridNearlySlowest) * states.durations[static_cast<std::size_t>(k)]) {
+        joints.push_back(i);
+        break;
+      }
+    }
+  }
+  const Problem sub = with_joints(problem, joints);
+  WaypointStates sub_states{states.durations, Eigen::MatrixXd(states.velocity.rows(), sub.num_joints()),
+                            Eigen::MatrixXd(states.velocity.rows(), sub.num_joints())};
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    sub_states.velocity.col(static_cast<Eigen::Index>(k)) = states.velocity.col(joints[k]);
+    sub_states.acceleration.col(static_cast<Eigen::Index>(k)) = states.acceleration.col(joints[k]);
+  }
+  NlpOptions coarse = options;
+  coarse.on_iteration = nullptr;
+  coarse.max_iterations = kSeedGridIterations;
+  coarse.tolerance = kSeedGridTolerance;
+  coarse.acceptable_tolerance = kSeedGridAcceptable;
+  coarse.acceptable_iterations = 1;
+  const GridBound grid = grid_bound(sub, kSeedGridSteps, coarse, jerk_limited_trajectory(sub, sub_states));
+  if (grid.solver.termination != Termination::kSuccess) return std::nullopt;
+  WaypointStates merged = states;
+  merged.durations = grid.states.durations;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    merged.velocity.col(joints[k]) = grid.states.velocity.col(static_cast<Eigen::Index>(k));
+    merged.acceleration.col(joints[k]) = grid.states.acceleration.col(static_cast<Eigen::Index>(k));
+  }
+  return merged;
+}
+
 // From a start the exact search between two polishes (via_state_polish.h: the search ends on kinks, the polish
 // descends along them; the search after it leaves the polish's choice of constrained joints). Measured on the 20
 // random problems of the tests: up to 0.03 % lower than the search alone.
@@ -168,16 +229,8 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     NlpOptions half = options;
     half.max_seconds = options.max_seconds / 2.0;
     ViaStatePolish best = exact_via_states(problem, states_along(r.trajectory, problem), half, r.search_evaluations);
-    NlpOptions quiet = options;
-    quiet.on_iteration = nullptr;
-    quiet.max_iterations = kSeedGridIterations;
-    quiet.tolerance = kSeedGridTolerance;
-    quiet.acceptable_tolerance = kSeedGridAcceptable;
-    quiet.acceptable_iterations = 1;
-    const GridBound coarse =
-        grid_bound(problem, kSeedGridSteps, quiet, jerk_limited_trajectory(problem, best.states));
-    if (coarse.solver.termination == Termination::kSuccess) {
-      ViaStatePolish second = exact_via_states(problem, coarse.states, half, r.search_evaluations);
+    if (const std::optional<WaypointStates> grid = seed_grid_states(problem, best.states, options)) {
+      ViaStatePolish second = exact_via_states(problem, *grid, half, r.search_evaluations);
       if (second.duration < best.duration) best = std::move(second);
     }
     r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
