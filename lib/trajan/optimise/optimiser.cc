@@ -130,11 +130,7 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
 
 // The problem for the joints `joints` alone, in that order.
 Problem with_joints(const Problem& problem, const std::vector<int>& joints) {
-  const auto pick = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd y(static_cast<Eigen::Index>(joints.size()));
-    for (std::size_t k = 0; k < joints.size(); ++k) y[static_cast<Eigen::Index>(k)] = x[joints[k]];
-    return y;
-  };
+  const auto pick = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return x(joints); };
   Problem p = problem;
   p.limits = {pick(problem.limits.velocity), pick(problem.limits.acceleration), pick(problem.limits.jerk)};
   for (Waypoint& w : p.waypoints) {
@@ -154,22 +150,15 @@ Problem with_joints(const Problem& problem, const std::vector<int>& joints) {
 std::optional<WaypointStates> seed_grid_states(const Problem& problem, const WaypointStates& states,
                                                const NlpOptions& options) {
   const Eigen::MatrixXd least = joint_least_durations(problem, states);
+  const Eigen::ArrayXd nearly_slowest =
+      (1.0 - kSeedGridNearlySlowest) * Eigen::Map<const Eigen::ArrayXd>(states.durations.data(), least.rows());
   std::vector<int> joints;
   for (int i = 0; i < problem.num_joints(); ++i) {
-    for (int k = 0; k < least.rows(); ++k) {
-      if (least(k, i) >= (1.0 - kSeedGridNearlySlowest) * states.durations[static_cast<std::size_t>(k)]) {
-        joints.push_back(i);
-        break;
-      }
-    }
+    if ((least.col(i).array() >= nearly_slowest).any()) joints.push_back(i);
   }
   const Problem sub = with_joints(problem, joints);
-  WaypointStates sub_states{states.durations, Eigen::MatrixXd(states.velocity.rows(), sub.num_joints()),
-                            Eigen::MatrixXd(states.velocity.rows(), sub.num_joints())};
-  for (std::size_t k = 0; k < joints.size(); ++k) {
-    sub_states.velocity.col(static_cast<Eigen::Index>(k)) = states.velocity.col(joints[k]);
-    sub_states.acceleration.col(static_cast<Eigen::Index>(k)) = states.acceleration.col(joints[k]);
-  }
+  const WaypointStates sub_states{states.durations, states.velocity(Eigen::all, joints),
+                                  states.acceleration(Eigen::all, joints)};
   NlpOptions coarse = options;
   coarse.on_iteration = nullptr;
   coarse.max_iterations = kSeedGridIterations;
@@ -180,10 +169,8 @@ std::optional<WaypointStates> seed_grid_states(const Problem& problem, const Way
   if (grid.solver.termination != Termination::kSuccess) return std::nullopt;
   WaypointStates merged = states;
   merged.durations = grid.states.durations;
-  for (std::size_t k = 0; k < joints.size(); ++k) {
-    merged.velocity.col(joints[k]) = grid.states.velocity.col(static_cast<Eigen::Index>(k));
-    merged.acceleration.col(joints[k]) = grid.states.acceleration.col(static_cast<Eigen::Index>(k));
-  }
+  merged.velocity(Eigen::all, joints) = grid.states.velocity;
+  merged.acceleration(Eigen::all, joints) = grid.states.acceleration;
   return merged;
 }
 
@@ -224,8 +211,7 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
     // +0.003 / -0.003 %; at 8 steps the grid gained nothing. From a 16-step grid problem 17 ends 0.003 % above its
     // 100-step bound, from a 20-step one 0.002 % below, the others within +0.003 / -0.003 %. The stopping states as
-    // a start gained nothing on 25 random problems. The grid is only a start: one that has not converged within
-    // kSeedGridIterations is not used.
+    // a start gained nothing on 25 random problems.
     const auto began = std::chrono::steady_clock::now();
     NlpOptions half = options;
     half.max_seconds = options.max_seconds / 2.0;
