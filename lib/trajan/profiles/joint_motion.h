@@ -3,6 +3,7 @@
 // One joint's motion as constant-jerk phases (what the jerk-limited solver returns), with the queries on it: the state
 // at a time, the position's extrema, the first passage of a position.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -56,6 +57,17 @@ class JointMotion {
   static constexpr int kMaxPhases = 20;
 
   explicit JointMotion(const MotionState& start = {}) : start_(start), end_(start) {}
+  // Only the phases in use are copied, and the spare ones are never initialised: a motion is returned by value and
+  // copied several times by every solve, and the whole array is 20 times larger than a typical motion's phases.
+  JointMotion(const JointMotion& other) { *this = other; }
+  JointMotion& operator=(const JointMotion& other) {
+    if (this == &other) return *this;
+    std::copy_n(other.phases_, other.count_, phases_);
+    count_ = other.count_;
+    start_ = other.start_, end_ = other.end_;
+    duration_ = other.duration_, brake_duration_ = other.brake_duration_;
+    return *this;
+  }
 
   // Appends a phase of constant jerk starting from the current end state (phases of zero length are skipped).
   void append(double duration, double jerk);
@@ -66,7 +78,7 @@ class JointMotion {
   // cruise time multiplies in every later position (1e-6 after 1e9 s, beyond the solver's verification).
   void append_cruise(double duration, double velocity);
 
-  std::span<const MotionPhase> phases() const { return {phases_.data(), static_cast<std::size_t>(count_)}; }
+  std::span<const MotionPhase> phases() const { return {phases_, static_cast<std::size_t>(count_)}; }
   const MotionState& start() const { return start_; }
   const MotionState& end() const { return end_; }
   double duration() const { return duration_; }
@@ -81,7 +93,9 @@ class JointMotion {
   std::optional<double> first_time_at(double q) const;
 
  private:
-  std::array<MotionPhase, kMaxPhases> phases_{};
+  union {  // the first count_ in use (no constructor runs for the others)
+    MotionPhase phases_[kMaxPhases];
+  };
   int count_ = 0;
   MotionState start_, end_;
   double duration_ = 0.0;
