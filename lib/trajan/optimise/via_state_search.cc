@@ -94,11 +94,12 @@ class Objective {
         if (!via.qdd) free_.push_back({w, i, 1, p.limits.acceleration[i]});
       }
     }
-    for (const Variable& v : free_) value(v) = std::clamp(value(v), -v.limit, v.limit);
+    for (const Variable& v : free_) point_.push_back(value(v) = std::clamp(value(v), -v.limit, v.limit));
     const auto K = static_cast<std::size_t>(segments);
     timing_.assign(K, std::vector<JointTiming>(static_cast<std::size_t>(n)));
     reachable_.assign(K, std::vector<bool>(static_cast<std::size_t>(n), false));
     stale_.assign(K, std::vector<bool>(static_cast<std::size_t>(n), true));
+    segment_stale_.assign(K, true);
     durations_.assign(K, kInfinity);
     exact_.assign(K, false);
   }
@@ -108,15 +109,12 @@ class Objective {
   void search_past_misses() {
     past_misses_ = true;
     for (auto& joints : stale_) joints.assign(joints.size(), true);
+    segment_stale_.assign(segment_stale_.size(), true);
     best_ = kInfinity;
   }
 
   int size() const { return static_cast<int>(free_.size()); }
-  std::vector<double> point() const {
-    std::vector<double> y;
-    for (const Variable& v : free_) y.push_back(value(v));
-    return y;
-  }
+  const std::vector<double>& point() const { return point_; }
   std::vector<double> limits() const {
     std::vector<double> l;
     for (const Variable& v : free_) l.push_back(v.limit);
@@ -125,11 +123,12 @@ class Objective {
 
   double operator()(const double* y) {
     ++evaluations_;
-    for (std::size_t j = 0; j < free_.size(); ++j) {
-      if (value(free_[j]) == y[j]) continue;
-      value(free_[j]) = y[j];
+    for (std::size_t j = 0; j < point_.size(); ++j) {
+      if (point_[j] == y[j]) continue;
+      value(free_[j]) = point_[j] = y[j];
       const auto w = static_cast<std::size_t>(free_[j].waypoint), i = static_cast<std::size_t>(free_[j].joint);
       stale_[w - 1][i] = stale_[w][i] = true;
+      segment_stale_[w - 1] = segment_stale_[w] = true;
     }
     double f = 0.0;
     for (std::size_t k = 0; k < durations_.size(); ++k) f += timed_duration(k);
@@ -170,16 +169,15 @@ class Objective {
 
   // Segment k's least common duration from its joints' timings, the stale ones replanned.
   double timed_duration(std::size_t k) {
-    bool changed = false;
+    if (!segment_stale_[k]) return durations_[k];
+    segment_stale_[k] = false;
     for (std::size_t i = 0; i < timing_[k].size(); ++i) {
       if (!stale_[k][i]) continue;
       std::optional<JointTiming> t = joint_timing(p_, states_, static_cast<int>(k), static_cast<int>(i));
       reachable_[k][i] = t.has_value();
       if (t) timing_[k][i] = std::move(*t);
       stale_[k][i] = false;
-      changed = true;
     }
-    if (!changed) return durations_[k];
     exact_[k] = false;
     bool all = true;
     for (const bool r : reachable_[k]) all = all && r;
@@ -207,8 +205,13 @@ class Objective {
   WaypointStates states_;
   bool past_misses_ = false;
   std::vector<Variable> free_;
+  // The free variables' values in states_, in the order of free_ (what NLopt's point is compared with: a contiguous
+  // copy, since a step changes a few of them and at 50 via points the comparison through states_ cost a tenth of the
+  // search).
+  std::vector<double> point_;
   std::vector<std::vector<JointTiming>> timing_;  // [segment][joint]
   std::vector<std::vector<bool>> reachable_, stale_;
+  std::vector<bool> segment_stale_;  // some joint of the segment is stale
   std::vector<double> durations_;  // the timings' least common duration, exact where exact_
   std::vector<bool> exact_;
   double best_ = kInfinity;  // the lowest exact total so far
