@@ -18,6 +18,10 @@ option(TRAJAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(TRAJAN_BUILD_PYTHON "Build the Python module (pybind11), when pybind11 and Python are found" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# trajan never reads errno after a math function: without that duty GCC inlines std::sqrt as one instruction instead
+# of a call behind a NaN test (the jerk-limited solver takes a dozen per solve: 3 % of its time). Results are bitwise
+# the same (sqrt is correctly rounded either way); system calls still set errno.
+add_compile_options(-fno-math-errno)
 # GCC 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (a false positive, GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
