@@ -92,6 +92,21 @@ TEST_CASE("quartic roots are found at any scale of the roots (the closed form's 
   }
 }
 
+TEST_CASE("quartic roots: a resolvent with a double root (t^4 + c2 t^2 + c1 t, a close pair of roots at zero)",
+          "[polynomial]") {
+  // The jerk-limited solver's quartic between equal boundary velocities (a random search's case, exact
+  // coefficients): Ferrari's resolvent m (m + c2 / 2)^2 ~ c1^2 / 8 has a double root at -c2 / 2, where a Newton step
+  // of the cubic's polish jumped to -0.14 and the quartic was taken to have no real roots at all; the root is
+  // sqrt(-c2) plus the small correction of c1.
+  const double c1 = -12.260328549936185, c2 = -978596.69998690707;
+  std::array<double, 4> found{};
+  const int n = poly::real_roots_quartic({-0.0, c1, c2, 0.0, 1.0}, 0.0, 242167.47193758172, found);
+  REQUIRE(n >= 1);
+  const double root = found[n - 1];
+  CHECK_THAT(root, WithinAbs(std::sqrt(-c2) - c1 / (2.0 * -c2), 1e-9 * std::sqrt(-c2)));
+  CHECK(std::abs(root * root * root + c2 * root + c1) <= 1e-12 * -c2 * root);
+}
+
 TEST_CASE("quartic roots on an interval: every root inside is found, also where the interval holds none",
           "[polynomial][random]") {
   // The solver returns at once where the Budan-Fourier sign counts at the interval's ends agree: a known factorisation

@@ -17,6 +17,7 @@ namespace trajan {
 namespace {
 
 using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The number of random cases: the CI size unless TRAJAN_RANDOM_SCALE asks for more (10 gives the full 1,000,000).
@@ -366,6 +367,63 @@ TEST_CASE("jerk-limited motion: a quartic root off by its rounded coefficients i
                                                   {-1.0039917214, 0.250410784826, 2.59869920508},
                                                   {3.532023456, 6.36978058861, 2.11219847821});
   CHECK_THAT(m.duration(), WithinAbs(rounded.duration(), 1e-8));
+}
+
+TEST_CASE("jerk-limited motion: a short motion is held to its own scale, not to the changes of velocity it needs none "
+          "of", "[profiles][jerk]") {
+  // Found by a random search with both boundary velocities on the limit (not in the suites' generators). The end
+  // position's tolerance was the problem's, 1e-9 of V times the time to change velocity (V / A = 986 s here): a
+  // candidate of no length passed as reaching a goal 1.4e-4 ahead, where a cruise at V for 3.4e-7 s reaches it.
+  const MotionLimits l{425.61903513594501, 0.43163632792409923, 0.02519338577632509};
+  const MotionState from{9024.7066984598732, l.velocity, 0.0}, to{9024.7068433254663, l.velocity, 0.0};
+  const JointMotion cruise = time_optimal_motion(from, to, l);
+  CHECK(check_motion(cruise, to, l).empty());
+  CHECK_THAT(cruise.duration(), WithinRel((to.position - from.position) / l.velocity, 1e-9));
+  // Under an infinite jerk limit (the trapezoid family's own check): a goal 1.05e-6 behind a joint moving at
+  // 93 rad/s must be reached by braking, reversing and coming back (25,438 s under A = 0.0147), not in no time.
+  const MotionLimits trapezoid{kInf, 0.01469315305746375, kInf};
+  const MotionState ahead{-6.1575376429860589e-06, 93.441402606330044, 0.0};
+  const MotionState behind{-7.2080492028846622e-06, 93.441402606330044, 0.0};
+  const JointMotion reversal = time_optimal_motion(ahead, behind, trapezoid);
+  CHECK(check_motion(reversal, behind, trapezoid).empty());
+  CHECK(reversal.duration() > 2.0 * ahead.velocity / trapezoid.acceleration);
+}
+
+TEST_CASE("jerk-limited motion: a one-limit root on the end of its range, within rounding, is not lost",
+          "[profiles][jerk]") {
+  // A reversal at zero displacement (found by the same search): the optimum holds +A from -173 to 173 rad/s,
+  // T = 2 v / A + A / J, the one-limit family's middle ramp exactly the ramp to a1 = 0. Its quartic root came out
+  // 5.8e-13 s short, the last ramp negative, the end acceleration 5.3e-11 off where 3.2e-12 is allowed: no profile
+  // was found (an internal error). The candidate is now also tried on the ramp's end.
+  const MotionLimits l{200.0, 0.0031731276795877437, 91.31934575929867};
+  const double v = 173.20593017333778, q = 0.0042646795006592419;
+  for (const double sign : {1.0, -1.0}) {
+    const MotionState from{q, -sign * v, 0.0}, to{q, sign * v, 0.0};
+    const JointMotion m = time_optimal_motion(from, to, l);
+    CHECK(check_motion(m, to, l).empty());
+    CHECK_THAT(m.duration(), WithinRel(2.0 * v / l.acceleration + l.acceleration / l.jerk, 1e-12));
+  }
+}
+
+TEST_CASE("jerk-limited motion: equal boundary velocities, a goal just behind: the reversal is found",
+          "[profiles][jerk]") {
+  // A joint moving at -169.5 rad/s must end 0.0042 rad behind at the same speed: three ramps (+J, -J, +J) of
+  // t / 2, t, t / 2 with J t^3 / 4 + 2 v t = h. The quartic lost that root (its resolvent's double root, above) and
+  // the solver found no profile; before the position tolerance was held to the motion's own travel it returned
+  // a motion of no length instead.
+  const MotionLimits l{kInf, 167.78424172939634, 0.0013856876845360162};
+  const MotionState from{1731.1927349334301, -169.50367441243048, 0.0}, to{1731.19698218, from.velocity, 0.0};
+  const JointMotion m = time_optimal_motion(from, to, l);
+  CHECK(check_motion(m, to, l).empty());
+  const double h = to.position - from.position, v = from.velocity, J = l.jerk;
+  double t = std::sqrt(-8.0 * v / J);  // Newton on J t^3 / 4 + 2 v t - h from the root at h = 0
+  for (int i = 0; i < 4; ++i) t -= (J * t * t * t / 4.0 + 2.0 * v * t - h) / (3.0 * J * t * t / 4.0 + 2.0 * v);
+  CHECK_THAT(m.duration(), WithinRel(2.0 * t, 1e-9));
+  // Zero displacement at rest, the boundary accelerations nearly equal (the same search): no profile was found.
+  const MotionLimits slow{231.9615113998079, 0.93521342096016813, 0.013109264689023566};
+  const MotionState pushed{2.6295165965350538e-06, 0.0, 0.78914290178593927};
+  const MotionState back{2.6295165965350538e-06, 0.0, 0.78908681836157391};
+  CHECK(check_motion(time_optimal_motion(pushed, back, slow), back, slow).empty());
 }
 
 TEST_CASE("jerk-limited motion: a start beyond the limits is braked into them first", "[profiles][jerk]") {

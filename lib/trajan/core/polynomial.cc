@@ -125,12 +125,17 @@ int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, doubl
 }
 
 // The largest real root of the monic cubic x^3 + a x^2 + b x + c (trigonometric form when three are real, Cardano
-// otherwise), polished by Newton's method.
+// otherwise), polished by Newton's method. At a double root both f and f' vanish within rounding and a Newton step
+// goes anywhere: Ferrari's resolvent of t^4 + c2 t^2 + c1 t (the jerk-limited solver's quartic between equal boundary
+// velocities) has a double root at -c2 / 2, which a step moved from 1.87 to -0.14, and the quartic's root at 989 s
+// was lost. A polishing step longer than 1e-3 (1 + |x|) is such a jump, and is not taken. A discriminant within
+// rounding of zero takes the trigonometric form, since Cardano's gives the simple root only, which can be the smaller.
 double largest_cubic_root(double a, double b, double c) {
   const double a3 = a / 3.0;
   const double p = b - a * a3, q = 2.0 * a3 * a3 * a3 - a3 * b + c;  // y^3 + p y + q, x = y - a/3
   double y;
-  if (p < 0.0 && 27.0 * q * q + 4.0 * p * p * p <= 0.0) {
+  const double discriminant = 27.0 * q * q + 4.0 * p * p * p;
+  if (p < 0.0 && discriminant <= 1e-12 * (27.0 * q * q - 4.0 * p * p * p)) {
     const double r = std::sqrt(-p / 3.0);
     const double cosine = std::clamp(3.0 * q / (2.0 * p * r), -1.0, 1.0);
     y = 2.0 * r * std::cos(std::acos(cosine) / 3.0);
@@ -142,7 +147,9 @@ double largest_cubic_root(double a, double b, double c) {
   for (int i = 0; i < 2; ++i) {
     const double f = ((x + a) * x + b) * x + c, df = (3.0 * x + 2.0 * a) * x + b;
     if (df == 0.0) break;
-    x -= f / df;
+    const double step = f / df;
+    if (!(std::abs(step) <= 1e-3 * (1.0 + std::abs(x)))) break;
+    x -= step;
   }
   return x;
 }

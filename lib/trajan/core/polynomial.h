@@ -38,7 +38,9 @@ int real_roots_into(std::span<const double> c, double lo, double hi, std::span<d
 // cubic's largest root, two quadratic factors), each root near [lo, hi] polished by two Newton steps, after a
 // Budan-Fourier test that returns at once where the sign counts of p's Taylor coefficients at lo and hi agree (no
 // root there; a count within rounding of a zero coefficient is not trusted); a double root may come out as
-// two close roots or, where rounding makes its factor's discriminant slightly negative, as one. Lower degrees on the
+// two close roots or, where rounding makes its factor's discriminant slightly negative, as one, and from a close
+// pair, where p' vanishes between the two, a Newton step can jump to a point that is no root (the caller verifies:
+// the solver integrates every candidate; a guard on the step lost roots the jumps had found). Lower degrees on the
 // monotone pieces between the roots of p', each root by Newton's method safeguarded with bisection.
 int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std::array<double, 4>& roots);
 

@@ -70,6 +70,22 @@ Tolerance tolerance_of(const Frame& f) {
   return {1e-12 * t_scale, 1e-9 * std::max(std::abs(f.h), v_scale * t_scale), 1e-9 * v_scale, 1e-9 * a_scale};
 }
 
+// The end position's tolerance for a motion that travels at most `travel` (the integral of |v| over it, bounded
+// above): the problem's, but no more than 1e-9 of the larger of that travel and the displacement. The problem's scale
+// covers the changes of velocity its boundary states may need (1e-9 V^2 / A), and a candidate that travels less must
+// be held to its own: under V = 425, A = 0.43 a zero-length candidate was accepted 1.4e-4 short of the goal, where
+// cruising at V for 3.4e-7 s reaches it exactly.
+double position_tolerance(const Frame& f, const Tolerance& tol, double travel) {
+  return std::min(tol.position, 1e-9 * std::max(std::abs(f.h), travel));
+}
+
+// |v| where the acceleration of a phase of constant jerk from s crosses zero inside it (the velocity's extremum), or 0.
+double interior_peak_speed(const MotionState& s, double t, double jerk) {
+  if (jerk == 0.0) return 0.0;
+  const double tz = -s.acceleration / jerk;
+  return tz > 0.0 && tz < t ? std::abs(advanced(s, tz, jerk).velocity) : 0.0;
+}
+
 // Collects the valid candidates: the fastest, and every valid duration (the ends of the blocked intervals).
 struct Collector {
   static constexpr int kMaxDurations = JointTiming::kMaxSolutions;
@@ -81,8 +97,10 @@ struct Collector {
   std::array<Candidate, kMaxDurations> candidates;
   std::array<double, kMaxDurations> dirs;
   int duration_count = 0;
+  int recorded = 0;  // every valid candidate, also those beyond kMaxDurations
 
   void record(const Candidate& c, double dir) {
+    ++recorded;
     if (duration_count < kMaxDurations) {
       durations[duration_count] = c.duration;
       candidates[duration_count] = c;
@@ -108,23 +126,23 @@ double consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& ou
     t = std::max(t, 0.0);
   }
   c.duration = 0.0;
+  double travel = 0.0;  // sum of duration x peak |v| over the phases
   MotionState s{0.0, f.v0, f.a0};
   for (int k = 0; k < c.count; ++k) {
     const auto [t, jerk] = c.phase[k];
     c.duration += t;
-    if (jerk != 0.0) {
-      const double tz = -s.acceleration / jerk;  // the acceleration's zero, where the velocity peaks
-      if (tz > 0.0 && tz < t && std::abs(advanced(s, tz, jerk).velocity) > f.V + tol.velocity) return kNotAMiss;
-    }
+    const double inside = interior_peak_speed(s, t, jerk), start_speed = std::abs(s.velocity);
+    if (inside > f.V + tol.velocity) return kNotAMiss;
     s = advanced(s, t, jerk);
     if (std::abs(s.velocity) > f.V + tol.velocity || std::abs(s.acceleration) > f.A + tol.acceleration) {
       return kNotAMiss;
     }
+    travel += t * std::max({start_speed, inside, std::abs(s.velocity)});
   }
   if (std::abs(s.velocity - f.vf) > tol.velocity || std::abs(s.acceleration - f.af) > tol.acceleration) {
     return kNotAMiss;
   }
-  if (std::abs(s.position - f.h) > tol.position) return s.position - f.h;
+  if (std::abs(s.position - f.h) > position_tolerance(f, tol, travel)) return s.position - f.h;
   out.record(c, f.dir);
   return 0.0;
 }
@@ -132,18 +150,29 @@ double consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& ou
 // Considers the candidate of a quartic family at the root t of its ramp, `candidate(t)` building it. The quartic's
 // coefficients are rounded sums of terms far larger than the displacement in some problems, and its root can then
 // miss the end position by more than the verification allows (a random 6-joint case: 5.1e-9 against 3.2e-9, the
-// only valid family of that joint): where only the position failed, by less than 1e4 times its tolerance, the root
-// is refined by up to two secant steps on the integrated end position and considered again.
+// only valid family of that joint): where only the position failed, by less than 1e7 times the problem's position
+// tolerance, the root is refined by up to two secant steps on the integrated end position and considered again (1e4
+// lost a reversal between equal velocities under J = 0.0185: a root 3e-3 s off, 0.054 rad short in 391 rad of travel;
+// only valid candidates are kept, so a wider window can only find more).
+//
+// A root within rounding below `shortest`, where a ramp at an end of the profile vanishes, gives that ramp a negative
+// duration, which consider() takes as zero, leaving the end acceleration off by J times the root's error: where
+// nothing else was accepted the candidate is tried on that ramp's end, t = shortest (a reversal from -173 to
+// 173 rad/s at zero displacement under A = 0.0032, J = 91 found no profile: 5e-11 off where 3e-12 is allowed).
 template <typename Build>
-void consider_root(const Build& candidate, double t, const Frame& f, const Tolerance& tol, Collector& out) {
+void consider_root(const Build& candidate, double t, double shortest, const Frame& f, const Tolerance& tol,
+                   Collector& out) {
+  const int before = out.recorded;
+  const double root = t;
   double miss = consider(candidate(t), f, tol, out);
-  for (int step = 0; step < 2 && miss != 0.0 && std::abs(miss) < 1e4 * tol.position; ++step) {
+  for (int step = 0; step < 2 && miss != 0.0 && std::abs(miss) < 1e7 * tol.position; ++step) {
     const double dt = 1e-7 * std::max(t, 1e3 * tol.time);
     const double slope = (end_of(candidate(t + dt), f.v0, f.a0).position - f.h - miss) / dt;
-    if (!(slope != 0.0)) return;
+    if (!(slope != 0.0)) break;
     t -= miss / slope;
     miss = consider(candidate(t), f, tol, out);
   }
+  if (out.recorded == before && root < shortest) consider(candidate(shortest), f, tol, out);
 }
 
 // Real roots in [lo, hi] of the monic quartic t^4 + c3 t^3 + c2 t^2 + c1 t + c0.
@@ -330,7 +359,7 @@ void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& o
     return c;
   };
   for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
-    consider_root(candidate, t, f, tol, out);
+    consider_root(candidate, t, (A - af) / J, f, tol, out);  // the last ramp vanishes at (A - af) / J
   }
 }
 
@@ -356,7 +385,7 @@ void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& 
     return c;
   };
   for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
-    consider_root(candidate, t, f, tol, out);
+    consider_root(candidate, t, (a0 + A) / J, f, tol, out);  // the first ramp vanishes at (a0 + A) / J
   }
 }
 
@@ -383,7 +412,7 @@ void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
   };
   for (const double t : range.empty() ? Roots{} : quartic_roots(c0, c1, c2, 0.0, lo, hi)) {
     if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
-    consider_root(candidate, t, f, tol, out);
+    consider_root(candidate, t, -kInfinity, f, tol, out);
   }
   Candidate ramp;  // a0 -> af in one ramp (K = 0)
   ramp.add((af - a0) / J, J);
@@ -403,15 +432,16 @@ void trapezoid(const Frame& f, const Tolerance& tol, Collector& out) {
   const double d0 = (u * u - f.v0 * f.v0) / (2.0 * A), d1 = (u * u - f.vf * f.vf) / (2.0 * A);
   c.add(u < V ? 0.0 : (f.h - d0 - d1) / V, 0.0);
   c.add((u - f.vf) / A, -A);
-  double x = 0.0, v = f.v0;
+  double x = 0.0, v = f.v0, travel = 0.0;
   for (int k = 0; k < c.count; ++k) {
     const auto [t, a] = c.phase[k];
     if (!(t >= -tol.time)) return;
     const double dt = std::max(t, 0.0);
     x += dt * (v + a * dt / 2.0);
+    travel += dt * std::max(std::abs(v), std::abs(v + a * dt));  // |v| is largest at an end of a constant a
     v += a * dt;
   }
-  if (std::abs(x - f.h) > tol.position || std::abs(v - f.vf) > tol.velocity) return;
+  if (std::abs(x - f.h) > position_tolerance(f, tol, travel) || std::abs(v - f.vf) > tol.velocity) return;
   out.record(c, f.dir);
 }
 
@@ -810,10 +840,16 @@ bool reaches(const JointMotion& m, const MotionState& to, const MotionLimits& l)
   const Frame f = frame_of(m.start(), to, l);
   const Tolerance tol = tolerance_of(f);
   const MotionState e = m.end();
+  double travel = 0.0;
+  for (const MotionPhase& p : m.phases()) {
+    travel += p.duration * std::max({std::abs(p.start.velocity), interior_peak_speed(p.start, p.duration, p.jerk),
+                                     std::abs(advanced(p.start, p.duration, p.jerk).velocity)});
+  }
   // The phases are chained from the start position: its rounding (a few eps |q|) counts too, or a joint far from
   // zero moved by a tiny displacement is never verified.
   const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * std::abs(to.position);
-  return std::abs(e.position - to.position) <= std::max(tol.position, rounding) && std::abs(e.velocity - to.velocity) <= tol.velocity &&
+  return std::abs(e.position - to.position) <= std::max(position_tolerance(f, tol, travel), rounding) &&
+         std::abs(e.velocity - to.velocity) <= tol.velocity &&
          (!std::isfinite(l.jerk) || std::abs(e.acceleration - to.acceleration) <= tol.acceleration);
 }
 
