@@ -694,7 +694,10 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
 // A random joint of any scale (issue 15's fuzzing finds): limits from 1e-3 to 1e3, displacements from 1e-6 to 1e6
 // about positions as far from zero, an eighth each with an infinite V, J, A or V and J, a sixth with zero
 // displacement. Boundary accelerations only where A and J are finite, within V after ramping to zero (w0, w1).
-Case wide_case(std::mt19937& rng) {
+// With `on_limit`, a fifth of the goals and a fifth of the starts also cruise at +-V (the velocity scale where V is
+// infinite), so that both ends often move at the same speed: the case of a joint held at its limit through a via
+// point, where the solver once took a motion of no length for one reaching a goal just ahead.
+Case wide_case(std::mt19937& rng, bool on_limit = false) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), decades(-3.0, 3.0);
   const auto any_scale = [&] { return std::pow(10.0, decades(rng)); };
   for (;;) {
@@ -713,10 +716,57 @@ Case wide_case(std::mt19937& rng) {
     c.from = {offset * u(rng), (rng() % 2) * V * u(rng), (rng() % 3 == 0) * A * u(rng)};
     c.to = {rng() % 6 == 0 ? c.from.position : c.from.position + size * u(rng), (rng() % 2) * V * u(rng),
             (rng() % 3 == 0) * A * u(rng)};
+    if (on_limit && rng() % 5 == 0) c.to = {c.to.position, rng() % 2 ? V : -V, 0.0};
+    if (on_limit && rng() % 5 == 0) c.from = {c.from.position, rng() % 2 ? V : -V, 0.0};
     const double w0 = c.from.velocity + c.from.acceleration * std::abs(c.from.acceleration) / (2.0 * c.limits.jerk);
     const double w1 = c.to.velocity - c.to.acceleration * std::abs(c.to.acceleration) / (2.0 * c.limits.jerk);
     if (std::abs(w0) <= c.limits.velocity && std::abs(w1) <= c.limits.velocity) return c;
   }
+}
+
+TEST_CASE("jerk-limited motion: boundary velocities on the limit, at any scale: every optimum and synchronisation "
+          "reaches its goal", "[profiles][jerk][random]") {
+  // 20,000 single joints and 2,000 six-joint synchronisations in CI (TRAJAN_RANDOM_SCALE=10: ten times as many). A
+  // random search of this kind found 19,596 of 33.7M solves ending off the goal or finding no profile (the cases
+  // above); after the fixes none of 24.9M solves and 1.25M synchronisations.
+  std::mt19937 rng(20261224);
+  const int n = random_cases(20000);
+  for (int k = 0; k < n; ++k) {
+    const Case c = wide_case(rng, true);
+    std::string failure;
+    try {
+      failure = check_motion(time_optimal_motion(c.from, c.to, c.limits), c.to, c.limits);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << failure);
+  }
+  for (int k = 0; k < n / 10; ++k) {
+    Joints j;
+    for (int i = 0; i < 6; ++i) {
+      const Case c = wide_case(rng, true);
+      j.from.push_back(c.from), j.to.push_back(c.to), j.limits.push_back(c.limits);
+    }
+    const auto describe_case = [&] {
+      std::ostringstream m;
+      m << "synchronisation " << k;
+      for (int i = 0; i < 6; ++i) m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
+      return m.str();
+    };
+    SynchronisedMotion s;
+    try {
+      s = synchronise_motions(j.from, j.to, j.limits);
+    } catch (const std::exception& e) {
+      FAIL(describe_case() << "\n  " << e.what());
+    }
+    for (int i = 0; i < 6; ++i) {
+      if (std::abs(s.joints[i].duration() - s.duration) > 1e-9 * std::max(1.0, s.duration))
+        FAIL(describe_case() << "\n  joint " << i + 1 << " takes " << s.joints[i].duration() << " s, not " << s.duration);
+      const std::string failure = check_motion(s.joints[i], j.to[i], j.limits[i]);
+      if (!failure.empty()) FAIL(describe_case() << "\n  joint " << i + 1 << ": " << failure);
+    }
+  }
+  SUCCEED(n << " joints and " << n / 10 << " synchronisations reach their goals within their limits");
 }
 
 TEST_CASE("synchronised motion: joints of any scale, infinite limits and long given durations synchronise",
