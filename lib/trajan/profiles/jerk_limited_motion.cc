@@ -840,16 +840,23 @@ bool reaches(const JointMotion& m, const MotionState& to, const MotionLimits& l)
   const Frame f = frame_of(m.start(), to, l);
   const Tolerance tol = tolerance_of(f);
   const MotionState e = m.end();
-  double travel = 0.0;
-  for (const MotionPhase& p : m.phases()) {
-    travel += p.duration * std::max({std::abs(p.start.velocity), interior_peak_speed(p.start, p.duration, p.jerk),
-                                     std::abs(advanced(p.start, p.duration, p.jerk).velocity)});
-  }
+  const auto travel = [&m] {
+    double sum = 0.0;
+    for (const MotionPhase& p : m.phases()) {
+      sum += p.duration * std::max({std::abs(p.start.velocity), interior_peak_speed(p.start, p.duration, p.jerk),
+                                    std::abs(advanced(p.start, p.duration, p.jerk).velocity)});
+    }
+    return sum;
+  };
   // The phases are chained from the start position: its rounding (a few eps |q|) counts too, or a joint far from
-  // zero moved by a tiny displacement is never verified.
+  // zero moved by a tiny displacement is never verified. The travel can only loosen the tolerance from 1e-9 |h| up to
+  // the problem's, so it is summed only where the error lies between the two (4 % of a synchronisation otherwise).
   const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * std::abs(to.position);
-  return std::abs(e.position - to.position) <= std::max(position_tolerance(f, tol, travel), rounding) &&
-         std::abs(e.velocity - to.velocity) <= tol.velocity &&
+  const double error = std::abs(e.position - to.position);
+  const bool at_goal = error <= std::max(position_tolerance(f, tol, 0.0), rounding) ||
+                       (error <= std::max(tol.position, rounding) &&
+                        error <= std::max(position_tolerance(f, tol, travel()), rounding));
+  return at_goal && std::abs(e.velocity - to.velocity) <= tol.velocity &&
          (!std::isfinite(l.jerk) || std::abs(e.acceleration - to.acceleration) <= tol.acceleration);
 }
 
