@@ -545,6 +545,25 @@ TEST_CASE("jerk-limited motion: durations from the optimum on, except the blocke
   }
 }
 
+TEST_CASE("jerk-limited motion: a blocked interval from just above a short optimum is kept, and synchronisation "
+          "skips it", "[profiles][jerk]") {
+  // Cruising at V to a goal 5.2 mm ahead at the same speed: the cruise takes 1.5689053 ms, the shallowest dip below V
+  // 2.9e-10 s longer, and then nothing until the reversal at 10.04 s. Merged by an absolute 1e-9 s, the dip lost the
+  // interval, and synchronisation took 1 s as feasible for this joint until its fixed-duration search failed.
+  const MotionLimits l{3.3000797385243326, 1.3610571237845694, 7.9220409434577643};
+  const MotionState from{1.5123596995160478, l.velocity, 0.0}, to{1.5175372120727229, l.velocity, 0.0};
+  const JointTiming timing = plan_joint_motion(from, to, l);
+  REQUIRE(timing.blocked.count == 1);
+  CHECK_THAT(timing.blocked.interval[0][0], WithinRel(timing.fastest.duration(), 1e-6));
+  CHECK(timing.blocked.interval[0][1] > 10.0);
+  CHECK_FALSE(motion_of_duration(from, to, l, 0.05).has_value());
+  // With a joint whose own optimum is about 1 s, the common duration is the end of the blocked interval.
+  const SynchronisedMotion s = synchronise_motions({from, {}}, {to, {1.0, 0.0, 0.0}}, {l, {2.0, 4.0, 20.0}});
+  CHECK(s.smallest);
+  CHECK_THAT(s.duration, WithinRel(timing.blocked.interval[0][1], 1e-9));
+  CHECK(check_motion(s.joints[0], to, l).empty());
+}
+
 TEST_CASE("jerk-limited motion: every duration outside the blocked intervals is taken exactly, on random cases",
           "[profiles][jerk][random]") {
   std::mt19937 rng(20261218);

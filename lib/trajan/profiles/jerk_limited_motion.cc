@@ -874,13 +874,17 @@ double BlockedIntervals::next_feasible(double t) const {
 JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
   const Solved s = solve(from, to, limits);
   JointTiming timing{realised(s.braked, s.collector, limits), {}, {}, 0};
-  // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval.
+  // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval. Distinct by 1e-9 s,
+  // and below 10 ms by 1e-7 of the duration: a joint cruising at V = 3.3 to a goal 5.2 mm ahead takes 1.5689053 ms,
+  // its shallowest dip below V 2.9e-10 s longer, and its reversal 10.04 s, with no duration between feasible; merged,
+  // the dip lost that blocked interval. (1e-9 of the duration throughout moved the bound test's problem 10 to 0.98 %
+  // above its bound: the min-time search is chaotic at that level.)
   std::array<double, Collector::kMaxDurations> d = s.collector.durations;
   const int n = s.collector.duration_count;
   std::sort(d.begin(), d.begin() + n);
   int distinct = 0;
   for (int k = 0; k < n; ++k) {
-    if (distinct == 0 || d[k] - d[distinct - 1] > 1e-9 * std::max(1.0, d[k])) d[distinct++] = d[k];
+    if (distinct == 0 || d[k] - d[distinct - 1] > std::min(1e-9 * std::max(1.0, d[k]), 1e-7 * d[k])) d[distinct++] = d[k];
   }
   const double brake = s.braked.duration();
   for (int k = 0; k < distinct; ++k) timing.solutions[timing.solution_count++] = brake + d[k];
