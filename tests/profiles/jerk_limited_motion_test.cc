@@ -743,6 +743,27 @@ Case wide_case(std::mt19937& rng, bool on_limit = false) {
   }
 }
 
+// Each joint's states and limits, one line each, for a failure message.
+std::string describe(const Joints& j) {
+  std::ostringstream m;
+  for (std::size_t i = 0; i < j.from.size(); ++i) m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
+  return m.str();
+}
+
+// Empty when every joint of s lasts s.duration and reaches its goal within its limits (check_motion), else the first
+// joint's failure.
+std::string check_synchronised(const SynchronisedMotion& s, const Joints& j) {
+  for (std::size_t i = 0; i < j.from.size(); ++i) {
+    std::ostringstream m;
+    m << "joint " << i + 1;
+    if (std::abs(s.joints[i].duration() - s.duration) > 1e-9 * std::max(1.0, s.duration))
+      return m.str() + " takes " + std::to_string(s.joints[i].duration()) + " s, not " + std::to_string(s.duration);
+    const std::string failure = check_motion(s.joints[i], j.to[i], j.limits[i]);
+    if (!failure.empty()) return m.str() + ": " + failure;
+  }
+  return {};
+}
+
 TEST_CASE("jerk-limited motion: boundary velocities on the limit, at any scale: every optimum and synchronisation "
           "reaches its goal", "[profiles][jerk][random]") {
   // 20,000 single joints and 2,000 six-joint synchronisations in CI (TRAJAN_RANDOM_SCALE=10: ten times as many). A
@@ -766,24 +787,13 @@ TEST_CASE("jerk-limited motion: boundary velocities on the limit, at any scale: 
       const Case c = wide_case(rng, true);
       j.from.push_back(c.from), j.to.push_back(c.to), j.limits.push_back(c.limits);
     }
-    const auto describe_case = [&] {
-      std::ostringstream m;
-      m << "synchronisation " << k;
-      for (int i = 0; i < 6; ++i) m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
-      return m.str();
-    };
-    SynchronisedMotion s;
+    std::string failure;
     try {
-      s = synchronise_motions(j.from, j.to, j.limits);
+      failure = check_synchronised(synchronise_motions(j.from, j.to, j.limits), j);
     } catch (const std::exception& e) {
-      FAIL(describe_case() << "\n  " << e.what());
+      failure = e.what();
     }
-    for (int i = 0; i < 6; ++i) {
-      if (std::abs(s.joints[i].duration() - s.duration) > 1e-9 * std::max(1.0, s.duration))
-        FAIL(describe_case() << "\n  joint " << i + 1 << " takes " << s.joints[i].duration() << " s, not " << s.duration);
-      const std::string failure = check_motion(s.joints[i], j.to[i], j.limits[i]);
-      if (!failure.empty()) FAIL(describe_case() << "\n  joint " << i + 1 << ": " << failure);
-    }
+    if (!failure.empty()) FAIL("synchronisation " << k << describe(j) << "\n  " << failure);
   }
   SUCCEED(n << " joints and " << n / 10 << " synchronisations reach their goals within their limits");
 }
@@ -809,8 +819,7 @@ TEST_CASE("synchronised motion: joints of any scale, infinite limits and long gi
     if (rng() % 2) options.minimum_duration = std::pow(10.0, decades(rng));
     const auto describe_case = [&] {
       std::ostringstream m;
-      m << "case " << k << ", minimum duration " << options.minimum_duration;
-      for (int i = 0; i < joints; ++i) m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
+      m << "case " << k << ", minimum duration " << options.minimum_duration << describe(j);
       return m.str();
     };
     SynchronisedMotion s;
@@ -820,12 +829,8 @@ TEST_CASE("synchronised motion: joints of any scale, infinite limits and long gi
       FAIL(describe_case() << "\n  " << e.what());
     }
     if (s.duration < options.minimum_duration) FAIL(describe_case() << "\n  ends at " << s.duration << " s");
-    for (int i = 0; i < joints; ++i) {
-      if (std::abs(s.joints[i].duration() - s.duration) > 1e-9 * std::max(1.0, s.duration))
-        FAIL(describe_case() << "\n  joint " << i + 1 << " takes " << s.joints[i].duration() << " s, not " << s.duration);
-      const std::string failure = check_motion(s.joints[i], j.to[i], j.limits[i]);
-      if (!failure.empty()) FAIL(describe_case() << "\n  joint " << i + 1 << ": " << failure);
-    }
+    const std::string failure = check_synchronised(s, j);
+    if (!failure.empty()) FAIL(describe_case() << "\n  " << failure);
     ++verified;
   }
   CHECK(verified == n);

@@ -97,10 +97,8 @@ struct Collector {
   std::array<Candidate, kMaxDurations> candidates;
   std::array<double, kMaxDurations> dirs;
   int duration_count = 0;
-  int recorded = 0;  // every valid candidate, also those beyond kMaxDurations
 
   void record(const Candidate& c, double dir) {
-    ++recorded;
     if (duration_count < kMaxDurations) {
       durations[duration_count] = c.duration;
       candidates[duration_count] = c;
@@ -162,9 +160,8 @@ double consider(Candidate c, const Frame& f, const Tolerance& tol, Collector& ou
 template <typename Build>
 void consider_root(const Build& candidate, double t, double shortest, const Frame& f, const Tolerance& tol,
                    Collector& out) {
-  const int before = out.recorded;
   const double root = t;
-  double miss = consider(candidate(t), f, tol, out);
+  double miss = consider(candidate(t), f, tol, out);  // 0 once a candidate is kept: the refinement stops there
   for (int step = 0; step < 2 && miss != 0.0 && std::abs(miss) < 1e7 * tol.position; ++step) {
     const double dt = 1e-7 * std::max(t, 1e3 * tol.time);
     const double slope = (end_of(candidate(t + dt), f.v0, f.a0).position - f.h - miss) / dt;
@@ -172,7 +169,7 @@ void consider_root(const Build& candidate, double t, double shortest, const Fram
     t -= miss / slope;
     miss = consider(candidate(t), f, tol, out);
   }
-  if (out.recorded == before && root < shortest) consider(candidate(shortest), f, tol, out);
+  if (miss != 0.0 && root < shortest) consider(candidate(shortest), f, tol, out);
 }
 
 // Real roots in [lo, hi] of the monic quartic t^4 + c3 t^3 + c2 t^2 + c1 t + c0.
@@ -874,8 +871,8 @@ double BlockedIntervals::next_feasible(double t) const {
 JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
   const Solved s = solve(from, to, limits);
   JointTiming timing{realised(s.braked, s.collector, limits), {}, {}, 0};
-  // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval. Distinct by 1e-9 s,
-  // and below 10 ms by 1e-7 of the duration: a joint cruising at V = 3.3 to a goal 5.2 mm ahead takes 1.5689053 ms,
+  // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval. Distinct by 1e-9 of
+  // max(1 s, the duration), and below 10 ms by 1e-7 of the duration: a joint cruising at V = 3.3 to a goal 5.2 mm ahead takes 1.5689053 ms,
   // its shallowest dip below V 2.9e-10 s longer, and its reversal 10.04 s, with no duration between feasible; merged,
   // the dip lost that blocked interval. (1e-9 of the duration throughout moved the bound test's problem 10 to 0.98 %
   // above its bound: the min-time search is chaotic at that level.)
