@@ -152,6 +152,22 @@ TEST_CASE("min-time through via points: no longer than the seed, every promise k
   }
 }
 
+TEST_CASE("min-time through via points: an NLP stopped by its iteration limit is reported with Ipopt's status",
+          "[optimise]") {
+  // Its iterate misses the via points; taken as the search's start it raised an internal error instead.
+  const Problem p = random_problem(6, 2, 11);
+  for (const int iterations : {1, 5}) {
+    NlpOptions options = solver_options("ipopt");
+    options.max_iterations = iterations;
+    INFO(iterations << " iterations: " << describe(p));
+    const OptimisationResult r = optimise(p, options);
+    CHECK(r.solver.termination == Termination::kNoConvergence);
+    CHECK(r.solver.status == "Maximum_Iterations_Exceeded");
+    CHECK(r.solver.iterations == iterations);
+    CHECK(r.search_evaluations == 0);
+  }
+}
+
 TEST_CASE("min-time with waypoint times keeps them, and given via velocities", "[optimise]") {
   Problem p = random_problem(2, 2, 7);
   p.waypoints[1].qd = Eigen::Vector2d(0.5, -0.25);

@@ -202,7 +202,10 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   // Not with task-space rows (G-code): the feed inside a move is met by the caller's rounds of segment duration
   // bounds, which converge on the NLP's cruise-family moves and not on the search's time-optimal ones (measured:
   // eight rounds, each longer).
-  if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
+  // An NLP that stopped short (iteration or time limit, a solver failure) reports its own status, as the smooth
+  // objectives do: its iterate need not pass the via points, so it is no start for the search.
+  if (r.solver.termination == Termination::kSuccess && !problem.has_times() &&
+      problem.optimise.via_speed_limits.empty()) {
     r.nlp_duration = r.trajectory.duration();
     // Two starts, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h, 20
     // steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
