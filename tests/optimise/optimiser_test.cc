@@ -292,8 +292,38 @@ TEST_CASE("optimise: inconsistent problems are refused with the field, waypoint,
   Problem lengths = p;
   lengths.waypoints[2].q = Eigen::VectorXd::Zero(3);
   CHECK_THAT(message(lengths), Contains("waypoints[2].q"));
+  // A repeated waypoint at rest: the seed took no time between them, and the search found no break to pass it at
+  // ("the seed does not pass waypoints[1] at a break", an internal error). Moving off it, or with times, is valid.
+  Problem repeated = random_problem(2, 2, 1);
+  repeated.waypoints[1].q = repeated.waypoints[0].q;
+  CHECK_THAT(message(repeated), Contains("waypoints[1] repeats waypoints[0]"));
+  repeated.waypoints[1].q = Eigen::Vector2d(0.25, 0.5);
+  repeated.waypoints[2].q = repeated.waypoints[1].q;
+  CHECK_THAT(message(repeated), Contains("waypoints[2] repeats waypoints[1]"));
+  repeated.waypoints[0].qd = Eigen::Vector2d(0.5, 0.0);
+  repeated.waypoints[1].q = repeated.waypoints[0].q;
+  repeated.waypoints[2].q = Eigen::Vector2d(1.0, -1.0);
+  CHECK(optimise(repeated, solver_options("ipopt")).solver.termination == Termination::kSuccess);
   CHECK_THROWS_AS(solver_options("snopt"), InvalidInput);
   CHECK_THROWS_AS(solver_options("nlopt:lbfgs"), InvalidInput);
+}
+
+TEST_CASE("min-time through via points: a long excursion the NLP's trajectory meets only within its tolerance",
+          "[optimise]") {
+  // One joint at 2.39 rad/s away from its via points under A = 0.026: 91 s of braking, 110 rad out and back. The
+  // NLP's trajectory misses the goal by 4.8e-9 rad (its constraint tolerance, scaled), more than the 1e-9 at which
+  // the search read the states at its breaks: an internal error, where the NLP's own states serve.
+  Problem p = make_problem({Eigen::VectorXd::Constant(1, -0.033245156468598637),
+                            Eigen::VectorXd::Constant(1, -0.090239636577342741),
+                            Eigen::VectorXd::Constant(1, -0.083353296107331373),
+                            Eigen::VectorXd::Constant(1, -0.012811521461673031)},
+                           5.16050251547, 0.0263357464695, 848.644043562);
+  p.waypoints[0].qd = Eigen::VectorXd::Constant(1, 2.3942690179629684);
+  p.waypoints[3].qd = Eigen::VectorXd::Constant(1, -0.41179541054531399);
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  REQUIRE(r.solver.termination == Termination::kSuccess);
+  CHECK(check_promises(r.trajectory, p).empty());
+  CHECK(r.trajectory.duration() <= *r.nlp_duration * (1.0 + 1e-9));
 }
 
 TEST_CASE("optimise: an infeasible min-jerk duration ends with the solver's own status, not an exception",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "trajan/core/error.h"
@@ -10,8 +11,9 @@
 namespace trajan {
 namespace {
 
-// Breaks closer than this fraction of the trajectory's length are one break when joints are stacked.
-constexpr double kBreakMergeTolerance = 1e-12;
+// Breaks closer than this fraction of the trajectory's length are one break when joints are stacked: a few rounding
+// errors of the sums that made them (a wider merge drops short pieces, and with them their change of acceleration).
+constexpr double kBreakMergeTolerance = 16.0 * std::numeric_limits<double>::epsilon();
 constexpr long long kMaxJointSamples = 10'000'000;
 
 }  // namespace

@@ -264,6 +264,20 @@ class MinTimeNlp final : public Nlp {
   }
 
   // The trajectory of the variables: each segment starts exactly on its waypoint and state and runs its phases.
+  // The durations T_k and via velocities of x, its via accelerations zero, the boundary states the problem's.
+  WaypointStates states(const Eigen::VectorXd& x) const {
+    WaypointStates s{std::vector<double>(x.data(), x.data() + segments_), Eigen::MatrixXd::Zero(segments_ + 1, n_),
+                     Eigen::MatrixXd::Zero(segments_ + 1, n_)};
+    s.velocity.row(0) = p_.start_velocity().transpose();
+    s.acceleration.row(0) = p_.start_acceleration().transpose();
+    s.velocity.row(segments_) = p_.goal_velocity().transpose();
+    s.acceleration.row(segments_) = p_.goal_acceleration().transpose();
+    for (int w = 1; w < segments_; ++w) {
+      for (int i = 0; i < n_; ++i) s.velocity(w, i) = x[velocity_index(w, i)];
+    }
+    return s;
+  }
+
   PiecewisePolynomial trajectory(const Eigen::VectorXd& x) const {
     std::vector<PiecewisePolynomial> joints;
     for (int i = 0; i < n_; ++i) {
@@ -482,6 +496,18 @@ void check_jerk_limited_problem(const Problem& problem) {
           "] needs an interior via point, a 3 x joints Jacobian (at most 12 joints) and a positive limit");
     }
   }
+  // A segment that need not move takes no time: there is no break to pass its second waypoint at.
+  const auto at_rest = [](const Waypoint& w) {
+    return (!w.qd || w.qd->isZero(0.0)) && (!w.qdd || w.qdd->isZero(0.0));
+  };
+  for (std::size_t k = 1; k < problem.waypoints.size() && !problem.has_times(); ++k) {
+    const Waypoint &before = problem.waypoints[k - 1], &w = problem.waypoints[k];
+    if (w.q == before.q && at_rest(before) && at_rest(w)) {
+      throw InvalidInput("waypoints[" + std::to_string(k) + "] repeats waypoints[" + std::to_string(k - 1) +
+                         "], neither with a nonzero velocity or acceleration: the segment between them can take no "
+                         "time; remove the repeat, or give the waypoints times (t) for a dwell");
+    }
+  }
   for (std::size_t k = 0; k < problem.waypoints.size(); ++k) {
     const Waypoint& w = problem.waypoints[k];
     const int index = static_cast<int>(k);
@@ -521,6 +547,10 @@ std::unique_ptr<Nlp> min_time_nlp(const Problem& problem, const WaypointStates& 
 
 PiecewisePolynomial min_time_trajectory(const Nlp& nlp, const Eigen::VectorXd& x) {
   return dynamic_cast<const MinTimeNlp&>(nlp).trajectory(x);
+}
+
+WaypointStates min_time_states(const Nlp& nlp, const Eigen::VectorXd& x) {
+  return dynamic_cast<const MinTimeNlp&>(nlp).states(x);
 }
 
 WaypointStates stopping_states(const Problem& problem) {

@@ -30,7 +30,8 @@ namespace trajan::optimise {
 
 // Throws InvalidInput, naming the waypoint, joint and value, unless every limit is finite and positive and every
 // given boundary or via state lies within them, via accelerations zero, (an acceleration whose unavoidable velocity overshoot
-// v + a|a| / (2J) exceeds V included).
+// v + a|a| / (2J) exceeds V included), and, without waypoint times, no waypoint repeats the one before it where
+// neither has a nonzero velocity or acceleration (a segment that can take no time).
 void check_jerk_limited_problem(const Problem& problem);
 
 // The NLP, started from `seed`'s durations (raised where its states need longer, so the start is feasible) and via
@@ -39,6 +40,9 @@ std::unique_ptr<Nlp> min_time_nlp(const Problem& problem, const WaypointStates& 
 
 // The trajectory of a point x of that NLP (each segment started exactly on its waypoint).
 PiecewisePolynomial min_time_trajectory(const Nlp& nlp, const Eigen::VectorXd& x);
+// Its durations and waypoint states (via accelerations zero): exact, where the trajectory meets each via point only
+// within the NLP's tolerance (a 110 rad excursion under A = 0.026 missed its goal by 4.8e-9 rad).
+WaypointStates min_time_states(const Nlp& nlp, const Eigen::VectorXd& x);
 
 // The jerk-limited trajectory through the waypoints with these states: per segment the joints' time-synchronised
 // motions of profiles/synchronised_motion.h, of the segment's duration raised to the slowest joint's optimum. Throws

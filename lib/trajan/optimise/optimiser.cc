@@ -218,7 +218,11 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     const auto began = std::chrono::steady_clock::now();
     NlpOptions half = options;
     half.max_seconds = options.max_seconds / 2.0;
-    ViaStatePolish best = exact_via_states(problem, states_along(r.trajectory, problem), half, r.search_evaluations);
+    // The states where the NLP's trajectory passes the via points, or where it meets one only within the NLP's
+    // tolerance (a long excursion) the NLP's own.
+    const WaypointStates start =
+        find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x));
+    ViaStatePolish best = exact_via_states(problem, start, half, r.search_evaluations);
     if (const std::optional<WaypointStates> grid = seed_grid_states(problem, best.states, options)) {
       ViaStatePolish second = exact_via_states(problem, *grid, half, r.search_evaluations);
       if (second.duration < best.duration) best = std::move(second);

@@ -44,10 +44,13 @@ WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x) {
   return s;
 }
 
-WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem) {
+namespace {
+
+// The states along `seed` into `s`, or the index of the first waypoint it misses (-1 when none).
+int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, WaypointStates& s) {
   const int n = problem.num_joints();
   const int waypoints = static_cast<int>(problem.waypoints.size());
-  WaypointStates s{{}, Eigen::MatrixXd(waypoints, n), Eigen::MatrixXd(waypoints, n)};
+  s = {{}, Eigen::MatrixXd(waypoints, n), Eigen::MatrixXd(waypoints, n)};
   const std::vector<double>& breaks = seed.breaks();
   std::size_t b = 0;
   double previous = seed.start_time();
@@ -57,9 +60,7 @@ WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& prob
     // The goal is reached at the end (a trajectory may creep onto it within the tolerance before).
     if (k + 1 == waypoints) b = breaks.size() - 1;
     while (b < breaks.size() && (seed.value(breaks[b]) - q).cwiseAbs().maxCoeff() > tolerance) ++b;
-    if (b == breaks.size()) {
-      throw std::logic_error("the seed does not pass waypoints[" + std::to_string(k) + "] at a break");
-    }
+    if (b == breaks.size()) return k;
     const double t = breaks[b];
     if (k > 0) s.durations.push_back(t - previous);
     previous = t;
@@ -69,6 +70,22 @@ WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& prob
     s.acceleration.row(k) = seed.derivative_on_segment(segment, t, 2).transpose();
     if (k + 1 < waypoints) ++b;
   }
+  return -1;
+}
+
+}  // namespace
+
+WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem) {
+  WaypointStates s;
+  if (const int missed = states_at_breaks(seed, problem, s); missed >= 0) {
+    throw std::logic_error("the seed does not pass waypoints[" + std::to_string(missed) + "] at a break");
+  }
+  return s;
+}
+
+std::optional<WaypointStates> find_states_along(const PiecewisePolynomial& seed, const Problem& problem) {
+  WaypointStates s;
+  if (states_at_breaks(seed, problem, s) >= 0) return std::nullopt;
   return s;
 }
 

@@ -13,8 +13,10 @@
 namespace trajan {
 namespace {
 
-// Breaks of different joints closer than this fraction of the duration are one break.
-constexpr double kBreakMergeTolerance = 1e-12;
+// Breaks of different joints closer than this fraction of the duration are one break: a few rounding errors of
+// the sums of phase durations. A phase that short is dropped, so its jerk must not matter: at 1e-12 a last ramp of
+// 3.9e-11 s under J = 849 (A = 0.026) went with a 219 s duration, and with it 3.3e-8 of the end acceleration.
+constexpr double kBreakMergeTolerance = 16.0 * std::numeric_limits<double>::epsilon();
 
 std::string joint_prefix(std::size_t i) { return "joint " + std::to_string(i + 1) + ": "; }
 
