@@ -6,6 +6,7 @@
 
 #include "support/trajectory_checks.h"
 #include "trajan/core/error.h"
+#include "trajan/core/segment_builder.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -135,4 +136,19 @@ TEST_CASE("time scaling, shifting, joining and stacking preserve the motion", "[
     CHECK_THAT(stacked.value(t)[1], WithinRel(b.value(t)[0], 1e-14));
   }
   CHECK_THROWS_WITH(PiecewisePolynomial::stack({a, b.time_scaled(2.0)}), Contains("cannot stack joint 2"));
+}
+
+TEST_CASE("pieces shorter than the rounding of their time are dropped, not left as equal breaks", "[piecewise]") {
+  // A 3.5e-15 s piece appended at 6924 s (whose rounding is 9e-13 s), as the min-time search's segments were.
+  const PiecewisePolynomial long_motion({0.0, 6924.19}, 1, 1, {0.0, 1.0});
+  const PiecewisePolynomial tiny({0.0, 3.5e-15, 1.0}, 1, 1, {6924.19, 1.0, 6924.19, 2.0});
+  const PiecewisePolynomial joined = long_motion.followed_by(tiny);
+  CHECK(joined.breaks() == std::vector<double>{0.0, 6924.19, 6924.19 + 1.0});
+  CHECK_THAT(joined.derivative(6924.5, 1)[0], WithinRel(2.0, 1e-15));
+  trajan::SegmentBuilder builder(6924.19);
+  builder.add(1e-13, {1.0, 1.0});
+  builder.add(1.0, {1.0, 2.0});
+  CHECK(builder.build().breaks() == std::vector<double>{6924.19, 6924.19 + 1.0});
+  const PiecewisePolynomial sub_ulp({0.0, 1.0}, 1, 0, {1.0});
+  CHECK(sub_ulp.followed_by(sub_ulp).num_segments() == 2);
 }

@@ -152,19 +152,84 @@ TEST_CASE("min-time through via points: no longer than the seed, every promise k
   }
 }
 
-TEST_CASE("min-time through via points: an NLP stopped by its iteration limit is reported with Ipopt's status",
-          "[optimise]") {
+TEST_CASE("min-time through via points: an NLP stopped short leaves the search to start from the seed, its status "
+          "named", "[optimise]") {
   // Its iterate misses the via points; taken as the search's start it raised an internal error instead.
   const Problem p = random_problem(6, 2, 11);
+  const OptimisationResult solved = optimise(p, solver_options("ipopt"));
   for (const int iterations : {1, 5}) {
     NlpOptions options = solver_options("ipopt");
     options.max_iterations = iterations;
     INFO(iterations << " iterations: " << describe(p));
     const OptimisationResult r = optimise(p, options);
-    CHECK(r.solver.termination == Termination::kNoConvergence);
-    CHECK(r.solver.status == "Maximum_Iterations_Exceeded");
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK_THAT(r.solver.status, Catch::Matchers::StartsWith("Maximum_Iterations_Exceeded in the NLP"));
     CHECK(r.solver.iterations == iterations);
-    CHECK(r.search_evaluations == 0);
+    CHECK_FALSE(r.nlp_duration.has_value());
+    CHECK(r.search_evaluations > 0);
+    CHECK(check_promises(r.trajectory, p).empty());
+    CHECK(r.trajectory.duration() < r.seed_objective);
+    CHECK_THAT(r.trajectory.duration(), WithinRel(solved.trajectory.duration(), 1e-3));
+  }
+}
+
+// A problem from its limits and waypoint rows, as the random search that found it printed them.
+Problem problem_of(const std::vector<double>& V, const std::vector<double>& A, const std::vector<double>& J,
+                   const std::vector<std::vector<double>>& q) {
+  const auto vector = [](const std::vector<double>& x) {
+    return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  };
+  Problem p;
+  p.limits = {vector(V), vector(A), vector(J)};
+  for (const std::vector<double>& row : q) p.waypoints.push_back({vector(row), std::nullopt, std::nullopt, std::nullopt});
+  return p;
+}
+
+TEST_CASE("min-time through via points: jerk limits far from the others, found by a random search over scales",
+          "[optimise]") {
+  // Each raised an internal error or ended without a result: Ipopt's restoration failing (J / A = 0.012, 4,329 s),
+  // two equal breaks where a 1e-13 s phase was appended at 6,924 s, and acceleration steps of 3e-9 at the breaks of
+  // a 9,800 s motion under J / A = 1e5 (the jerk times the rounding of the break times).
+  struct Case {
+    const char* name;
+    Problem problem;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"restoration failed",
+                   problem_of({0.01161864743163748}, {5.9053809139955771}, {0.07104348986083002},
+                              {{-22.606573568145819}, {-13.470303058018533}, {6.6103605999980344},
+                               {27.680998637046827}})});
+  cases.push_back(
+      {"equal breaks",
+       problem_of({0.016083250418320195, 0.021842366569084851, 0.042588723226015271, 0.027053030005479702,
+                   0.012905499526730578},
+                  {0.022571727309491269, 0.0062107320826742824, 0.019399431691974951, 0.01836631207265349,
+                   0.006827489773965089},
+                  {109.85018966183527, 78.780038081277311, 68.83172409326869, 99.779380058753944, 50.852938724183844},
+                  {{0, 39.563010930193727, 25.996047512892392, -15.671805642419605, -21.989432569406173},
+                   {0, -36.610568645866124, 34.375782156452182, -37.535820385605753, 24.333284793585808},
+                   {0, 21.69757114899889, -29.157474660081004, 52.675176282698679, 8.7836828103007818},
+                   {0, -49.744362063918068, -27.612328246718018, -40.731192353252347, 2.7308300901034248}})});
+  Problem steps = problem_of(
+      {17.245919414105874, 13.385361784707641, 17.419852448508081, 39.055713655081874, 27.769366578786713},
+      {0.0086995677172585252, 0.0155396019054113, 0.0249361858382008, 0.0090494804665727686, 0.0085254900801465267},
+      {775.81446071214509, 1626.7281584414836, 1118.4540356940224, 1596.2695720274367, 1643.8061905234181},
+      {{3.9338711825258987, 4.089148188859892, -3.0602886486875001, -4.558599003849686, 5.3452499312035489},
+       {-0.48131903348829375, -5.5726964851776053, 1.4946634250952247, -3.6445512774583038, 1.650516433621747},
+       {2.9010666819802498, 4.4706214764892165, -1.3250435365730073, 5.077714154517313, 3.6058501794273616},
+       {0.54839079793945311, 4.7067990209268711, 5.2984610181940219, 3.0482100504541245, -3.8624657436600827},
+       {3.0772898216851332, 1.9939176011984892, -0.31666141688131233, 4.6640453669461266, 5.3431631519820613}});
+  Eigen::VectorXd via(5);
+  via << 7.5783924904894953, -0.38512608966756434, -0.56953483994129028, -18.208418668306646, -11.905529826360223;
+  steps.waypoints[1].qd = via;
+  cases.push_back({"acceleration steps of rounding", steps});
+  for (const Case& c : cases) {
+    INFO(c.name << ": " << describe(c.problem));
+    const OptimisationResult r = optimise(c.problem, solver_options("ipopt"));
+    INFO(r.solver.status);
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK(check_promises(r.trajectory, c.problem).empty());
+    CHECK(r.trajectory.duration() <= r.seed_objective * (1.0 + 1e-9));
   }
 }
 

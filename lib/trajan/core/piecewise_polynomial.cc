@@ -249,18 +249,23 @@ PiecewisePolynomial PiecewisePolynomial::followed_by(const PiecewisePolynomial& 
     throw InvalidInput(m.str());
   }
   const int order = std::max(order_, next.order_);
-  std::vector<double> breaks = breaks_;
-  for (int k = 1; k <= next.num_segments(); ++k) breaks.push_back(end_time() + next.breaks_[k] - next.start_time());
-  std::vector<double> coefficients;
-  coefficients.reserve(static_cast<std::size_t>(breaks.size() - 1) * num_joints_ * order);
-  for (const PiecewisePolynomial* part : {this, &next}) {
-    for (int k = 0; k < part->num_segments(); ++k) {
-      for (int i = 0; i < num_joints_; ++i) {
-        const std::span<const double> c = part->coefficients(k, i);
-        coefficients.insert(coefficients.end(), c.begin(), c.end());
-        coefficients.insert(coefficients.end(), order - part->order_, 0.0);
-      }
+  std::vector<double> breaks = breaks_, coefficients;
+  coefficients.reserve(static_cast<std::size_t>(num_segments() + next.num_segments()) * num_joints_ * order);
+  const auto append_segment = [&](const PiecewisePolynomial& part, int k) {
+    for (int i = 0; i < num_joints_; ++i) {
+      const std::span<const double> c = part.coefficients(k, i);
+      coefficients.insert(coefficients.end(), c.begin(), c.end());
+      coefficients.insert(coefficients.end(), order - part.order_, 0.0);
     }
+  };
+  for (int k = 0; k < num_segments(); ++k) append_segment(*this, k);
+  // Shifted to a later time, a piece shorter than its rounding there has no length: it is dropped (a 3.5e-15 s
+  // piece of a segment, appended at 6924 s, left two equal breaks).
+  for (int k = 0; k < next.num_segments(); ++k) {
+    const double end = end_time() + (next.breaks_[k + 1] - next.start_time());
+    if (!(end > breaks.back())) continue;
+    breaks.push_back(end);
+    append_segment(next, k);
   }
   return PiecewisePolynomial(std::move(breaks), num_joints_, order - 1, std::move(coefficients));
 }

@@ -7,9 +7,12 @@
 namespace trajan {
 
 void SegmentBuilder::add(double duration, std::initializer_list<double> coefficients) {
-  if (!keeps(duration)) return;
+  // Also dropped: a segment shorter than the rounding of the time it ends at (1e-13 s at 6924 s), which would leave
+  // two equal breaks.
+  const double end = breaks_.back() + duration;
+  if (!keeps(duration) || !(end > breaks_.back())) return;
   if (coefficients.size() > kOrder) throw InvalidInput("SegmentBuilder takes polynomials of degree 5 at most");
-  breaks_.push_back(breaks_.back() + duration);
+  breaks_.push_back(end);
   std::vector<double> padded(kOrder, 0.0);
   std::copy(coefficients.begin(), coefficients.end(), padded.begin());
   coefficients_.insert(coefficients_.end(), padded.begin(), padded.end());

@@ -9,7 +9,7 @@ namespace trajan {
 
 // Builds a one-joint piecewise polynomial segment by segment, the way the analytic profiles are written: "for a
 // duration d, q follows c0 + c1 tau + ...". Segments no longer than `min_duration` (phases that a case leaves empty,
-// up to rounding) are dropped.
+// up to rounding), or too short to move the end time, are dropped.
 class SegmentBuilder {
  public:
   explicit SegmentBuilder(double start_time, double min_duration = 1e-14)

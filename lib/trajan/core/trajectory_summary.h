@@ -16,7 +16,8 @@ struct TrajectorySummary {
   Eigen::VectorXd peak_velocity;      // max |qd_i|
   Eigen::VectorXd peak_acceleration;  // max |qdd_i|
   // max |qddd_i|; +infinity where the acceleration steps (at a break, or at an end against the boundary
-  // acceleration), because there the jerk is an impulse (the notes' constraint 4).
+  // acceleration), because there the jerk is an impulse (the notes' constraint 4). A step counts beyond
+  // kContinuityTolerance (relative) plus max |qddd_i| times 16 eps of the latest time (the rounding of the breaks).
   Eigen::VectorXd peak_jerk;
   Eigen::VectorXd ratio_velocity, ratio_acceleration, ratio_jerk;  // peak / limit (0 for an infinite limit)
   // Per joint, the integral of qddd^2 over the trajectory (+infinity where the acceleration steps).

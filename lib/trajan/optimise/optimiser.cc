@@ -202,11 +202,9 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   // Not with task-space rows (G-code): the feed inside a move is met by the caller's rounds of segment duration
   // bounds, which converge on the NLP's cruise-family moves and not on the search's time-optimal ones (measured:
   // eight rounds, each longer).
-  // An NLP that stopped short (iteration or time limit, a solver failure) reports its own status, as the smooth
-  // objectives do: its iterate need not pass the via points, so it is no start for the search.
-  if (r.solver.termination == Termination::kSuccess && !problem.has_times() &&
-      problem.optimise.via_speed_limits.empty()) {
-    r.nlp_duration = r.trajectory.duration();
+  if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
+    const bool nlp_solved = r.solver.termination == Termination::kSuccess;
+    if (nlp_solved) r.nlp_duration = r.trajectory.duration();
     // Two starts, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h, 20
     // steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
     // which the exact search reaches basins the first did not. Measured on the 20 random problems of the tests
@@ -218,10 +216,12 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     const auto began = std::chrono::steady_clock::now();
     NlpOptions half = options;
     half.max_seconds = options.max_seconds / 2.0;
-    // The states where the NLP's trajectory passes the via points, or where it meets one only within the NLP's
-    // tolerance (a long excursion) the NLP's own.
+    // The states where the NLP's trajectory passes the via points; where it meets one only within the NLP's
+    // tolerance (a long excursion) the NLP's own; where the NLP stopped short (an iteration or time limit, Ipopt's
+    // restoration failing under jerk limits far below the others), whose iterate need not pass them, the seed's.
     const WaypointStates start =
-        find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x));
+        nlp_solved ? find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x))
+                   : seed.states;
     ViaStatePolish best = exact_via_states(problem, start, half, r.search_evaluations);
     if (const std::optional<WaypointStates> grid = seed_grid_states(problem, best.states, options)) {
       ViaStatePolish second = exact_via_states(problem, *grid, half, r.search_evaluations);
@@ -229,7 +229,17 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     }
     r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     PiecewisePolynomial searched = jerk_limited_trajectory(problem, best.states);
-    if (searched.duration() < r.trajectory.duration()) r.trajectory = std::move(searched);
+    if (!nlp_solved) {
+      // The result is the search's, verified as every result is; the status still names the NLP's.
+      r.solver.status += " in the NLP; the result is the via-state search's, from the seed's via states";
+      r.solver.termination = Termination::kSuccess;
+      r.solver.max_violation =
+          summarise(searched, problem.limits, problem.start_acceleration(), problem.goal_acceleration())
+              .max_violation;
+      r.trajectory = std::move(searched);
+    } else if (searched.duration() < r.trajectory.duration()) {
+      r.trajectory = std::move(searched);
+    }
   }
   r.solver.objective = r.trajectory.duration();
   return r;

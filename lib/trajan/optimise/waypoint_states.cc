@@ -52,14 +52,22 @@ int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, Wa
   const int waypoints = static_cast<int>(problem.waypoints.size());
   s = {{}, Eigen::MatrixXd(waypoints, n), Eigen::MatrixXd(waypoints, n)};
   const std::vector<double>& breaks = seed.breaks();
+  // The extent of the motion: a long excursion meets its waypoints within 1e-9 of it, not of their own positions.
+  double extent = 0.0;
+  for (const double t : breaks) extent = std::max(extent, seed.value(t).cwiseAbs().maxCoeff());
   std::size_t b = 0;
   double previous = seed.start_time();
   for (int k = 0; k < waypoints; ++k) {
     const Eigen::VectorXd& q = problem.waypoints[static_cast<std::size_t>(k)].q;
-    const double tolerance = 1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff());
     // The goal is reached at the end (a trajectory may creep onto it within the tolerance before).
     if (k + 1 == waypoints) b = breaks.size() - 1;
-    while (b < breaks.size() && (seed.value(breaks[b]) - q).cwiseAbs().maxCoeff() > tolerance) ++b;
+    const auto first_within = [&](double tolerance) {
+      std::size_t m = b;
+      while (m < breaks.size() && (seed.value(breaks[m]) - q).cwiseAbs().maxCoeff() > tolerance) ++m;
+      return m;
+    };
+    const std::size_t strict = first_within(1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff()));
+    b = strict < breaks.size() ? strict : first_within(1e-9 * std::max(1.0, extent));
     if (b == breaks.size()) return k;
     const double t = breaks[b];
     if (k > 0) s.durations.push_back(t - previous);
