@@ -405,6 +405,45 @@ TEST_CASE("jerk-limited motion: a one-limit root on the end of its range, within
   }
 }
 
+TEST_CASE("jerk-limited motion: the acceleration limit held to the end from just below it is found",
+          "[profiles][jerk][random]") {
+  // Found by the min-time search's random problems: from a0 = A - 6.2e-7 to af = A, a ramp of 5e-10 s and the limit
+  // held to the end. The one-limit family's quartic has a double root there, which the rounding of its constant
+  // term (1.5e-21 where 0 is exact) turned into a complex pair: no profile found (an internal error).
+  const MotionLimits found{12.272440977984772, 2.3372540285483816, 1193.8565011922444};
+  const MotionState from{-8.8195640654461283, -1.0227256807761302, 2.3372534114990415},
+      to{-2.4096477680419413, 5.5685880791858482, 2.3372540285483816};
+  const JointMotion m = time_optimal_motion(from, to, found);
+  CHECK(check_motion(m, to, found).empty());
+  CHECK_THAT(m.duration(), WithinRel(2.8201101290028374, 1e-12));
+  // The class: +-A held throughout but for a ramp of 1e-12 to 1e-6 of A at the start or the end. That motion is
+  // feasible, so the optimum is no longer; reversed in time, held from the start.
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  const int cases = random_cases(2000);
+  for (int k = 0; k < cases; ++k) {
+    // J >= 20 A^2 / V: the ramps between 0 and +-A change the velocity by at most V / 40, so both ends can be held.
+    const double V = std::pow(10.0, 2.0 * u(rng)) * 10.0, A = std::pow(10.0, 2.0 * u(rng));
+    const MotionLimits l{V, A, 20.0 * A * A / V * std::pow(10.0, 3.0 * unit(rng))};
+    const double sign = u(rng) < 0.0 ? -1.0 : 1.0, held = sign * l.acceleration;
+    const double gap = std::pow(10.0, -6.0 - 6.0 * unit(rng)) * l.acceleration, ramp = gap / l.jerk;
+    // The velocity stays within the limits while held: it runs from v to v + A t.
+    const double hold = unit(rng) * 1.7 * l.velocity / l.acceleration;
+    const double v = sign * (-0.9 * l.velocity + 0.1 * l.velocity * unit(rng));
+    const bool ramp_first = u(rng) < 0.0;
+    JointMotion constructed(MotionState{3.0 * u(rng), v, ramp_first ? held - sign * gap : held});
+    if (ramp_first) constructed.append(ramp, sign * l.jerk);
+    constructed.append(hold, 0.0);
+    if (!ramp_first) constructed.append(ramp, -sign * l.jerk);
+    const MotionState start = constructed.start(), goal = constructed.end();
+    INFO(describe(start, goal, l) << " (held " << hold << " s, ramp " << ramp << " s " << (ramp_first ? "first" : "last")
+                                  << ")");
+    const JointMotion optimum = time_optimal_motion(start, goal, l);
+    CHECK(check_motion(optimum, goal, l).empty());
+    CHECK(optimum.duration() <= constructed.duration() * (1.0 + 1e-9) + 1e-12);
+  }
+}
+
 TEST_CASE("jerk-limited motion: equal boundary velocities, a goal just behind: the reversal is found",
           "[profiles][jerk]") {
   // A joint moving at -169.5 rad/s must end 0.0042 rad behind at the same speed: three ramps (+J, -J, +J) of

@@ -333,6 +333,21 @@ RampRange no_limit_range(const Frame& f, const Tolerance& tol) {
   return {lo / J - widen, hi / J + widen};
 }
 
+// At the shortest middle ramp of ACC0 or ACC1 (the ramp at the profile's end vanishing) the displacement's quartic
+// t^4 + c3 t^3 + c2 t^2 + c0 has a double root where the profile holds the limit to the end, and rounding of its
+// coefficients can make that a complex pair: from a0 = A - 6.2e-7 to af = A at the limit throughout, c0 came out
+// 1.5e-21 where 0 is exact, and no profile was found. Where the family kept nothing from its roots and the quartic
+// there is within rounding of zero (it is the end position's miss times 2 A / J^2), the candidate there is
+// considered too (only a verified one is kept).
+template <typename Build>
+void consider_range_end(const Build& candidate, double shortest, const RampRange& range, int kept,
+                        const std::array<double, 3>& c0_c2_c3, const Frame& f, const Tolerance& tol, Collector& out) {
+  if (out.duration_count != kept || !(shortest >= range.lo && shortest <= range.hi)) return;
+  const auto [c0, c2, c3] = c0_c2_c3;
+  const double quartic = ((shortest + c3) * shortest + c2) * shortest * shortest + c0;
+  if (std::abs(quartic) * f.J * f.J / (2.0 * f.A) <= 1e3 * tol.position) consider(candidate(shortest), f, tol, out);
+}
+
 // ACC0: a0 -> A (hold t1) -> m -> af with the middle ramp t = (A - m) / J; the final velocity fixes t1, and the
 // displacement is the quartic below (times 12 J^4; derived by integrating the phases).
 void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& out) {
@@ -355,9 +370,11 @@ void first_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& o
     c.add((af - m) / J, J);
     return c;
   };
+  const int kept = out.duration_count;
   for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
     consider_root(candidate, t, (A - af) / J, f, tol, out);  // the last ramp vanishes at (A - af) / J
   }
+  consider_range_end(candidate, (A - af) / J, range, kept, {c0, c2, c3}, f, tol, out);
 }
 
 // ACC1: a0 -> p -> -A (hold t5) -> af with the middle ramp t = (p + A) / J; the mirror of ACC0.
@@ -381,9 +398,11 @@ void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& 
     c.add((af + A) / J, J);
     return c;
   };
+  const int kept = out.duration_count;
   for (const double t : quartic_roots(c0, 0.0, c2, c3, lo, std::min(ramp_bound(f, c0, 0.0, c2, c3), range.hi))) {
     consider_root(candidate, t, (a0 + A) / J, f, tol, out);  // the first ramp vanishes at (a0 + A) / J
   }
+  consider_range_end(candidate, (a0 + A) / J, range, kept, {c0, c2, c3}, f, tol, out);
 }
 
 // NONE: a0 -> p -> m -> af with no limit reached. With the middle ramp t = (p - m) / J the final velocity gives
@@ -457,9 +476,10 @@ void collect(const Frame& f, const Tolerance& tol, Collector& out) {
 // ---------------------------------------------------------------------------------------------------------------
 // Limits and boundary states.
 
-std::string number(double x) {
+// 12 digits for the user's own values; a defect report gives all 17, so that its input reproduces it.
+std::string number(double x, int digits = 12) {
   std::ostringstream s;
-  s.precision(12);
+  s.precision(digits);
   s << x;
   return s.str();
 }
@@ -589,11 +609,11 @@ Solved solve(const MotionState& from, const MotionState& to, const MotionLimits&
   collect(mirrored(f), tol, s.collector);
   if (!s.collector.found) {
     // Every family was tried; reaching here means a case the enumeration misses, which is a defect to report.
-    throw std::logic_error("jerk-limited motion: no profile found from (" + number(from.position) + ", " +
-                           number(from.velocity) + ", " + number(from.acceleration) + ") to (" +
-                           number(to.position) + ", " + number(to.velocity) + ", " + number(to.acceleration) +
-                           ") under V " + number(l.velocity) + ", A " + number(l.acceleration) + ", J " +
-                           number(l.jerk));
+    const auto exact = [](double x) { return number(x, 17); };
+    throw std::logic_error("jerk-limited motion: no profile found from (" + exact(from.position) + ", " +
+                           exact(from.velocity) + ", " + exact(from.acceleration) + ") to (" + exact(to.position) +
+                           ", " + exact(to.velocity) + ", " + exact(to.acceleration) + ") under V " +
+                           exact(l.velocity) + ", A " + exact(l.acceleration) + ", J " + exact(l.jerk));
   }
   return s;
 }
