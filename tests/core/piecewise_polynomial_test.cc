@@ -151,4 +151,11 @@ TEST_CASE("pieces shorter than the rounding of their time are dropped, not left 
   CHECK(builder.build().breaks() == std::vector<double>{6924.19, 6924.19 + 1.0});
   const PiecewisePolynomial sub_ulp({0.0, 1.0}, 1, 0, {1.0});
   CHECK(sub_ulp.followed_by(sub_ulp).num_segments() == 2);
+  // Joints whose builders dropped a last piece of 1e-14 s still stack (an NLopt min-time iterate's did not).
+  const PiecewisePolynomial full({0.0, 2.28655}, 1, 1, {0.0, 1.0}), short_by_a_piece({0.0, 2.28655 - 1e-14}, 1, 1,
+                                                                                     {1.0, 0.0});
+  const PiecewisePolynomial stacked = PiecewisePolynomial::stack({full, short_by_a_piece});
+  CHECK(stacked.end_time() == 2.28655);
+  CHECK_THAT(stacked.value(2.28655)[0], WithinRel(2.28655, 1e-15));
+  CHECK(stacked.value(2.28655)[1] == 1.0);
 }

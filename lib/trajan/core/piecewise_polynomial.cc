@@ -14,6 +14,8 @@ namespace {
 // Breaks closer than this fraction of the trajectory's length are one break when joints are stacked: a few rounding
 // errors of the sums that made them (a wider merge drops short pieces, and with them their change of acceleration).
 constexpr double kBreakMergeTolerance = 16.0 * std::numeric_limits<double>::epsilon();
+// The joints' spans must agree within this fraction: a joint's builder may drop a last piece of 1e-14 s.
+constexpr double kSpanTolerance = 1e-12;
 constexpr long long kMaxJointSamples = 10'000'000;
 
 }  // namespace
@@ -57,12 +59,13 @@ PiecewisePolynomial PiecewisePolynomial::stack(const std::vector<PiecewisePolyno
   const double start = per_joint.front().start_time();
   const double end = per_joint.front().end_time();
   const double tolerance = kBreakMergeTolerance * std::max(1.0, end - start);
+  const double span_tolerance = kSpanTolerance * std::max(1.0, end - start);
   std::vector<double> all_breaks;
   int order = 1;
   for (std::size_t i = 0; i < per_joint.size(); ++i) {
     const PiecewisePolynomial& p = per_joint[i];
-    if (p.num_joints() != 1 || std::abs(p.start_time() - start) > tolerance ||
-        std::abs(p.end_time() - end) > tolerance) {
+    if (p.num_joints() != 1 || std::abs(p.start_time() - start) > span_tolerance ||
+        std::abs(p.end_time() - end) > span_tolerance) {
       std::ostringstream m;
       m << "cannot stack joint " << i + 1 << ": it spans [" << p.start_time() << ", " << p.end_time() << "] with "
         << p.num_joints() << " joints; expected one joint over [" << start << ", " << end << "]";
