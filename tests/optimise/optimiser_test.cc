@@ -185,7 +185,7 @@ Problem problem_of(const std::vector<double>& V, const std::vector<double>& A, c
   return p;
 }
 
-TEST_CASE("min-time through via points: jerk limits far from the others, found by a random search over scales",
+TEST_CASE("min-time through via points: problems at extreme scales, found by a random search over them",
           "[optimise]") {
   // Each raised an internal error or ended without a result: Ipopt's restoration failing (J / A = 0.012, 4,329 s),
   // two equal breaks where a 1e-13 s phase was appended at 6,924 s, and acceleration steps of 3e-9 at the breaks of
@@ -223,6 +223,36 @@ TEST_CASE("min-time through via points: jerk limits far from the others, found b
   via << 7.5783924904894953, -0.38512608966756434, -0.56953483994129028, -18.208418668306646, -11.905529826360223;
   steps.waypoints[1].qd = via;
   cases.push_back({"acceleration steps of rounding", steps});
+  // The search drove a joint's via states onto the edge of what one ramp reaches, consistent to 1e-11, where the
+  // solver found no profile (its internal error ended the optimisation); such a candidate now counts as unreachable.
+  Problem edge = problem_of(
+      {1.403238420818, 1.3920795031645519, 0.91014534424161853, 1.6951137428368384},
+      {1.0651422795660768, 2.0815058423370054, 1.7649921996246667, 0.72057310808401698},
+      {0.074271614395024194, 0.043842044885186726, 0.080735310695986717, 0.082130094621788552},
+      {{-0.0059120187154373489, 0.0026721149883345767, 0.0094417694725941661, -0.013586463235401983},
+       {-0.005274523004754908, 0.011025216433896654, 0.00099300994038138603, -0.0096195318751252784},
+       {0.0026389337906599412, -0.017955008937000257, -0.015302496508046539, 0.013599140493935723},
+       {-0.0031261406043956936, -0.0089551724932217074, -0.0017928068955203609, 0.0073760010819165682},
+       {0.009829871758233381, -0.0069378146935696388, 0.0013040964483646352, -0.0049886148416037656},
+       {0.0050013671380974602, 0.014076520445310065, 0.019606867083039665, 0.0053724294470701489}});
+  Eigen::VectorXd edge_via(4);
+  edge_via << -0.16689865648464242, 0.65531184745376991, 0.0083892271510248115, -0.65921355854618979;
+  edge.waypoints[1].qd = edge_via;
+  cases.push_back({"via states on the edge of one ramp", edge});
+  // 951 rad out and back for waypoints within 5 rad: the seed grid's start met its goal within 1e-9 of the distance
+  // travelled, not of the goal's position (an internal error).
+  Problem excursion = problem_of(
+      {9.7874140587687695, 12.789938506711065, 9.1534139220944688},
+      {0.02086479737248936, 0.039654804188724087, 0.040604922055479047},
+      {414.20749220754459, 1517.2320140943211, 616.7819089145886},
+      {{-4.9709712592682145, -4.3922020979226515, -0.24120937195740319},
+       {2.9403627616017909, -4.7086721837606271, 0.33824605223318022},
+       {1.6137238786019239, 2.8056235945644494, 1.5019854089961067}});
+  excursion.waypoints[0].qd = Eigen::Vector3d(0.16571072386718366, 8.8635753923601719, 7.0854635389256453);
+  excursion.waypoints[0].qdd = Eigen::Vector3d(0.0042494218463607928, 0.018935434156623812, 0.017626387777824611);
+  excursion.waypoints[2].qd = Eigen::Vector3d(3.7551245963782365, 4.772671701893195, 2.4661397777017946);
+  excursion.waypoints[2].qdd = Eigen::Vector3d(-0.0017385971660937032, -0.0027401203898438429, 0.00038319793841633205);
+  cases.push_back({"a long excursion", excursion});
   for (const Case& c : cases) {
     INFO(c.name << ": " << describe(c.problem));
     const OptimisationResult r = optimise(c.problem, solver_options("ipopt"));

@@ -45,6 +45,22 @@ double lower_bound(const Problem& p, int k) {
   return u < p.optimise.min_segment_durations.size() ? p.optimise.min_segment_durations[u] : 0.0;
 }
 
+// f(), or `none` where the candidate's states cannot be reached or left within the limits (InvalidInput) or where
+// the solvers fail on them: the jerk-limited solver on boundary states at the edge of what one ramp reaches,
+// consistent there only to 1e-11, where its no-limit family's quartic loses its root to rounding (README "Known
+// limits"; the search drives via states onto such edges), or synchronisation finding no common duration. The
+// search only moves on: every result is verified.
+template <typename F, typename T>
+T or_unreachable(F f, T none) {
+  try {
+    return f();
+  } catch (const std::runtime_error&) {
+    return none;
+  } catch (const std::logic_error&) {
+    return none;
+  }
+}
+
 // The segment's least common duration, as time synchronisation realises it (profiles/synchronised_motion.h): at
 // least every joint's optimum, past every joint's blocked durations and any duration a joint's fixed-duration search
 // misses (up to 256 more solves), so that it is what the trajectory takes.
@@ -57,22 +73,21 @@ double segment_least_duration(const Problem& p, const WaypointStates& s, int k) 
     to.push_back(state(p, s, k + 1, i));
     limits.push_back(joint_motion_limits(p, i));
   }
-  try {
-    return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration;
-  } catch (const InvalidInput&) {
-    return kInfinity;
-  }
+  return or_unreachable(
+      [&] { return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration; },
+      kInfinity);
 }
 
 // One joint's timing over one segment (plan_joint_motion), or none where a state cannot be reached or left within
 // the limits.
 std::optional<JointTiming> joint_timing(const Problem& p, const WaypointStates& s, int k, int i) {
   if (!admissible(p, s, k, i)) return std::nullopt;
-  try {
-    return plan_joint_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i));
-  } catch (const InvalidInput&) {
-    return std::nullopt;
-  }
+  return or_unreachable(
+      [&] {
+        return std::optional<JointTiming>(
+            plan_joint_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i)));
+      },
+      std::optional<JointTiming>());
 }
 
 // F over the free via variables. Two economies, measured on the benchmark's 6-joint problems (F evaluations are
@@ -273,11 +288,11 @@ WaypointStates local_search(const Problem& p, const WaypointStates& start, doubl
 
 double joint_least_duration(const Problem& p, const WaypointStates& s, int k, int i) {
   if (!admissible(p, s, k, i)) return kInfinity;
-  try {
-    return time_optimal_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i)).duration();
-  } catch (const InvalidInput&) {
-    return kInfinity;
-  }
+  return or_unreachable(
+      [&] {
+        return time_optimal_motion(state(p, s, k, i), state(p, s, k + 1, i), joint_motion_limits(p, i)).duration();
+      },
+      kInfinity);
 }
 
 Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStates& states) {

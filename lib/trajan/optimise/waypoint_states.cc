@@ -52,9 +52,13 @@ int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, Wa
   const int waypoints = static_cast<int>(problem.waypoints.size());
   s = {{}, Eigen::MatrixXd(waypoints, n), Eigen::MatrixXd(waypoints, n)};
   const std::vector<double>& breaks = seed.breaks();
-  // The extent of the motion: a long excursion meets its waypoints within 1e-9 of it, not of their own positions.
-  double extent = 0.0;
-  for (const double t : breaks) extent = std::max(extent, seed.value(t).cwiseAbs().maxCoeff());
+  // The distance the motion travels between breaks: a long excursion meets its waypoints within 1e-8 of it, not
+  // within 1e-9 of their own positions (the jerk-limited solver holds each segment's end to 1e-9 of its duration
+  // times its peak speeds, up to three times the distance).
+  double travel = 0.0;
+  for (std::size_t m = 1; m < breaks.size(); ++m) {
+    travel += (seed.value(breaks[m]) - seed.value(breaks[m - 1])).cwiseAbs().maxCoeff();
+  }
   std::size_t b = 0;
   double previous = seed.start_time();
   for (int k = 0; k < waypoints; ++k) {
@@ -67,7 +71,7 @@ int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, Wa
       return m;
     };
     const std::size_t strict = first_within(1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff()));
-    b = strict < breaks.size() ? strict : first_within(1e-9 * std::max(1.0, extent));
+    b = strict < breaks.size() ? strict : first_within(1e-8 * std::max(1.0, travel));
     if (b == breaks.size()) return k;
     const double t = breaks[b];
     if (k > 0) s.durations.push_back(t - previous);
