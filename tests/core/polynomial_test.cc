@@ -107,6 +107,35 @@ TEST_CASE("quartic roots: a resolvent with a double root (t^4 + c2 t^2 + c1 t, a
   CHECK(std::abs(root * root * root + c2 * root + c1) <= 1e-12 * -c2 * root);
 }
 
+TEST_CASE("quartic roots: a root far below the quartic's scale is found (its trace in the resolvent is rounding)",
+          "[polynomial][random]") {
+  // The jerk-limited solver's no-limit quartic for boundary states just off what one ramp reaches (a min-time random
+  // search's case): t^4 + 0.09 t^2 - 2.6e-10 t - 5.3e-20 has a real root at 3.07e-9, which the closed form turned
+  // into a complex pair, and no profile was found.
+  const std::array<double, 5> c{-5.3332825941292681e-20, -2.5923511717659295e-10, 0.089978858873426618, 0.0, 1.0};
+  std::array<double, 4> found{};
+  const int n = poly::real_roots_quartic(c, 0.0, 94.954779038711422, found);
+  REQUIRE(n == 1);
+  const double r = (-c[1] + std::sqrt(c[1] * c[1] - 4.0 * c[2] * c[0])) / (2.0 * c[2]);  // t^4 is 1e-35 there
+  CHECK_THAT(found[0], WithinRel(r, 1e-12));
+  // The class, as the solver's: (t - s)(t - u)(t^2 + b t + d), two real roots s > 0 > u far below the scale w of
+  // the complex pair, b = s + u (no cubic term); the interval [0, 2 w] holds s alone.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double w = std::pow(10.0, 6.0 * unit(rng) - 3.0), small = w * std::pow(10.0, -4.0 - 8.0 * unit(rng));
+    const double u = -small * (0.01 + unit(rng)), b = small + u, d = w * w * (0.3 + unit(rng));
+    // (t^2 - (s + u) t + s u)(t^2 + b t + d)
+    const double e1 = -(small + u), e0 = small * u;
+    const std::array<double, 5> q{e0 * d, e0 * b + e1 * d, e0 + e1 * b + d, e1 + b, 1.0};
+    INFO("w " << w << " small root " << small << " u " << u << " b " << b << " d " << d);
+    std::array<double, 4> roots{};
+    const int count = poly::real_roots_quartic(q, 0.0, 2.0 * w, roots);
+    REQUIRE(count == 1);
+    CHECK_THAT(roots[0], WithinRel(small, 1e-6));
+  }
+}
+
 TEST_CASE("quartic roots on an interval: every root inside is found, also where the interval holds none",
           "[polynomial][random]") {
   // The solver returns at once where the Budan-Fourier sign counts at the interval's ends agree: a known factorisation

@@ -117,7 +117,8 @@ int isolate_roots(std::span<const double> p, double lo, double hi, double* roots
 // Up to this degree the isolation runs in fixed storage (the trajectories' polynomials: degree 15 at most).
 constexpr int kInlineDegree = 24;
 
-// The roots of c (degree <= 3 here) in [lo, hi], without allocation: the quartic's lower-degree cases.
+// The roots of c (degree <= 4) in [lo, hi] by isolation, without allocation: the quartic's lower-degree cases, and
+// the quartic itself where its closed form loses a root.
 int roots_of_degree(const std::array<double, 5>& c, int degree, double lo, double hi, std::array<double, 4>& roots) {
   if (degree <= 0) return 0;
   std::array<double, isolation_scratch(4)> scratch;
@@ -255,6 +256,14 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
   for (int k = 0; k < n; ++k) {
     double x = (y[k] - b4) * w;
     if (!(x >= lo - reach && x <= hi + reach)) continue;
+    // A root far below the scale carries the closed form's absolute error (eps w), which can exceed it: there the
+    // quartic is its quadratic part c2 x^2 + c1 x + c0 within (x / w)^2, whose root nearest x starts the polish.
+    if (std::abs(x) < reach && c[2] != 0.0) {
+      std::array<double, 2> near{};
+      if (quadratic_roots(c[1] / c[2], c[0] / c[2], 0.0, near) == 2) {
+        x = std::abs(near[0] - x) < std::abs(near[1] - x) ? near[0] : near[1];
+      }
+    }
     for (int i = 0; i < 2; ++i) {  // Newton on the original quartic
       double f, df;
       value_and_slope(c, x, f, df);
@@ -262,6 +271,18 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
       x -= f / df;
     }
     if (x >= lo && x <= hi) found[count++] = x;
+  }
+  // The closed form loses roots far below the scale w: t^4 + 0.09 t^2 - 2.6e-10 t - 5.3e-20 (the jerk-limited
+  // solver's, boundary states just off what one ramp reaches) has a root at 3.07e-9, whose trace in the resolvent
+  // (m = 4.6e-17) vanishes in p / 2 + m - q / (2 sqrt(2 m)), leaving a pair of complex roots. The count in [lo, hi] is
+  // odd exactly where the quartic changes sign between them: where the closed form's disagrees, the roots are
+  // isolated by bracketing instead.
+  double at_lo_value, at_hi_value, slope;
+  value_and_slope(c, lo, at_lo_value, slope);
+  value_and_slope(c, hi, at_hi_value, slope);
+  if (at_lo_value != 0.0 && at_hi_value != 0.0 && std::isfinite(at_lo_value) && std::isfinite(at_hi_value) &&
+      (count % 2 == 1) != ((at_lo_value < 0.0) != (at_hi_value < 0.0))) {
+    return roots_of_degree(c, 4, lo, hi, roots);
   }
   for (int k = 1; k < count; ++k) {  // insertion sort of at most four
     for (int j = k; j > 0 && found[j] < found[j - 1]; --j) std::swap(found[j], found[j - 1]);
