@@ -46,10 +46,10 @@ double lower_bound(const Problem& p, int k) {
 }
 
 // f(), or `none` where the candidate's states cannot be reached or left within the limits (InvalidInput) or where
-// the solvers fail on them: the jerk-limited solver on boundary states at the edge of what one ramp reaches,
-// consistent there only to 1e-11, where its no-limit family's quartic loses its root to rounding (README "Known
-// limits"; the search drives via states onto such edges), or synchronisation finding no common duration. The
-// search only moves on: every result is verified.
+// the solvers fail on them: the jerk-limited solver's "no profile found" (the search drives via states onto the
+// edges of what a profile family reaches, where its quartics are least well conditioned: one such root, 1e-8 of the
+// quartic's scale, was lost until the closed form's count was checked), or synchronisation finding no common
+// duration. The search only moves on: every result is verified.
 template <typename F, typename T>
 T or_unreachable(F f, T none) {
   try {
