@@ -369,6 +369,10 @@ expect 2 "waypoints[2]" -- optimise "$order"
 nolimit=$(problem nolimit.yaml 'limits: {velocity: 1, acceleration: 2}
 waypoints: [{q: [0]}, {q: [1]}]')
 expect 2 "limits.jerk[0] (joint 1) is not given" -- optimise "$nolimit"
+repeat=$(problem repeat.yaml 'limits: {velocity: 2, acceleration: 4, jerk: 20}
+waypoints: [{q: [0, 0]}, {q: [0, 0]}, {q: [1, -1]}]')
+expect 2 "waypoints[1] repeats waypoints[0]" -- optimise "$repeat" --output "$work/never.csv"
+check "a repeated waypoint wrote nothing" test ! -e "$work/never.csv"
 expect 3 "nothing written" -- optimise "$via" --objective min-jerk --duration 0.05 --output "$work/never.csv" --summary "$work/never_s.csv" --quiet
 check "solver failure wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/never_s.csv"
 expect 0 "Solve_Succeeded" -- optimise "$source_dir/problems/default.yaml" --quiet
