@@ -176,8 +176,10 @@ int quadratic_roots(double s, double t, double scale, std::array<double, 2>& r) 
 
 // The sign variations of the Taylor coefficients (p, p', p''/2, p'''/6, 1) of the monic quartic
 // p(u) = u^4 + b u^3 + c u^2 + d u + e at x (by repeated synthetic division), or -1 where one of them is within
-// rounding of zero, so that its sign, and the count, cannot be trusted.
-int taylor_sign_variations(double b, double c, double d, double e, double x) {
+// rounding of zero, so that its sign, and the count, cannot be trusted. p(x) itself goes to `value_at_x` (NaN at an
+// infinite x).
+int taylor_sign_variations(double b, double c, double d, double e, double x, double& value_at_x) {
+  value_at_x = std::numeric_limits<double>::quiet_NaN();
   if (x == std::numeric_limits<double>::infinity()) return 0;
   if (x == -std::numeric_limits<double>::infinity()) return 4;
   std::array<double, 5> value{1.0, b, c, d, e}, size{1.0, std::abs(b), std::abs(c), std::abs(d), std::abs(e)};
@@ -188,6 +190,7 @@ int taylor_sign_variations(double b, double c, double d, double e, double x) {
       size[i] += size[i - 1] * ax;
     }
   }
+  value_at_x = value[4];
   int variations = 0;
   for (int i = 1; i <= 4; ++i) {
     if (!(std::abs(value[i]) > 1e-12 * size[i])) return -1;
@@ -217,7 +220,9 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
   const double b = b0 * w1, cc = c0 * w2, d = d0 * w2 * w1, e = e0 * w2 * w2;
   // Budan-Fourier: p has at most V(lo) - V(hi) roots in (lo, hi], none where the counts agree (the jerk-limited
   // solver asks on ranges that mostly hold none: this skips the closed form in most of its calls).
-  const int at_lo = taylor_sign_variations(b, cc, d, e, lo * w1), at_hi = taylor_sign_variations(b, cc, d, e, hi * w1);
+  double at_lo_value, at_hi_value;  // the quartic in u at the ends: p's signs there (w > 0)
+  const int at_lo = taylor_sign_variations(b, cc, d, e, lo * w1, at_lo_value),
+            at_hi = taylor_sign_variations(b, cc, d, e, hi * w1, at_hi_value);
   if (at_lo >= 0 && at_lo == at_hi) return 0;
   // Ferrari: u = y - b/4 gives y^4 + p y^2 + q y + r.
   const double b4 = b / 4.0, b2 = b * b;
@@ -277,9 +282,6 @@ int real_roots_quartic(const std::array<double, 5>& c, double lo, double hi, std
   // (m = 4.6e-17) vanishes in p / 2 + m - q / (2 sqrt(2 m)), leaving a pair of complex roots. The count in [lo, hi] is
   // odd exactly where the quartic changes sign between them: where the closed form's disagrees, the roots are
   // isolated by bracketing instead.
-  double at_lo_value, at_hi_value, slope;
-  value_and_slope(c, lo, at_lo_value, slope);
-  value_and_slope(c, hi, at_hi_value, slope);
   if (at_lo_value != 0.0 && at_hi_value != 0.0 && std::isfinite(at_lo_value) && std::isfinite(at_hi_value) &&
       (count % 2 == 1) != ((at_lo_value < 0.0) != (at_hi_value < 0.0))) {
     return roots_of_degree(c, 4, lo, hi, roots);
