@@ -1,6 +1,7 @@
 #include "trajan/profiles/profile_registry.h"
 
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "support/trajectory_checks.h"
 #include "trajan/core/error.h"
@@ -44,6 +45,32 @@ TEST_CASE("every profile generates through the waypoints", "[registry]") {
     if (info.name != "bang-bang" && !timed) CHECK(check_limits(traj, p.limits, 2, 1e-9) == "");
     if (info.name == "linear-quintic") CHECK(check_continuity(traj, 2, 1e-9) == "");  // 5-1-5: acceleration too
   }
+}
+
+TEST_CASE("the self-check allows a velocity the acceleration times the rounding of long waypoint times",
+          "[registry]") {
+  // A random search over scales: LFPB through waypoint times up to 46,818 s under accelerations of 84 ended at
+  // 1.1e-9 rad/s where 0 is the goal's, and the self-check called its own result a bug (its break times are known to
+  // 16 eps of 46,818 s, its velocity to 84 times that).
+  Problem p;
+  p.limits = {Eigen::Vector3d(0.058344614722817136, 0.017387442164080894, 0.029390166259503692),
+              Eigen::Vector3d(84.14972402708716, 69.375966537600974, 86.742662191839159),
+              Eigen::Vector3d(0.025993043766451999, 0.022712711429943182, 0.01377134593654568)};
+  const double q[6][3] = {{0, -83.366218832079923, -60.9423410885572},
+                          {0, 29.356340377762013, 53.906909300464349},
+                          {0, 80.206433448788104, 46.640229078957852},
+                          {0, -22.386367328820402, 2.2135088734356194},
+                          {0, 42.02048063053045, 72.850089555956018},
+                          {0, 19.904135166235594, 60.476685831424746}};
+  const double t[6] = {0, 14419.924008087681, 22591.274840013743, 37977.002979097648, 43575.645776491685,
+                       46817.722948404364};
+  for (int k = 0; k < 6; ++k) p.waypoints.push_back({Eigen::Vector3d(q[k][0], q[k][1], q[k][2]), {}, {}, t[k]});
+  p.profile = "lfpb";
+  const PiecewisePolynomial lfpb = generate(p);
+  const Eigen::VectorXd end_velocity = lfpb.derivative_on_segment(lfpb.num_segments() - 1, lfpb.end_time(), 1);
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * t[5] * 86.742662191839159;
+  CHECK(end_velocity.cwiseAbs().maxCoeff() <= 1e-9 + rounding);
+  CHECK(end_velocity.cwiseAbs().maxCoeff() > 1e-9);  // the case this is about: beyond the former 1e-9
 }
 
 TEST_CASE("time-fitted quintic touches its tightest limit", "[registry]") {

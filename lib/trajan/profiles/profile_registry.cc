@@ -1,6 +1,7 @@
 #include "trajan/profiles/profile_registry.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -335,8 +336,11 @@ namespace {
 // Equal within rounding at the scale of what the trajectory moves through: evaluating a polynomial segment loses
 // digits relative to the size of its terms, not of the value at hand (a joint sweeping 1,500 rad on a long segment
 // and coming back to 0.02 rad; found by fuzzing).
+constexpr double kCloseTolerance = 1e-9;
 bool close_to(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& scale) {
-  return ((a - b).array().abs() <= 1e-9 * (1.0 + scale.array().max(a.array().abs().max(b.array().abs())))).all();
+  return ((a - b).array().abs() <=
+          kCloseTolerance * (1.0 + scale.array().max(a.array().abs().max(b.array().abs()))))
+      .all();
 }
 
 void verify(const Problem& p, const ProfileInfo& info, const PiecewisePolynomial& traj) {
@@ -345,10 +349,15 @@ void verify(const Problem& p, const ProfileInfo& info, const PiecewisePolynomial
   };
   const int n = p.num_joints();
   Eigen::VectorXd position_scale(n), velocity_scale(n);
-  const std::vector<PeakValue> peak_q = traj.peak_abs(0), peak_v = traj.peak_abs(1);
+  const std::vector<PeakValue> peak_q = traj.peak_abs(0), peak_v = traj.peak_abs(1), peak_a = traj.peak_abs(2);
+  // A velocity is known to the acceleration times the rounding of the break times (16 eps of the latest): a
+  // 79,653 s trapezoid under |a| = 136 ended at 1.06e-9 rad/s. That margin widens its scale.
+  const double time_rounding = 16.0 * std::numeric_limits<double>::epsilon() *
+                               std::max(std::abs(traj.start_time()), std::abs(traj.end_time()));
   for (int i = 0; i < n; ++i) {
-    position_scale[i] = peak_q[static_cast<std::size_t>(i)].value;
-    velocity_scale[i] = peak_v[static_cast<std::size_t>(i)].value;
+    const auto u = static_cast<std::size_t>(i);
+    position_scale[i] = peak_q[u].value;
+    velocity_scale[i] = peak_v[u].value + time_rounding * peak_a[u].value / kCloseTolerance;
   }
   const Eigen::VectorXd time_scale = Eigen::VectorXd::Constant(1, std::abs(traj.end_time()));
   const auto same_time = [&](double a, double b) {
