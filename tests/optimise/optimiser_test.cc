@@ -181,7 +181,9 @@ Problem problem_of(const std::vector<double>& V, const std::vector<double>& A, c
   };
   Problem p;
   p.limits = {vector(V), vector(A), vector(J)};
-  for (const std::vector<double>& row : q) p.waypoints.push_back({vector(row), std::nullopt, std::nullopt, std::nullopt});
+  for (const std::vector<double>& row : q) {
+    p.waypoints.push_back({vector(row), std::nullopt, std::nullopt, std::nullopt});
+  }
   return p;
 }
 

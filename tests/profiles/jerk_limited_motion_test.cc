@@ -436,8 +436,8 @@ TEST_CASE("jerk-limited motion: the acceleration limit held to the end from just
     constructed.append(hold, 0.0);
     if (!ramp_first) constructed.append(ramp, -sign * l.jerk);
     const MotionState start = constructed.start(), goal = constructed.end();
-    INFO(describe(start, goal, l) << " (held " << hold << " s, ramp " << ramp << " s " << (ramp_first ? "first" : "last")
-                                  << ")");
+    INFO(describe(start, goal, l) << " (held " << hold << " s, ramp " << ramp << " s "
+                                  << (ramp_first ? "first" : "last") << ")");
     const JointMotion optimum = time_optimal_motion(start, goal, l);
     CHECK(check_motion(optimum, goal, l).empty());
     CHECK(optimum.duration() <= constructed.duration() * (1.0 + 1e-9) + 1e-12);
@@ -785,7 +785,9 @@ Case wide_case(std::mt19937& rng, bool on_limit = false) {
 // Each joint's states and limits, one line each, for a failure message.
 std::string describe(const Joints& j) {
   std::ostringstream m;
-  for (std::size_t i = 0; i < j.from.size(); ++i) m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
+  for (std::size_t i = 0; i < j.from.size(); ++i) {
+    m << "\n  joint " << i + 1 << " " << describe(j.from[i], j.to[i], j.limits[i]);
+  }
   return m.str();
 }
 

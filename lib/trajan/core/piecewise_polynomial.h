@@ -5,7 +5,10 @@
 // and the summary, the limit checks and the CSV writer read one.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -42,6 +45,11 @@ class PiecewisePolynomial {
   double start_time() const { return breaks_.front(); }
   double end_time() const { return breaks_.back(); }
   double duration() const { return end_time() - start_time(); }
+  // How well the break times are known: 16 eps of the latest (they are sums of durations). A derivative at a break
+  // is known only to the next derivative's size times this.
+  double break_rounding() const {
+    return 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(start_time()), std::abs(end_time()));
+  }
   const std::vector<double>& breaks() const { return breaks_; }
 
   // Coefficients of joint i on segment k, ascending powers of (t - breaks[k]).

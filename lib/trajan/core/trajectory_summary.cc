@@ -38,11 +38,9 @@ TrajectorySummary summarise(const PiecewisePolynomial& trajectory, const JointLi
   const Eigen::VectorXd first = trajectory.derivative_on_segment(0, trajectory.start_time(), 2);
   const Eigen::VectorXd last = trajectory.derivative_on_segment(trajectory.num_segments() - 1,
                                                                 trajectory.end_time(), 2);
-  // A step within the jerk times the rounding of the break times is none: the pieces are integrated over times
-  // known to a few eps of the latest (a 1e4 s motion under J = 775, A = 0.0087 steps by 3e-9 at its breaks).
-  const double time_rounding =
-      16.0 * std::numeric_limits<double>::epsilon() *
-      std::max(std::abs(trajectory.start_time()), std::abs(trajectory.end_time()));
+  // A step within the jerk times the rounding of the break times is none (a 1e4 s motion under J = 775,
+  // A = 0.0087 steps by 3e-9 at its breaks).
+  const double time_rounding = trajectory.break_rounding();
   for (int i = 0; i < trajectory.num_joints(); ++i) {
     const double step = std::max({interior_steps[i], std::abs(first[i] - start_acceleration[i]),
                                   std::abs(last[i] - goal_acceleration[i])});

@@ -263,21 +263,17 @@ class MinTimeNlp final : public Nlp {
     return values;
   }
 
-  // The trajectory of the variables: each segment starts exactly on its waypoint and state and runs its phases.
-  // The durations T_k and via velocities of x, its via accelerations zero, the boundary states the problem's.
+  // The durations T_k and via velocities of x as waypoint states (unpack_states), the via accelerations zero.
   WaypointStates states(const Eigen::VectorXd& x) const {
-    WaypointStates s{std::vector<double>(x.data(), x.data() + segments_), Eigen::MatrixXd::Zero(segments_ + 1, n_),
-                     Eigen::MatrixXd::Zero(segments_ + 1, n_)};
-    s.velocity.row(0) = p_.start_velocity().transpose();
-    s.acceleration.row(0) = p_.start_acceleration().transpose();
-    s.velocity.row(segments_) = p_.goal_velocity().transpose();
-    s.acceleration.row(segments_) = p_.goal_acceleration().transpose();
+    Eigen::VectorXd packed = Eigen::VectorXd::Zero(num_state_variables(p_));
+    packed.head(segments_) = x.head(segments_);
     for (int w = 1; w < segments_; ++w) {
-      for (int i = 0; i < n_; ++i) s.velocity(w, i) = x[velocity_index(w, i)];
+      for (int i = 0; i < n_; ++i) packed[via_state_index(segments_, n_, w, i)] = x[velocity_index(w, i)];
     }
-    return s;
+    return unpack_states(p_, packed);
   }
 
+  // The trajectory of the variables: each segment starts exactly on its waypoint and state and runs its phases.
   PiecewisePolynomial trajectory(const Eigen::VectorXd& x) const {
     std::vector<PiecewisePolynomial> joints;
     for (int i = 0; i < n_; ++i) {

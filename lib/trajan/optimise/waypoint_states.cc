@@ -54,11 +54,14 @@ int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, Wa
   const std::vector<double>& breaks = seed.breaks();
   // The distance the motion travels between breaks: a long excursion meets its waypoints within 1e-8 of it, not
   // within 1e-9 of their own positions (the jerk-limited solver holds each segment's end to 1e-9 of its duration
-  // times its peak speeds, up to three times the distance).
-  double travel = 0.0;
-  for (std::size_t m = 1; m < breaks.size(); ++m) {
-    travel += (seed.value(breaks[m]) - seed.value(breaks[m - 1])).cwiseAbs().maxCoeff();
-  }
+  // times its peak speeds, up to three times the distance). Summed only where a strict match fails.
+  const auto travel = [&] {
+    double sum = 0.0;
+    for (std::size_t m = 1; m < breaks.size(); ++m) {
+      sum += (seed.value(breaks[m]) - seed.value(breaks[m - 1])).cwiseAbs().maxCoeff();
+    }
+    return sum;
+  };
   std::size_t b = 0;
   double previous = seed.start_time();
   for (int k = 0; k < waypoints; ++k) {
@@ -71,7 +74,7 @@ int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, Wa
       return m;
     };
     const std::size_t strict = first_within(1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff()));
-    b = strict < breaks.size() ? strict : first_within(1e-8 * std::max(1.0, travel));
+    b = strict < breaks.size() ? strict : first_within(1e-8 * std::max(1.0, travel()));
     if (b == breaks.size()) return k;
     const double t = breaks[b];
     if (k > 0) s.durations.push_back(t - previous);

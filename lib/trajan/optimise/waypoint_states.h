@@ -35,8 +35,8 @@ WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x);
 // The times, velocities and accelerations of `seed` where it passes the problem's waypoints, which it must reach at
 // breaks in order (every generator with passes_via_points does): each via point at the first break after the previous
 // one where all joints are within 1e-9 (relative) of it, or where none is, within 1e-8 of the distance travelled
-// between breaks (a long excursion's positions are integrated on that scale); the goal at the end. Throws std::logic_error when the
-// seed misses one; find_states_along returns std::nullopt then.
+// between breaks (a long excursion's positions are integrated on that scale); the goal at the end. Throws
+// std::logic_error when the seed misses one; find_states_along returns std::nullopt then.
 WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem);
 std::optional<WaypointStates> find_states_along(const PiecewisePolynomial& seed, const Problem& problem);
 

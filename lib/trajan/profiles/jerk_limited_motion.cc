@@ -892,10 +892,10 @@ JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, co
   const Solved s = solve(from, to, limits);
   JointTiming timing{realised(s.braked, s.collector, limits), {}, {}, 0};
   // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval. Distinct by 1e-9 of
-  // max(1 s, the duration), and below 10 ms by 1e-7 of the duration: a joint cruising at V = 3.3 to a goal 5.2 mm ahead takes 1.5689053 ms,
-  // its shallowest dip below V 2.9e-10 s longer, and its reversal 10.04 s, with no duration between feasible; merged,
-  // the dip lost that blocked interval. (1e-9 of the duration throughout moved the bound test's problem 10 to 0.98 %
-  // above its bound: the min-time search is chaotic at that level.)
+  // max(1 s, the duration), and below 10 ms by 1e-7 of the duration: a joint cruising at V = 3.3 to a goal 5.2 mm
+  // ahead takes 1.5689053 ms, its shallowest dip below V 2.9e-10 s longer, and its reversal 10.04 s, with no duration
+  // between feasible; merged, the dip lost that blocked interval. (1e-9 of the duration throughout moved the bound
+  // test's problem 10 to 0.98 % above its bound: the min-time search is chaotic at that level.)
   std::array<double, Collector::kMaxDurations> d = s.collector.durations;
   const int n = s.collector.duration_count;
   std::sort(d.begin(), d.begin() + n);

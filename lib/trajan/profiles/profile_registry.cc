@@ -1,7 +1,6 @@
 #include "trajan/profiles/profile_registry.h"
 
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -350,14 +349,12 @@ void verify(const Problem& p, const ProfileInfo& info, const PiecewisePolynomial
   const int n = p.num_joints();
   Eigen::VectorXd position_scale(n), velocity_scale(n);
   const std::vector<PeakValue> peak_q = traj.peak_abs(0), peak_v = traj.peak_abs(1), peak_a = traj.peak_abs(2);
-  // A velocity is known to the acceleration times the rounding of the break times (16 eps of the latest): a
-  // 79,653 s trapezoid under |a| = 136 ended at 1.06e-9 rad/s. That margin widens its scale.
-  const double time_rounding = 16.0 * std::numeric_limits<double>::epsilon() *
-                               std::max(std::abs(traj.start_time()), std::abs(traj.end_time()));
+  // A velocity is known to the acceleration times the rounding of the break times: a 79,653 s trapezoid under
+  // |a| = 136 ended at 1.06e-9 rad/s. That margin widens its scale.
   for (int i = 0; i < n; ++i) {
     const auto u = static_cast<std::size_t>(i);
     position_scale[i] = peak_q[u].value;
-    velocity_scale[i] = peak_v[u].value + time_rounding * peak_a[u].value / kCloseTolerance;
+    velocity_scale[i] = peak_v[u].value + traj.break_rounding() * peak_a[u].value / kCloseTolerance;
   }
   const Eigen::VectorXd time_scale = Eigen::VectorXd::Constant(1, std::abs(traj.end_time()));
   const auto same_time = [&](double a, double b) {
