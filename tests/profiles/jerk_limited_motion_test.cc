@@ -603,6 +603,24 @@ TEST_CASE("jerk-limited motion: a blocked interval from just above a short optim
   CHECK(check_motion(s.joints[0], to, l).empty());
 }
 
+TEST_CASE("synchronised motion: a slowest joint the first plan's estimate ranks lower still sets the duration",
+          "[profiles][jerk]") {
+  // Synchronisation plans first the joint of the largest trapezoid estimate, which ignores boundary accelerations:
+  // joint 2 starts at its acceleration limit with nowhere to go (estimate 0.5 s, optimum 2.195 s), joint 1 moves
+  // 1 rad from rest (estimate 1.2 s, optimum 1.220 s). Joint 2's cruise search at 1.22 s fails, and its plan raises
+  // the common duration to its optimum.
+  const MotionLimits l1{2.0, 4.0, 20.0}, l2{0.5, 1.0, 2.0};
+  const MotionState from1{0.0, 0.0, 0.0}, to1{1.0, 0.0, 0.0}, from2{0.0, 0.0, 1.0}, to2{0.0, 0.0, 0.0};
+  const double slower = time_optimal_motion(from2, to2, l2).duration();
+  REQUIRE(slower > 1.5 * time_optimal_motion(from1, to1, l1).duration());
+  const SynchronisedMotion s = synchronise_motions({from1, from2}, {to1, to2}, {l1, l2});
+  CHECK(s.smallest);
+  CHECK(s.duration == least_common_duration({plan_joint_motion(from1, to1, l1), plan_joint_motion(from2, to2, l2)}));
+  CHECK_THAT(s.duration, WithinRel(slower, 1e-12));
+  CHECK(check_motion(s.joints[0], to1, l1).empty());
+  CHECK(check_motion(s.joints[1], to2, l2).empty());
+}
+
 TEST_CASE("jerk-limited motion: every duration outside the blocked intervals is taken exactly, on random cases",
           "[profiles][jerk][random]") {
   std::mt19937 rng(20261218);

@@ -593,9 +593,14 @@ PiecewisePolynomial jerk_limited_trajectory(const Problem& problem, const Waypoi
     // The segment's time-synchronised jerk-limited motion (profiles/synchronised_motion.h) of the segment's
     // duration, raised to the slowest joint's optimum; a longer one (past a blocked interval) would change the
     // states' timing.
+    std::vector<JointTiming> timing;
     double T = states.durations[static_cast<std::size_t>(k)];
-    for (int i = 0; i < n; ++i) T = std::max(T, time_optimal_motion(from[i], to[i], limits[i]).duration());
-    const SynchronisedMotion motion = synchronise_motions(from, to, limits, {.minimum_duration = T});
+    for (int i = 0; i < n; ++i) {
+      timing.push_back(plan_joint_motion(from[i], to[i], limits[i]));
+      T = std::max(T, timing.back().fastest.duration());
+    }
+    const SynchronisedMotion motion =
+        synchronise_planned_motions(from, to, limits, std::move(timing), {.minimum_duration = T});
     if (problem.has_times() && motion.duration > T * (1.0 + 1e-9)) {
       std::ostringstream m;
       m << "segment " << k << " (waypoints[" << k << "] to [" << k + 1 << "]): no jerk-limited motion of every joint "

@@ -61,20 +61,21 @@ T or_unreachable(F f, T none) {
   }
 }
 
-// The segment's least common duration, as time synchronisation realises it (profiles/synchronised_motion.h): at
-// least every joint's optimum, past every joint's blocked durations and any duration a joint's fixed-duration search
-// misses (up to 256 more solves), so that it is what the trajectory takes.
-double segment_least_duration(const Problem& p, const WaypointStates& s, int k) {
+// The segment's least common duration from its joints' timings, as time synchronisation realises it
+// (profiles/synchronised_motion.h) and the trajectory takes: at least every joint's optimum, past every joint's
+// blocked durations and any duration a joint's fixed-duration search misses (up to 256 more solves).
+double segment_least_duration(const Problem& p, const WaypointStates& s, int k, const std::vector<JointTiming>& timing) {
   std::vector<MotionState> from, to;
   std::vector<MotionLimits> limits;
   for (int i = 0; i < p.num_joints(); ++i) {
-    if (!admissible(p, s, k, i)) return kInfinity;
     from.push_back(state(p, s, k, i));
     to.push_back(state(p, s, k + 1, i));
     limits.push_back(joint_motion_limits(p, i));
   }
   return or_unreachable(
-      [&] { return synchronise_motions(from, to, limits, {.minimum_duration = lower_bound(p, k)}).duration; },
+      [&] {
+        return synchronise_planned_motions(from, to, limits, timing, {.minimum_duration = lower_bound(p, k)}).duration;
+      },
       kInfinity);
 }
 
@@ -210,7 +211,7 @@ class Objective {
       const int joint = static_cast<int>(i);
       if (!motion_of_duration(state(p_, states_, segment, joint), state(p_, states_, segment + 1, joint),
                               joint_motion_limits(p_, joint), T, timing_[k][i])) {
-        return durations_[k] = past_misses_ ? segment_least_duration(p_, states_, segment) : kInfinity;
+        return durations_[k] = past_misses_ ? segment_least_duration(p_, states_, segment, timing_[k]) : kInfinity;
       }
     }
     return T;
@@ -305,7 +306,18 @@ Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStat
 
 std::vector<double> least_durations(const Problem& problem, const WaypointStates& states) {
   std::vector<double> T(problem.waypoints.size() - 1);
-  for (std::size_t k = 0; k < T.size(); ++k) T[k] = segment_least_duration(problem, states, static_cast<int>(k));
+  for (std::size_t k = 0; k < T.size(); ++k) {
+    const int segment = static_cast<int>(k);
+    std::vector<JointTiming> timing;
+    for (int i = 0; i < problem.num_joints(); ++i) {
+      std::optional<JointTiming> t = joint_timing(problem, states, segment, i);
+      if (!t) break;
+      timing.push_back(std::move(*t));
+    }
+    T[k] = static_cast<int>(timing.size()) == problem.num_joints()
+               ? segment_least_duration(problem, states, segment, timing)
+               : kInfinity;
+  }
   return T;
 }
 

@@ -596,13 +596,19 @@ struct Solved {
   Collector collector;
 };
 
-Solved solve(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+// The limits and boundary states checked, and the start braked into the limits (which throws where it cannot be).
+JointMotion checked_and_braked(const MotionState& from, const MotionState& to, const MotionLimits& l) {
   check_limits(l);
   check_state(from, "start");
   check_state(to, "goal");
   check_target(to, l);
-  Solved s{JointMotion(from), {}};
-  brake(s.braked, l);
+  JointMotion braked(from);
+  brake(braked, l);
+  return braked;
+}
+
+Solved solve(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+  Solved s{checked_and_braked(from, to, l), {}};
   const Frame f = frame_of(s.braked.end(), to, l);
   const Tolerance tol = tolerance_of(f);  // of magnitudes only: the mirrored frame's are the same
   collect(f, tol, s.collector);
@@ -877,6 +883,21 @@ bool reaches(const JointMotion& m, const MotionState& to, const MotionLimits& l)
          (!std::isfinite(l.jerk) || std::abs(e.acceleration - to.acceleration) <= tol.acceleration);
 }
 
+// The cruise family's motion of duration T after the brake (cruise_motion.h), not yet verified.
+std::optional<JointMotion> cruise_after(const JointMotion& braked, const MotionState& to, const MotionLimits& l,
+                                        double T) {
+  const std::optional<CruiseMotion> c = cruise_of_duration(braked.end(), to, l, T - braked.duration(), -kInfinity);
+  if (!c) return std::nullopt;
+  return cruise_motion(braked, *c, l);
+}
+
+// Only a motion that verifiably takes T and ends at the goal is returned.
+std::optional<JointMotion> verified(std::optional<JointMotion> m, const MotionState& to, const MotionLimits& l,
+                                    double T) {
+  if (m && (std::abs(m->duration() - T) > 1e-9 * std::max(1.0, T) || !reaches(*m, to, l))) return std::nullopt;
+  return m;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -943,16 +964,16 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
   }
   JointMotion braked(from);
   brake(braked, limits);
-  const double rest = T - braked.duration();
-  std::optional<JointMotion> m;
-  if (const std::optional<CruiseMotion> c = cruise_of_duration(braked.end(), to, limits, rest, -kInfinity)) {
-    m = cruise_motion(braked, *c, limits);
-  }
-  if (!m) m = family_of_duration(braked, to, limits, rest);
+  std::optional<JointMotion> m = cruise_after(braked, to, limits, T);
+  if (!m) m = family_of_duration(braked, to, limits, T - braked.duration());
   if (!m) m = blend_of_duration(from, to, limits, T);
-  // Only a motion that verifiably takes T and ends at the goal is returned.
-  if (m && (std::abs(m->duration() - T) > tol || !reaches(*m, to, limits))) return std::nullopt;
-  return m;
+  return verified(std::move(m), to, limits, T);
+}
+
+std::optional<JointMotion> cruise_motion_of_duration(const MotionState& from, const MotionState& to,
+                                                     const MotionLimits& limits, double duration) {
+  const JointMotion braked = checked_and_braked(from, to, limits);
+  return verified(cruise_after(braked, to, limits, duration), to, limits, duration);
 }
 
 }  // namespace trajan

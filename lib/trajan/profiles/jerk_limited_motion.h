@@ -62,5 +62,11 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
 // The same with the joint's timing already planned (plan_joint_motion of the same states and limits).
 std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
                                               const MotionLimits& limits, double duration, const JointTiming& timing);
+// The first of those searches alone (the cruise family after the brake), verified, without planning the joint: a
+// motion found proves the duration feasible, which is all time synchronisation needs of a joint that is not the
+// slowest. std::nullopt where the cruise family has none of that duration (it may still be feasible). Throws
+// InvalidInput like plan_joint_motion.
+std::optional<JointMotion> cruise_motion_of_duration(const MotionState& from, const MotionState& to,
+                                                     const MotionLimits& limits, double duration);
 
 }  // namespace trajan

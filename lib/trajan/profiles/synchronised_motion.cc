@@ -92,33 +92,96 @@ void check_arguments(const std::vector<MotionState>& from, const std::vector<Mot
   }
 }
 
-// Each joint's timing, the joint named in any refusal.
-std::vector<JointTiming> plan_joint_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
-                                            const std::vector<MotionLimits>& limits) {
-  std::vector<JointTiming> timing;
-  timing.reserve(from.size());
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    try {
-      timing.push_back(plan_joint_motion(from[i], to[i], limits[i]));
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(joint_prefix(i) + e.what());
-    }
+// The call, the joint named in any refusal.
+template <typename Call>
+auto for_joint(std::size_t i, const Call& call) {
+  try {
+    return call();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(joint_prefix(i) + e.what());
   }
-  return timing;
 }
 
-// Every joint's motion of duration T, into `joints` (cleared first); the index of the first joint whose fixed-duration
-// search finds none, or the number of joints.
-std::size_t motions_of_duration(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
-                                const std::vector<MotionLimits>& limits, const std::vector<JointTiming>& timing,
-                                double T, std::vector<JointMotion>& joints) {
-  joints.clear();
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    std::optional<JointMotion> m = motion_of_duration(from[i], to[i], limits[i], T, timing[i]);
-    if (!m) return i;
-    joints.push_back(std::move(*m));
+// A quick estimate of a joint's least duration, to plan the likely slowest joint first: the time-optimal trapezoid
+// from (q0, v0) to (q1, v1) (accelerations jump, the boundary accelerations ignored; +A to the peak velocity u,
+// u^2 = A h + (v0^2 + v1^2) / 2 in the direction of the first acceleration, a cruise where u would pass V, -A down)
+// and one jerk ramp to A. On random 6-joint states (the benchmark's) it picks the slowest joint in 94 % of them.
+double estimated_duration(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+  const double V = l.velocity, A = l.acceleration;
+  double best = std::numeric_limits<double>::infinity();
+  for (const double sign : {1.0, -1.0}) {
+    const double h = sign * (to.position - from.position), v0 = sign * from.velocity, v1 = sign * to.velocity;
+    const double u2 = A * h + (v0 * v0 + v1 * v1) / 2.0;
+    if (!(u2 >= 0.0)) continue;
+    const double u = std::min(std::sqrt(u2), V);
+    const double cruise = u < V ? 0.0 : (h - (2.0 * u * u - v0 * v0 - v1 * v1) / (2.0 * A)) / V;
+    if (u >= v0 && u >= v1 && cruise >= 0.0) best = std::min(best, (2.0 * u - v0 - v1) / A + cruise);
   }
-  return from.size();
+  return std::isfinite(l.jerk) ? best + A / l.jerk : best;
+}
+
+// The joints' timings, each planned (plan_joint_motion) only when needed: a joint that has a cruise-family motion of
+// the common duration (cruise_motion_of_duration) needs none, since the motion proves that duration feasible for
+// it. Planned are the likely slowest joint, whose optimum starts the common duration, and the joints whose cruise
+// search misses it: on the benchmark's random states one or two of six (a plan costs as much as a cruise search).
+class LazyTimings {
+ public:
+  LazyTimings(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+              const std::vector<MotionLimits>& limits, std::vector<JointTiming> planned = {})
+      : from_(from), to_(to), limits_(limits), planned_(std::move(planned)), slot_(from.size(), -1) {
+    for (std::size_t i = 0; i < planned_.size(); ++i) slot_[i] = static_cast<int>(i);
+    planned_.reserve(from.size());  // references into it stay valid
+  }
+  const JointTiming* find(std::size_t i) const { return slot_[i] < 0 ? nullptr : &planned_[slot_[i]]; }
+  const JointTiming& plan(std::size_t i) {
+    if (slot_[i] < 0) {
+      planned_.push_back(for_joint(i, [&] { return plan_joint_motion(from_[i], to_[i], limits_[i]); }));
+      slot_[i] = static_cast<int>(planned_.size()) - 1;
+    }
+    return planned_[slot_[i]];
+  }
+  void plan_all() {
+    for (std::size_t i = 0; i < from_.size(); ++i) plan(i);
+  }
+  const std::vector<JointTiming>& planned() const { return planned_; }
+
+ private:
+  const std::vector<MotionState>& from_;
+  const std::vector<MotionState>& to_;
+  const std::vector<MotionLimits>& limits_;
+  std::vector<JointTiming> planned_;
+  std::vector<int> slot_;  // index into planned_, -1 where not planned
+};
+
+// Every joint's motion of duration T, into `joints` (cleared first): a planned joint's by motion_of_duration, any
+// other's from the cruise family, or where that misses, after planning it. A joint planned here may be slower than T
+// or blocked at it: T is then raised to the planned joints' least common duration and every joint starts over (at
+// most once per joint). Returns the index of the first joint whose fixed-duration search finds no motion (planned),
+// or the number of joints.
+std::size_t motions_of_duration(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                const std::vector<MotionLimits>& limits, LazyTimings& timing, double& T,
+                                std::vector<JointMotion>& joints) {
+  for (;;) {
+    joints.clear();
+    bool raised = false;
+    for (std::size_t i = 0; i < from.size() && !raised; ++i) {
+      std::optional<JointMotion> m;
+      if (!timing.find(i)) {
+        m = for_joint(i, [&] { return cruise_motion_of_duration(from[i], to[i], limits[i], T); });
+        if (!m) {
+          timing.plan(i);
+          const double least = least_common_duration(timing.planned(), T);
+          raised = least != T;
+          T = least;
+          if (raised) continue;
+        }
+      }
+      if (!m) m = motion_of_duration(from[i], to[i], limits[i], T, *timing.find(i));
+      if (!m) return i;
+      joints.push_back(std::move(*m));
+    }
+    if (!raised) return from.size();
+  }
 }
 
 }  // namespace
@@ -137,18 +200,26 @@ double least_common_duration(const std::vector<JointTiming>& timing, double mini
   return T;
 }
 
-SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
-                                       const std::vector<MotionLimits>& limits,
-                                       const SynchronisationOptions& options) {
-  check_arguments(from, to, limits, options.minimum_duration);
+namespace {
+
+SynchronisedMotion synchronise(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                               const std::vector<MotionLimits>& limits, LazyTimings& timing,
+                               const SynchronisationOptions& options) {
   const std::size_t n = from.size();
-  std::vector<JointTiming> timing = plan_joint_motions(from, to, limits);
   if (options.mode == Synchronisation::phase) {
+    timing.plan_all();  // every joint's states and limits checked, the joint named
     if (std::optional<SynchronisedMotion> s = phase_synchronised(from, to, limits, options.minimum_duration)) {
       return *s;
     }
   }
-  double T = least_common_duration(timing, options.minimum_duration);
+  std::size_t slowest = 0;
+  double longest = -1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double estimate = estimated_duration(from[i], to[i], limits[i]);
+    if (estimate > longest) slowest = i, longest = estimate;
+  }
+  timing.plan(slowest);
+  double T = least_common_duration(timing.planned(), options.minimum_duration);
   // Where a joint's fixed-duration search finds no motion at T although T is not blocked (the searches miss motions
   // that hold the acceleration at a level below the limit: README "Known limits"), T moves on to the next duration
   // that joint is known to take (another family solution, or the end of a blocked interval), or, beyond them all,
@@ -162,7 +233,7 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
       return out;
     }
     out.smallest = false;
-    const JointTiming& t = timing[failed];
+    const JointTiming& t = *timing.find(failed);
     double next = std::numeric_limits<double>::infinity();
     const double tol = 1e-9 * std::max(1.0, T);
     for (int k = 0; k < t.solution_count; ++k) {
@@ -188,12 +259,34 @@ SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, con
       T += step;
       step *= 2.0;
     }
-    for (const JointTiming& other : timing) T = other.blocked.next_feasible(T);
+    for (const JointTiming& other : timing.planned()) T = other.blocked.next_feasible(T);
   }
   std::ostringstream message;
   message << joint_prefix(out.joints.size()) << "no jerk-limited motion of a common duration was found up to " << T
           << " s";
   throw std::runtime_error(message.str());
+}
+
+}  // namespace
+
+SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                       const std::vector<MotionLimits>& limits,
+                                       const SynchronisationOptions& options) {
+  check_arguments(from, to, limits, options.minimum_duration);
+  LazyTimings timing(from, to, limits);
+  return synchronise(from, to, limits, timing, options);
+}
+
+SynchronisedMotion synchronise_planned_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                               const std::vector<MotionLimits>& limits, std::vector<JointTiming> timing,
+                                               const SynchronisationOptions& options) {
+  check_arguments(from, to, limits, options.minimum_duration);
+  if (timing.size() != from.size()) {
+    throw InvalidInput("synchronised motion needs a timing per joint: got " + std::to_string(timing.size()) +
+                       " for " + std::to_string(from.size()) + " joints");
+  }
+  LazyTimings planned(from, to, limits, std::move(timing));
+  return synchronise(from, to, limits, planned, options);
 }
 
 PiecewisePolynomial motion_polynomial(const JointMotion& motion) {

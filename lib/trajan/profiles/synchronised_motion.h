@@ -34,10 +34,19 @@ struct SynchronisedMotion {
 };
 
 // Throws InvalidInput naming the joint (from 1) for any bad limit or boundary state (jerk_limited_motion.h), or a
-// mismatch of sizes.
+// mismatch of sizes. Only the likely slowest joint is planned (plan_joint_motion) to start with; any other joint
+// takes the cruise family's motion of the common duration where it has one (cruise_motion_of_duration), which proves
+// that duration feasible for it, and is planned only where it has none. A joint whose own optimum is the common
+// duration (a tie) then takes the cruise family's member of that duration: its optimum within rounding.
 SynchronisedMotion synchronise_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
                                        const std::vector<MotionLimits>& limits,
                                        const SynchronisationOptions& options = {});
+// The same with every joint's timing planned already (plan_joint_motion of the same states and limits): a joint
+// whose optimum is the common duration takes exactly its optimum. The min-time optimiser's trajectories are built
+// this way, so that they do not depend on which joint a synchronisation planned first.
+SynchronisedMotion synchronise_planned_motions(const std::vector<MotionState>& from, const std::vector<MotionState>& to,
+                                               const std::vector<MotionLimits>& limits, std::vector<JointTiming> timing,
+                                               const SynchronisationOptions& options = {});
 // The least common duration of joints with these timings (plan_joint_motion): at least minimum_duration and every
 // joint's optimum, in no joint's blocked intervals. Time synchronisation starts from it.
 double least_common_duration(const std::vector<JointTiming>& timing, double minimum_duration = 0.0);
