@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <nlopt.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -176,50 +177,66 @@ void with_gradient(unsigned m, double* r, const double* x, double* g, F f) {
   }
 }
 
-double brute_force_duration(const MotionState& from, const MotionState& to, const MotionLimits& l, double seed_time,
-                            std::mt19937& rng) {
+// The generic optimiser's best over the patterns, from four random starts each: without `duration`, the least
+// duration that reaches the goal; with it, the least end position over the motions of exactly that duration that end
+// at the goal's velocity and acceleration (the goal's position free).
+double generic_optimum(const MotionState& from, const MotionState& to, const MotionLimits& l, double seed_time,
+                       std::mt19937& rng, std::optional<double> duration = std::nullopt) {
+  struct Problem {
+    BruteForce bf;
+    std::optional<double> duration;
+  };
   double best = kInf;
   for (const double j : {l.jerk, -l.jerk}) {
     for (const double sigma : {-1.0, 1.0}) {
-      BruteForce bf{from, to, l, {j, 0.0, -j, 0.0, sigma * j, 0.0, -sigma * j}};
+      Problem p{{from, to, l, {j, 0.0, -j, 0.0, sigma * j, 0.0, -sigma * j}}, duration};
       for (int start = 0; start < 4; ++start) {
         nlopt::opt opt(nlopt::LD_SLSQP, 7);
         opt.set_lower_bounds(std::vector<double>(7, 0.0));
         opt.set_min_objective(
-            [](unsigned, const double* x, double* g, void*) {
-              if (g) std::fill(g, g + 7, 1.0);
-              double s = 0.0;
-              for (int k = 0; k < 7; ++k) s += x[k];
-              return s;
+            [](unsigned, const double* x, double* g, void* data) {
+              const auto* d = static_cast<const Problem*>(data);
+              double value = 0.0;
+              if (!d->duration) {
+                if (g) std::fill(g, g + 7, 1.0);
+                for (int k = 0; k < 7; ++k) value += x[k];
+                return value;
+              }
+              with_gradient(1, &value, x, g, [d](const double* y, double* out) {
+                out[0] = d->bf.end_of(y).position;
+              });
+              return value;
             },
-            nullptr);
+            &p);
         opt.add_equality_mconstraint(
-            [](unsigned m, double* r, unsigned, const double* x, double* g, void* p) {
-              const auto* d = static_cast<const BruteForce*>(p);
+            [](unsigned m, double* r, unsigned, const double* x, double* g, void* data) {
+              const auto* d = static_cast<const Problem*>(data);
               with_gradient(m, r, x, g, [d](const double* y, double* out) {
-                const MotionState e = d->end_of(y);
-                out[0] = e.position - d->to.position;
-                out[1] = e.velocity - d->to.velocity;
-                out[2] = e.acceleration - d->to.acceleration;
+                const MotionState e = d->bf.end_of(y);
+                double total = 0.0;
+                for (int k = 0; k < 7; ++k) total += y[k];
+                out[0] = d->duration ? total - *d->duration : e.position - d->bf.to.position;
+                out[1] = e.velocity - d->bf.to.velocity;
+                out[2] = e.acceleration - d->bf.to.acceleration;
               });
             },
-            &bf, std::vector<double>(3, 1e-10));
+            &p, std::vector<double>(3, 1e-10));
         opt.add_inequality_mconstraint(
-            [](unsigned m, double* r, unsigned, const double* x, double* g, void* p) {
-              const auto* d = static_cast<const BruteForce*>(p);
+            [](unsigned m, double* r, unsigned, const double* x, double* g, void* data) {
+              const auto* d = static_cast<const Problem*>(data);
               with_gradient(m, r, x, g, [d](const double* y, double* out) {
-                const std::array<double, 36> v = d->velocities(y);
-                for (int i = 0; i < 36; ++i) out[i] = std::abs(v[i]) - d->l.velocity;
-                MotionState s = d->from;
+                const std::array<double, 36> v = d->bf.velocities(y);
+                for (int i = 0; i < 36; ++i) out[i] = std::abs(v[i]) - d->bf.l.velocity;
+                MotionState s = d->bf.from;
                 for (int k = 0; k < 7; ++k) {
                   JointMotion step(s);
-                  step.append(std::max(y[k], 0.0), d->jerk[k]);
+                  step.append(std::max(y[k], 0.0), d->bf.jerk[k]);
                   s = step.end();
-                  out[36 + k] = std::abs(s.acceleration) - d->l.acceleration;
+                  out[36 + k] = std::abs(s.acceleration) - d->bf.l.acceleration;
                 }
               });
             },
-            &bf, std::vector<double>(43, 1e-10));
+            &p, std::vector<double>(43, 1e-10));
         opt.set_xtol_rel(1e-12);
         opt.set_maxeval(400);
         std::uniform_real_distribution<double> u(0.0, 2.0 * seed_time / 7.0);
@@ -232,8 +249,16 @@ double brute_force_duration(const MotionState& from, const MotionState& to, cons
           continue;
         }
         JointMotion m(from);
-        for (int k = 0; k < 7; ++k) m.append(std::max(x[k], 0.0), bf.jerk[k]);
-        if (check_motion(m, to, l).empty()) best = std::min(best, m.duration());
+        for (int k = 0; k < 7; ++k) m.append(std::max(x[k], 0.0), p.bf.jerk[k]);
+        // Only a motion that passes the exact check counts: at the goal (or, at a fixed duration, at its own end
+        // position with the goal's velocity and acceleration, lasting that long).
+        const MotionState goal = duration ? MotionState{m.end().position, to.velocity, to.acceleration} : to;
+        if (!check_motion(m, goal, l).empty()) continue;
+        if (!duration) {
+          best = std::min(best, m.duration());
+        } else if (std::abs(m.duration() - *duration) <= 1e-9 * std::max(1.0, *duration)) {
+          best = std::min(best, m.end().position);
+        }
       }
     }
   }
@@ -341,7 +366,7 @@ TEST_CASE("jerk-limited motion: never slower than an independent generic optimis
   for (int k = 0; k < n; ++k) {
     const Case c = random_case(rng);
     const double ours = time_optimal_motion(c.from, c.to, c.limits).duration();
-    const double brute = brute_force_duration(c.from, c.to, c.limits, ours, rng);
+    const double brute = generic_optimum(c.from, c.to, c.limits, ours, rng);
     if (brute < ours * (1.0 - 1e-7)) {
       FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << ours << " s, the generic optimiser "
                    << brute << " s");
@@ -601,6 +626,39 @@ TEST_CASE("jerk-limited motion: a blocked interval from just above a short optim
   CHECK(s.smallest);
   CHECK_THAT(s.duration, WithinRel(timing.blocked.interval[0][1], 1e-9));
   CHECK(check_motion(s.joints[0], to, l).empty());
+}
+
+TEST_CASE("jerk-limited motion: an optimum with one other solution is an isolated duration, blocked up to the other",
+          "[profiles][jerk]") {
+  // From the min-time search (the bound test's problem 10, 2 joints, 3 via points): v 1.774 -> 1.803 rad/s over
+  // 0.128 rad is one fastest change of velocity (72 ms), which covers exactly that. A longer motion must dip below
+  // 1.774 rad/s to cover no more, which only 2.15 s allow: the two solutions bound the blocked interval, which the
+  // plan had taken for feasible (every fixed-duration search then missed it). Independent check: over the generic
+  // optimiser's seven-phase patterns, the least end position a motion of such a duration reaches lies beyond the goal.
+  const MotionLimits l{2.2878745450290032, 3.8128745060487983, 22.607305201505412};
+  const MotionState from{-1.7760988981102743, 1.7741107235804083, 1.0758061108617767e-10};
+  const MotionState to{-1.6477765562616753, 1.8032004669534358, 3.4223243128295167e-09};
+  const JointTiming timing = plan_joint_motion(from, to, l);
+  REQUIRE(timing.solution_count == 2);
+  REQUIRE(timing.blocked.count == 1);
+  const auto [lower, upper] = timing.blocked.interval[0];
+  CHECK(lower == timing.fastest.duration());
+  CHECK_THAT(upper, WithinRel(timing.solutions[1], 1e-15));
+  CHECK(upper > 2.0);
+  std::mt19937 rng(20261224);
+  for (const double T : {1.001 * lower, 1.1 * lower, 0.5 * (lower + upper)}) {
+    const double least = generic_optimum(from, to, l, T, rng, T);
+    INFO("T " << T << " s: least end position " << least << ", goal " << to.position);
+    CHECK(std::isfinite(least));  // the optimiser found motions of that duration
+    CHECK(least > to.position + 1e-6);
+    CHECK_FALSE(motion_of_duration(from, to, l, T).has_value());
+  }
+  CHECK(motion_of_duration(from, to, l, upper).has_value());
+  // With a joint whose optimum lies inside the interval, synchronisation takes its end.
+  const SynchronisedMotion s = synchronise_motions({{0.0, 0.0, 0.0}, from}, {{1.0, 0.0, 0.0}, to}, {{2.0, 4.0, 20.0}, l});
+  CHECK(s.smallest);
+  CHECK_THAT(s.duration, WithinRel(upper, 1e-9));
+  CHECK(check_motion(s.joints[1], to, l).empty());
 }
 
 TEST_CASE("synchronised motion: a slowest joint the first plan's estimate ranks lower still sets the duration",

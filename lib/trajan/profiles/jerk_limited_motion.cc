@@ -926,7 +926,12 @@ JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, co
   }
   const double brake = s.braked.duration();
   for (int k = 0; k < distinct; ++k) timing.solutions[timing.solution_count++] = brake + d[k];
-  for (int k = 1; k + 1 < distinct && timing.blocked.count < 2; k += 2) {
+  // The feasible durations are closed intervals whose ends are the valid solutions: [T*, inf) has one, [T*, b1] u
+  // [b2, inf) three. An even count means the optimum is an isolated feasible duration, {T*} u [b, inf) (Berscheid &
+  // Kroeger 2021 block two profiles so): v 1.774 -> 1.803 rad/s over 0.128 rad is one fastest change of 72 ms, and
+  // a longer motion must dip below 1.774 rad/s to cover no more, which only 2.15 s allow.
+  const int first = distinct % 2 == 0 ? 0 : 1;
+  for (int k = first; k + 1 < distinct && timing.blocked.count < 2; k += 2) {
     timing.blocked.interval[timing.blocked.count++] = {brake + d[k], brake + d[k + 1]};
   }
   return timing;
