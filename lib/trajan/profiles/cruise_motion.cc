@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 namespace trajan {
@@ -14,15 +15,29 @@ struct Pulse {
   double sign, peak, hold;
 };
 
-Pulse fastest_pulse(double v, double a, double target, const MotionLimits& l) {
-  const double J = l.jerk, A = l.acceleration;
-  // The kink velocity_overshoot(v, a, J) without its test for an infinite J (here finite): 4 % of a 6-joint
-  // synchronisation when written as the call.
-  const double s = target >= v + a * std::abs(a) / (2.0 * J) ? 1.0 : -1.0;
-  const double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + a * a / 2.0));
-  if (alpha <= A) return {s, alpha, 0.0};
-  return {s, A, (s * (target - v) - (2.0 * A * A - a * a) / (2.0 * J)) / A};
-}
+// The fastest changes of velocity from one state (v, a) to the targets a search tries: what does not depend on the
+// target computed once (the kink, where the pulse changes sign: v + a |a| / (2 J), the velocity reached by ramping
+// a straight to zero).
+struct ChangeFrom {
+  double v, a, J, A, inverse_J, kink, half_a2, hold_offset;
+  ChangeFrom(double velocity, double acceleration, const MotionLimits& l)
+      : v(velocity),
+        a(acceleration),
+        J(l.jerk),
+        A(l.acceleration),
+        inverse_J(1.0 / l.jerk),
+        kink(velocity + acceleration * std::abs(acceleration) * 0.5 * inverse_J),
+        half_a2(acceleration * acceleration / 2.0),
+        hold_offset((2.0 * l.acceleration * l.acceleration - acceleration * acceleration) * 0.5 * inverse_J) {}
+
+  // Under a finite jerk limit: alpha^2 = J s (target - v) + a^2 / 2, capped at A with a hold that covers the rest.
+  Pulse pulse(double target) const {
+    const double s = target >= kink ? 1.0 : -1.0;
+    const double alpha = std::sqrt(std::max(0.0, J * s * (target - v) + half_a2));
+    if (alpha <= A) return {s, alpha, 0.0};
+    return {s, A, (s * (target - v) - hold_offset) / A};
+  }
+};
 
 // The cruise family at duration T for the cruise velocity vc, and how far it ends from the goal.
 struct CruiseMove {
@@ -58,41 +73,76 @@ double bisect(F f, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
-// The duration of the fastest change of velocity from (v, a) to (vc, 0) and its slope in vc: s / alpha, alpha the
-// pulse's peak acceleration (A when held), infinite where alpha = 0. The change's displacement has the slope
-// vc dt/dvc + alpha / (2 J): lengthening the pulse's last ramp (alpha free) or its hold by the time that adds dvc ends
-// it dvc faster and alpha dvc / (2 J) further on.
-std::array<double, 2> change_duration(double v, double a, double vc, const MotionLimits& l) {
-  if (!std::isfinite(l.jerk)) return {std::abs(vc - v) / l.acceleration, (vc >= v ? 1.0 : -1.0) / l.acceleration};
-  const Pulse p = fastest_pulse(v, a, vc, l);
-  return {(2.0 * p.peak - p.sign * a) / l.jerk + p.hold,
-          p.peak > 0.0 ? p.sign / p.peak : p.sign * std::numeric_limits<double>::infinity()};
+// The fastest change of velocity from (v, a) to (vc, 0) as the search needs it, in closed form: its duration t and
+// displacement d, the slope of t in vc (s / alpha, alpha the pulse's peak acceleration: A when held, infinite
+// where alpha = 0) and its curvature (-J / (2 alpha^3) unheld, alpha^2 linear in vc; zero held), and half the pulse's
+// last ramp alpha / (2 J). The displacement has the slope vc dt/dvc + alpha / (2 J): lengthening the pulse's last ramp
+// (alpha free) or its hold by the time that adds dvc ends it dvc faster and alpha dvc / (2 J) further on.
+struct ChangeTerms {
+  double duration, displacement, slope, curvature, half_last_ramp;
+};
+
+// The displacement only where the search asks for it (the miss, not the excess of the changes' duration).
+template <bool kDisplacement>
+ChangeTerms change_terms(const ChangeFrom& c, double vc) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const double A = c.A, J = c.J, v = c.v, a = c.a;
+  if (!std::isfinite(J)) {
+    const double t = std::abs(vc - v) / A;
+    return {t, kDisplacement ? t * (v + vc) / 2.0 : 0.0, (vc >= v ? 1.0 : -1.0) / A, 0.0, 0.0};
+  }
+  const Pulse p = c.pulse(vc);
+  const double peak = p.sign * p.peak, rise = (p.peak - p.sign * a) * c.inverse_J, fall = p.peak * c.inverse_J;
+  double displacement = 0.0;
+  if constexpr (kDisplacement) {
+    // Linear acceleration over a phase of length t from a_start to a_end: d = v t + t^2 (2 a_start + a_end) / 6.
+    const double at_peak = v + rise * (a + peak) / 2.0, after_hold = at_peak + peak * p.hold;
+    displacement = v * rise + rise * rise * (2.0 * a + peak) / 6.0 + p.hold * (at_peak + peak * p.hold / 2.0) +
+                   fall * (after_hold + peak * fall / 3.0);
+  }
+  if (!(p.peak > 0.0)) return {rise + p.hold + fall, displacement, p.sign * kInfinity, -kInfinity, fall / 2.0};
+  const double inverse_peak = 1.0 / p.peak;
+  return {rise + p.hold + fall, displacement, p.sign * inverse_peak,
+          p.hold > 0.0 ? 0.0 : -0.5 * J * inverse_peak * inverse_peak * inverse_peak, fall / 2.0};
 }
 
-// The root of a monotone f on [a, b] (f(a), f(b) of opposite signs; f returns {value, slope}) by Newton steps kept
-// inside the bracket, else bisection, from the end nearer the root; to a few bits of the bracket's own magnitude: a
-// cruise velocity near zero is resolved relative to itself, since its error is multiplied by the cruise time in the
-// end position (a long motion's root lies near d / T, and an absolute 1e-15 left it 1e-6 off at T = 1e9 s).
+// The root of a monotone f on [a, b] (f(a), f(b) of opposite signs; f returns {value, slope, curvature}) by Halley
+// steps kept inside the bracket, else bisection, from the end nearer the root; to a few bits of the bracket's own
+// magnitude: a cruise velocity near zero is resolved relative to itself, since its error is multiplied by the cruise
+// time in the end position (a long motion's root lies near d / T, and an absolute 1e-15 left it 1e-6 off at
+// T = 1e9 s).
 template <typename F>
-double newton_root(F f, double a, double b, std::array<double, 2> at_a, std::array<double, 2> at_b) {
+double monotone_root(F f, double a, double b, std::array<double, 3> at_a, std::array<double, 3> at_b) {
+  // The step and how small it must be for x - step to be converged without another evaluation: the next error is
+  // about the step cubed (Halley) or squared (Newton), relative to x, so below 1e-6 (1e-8) it is within rounding.
+  struct Step {
+    double size, converged_below;
+  };
+  const auto step_of = [](const std::array<double, 3>& at) {
+    const auto [value, slope, curvature] = at;
+    const double newton = value / slope;
+    if (!std::isfinite(curvature)) return Step{newton, 1e-8};
+    // Halley: newton / (1 - f f'' / (2 f'^2)), only as a modest correction of Newton's step: where f' nearly vanishes
+    // (an interval's end, where the changes fill T) the quadratic model's step is tiny and would stall the iteration
+    // far from the root (at 5.3e6 s it took a step within rounding of x for convergence).
+    const double denominator = 1.0 - newton * curvature / (2.0 * slope);
+    return denominator > 0.5 && denominator < 2.0 ? Step{newton / denominator, 1e-6} : Step{newton, 1e-8};
+  };
   const bool a_negative = at_a[0] < 0.0;
-  const auto& [value, slope] = std::abs(at_a[0]) < std::abs(at_b[0]) ? at_a : at_b;
-  double x = (std::abs(at_a[0]) < std::abs(at_b[0]) ? a : b) - value / slope;
+  const bool from_a = std::abs(at_a[0]) < std::abs(at_b[0]);
+  double x = (from_a ? a : b) - step_of(from_a ? at_a : at_b).size;
   for (int i = 0; i < 200; ++i) {
     if (!(x > std::min(a, b) && x < std::max(a, b))) x = 0.5 * (a + b);
-    const auto [fx, dfx] = f(x);
-    if (fx == 0.0) return x;
-    ((fx < 0.0) == a_negative ? a : b) = x;
+    const std::array<double, 3> at_x = f(x);
+    if (at_x[0] == 0.0) return x;
+    ((at_x[0] < 0.0) == a_negative ? a : b) = x;
     const double tolerance = std::max(4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b)),
                                       std::numeric_limits<double>::min());
     if (std::abs(b - a) <= tolerance) break;
-    const double step = fx / dfx;
-    x -= step;
-    // Converged: a step within rounding of x itself (not of the bracket, whose far end may be much larger).
-    if (std::abs(step) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(x) && x > std::min(a, b) &&
-        x < std::max(a, b)) {
-      break;
-    }
+    const Step step = step_of(at_x);
+    x -= step.size;
+    // Converged (relative to x itself, not to the bracket, whose far end may be much larger).
+    if (std::abs(step.size) <= step.converged_below * std::abs(x) && x > std::min(a, b) && x < std::max(a, b)) break;
   }
   return x;
 }
@@ -109,12 +159,12 @@ std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionS
   const double v_bound = cruise_bound(from, to, l, T);
   // The end change is the start change of the time-reversed motion, from (v1, -a1).
   const double v1 = to.velocity, a1 = -to.acceleration;
-  const auto excess = [&](double vc) {  // t(vc) - T and its slope
-    const std::array<double, 2> c0 = change_duration(from.velocity, from.acceleration, vc, l),
-                                c1 = change_duration(v1, a1, vc, l);
-    return std::array<double, 2>{c0[0] + c1[0] - T, c0[1] + c1[1]};
+  const ChangeFrom start(from.velocity, from.acceleration, l), end(v1, a1, l);
+  const auto excess = [&](double vc) {  // t(vc) - T, its slope and curvature
+    const ChangeTerms c0 = change_terms<false>(start, vc), c1 = change_terms<false>(end, vc);
+    return std::array<double, 3>{c0.duration + c1.duration - T, c0.slope + c1.slope, c0.curvature + c1.curvature};
   };
-  const double w0 = velocity_overshoot(from.velocity, from.acceleration, l.jerk), w1 = velocity_overshoot(v1, a1, l.jerk);
+  const double w0 = start.kink, w1 = end.kink;
   const double low = std::clamp(std::min(w0, w1), -v_bound, v_bound), high = std::clamp(std::max(w0, w1), -v_bound, v_bound);
   // The middle's peak: alpha_up^2 = J (vc - v_up) + a_up^2 / 2 equal to alpha_down^2 = J (v_down - vc) + a_down^2 / 2.
   const bool first_rises = w0 <= w1;
@@ -123,40 +173,47 @@ std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionS
   const double peak = std::isfinite(l.jerk)
                           ? std::clamp((v_up + v_down) / 2.0 + (a_down * a_down - a_up * a_up) / (4.0 * l.jerk), low, high)
                           : 0.5 * (low + high);
-  const std::array<double, 2> at_low = excess(low), at_high = low == high ? at_low : excess(high);
-  const std::array<double, 2> at_peak = peak == low ? at_low : peak == high ? at_high : excess(peak);
+  // The excess at the kinks, each evaluated once and only where needed: where the changes fit at the peak (the
+  // usual case) and at the bounds, the peak and the bounds decide.
+  std::optional<std::array<double, 3>> low_value, high_value;
+  const auto at_low = [&] { return low_value ? *low_value : *(low_value = excess(low)); };
+  const auto at_high = [&] { return high_value ? *high_value : *(high_value = low == high ? at_low() : excess(high)); };
+  const std::array<double, 3> at_peak = peak == low ? at_low() : peak == high ? at_high() : excess(peak);
   // The ends of the fit beyond the kinks: the bounds themselves where the changes fit there.
   const auto left_end = [&] {
-    const std::array<double, 2> at_bound = excess(-v_bound);
-    return at_bound[0] <= 0.0 ? -v_bound : newton_root(excess, low, -v_bound, at_low, at_bound);
+    const std::array<double, 3> at_bound = excess(-v_bound);
+    return at_bound[0] <= 0.0 ? -v_bound : monotone_root(excess, low, -v_bound, at_low(), at_bound);
   };
   const auto right_end = [&] {
-    const std::array<double, 2> at_bound = excess(v_bound);
-    return at_bound[0] <= 0.0 ? v_bound : newton_root(excess, high, v_bound, at_high, at_bound);
+    const std::array<double, 3> at_bound = excess(v_bound);
+    return at_bound[0] <= 0.0 ? v_bound : monotone_root(excess, high, v_bound, at_high(), at_bound);
   };
   std::array<std::array<double, 2>, 2> intervals{};
   int count = 0;
   if (at_peak[0] <= 0.0) {
     intervals[count++] = {left_end(), right_end()};
   } else {
-    if (at_low[0] <= 0.0) intervals[count++] = {left_end(), newton_root(excess, low, peak, at_low, at_peak)};
-    if (at_high[0] <= 0.0) intervals[count++] = {newton_root(excess, peak, high, at_peak, at_high), right_end()};
+    if (at_low()[0] <= 0.0) intervals[count++] = {left_end(), monotone_root(excess, low, peak, at_low(), at_peak)};
+    if (at_high()[0] <= 0.0) intervals[count++] = {monotone_root(excess, peak, high, at_peak, at_high()), right_end()};
   }
   if (count == 2 && std::abs(preferred - intervals[1][0]) < std::abs(preferred - intervals[0][1])) {
     std::swap(intervals[0], intervals[1]);
   }
-  // The miss and its slope: the last ramp of a pulse lasts alpha / J (nothing where J is infinite).
+  // The miss, its slope (T - t) + (alpha0 + alpha1) / (2 J) and its curvature -t' + (alpha0' + alpha1') / (2 J),
+  // alpha' = J s / (2 alpha) unheld: -3 s / (4 alpha) per change, -s / A held.
   const auto miss = [&](double vc) {
-    const CruiseMove m = cruise_move(from, to, l, T, vc);
-    return std::array<double, 2>{
-        m.miss, m.motion.cruise_time + (m.motion.start.phases[2].duration + m.motion.end.phases[2].duration) / 2.0};
+    const ChangeTerms c0 = change_terms<true>(start, vc), c1 = change_terms<true>(end, vc);
+    const double cruise = T - c0.duration - c1.duration;
+    const auto curvature = [](const ChangeTerms& c) { return c.curvature == 0.0 ? -c.slope : -0.75 * c.slope; };
+    return std::array<double, 3>{from.position + c0.displacement + vc * cruise + c1.displacement - to.position,
+                                 cruise + c0.half_last_ramp + c1.half_last_ramp, curvature(c0) + curvature(c1)};
   };
   const double t_tol = 1e-12 * std::max(1.0, T);
   for (int k = 0; k < count; ++k) {
     const auto [lo, hi] = intervals[k];
-    const std::array<double, 2> at_lo = miss(lo), at_hi = miss(hi);
+    const std::array<double, 3> at_lo = miss(lo), at_hi = miss(hi);
     if (at_lo[0] > 0.0 || at_hi[0] < 0.0) continue;
-    const double root = at_lo[0] == 0.0 ? lo : at_hi[0] == 0.0 ? hi : newton_root(miss, lo, hi, at_lo, at_hi);
+    const double root = at_lo[0] == 0.0 ? lo : at_hi[0] == 0.0 ? hi : monotone_root(miss, lo, hi, at_lo, at_hi);
     CruiseMotion best = cruise_move(from, to, l, T, root).motion;
     if (best.cruise_time >= -t_tol) {
       best.cruise_time = std::max(best.cruise_time, 0.0);
@@ -182,7 +239,7 @@ VelocityChange velocity_change(double v, double a, double target, const MotionLi
     change.displacement = t * (v + target) / 2.0;
     return change;
   }
-  const auto [s, alpha, hold] = fastest_pulse(v, a, target, l);
+  const auto [s, alpha, hold] = ChangeFrom(v, a, l).pulse(target);
   change.phases = {{{(alpha - s * a) / J, s * J}, {hold, 0.0}, {alpha / J, -s * J}}};
   MotionState st{0.0, v, a};
   for (const ConstantJerkPhase<double>& p : change.phases) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "trajan/core/error.h"
 #include "trajan/core/polynomial.h"
@@ -642,16 +643,74 @@ Solved solve(const MotionState& from, const MotionState& to, const MotionLimits&
 //                     h = (vf - V + m^2 / J - af^2 / (2 J)) / m, the cruise what T leaves
 //   cruise, start     a0 -> p, held at p, -> 0 reaching V, a cruise, the fastest change to (vf, af); x = p;
 //     hold            h = (V - v0 - (2 p^2 - a0^2) / (2 J)) / p
+//   limit, then       a0 -> A, held h1, -> m, held h2, -> af at +J, -J, +J; x = m; h1 + h2 = R (what T leaves the
+//     trough hold     ramps), A h1 + m h2 = K (what vf - v0 leaves them): h2 = (K - A R) / (m - A)
+//   peak hold, then   a0 -> p, held h1, -> -A, held h2, -> af; x = p; p h1 - A h2 = K, h2 = (p R - K) / (p + A)
+//     limit
 //
 // The holds at a free level are what a duration between the optimum and a cruise needs (a gentler deceleration
-// after cruising at V, say). consider() verifies every result.
-enum class Family { four_ramps, four_ramps_held, trough_hold, peak_hold, cruise_end_hold, cruise_start_hold };
+// after cruising at V, say; a deeper dip before a goal at a = A, held there from a0 = -2.1: 3.5e-9 s above that
+// optimum, found by the last two alone). consider() verifies every result.
+enum class Family {
+  four_ramps,
+  four_ramps_held,
+  trough_hold,
+  peak_hold,
+  cruise_end_hold,
+  cruise_start_hold,
+  limit_then_trough_hold,
+  peak_hold_then_limit
+};
+
+// The acceleration levels a joint's time optimum passes (its phases' start accelerations and its end). For a
+// duration just above the optimum a family's solution lies near one of them, in a window of the free level that
+// shrinks with T - T*: 3.5e-9 s above an optimum that dips 3.6e-4 below A before its goal at A, the window is far
+// narrower than the scan's 1/64 of the range, so the scan samples these levels at geometric offsets too.
+struct Levels {
+  std::array<double, JointMotion::kMaxPhases + 1> value{};
+  int count = 0;
+};
+
+Levels levels_of(const JointMotion& m) {
+  Levels l;
+  const auto add = [&l](double a) {
+    if (std::find(l.value.begin(), l.value.begin() + l.count, a) == l.value.begin() + l.count) l.value[l.count++] = a;
+  };
+  for (const MotionPhase& p : m.phases()) add(p.start.acceleration);
+  add(m.end().acceleration);
+  return l;
+}
+
+// Candidates of the duration that keep every limit and end at the goal's velocity and acceleration, one short of the
+// goal position and one beyond it, from any family: where no family meets the goal exactly, their convex
+// combination does (every limit is convex in the jerk). From the min-time search: 3.5e-9 s above an optimum held at
+// A up to a goal at A, a deeper dip before the goal ends 3.0e-9 beyond it and a longer hold at a0 1.5e-9 short,
+// and no single family reaches it.
+struct MissBracket {
+  std::optional<Candidate> short_of, beyond;
+  double short_dir = 1.0, beyond_dir = 1.0;
+};
 
 struct FixedDuration {
   const Frame& f;
   double T;
   Tolerance tol;
   Family family;
+  const Levels& near;  // in the problem's frame: the scan samples around them (times f.dir)
+  MissBracket& bracket;
+
+  // Keeps c in the bracket where its side (of the goal, in the problem's own direction: the frame's miss times
+  // f.dir) is still empty and it is valid but for its end position.
+  void note(const Candidate& c, double miss_of_c) const {
+    const bool short_of = f.dir * miss_of_c < 0.0;
+    std::optional<Candidate>& side = short_of ? bracket.short_of : bracket.beyond;
+    if (side) return;
+    Collector unused;
+    const double miss = consider(c, f, tol, unused);
+    if (!(miss != 0.0) || std::isnan(miss)) return;  // invalid, or exact (then solve() finds it too)
+    side = c;
+    (short_of ? bracket.short_dir : bracket.beyond_dir) = f.dir;
+  }
 
   // The candidate for level x on root branch `branch`, or false where it has no real or non-negative phases.
   bool build(double x, double branch, Candidate& c) const {
@@ -695,6 +754,18 @@ struct FixedDuration {
         c.add((af - m) / J, J);
         break;
       }
+      case Family::limit_then_trough_hold:
+      case Family::peak_hold_then_limit: {
+        const bool limit_first = family == Family::limit_then_trough_hold;
+        const double p = limit_first ? A : x, m = limit_first ? x : -A;  // the first and the second hold's levels
+        if (!(p > m)) return false;
+        const double ramps = (p - a0) / J + (p - m) / J + (af - m) / J;
+        const double R = T - ramps, K = dv - (p * p - a0 * a0) / (2.0 * J) - (p * p - m * m) / (2.0 * J) -
+                                        (af * af - m * m) / (2.0 * J);
+        const double h2 = (K - p * R) / (m - p), h1 = R - h2;  // p h1 + m h2 = K, h1 + h2 = R
+        c.add((p - a0) / J, J), c.add(h1, 0.0), c.add((p - m) / J, -J), c.add(h2, 0.0), c.add((af - m) / J, J);
+        break;
+      }
       case Family::cruise_end_hold:
       case Family::cruise_start_hold: {
         if (!std::isfinite(V) || branch < 0.0) return false;  // closed form: one branch
@@ -732,6 +803,8 @@ struct FixedDuration {
     switch (family) {
       case Family::four_ramps: return {-A, std::min(f.a0, f.af)};
       case Family::four_ramps_held: return {std::max(f.a0, -A), A};
+      case Family::limit_then_trough_hold: return {-A, std::min(f.af, A)};
+      case Family::peak_hold_then_limit: return {std::max(f.a0, -A), A};
       case Family::trough_hold: return {-A, std::min(f.a0, f.af)};
       case Family::peak_hold: return {std::max(f.a0, f.af), A};
       case Family::cruise_end_hold: return {-A, std::min(0.0, f.af)};
@@ -740,21 +813,40 @@ struct FixedDuration {
     return {0.0, -1.0};
   }
 
+  // The free level's samples: 65 across its range, and each of `near` within it and 1e-1 ... 1e-8 of the range
+  // either side, ascending.
+  std::vector<double> samples(double low, double high) const {
+    constexpr int kSamples = 64;
+    std::vector<double> x;
+    for (int k = 0; k <= kSamples; ++k) x.push_back(low + (high - low) * k / kSamples);
+    for (int k = 0; k < near.count; ++k) {
+      const double level = f.dir * near.value[k];
+      double offset = 0.1 * (high - low);
+      for (int e = 1; e <= 8; ++e, offset /= 10.0) {
+        for (const double y : {level - offset, level + offset}) {
+          if (y > low && y < high) x.push_back(y);
+        }
+      }
+      if (level > low && level < high) x.push_back(level);
+    }
+    std::sort(x.begin(), x.end());
+    return x;
+  }
+
   std::optional<Candidate> solve() const {
     const auto [low, high] = range();
     if (!(low <= high)) return std::nullopt;
-    constexpr int kSamples = 64;
     for (const double branch : {1.0, -1.0}) {
       double previous_x = 0.0, previous_miss = 0.0;
       bool have_previous = false;
-      for (int k = 0; k <= kSamples; ++k) {
-        const double x = low + (high - low) * k / kSamples;
+      for (const double x : samples(low, high)) {
         Candidate c;
         if (!build(x, branch, c)) {
           have_previous = false;
           continue;
         }
         const double e = miss(c);
+        if (e != 0.0) note(c, e);
         if (have_previous && (e == 0.0 || (e > 0.0) != (previous_miss > 0.0))) {
           double lo = previous_x, hi = x;
           const bool rising = previous_miss < 0.0;
@@ -776,24 +868,6 @@ struct FixedDuration {
     return std::nullopt;
   }
 };
-
-std::optional<JointMotion> family_of_duration(const JointMotion& braked, const MotionState& to,
-                                              const MotionLimits& l, double T) {
-  if (!std::isfinite(l.jerk)) return std::nullopt;
-  const Frame f = frame_of(braked.end(), to, l);
-  for (const Family family : {Family::four_ramps, Family::four_ramps_held, Family::trough_hold, Family::peak_hold,
-                              Family::cruise_end_hold, Family::cruise_start_hold}) {
-    if (family == Family::four_ramps_held && !std::isfinite(l.acceleration)) continue;
-    for (const Frame& frame : {f, mirrored(f)}) {
-      const std::optional<Candidate> c = FixedDuration{frame, T, tolerance_of(frame), family}.solve();
-      if (!c) continue;
-      Collector check;
-      consider(*c, frame, tolerance_of(frame), check);
-      if (check.found) return realised(braked, check, l);
-    }
-  }
-  return std::nullopt;
-}
 
 // The convex combination (1 - lambda) a + lambda b of two motions from the same start of the same duration: on the
 // union of their breaks the jerk is the same combination, and so is the state at every time.
@@ -824,6 +898,38 @@ JointMotion blend(const JointMotion& a, const JointMotion& b, double lambda) {
     previous = breaks[k];
   }
   return out;
+}
+
+std::optional<JointMotion> family_of_duration(const JointMotion& braked, const MotionState& to,
+                                              const MotionLimits& l, double T, const Levels& near) {
+  if (!std::isfinite(l.jerk)) return std::nullopt;
+  const Frame f = frame_of(braked.end(), to, l);
+  MissBracket bracket;
+  for (const Family family : {Family::four_ramps, Family::four_ramps_held, Family::trough_hold, Family::peak_hold,
+                              Family::cruise_end_hold, Family::cruise_start_hold, Family::limit_then_trough_hold,
+                              Family::peak_hold_then_limit}) {
+    const bool at_limit = family == Family::four_ramps_held || family == Family::limit_then_trough_hold ||
+                          family == Family::peak_hold_then_limit;
+    if (at_limit && !std::isfinite(l.acceleration)) continue;
+    for (const Frame& frame : {f, mirrored(f)}) {
+      const std::optional<Candidate> c = FixedDuration{frame, T, tolerance_of(frame), family, near, bracket}.solve();
+      if (!c) continue;
+      Collector check;
+      consider(*c, frame, tolerance_of(frame), check);
+      if (check.found) return realised(braked, check, l);
+    }
+  }
+  if (!bracket.short_of || !bracket.beyond) return std::nullopt;
+  const auto motion_of = [&](const Candidate& c, double dir) {
+    Collector one;
+    one.record(c, dir);
+    return realised(braked, one, l);
+  };
+  const JointMotion below = motion_of(*bracket.short_of, bracket.short_dir),
+                    above = motion_of(*bracket.beyond, bracket.beyond_dir);
+  const double q_below = below.end().position, q_above = above.end().position;
+  if (!(q_below < to.position && to.position < q_above)) return std::nullopt;
+  return blend(below, above, (to.position - q_below) / (q_above - q_below));
 }
 
 // Where no cruise takes T: time optima to other end positions q' whose duration is exactly T, one below q1 and one
@@ -891,11 +997,9 @@ std::optional<JointMotion> cruise_after(const JointMotion& braked, const MotionS
   return cruise_motion(braked, *c, l);
 }
 
-// Only a motion that verifiably takes T and ends at the goal is returned.
-std::optional<JointMotion> verified(std::optional<JointMotion> m, const MotionState& to, const MotionLimits& l,
-                                    double T) {
-  if (m && (std::abs(m->duration() - T) > 1e-9 * std::max(1.0, T) || !reaches(*m, to, l))) return std::nullopt;
-  return m;
+// Only a motion that verifiably takes T and ends at the goal is returned: `m` is emptied otherwise.
+void keep_if_verified(std::optional<JointMotion>& m, const MotionState& to, const MotionLimits& l, double T) {
+  if (m && (std::abs(m->duration() - T) > 1e-9 * std::max(1.0, T) || !reaches(*m, to, l))) m.reset();
 }
 
 }  // namespace
@@ -970,15 +1074,18 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
   JointMotion braked(from);
   brake(braked, limits);
   std::optional<JointMotion> m = cruise_after(braked, to, limits, T);
-  if (!m) m = family_of_duration(braked, to, limits, T - braked.duration());
+  if (!m) m = family_of_duration(braked, to, limits, T - braked.duration(), levels_of(timing.fastest));
   if (!m) m = blend_of_duration(from, to, limits, T);
-  return verified(std::move(m), to, limits, T);
+  keep_if_verified(m, to, limits, T);
+  return m;
 }
 
 std::optional<JointMotion> cruise_motion_of_duration(const MotionState& from, const MotionState& to,
                                                      const MotionLimits& limits, double duration) {
   const JointMotion braked = checked_and_braked(from, to, limits);
-  return verified(cruise_after(braked, to, limits, duration), to, limits, duration);
+  std::optional<JointMotion> m = cruise_after(braked, to, limits, duration);
+  keep_if_verified(m, to, limits, duration);
+  return m;
 }
 
 }  // namespace trajan

@@ -163,6 +163,7 @@ std::size_t motions_of_duration(const std::vector<MotionState>& from, const std:
                                 std::vector<JointMotion>& joints) {
   for (;;) {
     joints.clear();
+    joints.reserve(from.size());
     bool raised = false;
     for (std::size_t i = 0; i < from.size() && !raised; ++i) {
       std::optional<JointMotion> m;
