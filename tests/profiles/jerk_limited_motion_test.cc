@@ -661,6 +661,25 @@ TEST_CASE("jerk-limited motion: an optimum with one other solution is an isolate
   CHECK(check_motion(s.joints[1], to, l).empty());
 }
 
+TEST_CASE("jerk-limited motion: a duration just above an optimum held at A up to a goal at A is taken",
+          "[profiles][jerk]") {
+  // From the min-time search (the bound test's problem 10): from a0 = -2.1 the optimum ramps to A, holds it and dips
+  // 3.6e-4 below it for 32 us before the goal at A. 3.5e-9 s longer, a deeper dip ends 3.0e-9 beyond the goal and a
+  // longer hold at a0 1.5e-9 short of it: no single family meets it, their convex combination does. Every
+  // fixed-duration search missed it, and the search counted the point unreachable.
+  const MotionLimits l{2.2878745450290032, 3.8128745060487983, 22.607305201505412};
+  const MotionState from{-1.7760988981102743, 0.24932298980117776, -2.1356013104090046};
+  const MotionState to{-1.6477765562616753, 0.85994411580908192, 3.8128745060487983};
+  const JointTiming timing = plan_joint_motion(from, to, l);
+  CHECK(timing.blocked.count == 0);
+  for (const double T : {0.36539574113025181, timing.fastest.duration() * (1.0 + 1e-6)}) {
+    const std::optional<JointMotion> m = motion_of_duration(from, to, l, T);
+    REQUIRE(m.has_value());
+    CHECK_THAT(m->duration(), WithinRel(T, 1e-12));
+    CHECK(check_motion(*m, to, l).empty());
+  }
+}
+
 TEST_CASE("synchronised motion: a slowest joint the first plan's estimate ranks lower still sets the duration",
           "[profiles][jerk]") {
   // Synchronisation plans first the joint of the largest trapezoid estimate, which ignores boundary accelerations:
