@@ -65,10 +65,10 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
   // descent the optimiser missed. At 100 steps per segment (the default grid) the bound is within 0.1 % of the
   // optimum; it is computed in CI for the 2- and 3-joint problems (8 of 20, a few seconds each) and for all 20 with
   // TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies 0.04-0.18 % above the optimum.
-  // Measured against the 100-step bound: -0.018 % to -0.002 % (problem 17, 4 joints, 5 via points, ended 0.003 %
-  // above it with the second search started from a 16-step grid, below it from a 20-step one), so the bound at 100
-  // steps is held to 1e-6 above, as the 30-step one. The NLP alone (via points at zero acceleration) ended 0.7-12 %
-  // above the bound.
+  // Measured against the 100-step bound: 19 from -0.018 % to -0.002 %, and problem 17 (4 joints, 5 via points)
+  // 0.0032 % above it, which fails the full-size run (README "Known limits": a descent the search misses; it has moved
+  // between -0.002 % and +0.003 % with bit-level changes of the solver), so the bound at 100 steps is held to 1e-6
+  // above, as the 30-step one. The NLP alone (via points at zero acceleration) ended 0.7-12 % above the bound.
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {

@@ -151,9 +151,9 @@ double monotone_root(F f, double a, double b, std::array<double, 3> at_a, std::a
 // side of its kink w (where the pulse changes sign: w = v + a |a| / (2 J), the velocity reached by ramping a to zero;
 // the slope s / alpha falls as alpha grows), so the changes' total t(vc) falls below min(w0, w1), rises above
 // max(w0, w1) and is concave between, peaking where both pulses have the same alpha: the cruise velocities whose
-// changes fit in T (t <= T) form at most two intervals, ends solved by Newton. On them the miss (end position minus
-// goal) has the slope (T - t) + (alpha0 + alpha1) / (2 J) >= 0: at most one root in each, by Newton again. The
-// interval nearer `preferred` is tried first.
+// changes fit in T (t <= T) form at most two intervals, ends solved by Halley's method. On them the miss (end
+// position minus goal) has the slope (T - t) + (alpha0 + alpha1) / (2 J) >= 0: at most one root in each, by Halley's
+// method again. The interval nearer `preferred` is tried first.
 std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionState& to, const MotionLimits& l,
                                           double T, double preferred) {
   const double v_bound = cruise_bound(from, to, l, T);

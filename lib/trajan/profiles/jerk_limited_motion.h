@@ -53,10 +53,11 @@ JointMotion time_optimal_motion(const MotionState& from, const MotionState& to, 
 
 // A motion of exactly `duration` (the braked start included), verified before it is returned: another family's
 // solution of that duration; else a cruise at the velocity that takes that long between the fastest changes of
-// velocity (cruise_motion.h); else one of six one-parameter families near the optimum (four ramps, holds at a free
-// acceleration level: the .cc); else the convex combination of two motions of that duration whose end positions
-// bracket q1 (every limit is convex in the jerk, so it holds for the combination). std::nullopt when the duration is
-// below the minimum, blocked, or missed by these searches (README "Known limits").
+// velocity (cruise_motion.h); else one of eight one-parameter families near the optimum (four ramps, holds at a free
+// acceleration level, alone or beside a hold at the limit: the .cc); else the convex combination of two motions of
+// that duration whose end positions bracket q1 (two members of those families, or two time optima to other goals;
+// every limit is convex in the jerk, so it holds for the combination). std::nullopt when the duration is below the
+// minimum, blocked, or missed by these searches (README "Known limits").
 std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
                                               const MotionLimits& limits, double duration);
 // The same with the joint's timing already planned (plan_joint_motion of the same states and limits).
