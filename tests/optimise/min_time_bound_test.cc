@@ -63,12 +63,14 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
           "100-step bound", "[optimise][grid_bound]") {
   // 2-6 joints, 1-5 via points. The grid bound is started from the optimum, so a grid optimum below it shows a
   // descent the optimiser missed. At 100 steps per segment (the default grid) the bound is within 0.1 % of the
-  // optimum; it is computed in CI for the 2- and 3-joint problems (8 of 20, a few seconds each) and for all 20 with
-  // TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies 0.04-0.18 % above the optimum.
-  // Measured against the 100-step bound: 19 from -0.018 % to -0.002 %, and problem 17 (4 joints, 5 via points)
-  // 0.0032 % above it, which fails the full-size run (README "Known limits": a descent the search misses; it has moved
-  // between -0.002 % and +0.003 % with bit-level changes of the solver), so the bound at 100 steps is held to 1e-6
-  // above, as the 30-step one. The NLP alone (via points at zero acceleration) ended 0.7-12 % above the bound.
+  // optimum; it is computed in CI for the 2- and 3-joint problems and problem 17 (9 of 20, a few seconds each;
+  // 20 s in all) and for all 20 with TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies
+  // 0.04-0.18 % above the optimum.
+  // Measured against the 100-step bound: -0.018 % to -0.0009 %. Problem 17 (4 joints, 5 via points) has moved
+  // between -0.002 % and +0.003 % with bit-level changes of the solver, and ended 0.0032 % above it until the grid
+  // start was repeated while it gains (optimiser.cc): it is held to its 100-step bound in CI too. The bound at 100
+  // steps is held to 1e-6 above, as the 30-step one. The NLP alone (via points at zero acceleration) ended 0.7-12 %
+  // above the bound.
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {
@@ -77,7 +79,7 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
     const OptimisationResult r = optimise(p, solver_options("ipopt"));
     INFO("problem " << c << ", " << joints << " joints, " << vias << " vias: " << describe(p));
     REQUIRE(r.nlp_duration.has_value());
-    const bool fine = full || joints <= 3;
+    const bool fine = full || joints <= 3 || c == 17;  // 17: the one whose basin moved above its bound (below)
     const GridBound b = grid_bound(p, fine ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
     INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, grid (" << (fine ? 100 : 30)
                     << " steps) " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);

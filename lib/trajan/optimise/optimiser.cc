@@ -34,6 +34,15 @@ constexpr double kSeedGridAcceptable = 1e-5;
 // The seed grid is solved for the joints within this fraction of the slowest of some segment alone (as the polish
 // constrains them, via_state_polish.h): the others have slack everywhere and keep their via states.
 constexpr double kSeedGridNearlySlowest = 0.05;
+// A grid start about the best so far is tried again while the last one lowered it by more than this fraction, at
+// most this many times, on problems of at most this many joint via states: a grid optimum about a better trajectory
+// leads the search into basins the one before did not (the bound test's problem 17, 4 joints, 5 via points: 6.8324 s
+// from the NLP's start, 6.81283 s from the first grid start, 6.81252 s from the second, below its 100-step bound
+// 6.81261 s; the benchmark's 2- and 10-via problems gain 0.006 % and 0.07 % from the first and stop there). On its
+// 50-via problem (300 joint via states) a second restart took 5.3 s for 1.3e-5 lower: larger problems restart once.
+constexpr double kGridRestartGain = 1e-3;
+constexpr int kMaxGridRestarts = 4;
+constexpr int kMaxRestartedViaStates = 60;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -205,9 +214,10 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
     const bool nlp_solved = r.solver.termination == Termination::kSuccess;
     if (nlp_solved) r.nlp_duration = r.trajectory.duration();
-    // Two starts, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h, 20
-    // steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
-    // which the exact search reaches basins the first did not. Measured on the 20 random problems of the tests
+    // Two starts or more, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h,
+    // 20 steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
+    // which the exact search reaches basins the first did not; again from the best while that gains
+    // (kGridRestartGain), as long as the first half of the time lasts. Measured on the 20 random problems of the tests
     // against the former second start, a 16-step grid from the stopping seed, in the same total time: problem 17
     // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
     // +0.003 / -0.003 %; at 8 steps the grid gained nothing. From a 16-step grid problem 17 ends 0.003 % above its
@@ -223,9 +233,16 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
         nlp_solved ? find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x))
                    : seed.states;
     ViaStatePolish best = exact_via_states(problem, start, half, r.search_evaluations);
-    if (const std::optional<WaypointStates> grid = seed_grid_states(problem, best.states, options)) {
-      ViaStatePolish second = exact_via_states(problem, *grid, half, r.search_evaluations);
-      if (second.duration < best.duration) best = std::move(second);
+    const int via_states = problem.num_joints() * (static_cast<int>(problem.waypoints.size()) - 2);
+    const int restarts = via_states <= kMaxRestartedViaStates ? kMaxGridRestarts : 1;
+    for (int restart = 0; restart < restarts; ++restart) {
+      const std::optional<WaypointStates> grid = seed_grid_states(problem, best.states, options);
+      if (!grid) break;
+      ViaStatePolish next = exact_via_states(problem, *grid, half, r.search_evaluations);
+      const bool gained = next.duration < best.duration * (1.0 - kGridRestartGain);
+      if (next.duration < best.duration) best = std::move(next);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      if (!gained || elapsed > half.max_seconds) break;
     }
     r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     PiecewisePolynomial searched = jerk_limited_trajectory(problem, best.states);
