@@ -39,18 +39,11 @@ struct ChangeFrom {
   }
 };
 
-// The cruise family at duration T for the cruise velocity vc, and how far it ends from the goal.
-struct CruiseMove {
-  CruiseMotion motion;
-  double miss;  // end position minus goal position
-};
-
-CruiseMove cruise_move(const MotionState& from, const MotionState& to, const MotionLimits& l, double T, double vc) {
-  CruiseMove m{{velocity_change(from.velocity, from.acceleration, vc, l),
-                velocity_change(to.velocity, -to.acceleration, vc, l), vc, 0.0},
-               0.0};
-  m.motion.cruise_time = T - m.motion.start.duration - m.motion.end.duration;
-  m.miss = from.position + m.motion.displacement() - to.position;
+// The cruise family at duration T for the cruise velocity vc.
+CruiseMotion cruise_move(const MotionState& from, const MotionState& to, const MotionLimits& l, double T, double vc) {
+  CruiseMotion m{velocity_change(from.velocity, from.acceleration, vc, l),
+                 velocity_change(to.velocity, -to.acceleration, vc, l), vc, 0.0};
+  m.cruise_time = T - m.start.duration - m.end.duration;
   return m;
 }
 
@@ -214,7 +207,7 @@ std::optional<CruiseMotion> cruise_search(const MotionState& from, const MotionS
     const std::array<double, 3> at_lo = miss(lo), at_hi = miss(hi);
     if (at_lo[0] > 0.0 || at_hi[0] < 0.0) continue;
     const double root = at_lo[0] == 0.0 ? lo : at_hi[0] == 0.0 ? hi : monotone_root(miss, lo, hi, at_lo, at_hi);
-    CruiseMotion best = cruise_move(from, to, l, T, root).motion;
+    CruiseMotion best = cruise_move(from, to, l, T, root);
     if (best.cruise_time >= -t_tol) {
       best.cruise_time = std::max(best.cruise_time, 0.0);
       return best;
@@ -269,7 +262,7 @@ JointMotion cruise_motion(const JointMotion& before, const CruiseMotion& c, cons
 
 CruiseMotion fastest_cruise(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
   const double v_bound = cruise_bound(from, to, limits, 1.0);
-  const auto excess = [&](double vc) { return cruise_move(from, to, limits, 0.0, vc).motion; };
+  const auto excess = [&](double vc) { return cruise_move(from, to, limits, 0.0, vc); };
   const double h = to.position - from.position;
   // With no cruise, the displacement of the two changes grows with vc (B&M 2008 §3.4): at +-V a cruise covers the
   // rest, in between the vc whose changes alone cover h.

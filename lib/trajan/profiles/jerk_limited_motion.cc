@@ -573,11 +573,11 @@ void brake(JointMotion& motion, const MotionLimits& l) {
   motion.mark_brake_end();
 }
 
-// The motion from a candidate of the collector, after the brake.
-JointMotion realised(JointMotion motion, const Collector& c, const MotionLimits& l) {
-  const double dir = c.best_dir;
-  for (int k = 0; k < c.best.count; ++k) {
-    const auto [t, jerk] = c.best.phase[k];
+// The motion of a candidate found in the frame of direction `dir`, after the brake.
+JointMotion realised(const JointMotion& braked, const Candidate& c, double dir, const MotionLimits& l) {
+  JointMotion motion = braked;
+  for (int k = 0; k < c.count; ++k) {
+    const auto [t, jerk] = c.phase[k];
     if (std::isfinite(l.jerk)) {
       motion.append(t, dir * jerk);
     } else {
@@ -707,7 +707,7 @@ struct FixedDuration {
     if (side) return;
     Collector unused;
     const double miss = consider(c, f, tol, unused);
-    if (!(miss != 0.0) || std::isnan(miss)) return;  // invalid, or exact (then solve() finds it too)
+    if (miss == 0.0 || std::isnan(miss)) return;  // exact (then solve() finds it too), or invalid
     side = c;
     (short_of ? bracket.short_dir : bracket.beyond_dir) = f.dir;
   }
@@ -912,21 +912,17 @@ std::optional<JointMotion> family_of_duration(const JointMotion& braked, const M
                           family == Family::peak_hold_then_limit;
     if (at_limit && !std::isfinite(l.acceleration)) continue;
     for (const Frame& frame : {f, mirrored(f)}) {
-      const std::optional<Candidate> c = FixedDuration{frame, T, tolerance_of(frame), family, near, bracket}.solve();
+      const Tolerance tol = tolerance_of(frame);
+      const std::optional<Candidate> c = FixedDuration{frame, T, tol, family, near, bracket}.solve();
       if (!c) continue;
       Collector check;
-      consider(*c, frame, tolerance_of(frame), check);
-      if (check.found) return realised(braked, check, l);
+      consider(*c, frame, tol, check);
+      if (check.found) return realised(braked, check.best, check.best_dir, l);
     }
   }
   if (!bracket.short_of || !bracket.beyond) return std::nullopt;
-  const auto motion_of = [&](const Candidate& c, double dir) {
-    Collector one;
-    one.record(c, dir);
-    return realised(braked, one, l);
-  };
-  const JointMotion below = motion_of(*bracket.short_of, bracket.short_dir),
-                    above = motion_of(*bracket.beyond, bracket.beyond_dir);
+  const JointMotion below = realised(braked, *bracket.short_of, bracket.short_dir, l),
+                    above = realised(braked, *bracket.beyond, bracket.beyond_dir, l);
   const double q_below = below.end().position, q_above = above.end().position;
   if (!(q_below < to.position && to.position < q_above)) return std::nullopt;
   return blend(below, above, (to.position - q_below) / (q_above - q_below));
@@ -1015,7 +1011,7 @@ double BlockedIntervals::next_feasible(double t) const {
 
 JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
   const Solved s = solve(from, to, limits);
-  JointTiming timing{realised(s.braked, s.collector, limits), {}, {}, 0};
+  JointTiming timing{realised(s.braked, s.collector.best, s.collector.best_dir, limits), {}, {}, 0};
   // Distinct valid durations beyond the fastest, in pairs: each pair bounds a blocked interval. Distinct by 1e-9 of
   // max(1 s, the duration), and below 10 ms by 1e-7 of the duration: a joint cruising at V = 3.3 to a goal 5.2 mm
   // ahead takes 1.5689053 ms, its shallowest dip below V 2.9e-10 s longer, and its reversal 10.04 s, with no duration
@@ -1043,7 +1039,7 @@ JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, co
 
 JointMotion time_optimal_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
   const Solved s = solve(from, to, limits);
-  return realised(s.braked, s.collector, limits);
+  return realised(s.braked, s.collector.best, s.collector.best_dir, limits);
 }
 
 std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
@@ -1066,9 +1062,7 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
     const Solved s = solve(from, to, limits);
     for (int c = 0; c < s.collector.duration_count; ++c) {
       if (std::abs(s.braked.duration() + s.collector.durations[c] - T) > tol) continue;
-      Collector one;
-      one.record(s.collector.candidates[c], s.collector.dirs[c]);
-      return realised(s.braked, one, limits);
+      return realised(s.braked, s.collector.candidates[c], s.collector.dirs[c], limits);
     }
   }
   JointMotion braked(from);
