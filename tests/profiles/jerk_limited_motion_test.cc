@@ -680,6 +680,48 @@ TEST_CASE("jerk-limited motion: a duration just above an optimum held at A up to
   }
 }
 
+TEST_CASE("jerk-limited motion: durations just above an optimum with a blocked interval are taken, by three ramps "
+          "reaching beyond the goal", "[profiles][jerk]") {
+  // The random suite's last misses (6 of its 7 in 50,000 had a blocked interval; 0.06-0.7 % above the optimum):
+  // every cruise member of the duration ended short of the goal (beyond it in the last) and no family gave a motion
+  // on the other side. The three ramps +J, -J, +J of exactly that duration do (the farthest reach where no limit
+  // binds: a 300-step grid of the first with the duration fixed reaches at most 4.8e-4 beyond the goal, by that
+  // structure), and the blend of the two meets the goal. Each was feasible by an independent check: grid_bound with
+  // the duration fixed found trajectories within every limit at 100 and 400 steps.
+  struct Miss {
+    MotionState from, to;
+    MotionLimits limits;
+    double duration;
+  };
+  const Miss misses[] = {
+      {{0.20093380129423766, 1.6797507859260927, -3.1421709146869983},
+       {0.95807877327237545, 1.7965002930294858, 3.0001530402608023},
+       {1.9403968751638783, 4.2178015564358065, 18.752326903995275},
+       0.49189794359680017},
+      {{0.053223564567835169, -1.8864532752958638, 0.41495994301133043},
+       {-0.9945808552175901, -2.3808129330216641, -2.0118400191200649},
+       {3.1521164840865348, 4.0253356255760391, 11.755880250486445},
+       0.50165148229845002},
+      {{-0.6685694343768529, 1.0049662205336465, -0.53843196241237223},
+       {0.62340547157474635, 1.779167998076195, 1.9721978101491533},
+       {2.7407817080735923, 2.4182394701742762, 5.8422792233028398},
+       0.98916411087488243},
+      {{-0.29228123860689825, 3.0120738461846446, 0.0},
+       {0.55515937089161715, 2.202718366636776, -5.010968242122102},
+       {3.0120738461846446, 5.4683335580710759, 26.052108595447194},
+       0.30692751054595713},
+  };
+  for (const Miss& c : misses) {
+    INFO(describe(c.from, c.to, c.limits) << " in " << c.duration << " s");
+    const JointTiming timing = plan_joint_motion(c.from, c.to, c.limits);
+    REQUIRE(timing.blocked.next_feasible(c.duration) == c.duration);
+    const std::optional<JointMotion> m = motion_of_duration(c.from, c.to, c.limits, c.duration);
+    REQUIRE(m.has_value());
+    CHECK_THAT(m->duration(), WithinRel(c.duration, 1e-12));
+    CHECK(check_motion(*m, c.to, c.limits).empty());
+  }
+}
+
 TEST_CASE("synchronised motion: a slowest joint the first plan's estimate ranks lower still sets the duration",
           "[profiles][jerk]") {
   // Synchronisation plans first the joint of the largest trapezoid estimate, which ignores boundary accelerations:
@@ -703,24 +745,19 @@ TEST_CASE("jerk-limited motion: every duration outside the blocked intervals is 
   std::mt19937 rng(20261218);
   std::uniform_real_distribution<double> stretch(0.0, 1.0);
   const int n = random_cases(5000);
-  int missed = 0;
   for (int k = 0; k < n; ++k) {
     const Case c = random_case(rng);
     const JointTiming timing = plan_joint_motion(c.from, c.to, c.limits);
     const double T0 = timing.fastest.duration();
     const double T = timing.blocked.next_feasible(T0 + (k % 3 == 0 ? 0.01 : 2.0) * stretch(rng) * std::max(T0, 0.1));
+    // Measured: none missed in 50,000 (7 before the three ramps of the duration, 13 before the blend).
     const std::optional<JointMotion> m = motion_of_duration(c.from, c.to, c.limits, T);
-    if (!m) {  // the known gap of the fixed-duration search (README "Known limits"): counted, bounded below
-      ++missed;
-      UNSCOPED_INFO("missed: case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s");
-      continue;
-    }
+    if (!m) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": no motion of " << T << " s");
     if (std::abs(m->duration() - T) > 1e-9 * std::max(1.0, T)) FAIL("case " << k << ": took " << m->duration());
     const std::string failure = check_motion(*m, c.to, c.limits);
     if (!failure.empty()) FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << " in " << T << " s: " << failure);
   }
-  INFO(missed << " of " << n << " durations found no motion");
-  CHECK(missed <= n / 200);  // measured: 6 of 5,000
+  SUCCEED(n << " durations, every one taken");
 }
 
 TEST_CASE("cruise family: its fastest member and members of longer durations reach the goal within every limit",
@@ -800,11 +837,11 @@ TEST_CASE("cruise family of a given duration: found wherever a dense scan of cru
 TEST_CASE("synchronised motion: random 6-joint cases finish together at the smallest common duration",
           "[profiles][jerk][random]") {
   // 10,000 cases in CI (TRAJAN_RANDOM_SCALE=10: 100,000). No shorter common duration is feasible: below the result,
-  // on a grid of 200 durations from the slowest joint's optimum, some joint has no motion of that duration (checked
-  // where the result is marked smallest; the others, where a joint's search missed a duration, are counted).
+  // on a grid of 200 durations from the slowest joint's optimum, some joint has no motion of that duration; and every
+  // result is marked smallest (no joint's search missed a duration: 6 of 100,000 did before the fixed-duration
+  // search's three ramps).
   std::mt19937 rng(20261219);
   const int n = random_cases(10000);
-  int searched = 0;
   for (int k = 0; k < n; ++k) {
     const Joints j = random_joints(rng, 6);
     const std::vector<MotionState>&from = j.from, &to = j.to;
@@ -827,10 +864,7 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
     if (least > s.duration || (s.smallest && least != s.duration))
       FAIL("case " << k << ": least common duration " << least << " s, synchronised " << s.duration << " s (smallest "
                    << s.smallest << ")");
-    if (!s.smallest) {  // a joint's search missed a duration and T was searched past it: counted, bounded below
-      ++searched;
-      continue;
-    }
+    if (!s.smallest) FAIL("case " << k << ": searched past a joint's missed duration to " << s.duration << " s");
     if (s.duration > slowest * (1 + 1e-9) && k < n / 10) {
       for (int g = 0; g < 200; ++g) {
         const double T = slowest + (s.duration - slowest) * g / 200.0;
@@ -840,8 +874,7 @@ TEST_CASE("synchronised motion: random 6-joint cases finish together at the smal
       }
     }
   }
-  INFO(searched << " of " << n << " common durations searched past a joint's miss");
-  CHECK(searched <= n / 100);
+  SUCCEED(n << " cases, every one at the least common duration");
 }
 
 // A random joint of any scale (issue 15's fuzzing finds): limits from 1e-3 to 1e3, displacements from 1e-6 to 1e6

@@ -900,6 +900,22 @@ JointMotion blend(const JointMotion& a, const JointMotion& b, double lambda) {
   return out;
 }
 
+// Three ramps a0 -> p -> m -> af at +J, -J, +J taking exactly T (the no-limit family's structure, its middle ramp
+// fixed by T): T gives p - m = D = (J T + a0 - af) / 2 and the final velocity p^2 - m^2 = K, so p + m = K / D; no
+// free level is left. Where no limit binds it ends farthest along in that time: just above an optimum with a
+// blocked interval every cruise member fell short of the goal and this one beyond it (e.g. 0.49190 s from
+// (1.6798, -3.1422) to (1.7965, 3.0002) over 0.75714 under V 1.9404, A 4.2178, J 18.752: 4.8e-4 beyond).
+bool three_ramps_of_duration(const Frame& f, double T, Candidate& c) {
+  const double D = (f.J * T + f.a0 - f.af) / 2.0;
+  if (!(D > 0.0)) return false;
+  const double K = middle_velocity_term(f), p = (D + K / D) / 2.0, m = (K / D - D) / 2.0;
+  c = Candidate{};
+  c.add((p - f.a0) / f.J, f.J);
+  c.add(D / f.J, -f.J);
+  c.add((f.af - m) / f.J, f.J);
+  return true;
+}
+
 std::optional<JointMotion> family_of_duration(const JointMotion& braked, const MotionState& to,
                                               const MotionLimits& l, double T, const Levels& near) {
   if (!std::isfinite(l.jerk)) return std::nullopt;
@@ -919,6 +935,16 @@ std::optional<JointMotion> family_of_duration(const JointMotion& braked, const M
       consider(*c, frame, tol, check);
       if (check.found) return realised(braked, check.best, check.best_dir, l);
     }
+  }
+  // A side still empty: the three ramps of that duration, in either frame.
+  for (const Frame& frame : {f, mirrored(f)}) {
+    Candidate c;
+    if ((bracket.short_of && bracket.beyond) || !three_ramps_of_duration(frame, T, c)) continue;
+    const Tolerance tol = tolerance_of(frame);
+    Collector check;
+    const double miss = consider(c, frame, tol, check);
+    if (check.found) return realised(braked, check.best, check.best_dir, l);
+    if (!std::isnan(miss)) FixedDuration{frame, T, tol, Family::four_ramps, near, bracket}.note(c, miss);
   }
   if (!bracket.short_of || !bracket.beyond) return std::nullopt;
   const JointMotion below = realised(braked, *bracket.short_of, bracket.short_dir, l),
