@@ -359,6 +359,27 @@ TEST_CASE("time-jerk: a larger jerk weight gives a longer, smoother trajectory",
   }
 }
 
+TEST_CASE("time-jerk: a small jerk weight approaches the min-time optimum, which one quintic per segment cannot",
+          "[optimise]") {
+  // Issue 14. The quintic transcription alone stops at its own minimum time as w_j -> 0 (the default problem:
+  // 1.7471 s at every w_j <= 0.01 against min-time's 1.6419 s); the piecewise-constant-jerk stage from the min-time
+  // optimum (100 steps per segment) approaches it. Never below it: the grid's trajectories are feasible, and min-time
+  // is below its own 100-step grid bound (min_time_bound_test.cc). Measured: within 0.004 % at w_j = 1e-4.
+  for (const int seed : {5, 6}) {
+    Problem p = random_problem(3, 2, seed);
+    const double fastest = optimise(p, solver_options("ipopt")).trajectory.duration();
+    p.optimise.objective = "time-jerk";
+    p.optimise.weight_jerk = 1e-4;
+    const OptimisationResult r = optimise(p, solver_options("ipopt"));
+    INFO("seed " << seed << ": min-time " << fastest << " s, time-jerk " << r.trajectory.duration() << " s ("
+                 << r.solver.status << ")");
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK(check_promises(r.trajectory, p).empty());
+    CHECK(r.trajectory.duration() >= fastest * (1.0 - 1e-6));
+    CHECK(r.trajectory.duration() <= fastest * (1.0 + 1e-3));
+  }
+}
+
 TEST_CASE("optimise: inconsistent problems are refused with the field, waypoint, joint and value named",
           "[optimise]") {
   const auto message = [](Problem p) {

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/min_time.h"
 #include "trajan/optimise/smooth_transcription.h"
 
@@ -101,6 +102,16 @@ TEST_CASE("smooth transcription: exact Jacobian and Lagrangian Hessian against c
   tracked.tracked = {{0, 0, 1, 0.5}, {1, 1, 2, 0.3}, {2, 2, 3, 0.6}, {1, 0, 1, 0.5}};
   const std::unique_ptr<Nlp> with_tracking = smooth_nlp(p, {std::nullopt, 1.0, 0.05}, tracked, start);
   check_derivatives(*with_tracking, 4);
+}
+
+TEST_CASE("grid transcription: exact Jacobian and Lagrangian Hessian against central differences, the bound and "
+          "time-jerk", "[optimise][derivatives]") {
+  const Problem p = three_joints_two_vias();
+  const PiecewisePolynomial start = jerk_limited_trajectory(p, stopping_states(p));
+  const std::unique_ptr<Nlp> bound = grid_nlp(p, 3, start, {});
+  check_derivatives(*bound, 6);
+  const std::unique_ptr<Nlp> time_jerk = grid_nlp(p, 3, start, {1.0, 0.05});
+  check_derivatives(*time_jerk, 7);
 }
 
 }  // namespace

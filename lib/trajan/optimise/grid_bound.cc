@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "trajan/core/error.h"
 #include "trajan/core/trajectory_summary.h"
 #include "trajan/optimise/min_time.h"
+#include "trajan/optimise/smooth_transcription.h"
 #include "trajan/optimise/waypoint_states.h"
 
 namespace trajan::optimise {
@@ -23,8 +25,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // matrix banded: a shared variable would be a dense row that fills the factorisation in.
 class GridNlp final : public Nlp {
  public:
-  GridNlp(const Problem& problem, int steps, const PiecewisePolynomial& seed, const std::vector<double>& seed_breaks)
+  GridNlp(const Problem& problem, int steps, const PiecewisePolynomial& seed, const std::vector<double>& seed_breaks,
+          const GridObjective& objective)
       : p_(problem),
+        objective_(objective),
         n_(problem.num_joints()),
         K_(static_cast<int>(problem.waypoints.size()) - 1),
         N_(steps),
@@ -60,6 +64,7 @@ class GridNlp final : public Nlp {
   }
 
   int num_variables() const override { return steps_ + 3 * nodes_ * n_ + steps_ * n_; }
+  int steps() const { return steps_; }
   int num_constraints() const override { return rows_; }
 
   void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
@@ -118,10 +123,24 @@ class GridNlp final : public Nlp {
   }
 
   Eigen::VectorXd initial_point() const override { return start_; }
-  double objective(const Eigen::VectorXd& x) const override { return x.head(steps_).sum(); }
-  Eigen::VectorXd objective_gradient(const Eigen::VectorXd&) const override {
+  // w_t sum_m h_m + w_j sum_m h_m sum_i c_i j_mi^2, c_i = jerk_cost_weight(J_i): the jerk is constant over a step.
+  double objective(const Eigen::VectorXd& x) const override {
+    double jerk = 0.0;
+    for (int m = 0; m < steps_ && objective_.weight_jerk != 0.0; ++m) {
+      for (int i = 0; i < n_; ++i) jerk += x[m] * cost_weight(i) * x[j_index(m, i)] * x[j_index(m, i)];
+    }
+    return objective_.weight_time * x.head(steps_).sum() + objective_.weight_jerk * jerk;
+  }
+  Eigen::VectorXd objective_gradient(const Eigen::VectorXd& x) const override {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(num_variables());
-    g.head(steps_).setOnes();
+    g.head(steps_).setConstant(objective_.weight_time);
+    for (int m = 0; m < steps_ && objective_.weight_jerk != 0.0; ++m) {
+      for (int i = 0; i < n_; ++i) {
+        const double j = x[j_index(m, i)], w = objective_.weight_jerk * cost_weight(i);
+        g[m] += w * j * j;
+        g[j_index(m, i)] = 2.0 * w * x[m] * j;
+      }
+    }
     return g;
   }
 
@@ -187,8 +206,9 @@ class GridNlp final : public Nlp {
 
   // Second derivatives: q row -(h v + h^2 a / 2 + h^3 j / 6): d2/dh2 = -(a + h j), d2/dhdv = -1, d2/dhda = -h,
   // d2/dhdj = -h^2 / 2; v row -(h a + h^2 j / 2): -j, -1 (a), -h (j); a row -h j: -1 (j); velocity row a h / 2:
-  // 1/2 (a); tool rows |Jv|^2: 2 J^T J.
-  Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double, const Eigen::VectorXd& lambda) const override {
+  // 1/2 (a); tool rows |Jv|^2: 2 J^T J; the objective's jerk term w c h j^2: 2 w c h (j, j), 2 w c j (j, h).
+  Eigen::VectorXd hessian_values(const Eigen::VectorXd& x, double sigma,
+                                 const Eigen::VectorXd& lambda) const override {
     Eigen::VectorXd values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_.size()));
     for (int m = 0; m < steps_; ++m) {
       const double h = x[m];
@@ -201,6 +221,11 @@ class GridNlp final : public Nlp {
         values[base + 1] += -lq * h - lv + lpeak / 2.0;
         values[base + 2] += -lq * h * h / 2.0 - lv * h - la;
         values[m] += -lq * (a + h * j) - lv * j;  // (h, h): the first `steps_` entries
+        if (objective_.weight_jerk != 0.0) {
+          const double w = sigma * objective_.weight_jerk * cost_weight(i);
+          values[base + 2] += 2.0 * w * j;
+          values[hessian_jerk_ + m * n_ + i] += 2.0 * w * h;
+        }
       }
     }
     int nz = hessian_tool_;
@@ -249,6 +274,7 @@ class GridNlp final : public Nlp {
   int step_row(int m, int i) const { return (m * n_ + i) * 3; }
   int velocity_row(int m, int i) const { return 3 * steps_ * n_ + m * n_ + i; }
   int segment_of(int step) const { return std::min(step / N_, K_ - 1); }
+  double cost_weight(int i) const { return jerk_cost_weight(p_.limits.jerk[i]); }
   Eigen::VectorXd via_velocity(const Eigen::VectorXd& x, std::size_t r) const {
     Eigen::VectorXd v(n_);
     for (int i = 0; i < n_; ++i) v[i] = x[q_index(p_.optimise.via_speed_limits[r].waypoint * N_, i) + 1];
@@ -290,6 +316,12 @@ class GridNlp final : public Nlp {
         for (const int c : {s + 1, s + 2, j_index(m, i)}) hessian_.push_back({c, T});
       }
     }
+    // (j, j) only with a jerk weight: the bound's KKT structure stays as it was (its factorisation is what the
+    // optimiser's seed grid and the bound test's figures were measured with).
+    hessian_jerk_ = static_cast<int>(hessian_.size());
+    for (int m = 0; m < steps_ && objective_.weight_jerk != 0.0; ++m) {
+      for (int i = 0; i < n_; ++i) hessian_.push_back({j_index(m, i), j_index(m, i)});
+    }
     hessian_tool_ = static_cast<int>(hessian_.size());
     for (std::size_t r = 0; r < p_.optimise.via_speed_limits.size(); ++r) {
       const int node = p_.optimise.via_speed_limits[r].waypoint * N_;
@@ -300,11 +332,12 @@ class GridNlp final : public Nlp {
   }
 
   const Problem& p_;
+  GridObjective objective_;
   int n_, K_, N_, nodes_, steps_;
   Eigen::VectorXd start_;
   std::vector<std::pair<int, int>> jacobian_, hessian_;
   std::vector<int> hessian_step_;
-  int hessian_tool_ = 0, equal_row_ = 0, tool_row_ = 0, rows_ = 0;
+  int hessian_jerk_ = 0, hessian_tool_ = 0, equal_row_ = 0, tool_row_ = 0, rows_ = 0;
 };
 
 // Why the grid trajectory is not a feasible trajectory of the problem, or an empty string.
@@ -332,20 +365,41 @@ GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOpt
 
 GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOptions& options,
                      const PiecewisePolynomial& start) {
+  return grid_optimum(problem, steps_per_segment, options, start, GridObjective{});
+}
+
+namespace {
+
+std::unique_ptr<GridNlp> make_grid_nlp(const Problem& problem, int steps_per_segment, const PiecewisePolynomial& start,
+                                       const GridObjective& objective) {
   if (steps_per_segment < 1) {
     throw InvalidInput("the grid bound needs at least one step per segment, got " + std::to_string(steps_per_segment));
   }
   check_jerk_limited_problem(problem);
   std::vector<double> seed_breaks{start.start_time()};
   for (const double T : states_along(start, problem).durations) seed_breaks.push_back(seed_breaks.back() + T);
-  const GridNlp nlp(problem, steps_per_segment, start, seed_breaks);
+  return std::make_unique<GridNlp>(problem, steps_per_segment, start, seed_breaks, objective);
+}
+
+}  // namespace
+
+std::unique_ptr<Nlp> grid_nlp(const Problem& problem, int steps_per_segment, const PiecewisePolynomial& start,
+                              const GridObjective& objective) {
+  return make_grid_nlp(problem, steps_per_segment, start, objective);
+}
+
+GridBound grid_optimum(const Problem& problem, int steps_per_segment, const NlpOptions& options,
+                       const PiecewisePolynomial& start, const GridObjective& objective) {
+  const std::unique_ptr<GridNlp> grid = make_grid_nlp(problem, steps_per_segment, start, objective);
+  const GridNlp& nlp = *grid;
   // Ipopt whatever the backend asked: the grid NLP is large and sparse, and NLopt's SLSQP works on dense matrices.
   // The adaptive barrier: measured on the 20 random problems of the tests at 100 steps, 1,937 -> 1,153 iterations
   // in all, every bound the same within 1.5e-8 relative.
   NlpOptions grid_options = options;
   grid_options.adaptive_barrier = true;
   NlpResult solved = solve_with_ipopt(nlp, grid_options);
-  GridBound b{nlp.objective(solved.x), nlp.waypoint_states(solved.x), nlp.trajectory(solved.x), solved, false, {}};
+  GridBound b{solved.x.head(nlp.steps()).sum(), nlp.waypoint_states(solved.x), nlp.trajectory(solved.x), solved,
+              false, {}};
   if (b.solver.max_violation > 1e-7) {
     std::ostringstream why;
     why << "the grid problem was not solved (" << b.solver.status << ", constraint violation " << b.solver.max_violation

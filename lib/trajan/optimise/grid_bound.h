@@ -18,6 +18,7 @@
 // jerk-limited moves stopping at each waypoint), so it shares nothing with the optimiser's search. Its trajectory is
 // checked at exact extrema before the bound is reported.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ constexpr int kDefaultGridSteps = 100;  // per segment
 // 200 steps, minutes at 391).
 int ramp_resolving_steps(const Problem& problem, double longest_segment);
 
+// The grid's objective: w_t sum_k T_k + w_j sum_i integral (j_i / J_i)^2 dt (the time-jerk objective of
+// smooth_transcription.h; the bound is w_t = 1, w_j = 0).
+struct GridObjective {
+  double weight_time = 1.0;
+  double weight_jerk = 0.0;
+};
+
 struct GridBound {
   double duration;                        // sum T_k of the grid optimum [s]
   WaypointStates states;                  // segment durations, velocities and accelerations at the waypoints
@@ -54,5 +62,13 @@ GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOpt
 // optimiser's result, a grid optimum below it shows a descent the optimiser missed.
 GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOptions& options,
                      const PiecewisePolynomial& start);
+// The same grid under any GridObjective. With a jerk weight it is a time-jerk transcription whose piecewise-constant
+// jerk can hold a minimum-time optimum's bang-bang structure, which one quintic per segment cannot: as w_j -> 0 its
+// optimum approaches the grid bound, and so the minimum time (issue 14).
+GridBound grid_optimum(const Problem& problem, int steps_per_segment, const NlpOptions& options,
+                       const PiecewisePolynomial& start, const GridObjective& objective);
+// The grid's NLP itself (for its derivative tests).
+std::unique_ptr<Nlp> grid_nlp(const Problem& problem, int steps_per_segment, const PiecewisePolynomial& start,
+                              const GridObjective& objective);
 
 }  // namespace trajan::optimise

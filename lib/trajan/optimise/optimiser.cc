@@ -1,7 +1,9 @@
 #include "trajan/optimise/optimiser.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +43,11 @@ constexpr double kSeedGridNearlySlowest = 0.05;
 // 6.81261 s; the benchmark's 2- and 10-via problems gain 0.006 % and 0.07 % from the first and stop there). On its
 // 50-via problem (300 joint via states) a second restart took 5.3 s for 1.3e-5 lower: larger problems restart once.
 constexpr double kGridRestartGain = 1e-3;
+// Time-jerk's piecewise-constant-jerk stage (lower_by_grid): 100 steps per segment, fewer where the segments times
+// the joints would exceed 1,800 jerk values (the default problem's size: 1.3 s for both stages there), at least 8.
+constexpr int kTimeJerkGridSteps = 100;
+constexpr int kTimeJerkGridJerks = 1800;
+constexpr int kTimeJerkMinGridSteps = 8;
 constexpr int kMaxGridRestarts = 4;
 constexpr int kMaxRestartedViaStates = 60;
 
@@ -272,6 +279,52 @@ double smooth_objective_value(const PiecewisePolynomial& t, const Problem& probl
   return o.duration ? cost : o.weight_time * t.duration() + o.weight_jerk * cost;
 }
 
+// time-jerk with a small jerk weight must approach the minimum time (issue 14), whose bang-bang optimum one quintic
+// per segment cannot hold (on the default problem 1.7471 s at every w_j <= 0.01, against 1.6419 s): the grid
+// transcription of kTimeJerkGridSteps piecewise-constant jerks per segment (grid_bound.h), started from the min-time
+// optimum, is solved too, and kept where its objective is lower. Returns what the status says of it.
+std::string lower_by_grid(const Problem& problem, const NlpOptions& options, const SmoothObjective& objective,
+                          OptimisationResult& r) {
+  try {
+    check_jerk_limited_problem(problem);
+  } catch (const InvalidInput& e) {
+    return std::string("; no piecewise-constant-jerk stage: ") + e.what();
+  }
+  const auto began = std::chrono::steady_clock::now();
+  // Ipopt whatever the backend: the grid is large and sparse (grid_bound.h), and so is the min-time NLP.
+  NlpOptions quiet = options;
+  quiet.on_iteration = nullptr;
+  quiet.backend = "ipopt";
+  const OptimisationResult fastest = optimise_min_time(problem, quiet);
+  if (fastest.solver.termination != Termination::kSuccess) {
+    return "; no piecewise-constant-jerk stage: min-time ended with " + fastest.solver.status;
+  }
+  const int segments = static_cast<int>(problem.waypoints.size()) - 1;
+  const int steps = std::clamp(kTimeJerkGridJerks / (segments * problem.num_joints()), kTimeJerkMinGridSteps,
+                               kTimeJerkGridSteps);
+  const GridBound grid =
+      grid_optimum(problem, steps, quiet, fastest.trajectory, {objective.weight_time, objective.weight_jerk});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  r.solver.seconds += seconds;
+  const double quintic = smooth_objective_value(r.trajectory, problem, objective);
+  const double constant_jerk = smooth_objective_value(grid.trajectory, problem, objective);
+  std::ostringstream m;
+  m.precision(9);
+  m << "; " << steps << " constant-jerk steps per segment from the min-time optimum (" << std::setprecision(3)
+    << seconds << " s) ";
+  m.precision(9);
+  if (!grid.feasible) {
+    m << "not taken: " << grid.infeasibility;
+  } else if (constant_jerk < quintic) {
+    m << "reach " << constant_jerk << " against the quintic segments' " << quintic << ", taken";
+    r.trajectory = grid.trajectory;
+    r.solver.objective = constant_jerk;
+  } else {
+    m << "reach " << constant_jerk << ", the quintic segments " << quintic << ": not taken";
+  }
+  return m.str();
+}
+
 OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& options) {
   const OptimiseSpec& spec = problem.optimise;
   SmoothObjective objective{std::nullopt, spec.weight_time, spec.weight_jerk};
@@ -337,6 +390,9 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
     }
     if (!added) break;
     ++r.refinements;
+  }
+  if (!objective.duration && r.solver.termination == Termination::kSuccess) {
+    r.solver.status += lower_by_grid(problem, options, objective, r);
   }
   return r;
 }
