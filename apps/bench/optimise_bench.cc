@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <utility>
 
 #include "trajan/optimise/grid_bound.h"
 #include "trajan/optimise/optimiser.h"
@@ -35,7 +36,9 @@ void run(benchmark::State& state, const char* solver) {
   optimise::OptimisationResult r = optimise::optimise(p, options);
   for (auto _ : state) {
     r = optimise::optimise(p, options);
-    benchmark::DoNotOptimize(r.solver.objective);
+    // Through a const reference: GCC 12 miscompiles the non-const overload's "+m" operand on a double
+    // (google/benchmark #903, GCC bug 92597), and the objective read after the loop was garbage (7e-304).
+    benchmark::DoNotOptimize(std::as_const(r.solver.objective));
   }
   if (r.solver.termination != Termination::kSuccess) state.SkipWithError(r.solver.status.c_str());
   state.counters["iterations"] = r.solver.iterations;
@@ -54,5 +57,25 @@ BENCHMARK(BM_MinTime_6Joints_Ipopt)->Arg(2)->Arg(10)->Arg(50)->Unit(benchmark::k
 
 void BM_MinTime_6Joints_Nlopt(benchmark::State& state) { run(state, "nlopt"); }
 BENCHMARK(BM_MinTime_6Joints_Nlopt)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// time-jerk (w_t = 1, w_j = 0.01) through 2 via points: the quintic transcription, then the piecewise-constant-jerk
+// grid from the min-time optimum (optimiser.cc, lower_by_grid); its duration against min-time's.
+void BM_TimeJerk_6Joints_Ipopt(benchmark::State& state) {
+  Problem p = six_joints(2);
+  const optimise::NlpOptions options = optimise::solver_options("ipopt");
+  const double fastest = optimise::optimise(p, options).trajectory.duration();
+  p.optimise.objective = "time-jerk";
+  p.optimise.weight_jerk = 0.01;
+  optimise::OptimisationResult r = optimise::optimise(p, options);
+  for (auto _ : state) {
+    r = optimise::optimise(p, options);
+    benchmark::DoNotOptimize(std::as_const(r.solver.objective));
+  }
+  if (r.solver.termination != Termination::kSuccess) state.SkipWithError(r.solver.status.c_str());
+  state.counters["time_jerk_objective"] = r.solver.objective;
+  state.counters["duration_s"] = r.trajectory.duration();
+  state.counters["above_min_time_pct"] = 100.0 * (r.trajectory.duration() / fastest - 1.0);
+}
+BENCHMARK(BM_TimeJerk_6Joints_Ipopt)->Unit(benchmark::kMillisecond);
 
 }  // namespace
