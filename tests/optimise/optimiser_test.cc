@@ -380,6 +380,30 @@ TEST_CASE("time-jerk: a small jerk weight approaches the min-time optimum, which
   }
 }
 
+TEST_CASE("time-jerk: where the quintic NLP does not converge, the piecewise-constant-jerk stage gives the result",
+          "[optimise]") {
+  // From a random search of time-jerk problems: jerk limits of 0.05 against accelerations of 0.25 (ramps of 5 s,
+  // segments of hundreds of seconds). The quintic NLP ends with Search_Direction_Becomes_Too_Small at every weight
+  // from 0.01 to 100 (29 of 200 such random problems did; none once the stage took over).
+  Problem p = test::problem_through({Eigen::Vector2d(19.550414639401321, 14.38241544064827),
+                                     Eigen::Vector2d(13.939393375580742, 13.581882237553664),
+                                     Eigen::Vector2d(-32.276481052426767, -9.378981630424482),
+                                     Eigen::Vector2d(26.690822893179774, 23.992035618256637)},
+                                    1.0, 1.0, 1.0);
+  p.limits.velocity = Eigen::Vector2d(0.11465775870148108, 0.12836001535031372);
+  p.limits.acceleration = Eigen::Vector2d(0.25389049772203909, 0.24669318258909081);
+  p.limits.jerk = Eigen::Vector2d(0.051633182867946131, 0.049057149703399097);
+  const double fastest = optimise(p, solver_options("ipopt")).trajectory.duration();
+  p.optimise.objective = "time-jerk";
+  p.optimise.weight_jerk = 1.0;
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  INFO(r.solver.status);
+  REQUIRE(r.solver.termination == Termination::kSuccess);
+  CHECK_THAT(r.solver.status, Catch::Matchers::Contains("in the quintic NLP") && Catch::Matchers::Contains("taken"));
+  CHECK(check_promises(r.trajectory, p).empty());
+  CHECK(r.trajectory.duration() >= fastest * (1.0 - 1e-6));
+}
+
 TEST_CASE("optimise: inconsistent problems are refused with the field, waypoint, joint and value named",
           "[optimise]") {
   const auto message = [](Problem p) {

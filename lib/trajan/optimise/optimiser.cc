@@ -282,7 +282,8 @@ double smooth_objective_value(const PiecewisePolynomial& t, const Problem& probl
 // time-jerk with a small jerk weight must approach the minimum time (issue 14), whose bang-bang optimum one quintic
 // per segment cannot hold (on the default problem 1.7471 s at every w_j <= 0.01, against 1.6419 s): the grid
 // transcription of kTimeJerkGridSteps piecewise-constant jerks per segment (grid_bound.h), started from the min-time
-// optimum, is solved too, and kept where its objective is lower. Returns what the status says of it.
+// optimum, is solved too, and kept where its objective is lower, or where the quintic NLP did not converge (jerk
+// limits far below the others: Ipopt's Search_Direction_Becomes_Too_Small). Returns what the status says of it.
 std::string lower_by_grid(const Problem& problem, const NlpOptions& options, const SmoothObjective& objective,
                           OptimisationResult& r) {
   try {
@@ -306,19 +307,24 @@ std::string lower_by_grid(const Problem& problem, const NlpOptions& options, con
       grid_optimum(problem, steps, quiet, fastest.trajectory, {objective.weight_time, objective.weight_jerk});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   r.solver.seconds += seconds;
+  const bool quintic_solved = r.solver.termination == Termination::kSuccess;
   const double quintic = smooth_objective_value(r.trajectory, problem, objective);
   const double constant_jerk = smooth_objective_value(grid.trajectory, problem, objective);
   std::ostringstream m;
   m.precision(9);
-  m << "; " << steps << " constant-jerk steps per segment from the min-time optimum (" << std::setprecision(3)
-    << seconds << " s) ";
+  m << (quintic_solved ? "" : " in the quintic NLP") << "; " << steps
+    << " constant-jerk steps per segment from the min-time optimum (" << std::setprecision(3) << seconds << " s) ";
   m.precision(9);
   if (!grid.feasible) {
     m << "not taken: " << grid.infeasibility;
-  } else if (constant_jerk < quintic) {
-    m << "reach " << constant_jerk << " against the quintic segments' " << quintic << ", taken";
+  } else if (!quintic_solved || constant_jerk < quintic) {
+    m << "reach " << constant_jerk;
+    if (quintic_solved) m << " against the quintic segments' " << quintic;
+    m << ", taken";
     r.trajectory = grid.trajectory;
     r.solver.objective = constant_jerk;
+    r.solver.max_violation = grid.solver.max_violation;
+    r.solver.termination = Termination::kSuccess;
   } else {
     m << "reach " << constant_jerk << ", the quintic segments " << quintic << ": not taken";
   }
@@ -391,9 +397,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
     if (!added) break;
     ++r.refinements;
   }
-  if (!objective.duration && r.solver.termination == Termination::kSuccess) {
-    r.solver.status += lower_by_grid(problem, options, objective, r);
-  }
+  if (!objective.duration) r.solver.status += lower_by_grid(problem, options, objective, r);
   return r;
 }
 
