@@ -967,6 +967,37 @@ TEST_CASE("jerk-limited motion: boundary velocities on the limit, at any scale: 
   SUCCEED(n << " joints and " << n / 10 << " synchronisations reach their goals within their limits");
 }
 
+TEST_CASE("jerk-limited motion: the velocity-limited shortcut is the full enumeration's optimum, bit for bit",
+          "[profiles][jerk][random]") {
+  // time_optimal_motion takes a valid velocity-limited profile clear of its ties without solving the other families
+  // (jerk_limited_motion.cc, clear_velocity_limited); plan_joint_motion always solves them all. 20,000 random cases
+  // in CI, half of any scale with boundary velocities on the limit (TRAJAN_RANDOM_SCALE=10: 200,000; measured
+  // identical in 26M).
+  std::mt19937 rng(20261225);
+  const int n = random_cases(20000);
+  for (int k = 0; k < n; ++k) {
+    const Case c = k % 2 ? wide_case(rng, true) : random_case(rng);
+    JointMotion fastest, planned;
+    try {
+      fastest = time_optimal_motion(c.from, c.to, c.limits);
+      planned = plan_joint_motion(c.from, c.to, c.limits).fastest;
+    } catch (const std::exception& e) {
+      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << e.what());
+    }
+    bool same = fastest.phases().size() == planned.phases().size();
+    for (std::size_t i = 0; same && i < fastest.phases().size(); ++i) {
+      const MotionPhase &a = fastest.phases()[i], &b = planned.phases()[i];
+      same = a.duration == b.duration && a.jerk == b.jerk && a.start.position == b.start.position &&
+             a.start.velocity == b.start.velocity && a.start.acceleration == b.start.acceleration;
+    }
+    if (!same) {
+      FAIL("case " << k << " " << describe(c.from, c.to, c.limits) << ": " << fastest.duration() << " s against the "
+                   << "enumeration's " << planned.duration() << " s");
+    }
+  }
+  SUCCEED(n << " cases the same");
+}
+
 TEST_CASE("synchronised motion: joints of any scale, infinite limits and long given durations synchronise",
           "[profiles][jerk][random]") {
   // 20,000 cases in CI (TRAJAN_RANDOM_SCALE=10: 200,000) of 1-6 joints, half with a minimum duration from 1e-4 to

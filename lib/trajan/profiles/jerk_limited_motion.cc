@@ -99,6 +99,11 @@ struct Collector {
   std::array<double, kMaxDurations> dirs;
   int duration_count = 0;
 
+  void clear() {
+    found = false;
+    duration_count = 0;
+  }
+
   void record(const Candidate& c, double dir) {
     if (duration_count < kMaxDurations) {
       durations[duration_count] = c.duration;
@@ -608,10 +613,32 @@ JointMotion checked_and_braked(const MotionState& from, const MotionState& to, c
   return braked;
 }
 
-Solved solve(const MotionState& from, const MotionState& to, const MotionLimits& l) {
+// The profile reaching V in either frame, where one is valid clear of the structures it shares a duration with: a
+// cruise (phase 3) and both pulses longer than 1e-6 of the motion. Then it is the optimum, and the other families
+// need not be solved (their quartics are most of a solve). Measured, not proven: in 12M random cases of any scale no
+// family beat a valid VEL profile by more than 1e-9 of its duration; some beat it by rounding (3,510 of 2M), all
+// with a pulse or the cruise of no length (a joint held at V), which the margin sends to the full enumeration, so
+// the result is the enumeration's bit for bit (26M random cases; a test compares them).
+bool clear_velocity_limited(const Frame& f, const Tolerance& tol, Collector& out) {
+  velocity_limited(f, tol, out);
+  velocity_limited(mirrored(f), tol, out);
+  if (!out.found) return false;
+  const Candidate& c = out.best;
+  const double clear = 1e-6 * c.duration;
+  return c.phase[3][0] > clear && c.phase[0][0] + c.phase[1][0] + c.phase[2][0] > clear &&
+         c.phase[4][0] + c.phase[5][0] + c.phase[6][0] > clear;
+}
+
+// Every family in both frames; with `fastest_only` (the optimum alone, not the other solutions a plan needs) first
+// the clear velocity-limited profile, when there is one.
+Solved solve(const MotionState& from, const MotionState& to, const MotionLimits& l, bool fastest_only = false) {
   Solved s{checked_and_braked(from, to, l), {}};
   const Frame f = frame_of(s.braked.end(), to, l);
   const Tolerance tol = tolerance_of(f);  // of magnitudes only: the mirrored frame's are the same
+  if (fastest_only && std::isfinite(f.J)) {
+    if (clear_velocity_limited(f, tol, s.collector)) return s;
+    s.collector.clear();
+  }
   collect(f, tol, s.collector);
   collect(mirrored(f), tol, s.collector);
   if (!s.collector.found) {
@@ -1064,7 +1091,7 @@ JointTiming plan_joint_motion(const MotionState& from, const MotionState& to, co
 }
 
 JointMotion time_optimal_motion(const MotionState& from, const MotionState& to, const MotionLimits& limits) {
-  const Solved s = solve(from, to, limits);
+  const Solved s = solve(from, to, limits, true);
   return realised(s.braked, s.collector.best, s.collector.best_dir, limits);
 }
 
