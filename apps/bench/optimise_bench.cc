@@ -30,9 +30,9 @@ Problem six_joints(int vias) {
   return p;
 }
 
-void run(benchmark::State& state, const char* solver) {
-  const Problem p = six_joints(static_cast<int>(state.range(0)));
-  const optimise::NlpOptions options = optimise::solver_options(solver);
+// Times optimise() on p; returns the last result (a failed one marks the benchmark).
+optimise::OptimisationResult timed_optimise(benchmark::State& state, const Problem& p,
+                                            const optimise::NlpOptions& options) {
   optimise::OptimisationResult r = optimise::optimise(p, options);
   for (auto _ : state) {
     r = optimise::optimise(p, options);
@@ -41,6 +41,13 @@ void run(benchmark::State& state, const char* solver) {
     benchmark::DoNotOptimize(std::as_const(r.solver.objective));
   }
   if (r.solver.termination != Termination::kSuccess) state.SkipWithError(r.solver.status.c_str());
+  return r;
+}
+
+void run(benchmark::State& state, const char* solver) {
+  const Problem p = six_joints(static_cast<int>(state.range(0)));
+  const optimise::NlpOptions options = optimise::solver_options(solver);
+  const optimise::OptimisationResult r = timed_optimise(state, p, options);
   state.counters["iterations"] = r.solver.iterations;
   state.counters["duration_s"] = r.trajectory.duration();
   state.counters["seed_s"] = r.seed_objective;
@@ -66,12 +73,7 @@ void BM_TimeJerk_6Joints_Ipopt(benchmark::State& state) {
   const double fastest = optimise::optimise(p, options).trajectory.duration();
   p.optimise.objective = "time-jerk";
   p.optimise.weight_jerk = 0.01;
-  optimise::OptimisationResult r = optimise::optimise(p, options);
-  for (auto _ : state) {
-    r = optimise::optimise(p, options);
-    benchmark::DoNotOptimize(std::as_const(r.solver.objective));
-  }
-  if (r.solver.termination != Termination::kSuccess) state.SkipWithError(r.solver.status.c_str());
+  const optimise::OptimisationResult r = timed_optimise(state, p, options);
   state.counters["time_jerk_objective"] = r.solver.objective;
   state.counters["duration_s"] = r.trajectory.duration();
   state.counters["above_min_time_pct"] = 100.0 * (r.trajectory.duration() / fastest - 1.0);
