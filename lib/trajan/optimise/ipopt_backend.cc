@@ -176,6 +176,9 @@ NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options) {
                   // Bounds are exact (phase durations >= 0, velocity limits): no relaxation.
                   o.SetNumericValue("bound_relax_factor", 0.0) && o.SetStringValue("honor_original_bounds", "yes");
   if (options.adaptive_barrier) accepted = accepted && o.SetStringValue("mu_strategy", "adaptive");
+  if (options.diagonal_scaling) {
+    accepted = accepted && o.SetIntegerValue("mumps_scaling", 1) && o.SetIntegerValue("mumps_pivot_order", 2);
+  }
   if (nlp.hessian_structure().empty()) accepted = accepted && o.SetStringValue("hessian_approximation", "limited-memory");
   // An option Ipopt refuses (a typo, a type mismatch) is a bug here: fail loudly rather than run with defaults.
   if (!accepted) throw std::logic_error("Ipopt refused one of trajan's options");

@@ -58,6 +58,12 @@ struct NlpOptions {
   // Ipopt's adaptive barrier update (mu_strategy adaptive) instead of the monotone one: the grid bound's NLP
   // (grid_bound.h) needs about 40 % fewer iterations with it.
   bool adaptive_barrier = false;
+  // MUMPS's diagonal scaling and AMF ordering instead of its automatic choice (Ipopt's mumps_scaling 77,
+  // mumps_pivot_order 7). On the grid NLPs (grid_bound.h) the automatic scaling, recomputed at every
+  // factorisation, was a third of each iteration (the benchmark's 10-via seed grid: 27 -> 17 ms); the ordering is
+  // named because without that scaling the automatic choice can fall on SCOTCH, whose random seed made results
+  // differ from run to run.
+  bool diagonal_scaling = false;
   IterationCallback on_iteration;  // may be empty
 };
 
