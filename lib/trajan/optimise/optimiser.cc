@@ -311,7 +311,6 @@ std::string lower_by_grid(const Problem& problem, const NlpOptions& options, con
   const double quintic = smooth_objective_value(r.trajectory, problem, objective);
   const double constant_jerk = smooth_objective_value(grid.trajectory, problem, objective);
   std::ostringstream m;
-  m.precision(9);
   m << (quintic_solved ? "" : " in the quintic NLP") << "; " << steps
     << " constant-jerk steps per segment from the min-time optimum (" << std::setprecision(3) << seconds << " s) ";
   m.precision(9);

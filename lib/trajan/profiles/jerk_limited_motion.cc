@@ -411,6 +411,18 @@ void second_acceleration_limit(const Frame& f, const Tolerance& tol, Collector& 
   consider_range_end(candidate, (a0 + A) / J, range, kept, {c0, c2, c3}, f, tol, out);
 }
 
+// a0 -> p -> m -> af in three ramps at +J, -J, +J, the middle one of length t: the final velocity fixes the levels,
+// p + m = K / (J t) with K = middle_velocity_term(f), and p - m = J t.
+Candidate three_ramps(const Frame& f, double t) {
+  const double J = f.J, K = middle_velocity_term(f);
+  const double p = (J * t + K / (J * t)) / 2.0, m = (K / (J * t) - J * t) / 2.0;
+  Candidate c;
+  c.add((p - f.a0) / J, J);
+  c.add(t, -J);
+  c.add((f.af - m) / J, J);
+  return c;
+}
+
 // NONE: a0 -> p -> m -> af with no limit reached. With the middle ramp t = (p - m) / J the final velocity gives
 // p + m = K / (J t), K = J (vf - v0) + (a0^2 - af^2) / 2, and the displacement the quartic below (times 3 J^4).
 void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
@@ -424,14 +436,7 @@ void no_limit(const Frame& f, const Tolerance& tol, Collector& out) {
                     (3.0 * (J * J * J));
   const double c0 = -K * K / (J * J * J * J);
   const double lo = std::max({0.0, (a0 - af) / J, range.lo}), hi = std::min(ramp_bound(f, c0, c1, c2, 0.0), range.hi);
-  const auto candidate = [&](double t) {
-    const double p = (J * t + K / (J * t)) / 2.0, m = (K / (J * t) - J * t) / 2.0;
-    Candidate c;
-    c.add((p - a0) / J, J);
-    c.add(t, -J);
-    c.add((af - m) / J, J);
-    return c;
-  };
+  const auto candidate = [&](double t) { return three_ramps(f, t); };
   for (const double t : range.empty() ? Roots{} : quartic_roots(c0, c1, c2, 0.0, lo, hi)) {
     if (!(t > 0.0)) continue;  // t = 0 is the single ramp, below
     consider_root(candidate, t, -kInfinity, f, tol, out);
@@ -935,11 +940,7 @@ JointMotion blend(const JointMotion& a, const JointMotion& b, double lambda) {
 bool three_ramps_of_duration(const Frame& f, double T, Candidate& c) {
   const double D = (f.J * T + f.a0 - f.af) / 2.0;
   if (!(D > 0.0)) return false;
-  const double K = middle_velocity_term(f), p = (D + K / D) / 2.0, m = (K / D - D) / 2.0;
-  c = Candidate{};
-  c.add((p - f.a0) / f.J, f.J);
-  c.add(D / f.J, -f.J);
-  c.add((f.af - m) / f.J, f.J);
+  c = three_ramps(f, D / f.J);
   return true;
 }
 
