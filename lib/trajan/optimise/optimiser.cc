@@ -41,7 +41,11 @@ constexpr double kSeedGridNearlySlowest = 0.05;
 // leads the search into basins the one before did not (the bound test's problem 17, 4 joints, 5 via points: 6.8324 s
 // from the NLP's start, 6.81283 s from the first grid start, 6.81252 s from the second, below its 100-step bound
 // 6.81261 s; the benchmark's 2- and 10-via problems gain 0.006 % and 0.07 % from the first and stop there). On its
-// 50-via problem (300 joint via states) a second restart took 5.3 s for 1.3e-5 lower: larger problems restart once.
+// 50-via problem (300 joint via states) a second restart took 5.3 s for 1.3e-5 lower. Larger problems take one grid
+// start, from the NLP's via states, and no search from those: on 18 random problems of 4-6 joints and 12-27 via
+// points that search and a grid start from its result took 2.0-13.9 s and ended within -1.6e-5..+6.9e-5 relative of
+// the one grid start's 1.2-2.7 s (the benchmark's 50-via problem: 81.87422 s in 7.5 s against 81.87263 s in 6.2 s).
+// Not on smaller ones: a 6-joint, 8-via problem ended 0.37 % higher from one grid start alone.
 constexpr double kGridRestartGain = 1e-3;
 // Time-jerk's piecewise-constant-jerk stage (lower_by_grid): 100 steps per segment, fewer where the segments times
 // the joints would exceed 1,800 jerk values (the default problem's size: 1.3 s for both stages there), at least 8.
@@ -224,7 +228,8 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     // Two starts or more, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h,
     // 20 steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
     // which the exact search reaches basins the first did not; again from the best while that gains
-    // (kGridRestartGain), as long as the first half of the time lasts. Measured on the 20 random problems of the tests
+    // (kGridRestartGain), as long as the first half of the time lasts; problems of more than kMaxRestartedViaStates
+    // joint via states take the grid start alone, from the NLP's via states. Measured on the 20 random problems of the tests
     // against the former second start, a 16-step grid from the stopping seed, in the same total time: problem 17
     // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
     // +0.003 / -0.003 %; at 8 steps the grid gained nothing. From a 16-step grid problem 17 ends 0.003 % above its
@@ -239,20 +244,22 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     const WaypointStates start =
         nlp_solved ? find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x))
                    : seed.states;
-    ViaStatePolish best = exact_via_states(problem, start, half, r.search_evaluations);
     const int via_states = problem.num_joints() * (static_cast<int>(problem.waypoints.size()) - 2);
-    const int restarts = via_states <= kMaxRestartedViaStates ? kMaxGridRestarts : 1;
-    for (int restart = 0; restart < restarts; ++restart) {
-      const std::optional<WaypointStates> grid = seed_grid_states(problem, best.states, options);
+    const bool small = via_states <= kMaxRestartedViaStates;
+    std::optional<ViaStatePolish> best;
+    if (small) best = exact_via_states(problem, start, half, r.search_evaluations);
+    for (int restart = 0; restart < (small ? kMaxGridRestarts : 1); ++restart) {
+      const std::optional<WaypointStates> grid = seed_grid_states(problem, best ? best->states : start, options);
       if (!grid) break;
       ViaStatePolish next = exact_via_states(problem, *grid, half, r.search_evaluations);
-      const bool gained = next.duration < best.duration * (1.0 - kGridRestartGain);
-      if (next.duration < best.duration) best = std::move(next);
+      const bool gained = best && next.duration < best->duration * (1.0 - kGridRestartGain);
+      if (!best || next.duration < best->duration) best = std::move(next);
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
       if (!gained || elapsed > half.max_seconds) break;
     }
+    if (!best) best = exact_via_states(problem, start, half, r.search_evaluations);  // no grid start converged
     r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    PiecewisePolynomial searched = jerk_limited_trajectory(problem, best.states);
+    PiecewisePolynomial searched = jerk_limited_trajectory(problem, best->states);
     if (!nlp_solved) {
       // The result is the search's, verified as every result is; the status still names the NLP's.
       r.solver.status += " in the NLP; the result is the via-state search's, from the seed's via states";
