@@ -53,10 +53,9 @@ void run(benchmark::State& state, const char* solver) {
   state.counters["seed_s"] = r.seed_objective;
   if (r.nlp_duration) state.counters["nlp_s"] = *r.nlp_duration;
   state.counters["evaluations"] = r.search_evaluations;
-  if (state.range(0) <= 10) {  // the 50-via grid (30,600 steps) takes minutes: its gap is in the README, measured apart
-    const optimise::GridBound bound = optimise::grid_bound(p, optimise::kDefaultGridSteps, options, r.trajectory);
-    if (bound.feasible) state.counters["gap_to_bound_pct"] = 100.0 * (r.trajectory.duration() / bound.duration - 1.0);
-  }
+  // The 50-via grid (30,600 steps) takes about 50 s.
+  const optimise::GridBound bound = optimise::grid_bound(p, optimise::kDefaultGridSteps, options, r.trajectory);
+  if (bound.feasible) state.counters["gap_to_bound_pct"] = 100.0 * (r.trajectory.duration() / bound.duration - 1.0);
 }
 
 void BM_MinTime_6Joints_Ipopt(benchmark::State& state) { run(state, "ipopt"); }
