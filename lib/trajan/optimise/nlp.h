@@ -59,8 +59,9 @@ struct NlpOptions {
   // (grid_bound.h) needs about 40 % fewer iterations with it.
   bool adaptive_barrier = false;
   // MUMPS's diagonal scaling and AMF ordering instead of its automatic choice (Ipopt's mumps_scaling 77,
-  // mumps_pivot_order 7). On the grid NLPs (grid_bound.h) the automatic scaling, recomputed at every
-  // factorisation, was a third of each iteration (the benchmark's 10-via seed grid: 27 -> 17 ms); the ordering is
+  // mumps_pivot_order 7), for large sparse transcriptions (the grid NLPs of grid_bound.h, path-min-time's jerk
+  // stage). On the grids the automatic scaling, recomputed at every factorisation, was a third of each iteration
+  // (the benchmark's 10-via seed grid: 27 -> 17 ms); the min-time and quintic NLPs gained nothing. The ordering is
   // named because without that scaling the automatic choice can fall on SCOTCH, whose random seed made results
   // differ from run to run.
   bool diagonal_scaling = false;
