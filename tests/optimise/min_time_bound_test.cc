@@ -186,21 +186,35 @@ TEST_CASE("via-state search: ends no worse than its start, at a total its trajec
   }
 }
 
+// Polishes from the stopping states (at rest at every via point: far from the optimum) and checks that the total
+// falls by more than `gain` (relative) and that the trajectory of the polished states takes it, within the limits.
+ViaStatePolish check_polish_from_rest(const Problem& p, double gain) {
+  const WaypointStates start = stopping_states(p);
+  double before = 0.0;
+  for (const double T : least_durations(p, start)) before += T;
+  const ViaStatePolish polished = polish_via_states(p, start, solver_options("ipopt"));
+  INFO(describe(p) << ": from " << before << " s to " << polished.duration << " s in " << polished.rounds
+                   << " rounds");
+  CHECK(polished.duration < before * (1.0 - gain));
+  const PiecewisePolynomial t = jerk_limited_trajectory(p, polished.states);
+  CHECK_THAT(t.duration(), WithinRel(polished.duration, 1e-9));
+  CHECK(limit_violation(t, p) <= 1e-6);
+  return polished;
+}
+
 TEST_CASE("via-state polish: never raises the exact total, which the trajectory then takes", "[optimise]") {
-  // From the stopping states (at rest at every via point: far from the optimum) on random problems.
   for (int c = 0; c < 5; ++c) {
     const Problem p = random_via_problem(2 + c, 1 + c % 3, 900 + static_cast<unsigned>(c));
-    const WaypointStates start = stopping_states(p);
-    double before = 0.0;
-    for (const double T : least_durations(p, start)) before += T;
-    const ViaStatePolish polished = polish_via_states(p, start, solver_options("ipopt"));
-    INFO(describe(p) << ": from " << before << " s to " << polished.duration << " s in " << polished.rounds
-                     << " rounds");
-    CHECK(polished.duration < before);
-    CHECK(polished.rounds >= 1);
-    const PiecewisePolynomial t = jerk_limited_trajectory(p, polished.states);
-    CHECK_THAT(t.duration(), WithinRel(polished.duration, 1e-9));
-    CHECK(limit_violation(t, p) <= 1e-6);
+    CHECK(check_polish_from_rest(p, 0.0).rounds >= 1);
+  }
+}
+
+TEST_CASE("via-state polish by windows: many via points (240 via variables, above what one NLP takes) polished, "
+          "never raised", "[optimise]") {
+  // Windows of 3 via points moved along the problem (via_state_polish.h).
+  for (const auto& [joints, vias] : {std::pair{6, 20}, std::pair{3, 6}}) {
+    const Problem p = random_via_problem(joints, vias, 950 + static_cast<unsigned>(vias));
+    CHECK(check_polish_from_rest(p, 1e-3).rounds >= vias - 2);  // every window at least once
   }
 }
 

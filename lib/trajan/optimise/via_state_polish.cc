@@ -14,11 +14,19 @@ constexpr double kTrustRegion = 0.05;     // each via variable moves at most thi
 constexpr double kDifferenceStep = 1e-7;  // of each variable's limit, for the central differences of T*
 constexpr int kMaxRounds = 10;
 // SLSQP is dense (a least-squares QP of all variables per iteration): above this many via variables (16 via points
-// of 6 joints) one round took seconds, so larger problems are left to the search.
-constexpr std::size_t kMaxVariables = 200;
+// of 6 joints) one round took seconds, so no NLP has more.
+constexpr int kMaxVariables = 200;
 constexpr double kConstraintTolerance = 1e-6;  // [s]
 constexpr int kMaxIterations = 500;       // SLSQP evaluations per round
 constexpr double kRoundGain = 1e-9;       // a round that gains less (relative) ends the polish
+// Problems of more via points are polished window by window: this many via points at a time, the states at its ends
+// held, the window moved on by one via point, in sweeps along the problem until one gains less than kRoundGain or
+// after kMaxSweeps (fewer via points where the joints are so many that a window would exceed kMaxVariables).
+// Measured on the benchmark's 50-via problem after its search, two sweeps: windows of 3 via points moved by one
+// lowered it by 2.9e-5 relative in 0.6 s, as much as windows of 4 in 1.0 s; of 2, 2.0e-5 in 0.2 s; moved on by two
+// or more, 0.6e-5..2.2e-5.
+constexpr int kWindowViaPoints = 3;
+constexpr int kMaxSweeps = 3;
 
 double sum(const std::vector<double>& v) {
   double s = 0.0;
@@ -173,14 +181,8 @@ class EpigraphNlp final : public Nlp {
   std::vector<Pair> pairs_;
 };
 
-}  // namespace
-
-ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& start, const NlpOptions& options) {
-  ViaStatePolish best{start, 0.0, false, 0, 0};
-  best.states.durations = least_durations(problem, start);
-  best.duration = sum(best.states.durations);
-  const auto via_variables = static_cast<std::size_t>(num_state_variables(problem)) - best.states.durations.size();
-  if (!std::isfinite(best.duration) || via_variables > kMaxVariables) return best;
+// Rounds of the epigraph NLP from `best` (durations and total exact), re-centred at each, while they gain.
+void polish_rounds(const Problem& problem, const NlpOptions& options, ViaStatePolish& best) {
   NlpOptions quiet = options;
   quiet.on_iteration = nullptr;
   quiet.max_iterations = kMaxIterations;
@@ -204,6 +206,64 @@ ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& s
     best.duration = after;
     best.improved = true;
     if (small_gain) break;
+  }
+}
+
+// Waypoints `first` .. `last` of the problem as a problem of their own, its ends held at the states of `states`.
+Problem window_problem(const Problem& problem, const WaypointStates& states, int first, int last) {
+  Problem window = problem;
+  window.waypoints.assign(problem.waypoints.begin() + first, problem.waypoints.begin() + last + 1);
+  window.waypoints.front().qd = states.velocity.row(first).transpose();
+  window.waypoints.front().qdd = states.acceleration.row(first).transpose();
+  window.waypoints.back().qd = states.velocity.row(last).transpose();
+  window.waypoints.back().qdd = states.acceleration.row(last).transpose();
+  std::vector<double>& least = window.optimise.min_segment_durations;
+  const auto begin = static_cast<std::size_t>(first), end = static_cast<std::size_t>(last);
+  least.assign(least.begin() + static_cast<std::ptrdiff_t>(std::min(begin, least.size())),
+               least.begin() + static_cast<std::ptrdiff_t>(std::min(end, least.size())));
+  return window;
+}
+
+// Sweeps of windows of kWindowViaPoints via points along the problem; a window's polish changes only its own
+// segments, so the whole total falls by what the window's does.
+void polish_windows(const Problem& problem, const NlpOptions& options, int via_points, ViaStatePolish& best) {
+  const int segments = static_cast<int>(problem.waypoints.size()) - 1;
+  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+    const double before = best.duration;
+    for (int first = 0; first + via_points < segments; ++first) {
+      const int last = first + via_points + 1, rows = last - first + 1;
+      const Problem window = window_problem(problem, best.states, first, last);
+      ViaStatePolish part{{}, 0.0, false, 0, 0};
+      part.states = {{best.states.durations.begin() + first, best.states.durations.begin() + last},
+                     best.states.velocity.middleRows(first, rows), best.states.acceleration.middleRows(first, rows)};
+      part.duration = sum(part.states.durations);
+      polish_rounds(window, options, part);
+      best.rounds += part.rounds;
+      best.iterations += part.iterations;
+      if (!part.improved) continue;
+      std::copy(part.states.durations.begin(), part.states.durations.end(), best.states.durations.begin() + first);
+      best.states.velocity.middleRows(first, rows) = part.states.velocity;
+      best.states.acceleration.middleRows(first, rows) = part.states.acceleration;
+      best.duration = sum(best.states.durations);
+      best.improved = true;
+    }
+    if (!(best.duration < before * (1.0 - kRoundGain))) break;
+  }
+}
+
+}  // namespace
+
+ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& start, const NlpOptions& options) {
+  ViaStatePolish best{start, 0.0, false, 0, 0};
+  best.states.durations = least_durations(problem, start);
+  best.duration = sum(best.states.durations);
+  if (!std::isfinite(best.duration)) return best;
+  const int via_points = static_cast<int>(problem.waypoints.size()) - 2;
+  const int per_window = std::min(kWindowViaPoints, kMaxVariables / (2 * problem.num_joints()));
+  if (via_points <= per_window) {
+    polish_rounds(problem, options, best);
+  } else if (per_window >= 1) {
+    polish_windows(problem, options, per_window, best);
   }
   return best;
 }

@@ -31,8 +31,13 @@ struct ViaStatePolish {
 };
 
 // `start` must have finite least durations (a result of search_via_states). Same preconditions as the search.
-// Rounds end when one gains less than 1e-9 (relative) or after 10. Problems with more than 200 via variables (16 via
-// points of 6 joints) are returned unpolished: SLSQP is dense, and a round took seconds there.
+// Rounds end when one gains less than 1e-9 (relative) or after 10. Problems of more than 3 via points are polished
+// window by window: 3 via points at a time (fewer where that would be more than 200 via variables: SLSQP is dense),
+// the states at the window's ends held, the window moved on by one, in up to 3 sweeps. On the benchmark's 50-via
+// problem, which had no polish before (a round of all its 600 variables took seconds), the result fell by 5.1e-5
+// relative; on 36 random problems of 2-6 joints and 1-27 via points the results moved by -3.4e-5..+1.7e-6 relative
+// against the whole-problem polish (a 6-joint, 15-via one took 1.5 s instead of 14, a 5-joint, 10-via one 4.3 s
+// instead of 1.9).
 ViaStatePolish polish_via_states(const Problem& problem, const WaypointStates& start, const NlpOptions& options);
 
 }  // namespace trajan::optimise
