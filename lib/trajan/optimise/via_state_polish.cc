@@ -224,7 +224,7 @@ Problem window_problem(const Problem& problem, const WaypointStates& states, int
   return window;
 }
 
-// Sweeps of windows of kWindowViaPoints via points along the problem; a window's polish changes only its own
+// Sweeps of windows of `via_points` via points along the problem; a window's polish changes only its own
 // segments, so the whole total falls by what the window's does.
 void polish_windows(const Problem& problem, const NlpOptions& options, int via_points, ViaStatePolish& best) {
   const int segments = static_cast<int>(problem.waypoints.size()) - 1;
