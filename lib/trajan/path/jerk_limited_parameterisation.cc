@@ -95,8 +95,8 @@ TimeOptimalPath jerk_limited_parameterisation(const PiecewisePolynomial& path, c
   const std::vector<GridPoint> grid =
       path_grid_at(path, limits, options, time_uniform_grid(path, fastest, options));
   const JerkLimitedTranscription nlp(grid, limits, options.robot, seed_on(grid, fastest));
-  // MUMPS's diagonal scaling (optimise/nlp.h), as for the grid NLPs: the UR5 benchmark's stage 327 -> 234 ms, the
-  // same 33 iterations and duration.
+  // MUMPS's diagonal scaling (optimise/nlp.h), as for the grid NLPs: the UR5 benchmark's stage 327 -> 239 ms
+  // (median of 3), the same 33 iterations and duration.
   optimise::NlpOptions stage_options = nlp_options;
   stage_options.diagonal_scaling = true;
   JerkStage stage{true, optimise::solve_with_ipopt(nlp, stage_options), fastest.duration()};
