@@ -44,7 +44,7 @@ constexpr double kSeedGridNearlySlowest = 0.05;
 // 50-via problem (300 joint via states) a second restart took 5.3 s for 1.3e-5 lower. Larger problems take one grid
 // start, from the NLP's via states, and no search from those: on 18 random problems of 4-6 joints and 12-27 via
 // points that search and a grid start from its result took 2.0-13.9 s and ended within -1.6e-5..+6.9e-5 relative of
-// the one grid start's 1.2-2.7 s (the benchmark's 50-via problem: 81.87422 s in 7.5 s against 81.87263 s in 6.2 s).
+// the one grid start's 1.2-2.7 s (the benchmark's 50-via problem: 81.87422 s in 7.5 s against 81.87263 s in 5.7 s).
 // Not on smaller ones: a 6-joint, 8-via problem ended 0.37 % higher from one grid start alone.
 constexpr double kGridRestartGain = 1e-3;
 // Time-jerk's piecewise-constant-jerk stage (lower_by_grid): 100 steps per segment, fewer where the segments times

@@ -937,11 +937,10 @@ JointMotion blend(const JointMotion& a, const JointMotion& b, double lambda) {
 // free level is left. Where no limit binds it ends farthest along in that time: just above an optimum with a
 // blocked interval every cruise member fell short of the goal and this one beyond it (e.g. 0.49190 s from
 // (1.6798, -3.1422) to (1.7965, 3.0002) over 0.75714 under V 1.9404, A 4.2178, J 18.752: 4.8e-4 beyond).
-bool three_ramps_of_duration(const Frame& f, double T, Candidate& c) {
+std::optional<Candidate> three_ramps_of_duration(const Frame& f, double T) {
   const double D = (f.J * T + f.a0 - f.af) / 2.0;
-  if (!(D > 0.0)) return false;
-  c = three_ramps(f, D / f.J);
-  return true;
+  if (!(D > 0.0)) return std::nullopt;
+  return three_ramps(f, D / f.J);
 }
 
 std::optional<JointMotion> family_of_duration(const JointMotion& braked, const MotionState& to,
@@ -966,13 +965,14 @@ std::optional<JointMotion> family_of_duration(const JointMotion& braked, const M
   }
   // A side still empty: the three ramps of that duration, in either frame.
   for (const Frame& frame : {f, mirrored(f)}) {
-    Candidate c;
-    if ((bracket.short_of && bracket.beyond) || !three_ramps_of_duration(frame, T, c)) continue;
+    if (bracket.short_of && bracket.beyond) continue;
+    const std::optional<Candidate> c = three_ramps_of_duration(frame, T);
+    if (!c) continue;
     const Tolerance tol = tolerance_of(frame);
     Collector check;
-    const double miss = consider(c, frame, tol, check);
+    const double miss = consider(*c, frame, tol, check);
     if (check.found) return realised(braked, check.best, check.best_dir, l);
-    if (!std::isnan(miss)) FixedDuration{frame, T, tol, Family::four_ramps, near, bracket}.note(c, miss);
+    if (!std::isnan(miss)) FixedDuration{frame, T, tol, Family::four_ramps, near, bracket}.note(*c, miss);
   }
   if (!bracket.short_of || !bracket.beyond) return std::nullopt;
   const JointMotion below = realised(braked, *bracket.short_of, bracket.short_dir, l),
