@@ -202,6 +202,29 @@ ViaStatePolish check_polish_from_rest(const Problem& p, double gain) {
   return polished;
 }
 
+TEST_CASE("min-time above 60 joint via states: the NLP only starts the grid, the result is the search's, never above "
+          "the grid bound", "[optimise][grid_bound]") {
+  // 4 joints through 16 via points (64 joint via states): one grid start from the NLP's via states, the NLP solved to
+  // a start's precision only (optimiser.cc). Measured: 26.39862 s against the NLP's 28.6266 s, 0.065 % below the
+  // 30-step bound and 0.0053 % below the 100-step one (computed with TRAJAN_RANDOM_SCALE set).
+  const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
+  const Problem p = random_via_problem(4, 16, 1000);
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  REQUIRE(r.solver.termination == Termination::kSuccess);
+  REQUIRE(r.nlp_duration.has_value());
+  const GridBound b = grid_bound(p, full ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
+  INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s (" << r.solver.status
+                  << "), grid " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
+  REQUIRE(b.feasible);
+  const double gap = r.trajectory.duration() / b.duration - 1.0;
+  CHECK(gap <= 1e-6);
+  CHECK(gap >= (full ? -1e-3 : -1e-2));
+  CHECK(r.trajectory.duration() < *r.nlp_duration);
+  CHECK(limit_violation(r.trajectory, p) <= 1e-6);
+  WARN("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, " << 100.0 * gap
+                  << " % against the grid bound");
+}
+
 TEST_CASE("via-state polish: never raises the exact total, which the trajectory then takes", "[optimise]") {
   for (int c = 0; c < 5; ++c) {
     const Problem p = random_via_problem(2 + c, 1 + c % 3, 900 + static_cast<unsigned>(c));

@@ -24,15 +24,20 @@ namespace {
 
 // Relative tolerance of the verification at exact extrema (issue 3).
 constexpr double kLimitTolerance = 1e-6;
-// Steps per segment of the coarse grid optimum that starts the second via-state search, its Ipopt iterations at most
-// (measured: 12-43 on the tests' random problems, 43 under the Panda's published limits) and its tolerances: it is
-// only a start, and solved to 1e-10 the benchmark's 10-via grid took 68 iterations, half of them on digits the
-// search does not need (stopping at the first iterate within 1e-5: 34 iterations, the 20 random problems' results
-// within 5e-6 relative of those from the fully solved grid, all still below their 100-step bounds).
+// Steps per segment of the coarse grid optimum that starts the second via-state search and its Ipopt iterations at
+// most (measured: 12-43 on the tests' random problems, 43 under the Panda's published limits).
 constexpr int kSeedGridSteps = 20;
 constexpr int kSeedGridIterations = 500;
-constexpr double kSeedGridTolerance = 1e-6;
-constexpr double kSeedGridAcceptable = 1e-5;
+// The tolerances of a solve that only starts the search: Ipopt stops at the first iterate within kStartAcceptable.
+// The seed grid: solved to 1e-10 the benchmark's 10-via grid took 68 iterations, half of them on digits the search
+// does not need (34 iterations, the 20 random problems' results within 5e-6 relative of those from the fully solved
+// grid, all still below their 100-step bounds). The NLP of a problem of more than kMaxRestartedViaStates joint via
+// states, which only starts the grid and the search: on the benchmark's 50-via problem 167 -> 88 iterations,
+// 1.94 -> 0.92 s (its last 79 iterations lowered it by 2.7e-6 relative), the whole run 6.1 -> 5.2 s; on 23 random
+// problems of 3-6 joints and 11-60 via points 57.2 -> 50.9 s in all, 20 faster (by up to 24 %), two slower (6 joints
+// through 18 and 21 via points, by 24 and 7 %), the results within -9.4e-6..+2.1e-5 relative.
+constexpr double kStartTolerance = 1e-6;
+constexpr double kStartAcceptable = 1e-5;
 // The seed grid is solved for the joints within this fraction of the slowest of some segment alone (as the polish
 // constrains them, via_state_polish.h): the others have slack everywhere and keep their via states.
 constexpr double kSeedGridNearlySlowest = 0.05;
@@ -161,6 +166,13 @@ Problem with_joints(const Problem& problem, const std::vector<int>& joints) {
   return p;
 }
 
+// Solves that only start the search stop at a start's precision.
+void as_start(NlpOptions& options) {
+  options.tolerance = kStartTolerance;
+  options.acceptable_tolerance = kStartAcceptable;
+  options.acceptable_iterations = 1;
+}
+
 // The second start: a coarse grid optimum (grid_bound.h) from the trajectory of `states`, solved for the joints
 // within kSeedGridNearlySlowest of the slowest of some segment alone, the others keeping their via states; none where
 // Ipopt does not converge. Measured: on the benchmark's 2-via problem 2 of the 6 joints, the grid 157 -> 31 ms and
@@ -182,9 +194,7 @@ std::optional<WaypointStates> seed_grid_states(const Problem& problem, const Way
   NlpOptions coarse = options;
   coarse.on_iteration = nullptr;
   coarse.max_iterations = kSeedGridIterations;
-  coarse.tolerance = kSeedGridTolerance;
-  coarse.acceptable_tolerance = kSeedGridAcceptable;
-  coarse.acceptable_iterations = 1;
+  as_start(coarse);
   const GridBound grid = grid_bound(sub, kSeedGridSteps, coarse, jerk_limited_trajectory(sub, sub_states));
   if (grid.solver.termination != Termination::kSuccess) return std::nullopt;
   WaypointStates merged = states;
@@ -215,21 +225,27 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     r.analytic = true;
     return r;
   }
-  const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
-  r.solver = solve(*nlp, options);
-  r.trajectory = min_time_trajectory(*nlp, r.solver.x);
   // The NLP passes the via points at zero acceleration in its seed's phase structure; the exact search frees both.
   // Not with task-space rows (G-code): the feed inside a move is met by the caller's rounds of segment duration
   // bounds, which converge on the NLP's cruise-family moves and not on the search's time-optimal ones (measured:
   // eight rounds, each longer).
-  if (!problem.has_times() && problem.optimise.via_speed_limits.empty()) {
+  const bool searched = !problem.has_times() && problem.optimise.via_speed_limits.empty();
+  const int via_states = problem.num_joints() * (static_cast<int>(problem.waypoints.size()) - 2);
+  const bool small = via_states <= kMaxRestartedViaStates;
+  const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
+  NlpOptions nlp_options = options;
+  if (searched && !small) as_start(nlp_options);
+  r.solver = solve(*nlp, nlp_options);
+  r.trajectory = min_time_trajectory(*nlp, r.solver.x);
+  if (searched) {
     const bool nlp_solved = r.solver.termination == Termination::kSuccess;
     if (nlp_solved) r.nlp_duration = r.trajectory.duration();
     // Two starts or more, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h,
     // 20 steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
     // which the exact search reaches basins the first did not; again from the best while that gains
     // (kGridRestartGain), as long as the first half of the time lasts; problems of more than kMaxRestartedViaStates
-    // joint via states take the grid start alone, from the NLP's via states. Measured on the 20 random problems of the tests
+    // joint via states take the grid start alone, from the NLP's via states (the NLP solved to a start's precision
+    // only, kStartTolerance). Measured on the 20 random problems of the tests
     // against the former second start, a 16-step grid from the stopping seed, in the same total time: problem 17
     // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
     // +0.003 / -0.003 %; at 8 steps the grid gained nothing. From a 16-step grid problem 17 ends 0.003 % above its
@@ -244,8 +260,6 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
     const WaypointStates start =
         nlp_solved ? find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x))
                    : seed.states;
-    const int via_states = problem.num_joints() * (static_cast<int>(problem.waypoints.size()) - 2);
-    const bool small = via_states <= kMaxRestartedViaStates;
     std::optional<ViaStatePolish> best;
     if (small) best = exact_via_states(problem, start, half, r.search_evaluations);
     for (int restart = 0; restart < (small ? kMaxGridRestarts : 1); ++restart) {
@@ -268,7 +282,8 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
           summarise(searched, problem.limits, problem.start_acceleration(), problem.goal_acceleration())
               .max_violation;
       r.trajectory = std::move(searched);
-    } else if (searched.duration() < r.trajectory.duration()) {
+    } else if (!small || searched.duration() < r.trajectory.duration()) {
+      // A large problem's NLP, solved to a start's precision (as_start), is a start and never the result.
       r.trajectory = std::move(searched);
     }
   }
