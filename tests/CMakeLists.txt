@@ -50,7 +50,8 @@ add_executable(trajan_tests
   identify/identify_test.cc
   optimise/optimiser_test.cc
   optimise/min_time_bound_test.cc
-  optimise/transcription_test.cc)
+  optimise/transcription_test.cc
+  optimise/interior_point_test.cc)
 # The real Panda log (Gaz et al. 2019) is GPL-3.0: it is never copied into the project; its test reads it by path
 # from ../shared and exists only where that folder does.
 set(TRAJAN_PANDA_LOG_DIR "${PROJECT_SOURCE_DIR}/../shared/data/logs/panda_gaz2019")

@@ -134,6 +134,7 @@ add_library(trajan_optimise
   optimise/active_limits.cc
   optimise/nlp.cc
   optimise/ipopt_backend.cc
+  optimise/interior_point.cc
   optimise/nlopt_backend.cc
   optimise/smooth_transcription.cc
   optimise/optimiser.cc)

@@ -392,14 +392,16 @@ GridBound grid_optimum(const Problem& problem, int steps_per_segment, const NlpO
                        const PiecewisePolynomial& start, const GridObjective& objective) {
   const std::unique_ptr<GridNlp> grid = make_grid_nlp(problem, steps_per_segment, start, objective);
   const GridNlp& nlp = *grid;
-  // Ipopt whatever the backend asked: the grid NLP is large and sparse, and NLopt's SLSQP works on dense matrices.
+  // Ipopt unless the backend asked is trajan's interior point (the optimiser's seed grid): the grid NLP is large and
+  // sparse, and NLopt's SLSQP works on dense matrices.
   // The adaptive barrier: measured on the 20 random problems of the tests at 100 steps, 1,937 -> 1,153 iterations
   // in all, every bound the same within 1.5e-8 relative. MUMPS's diagonal scaling (nlp.h): the bound tests
   // 24.8 -> 17.5 s, `--verify` on the default problem 4.4 -> 2.4 s (the same bound).
   NlpOptions grid_options = options;
   grid_options.adaptive_barrier = true;
   grid_options.diagonal_scaling = true;
-  NlpResult solved = solve_with_ipopt(nlp, grid_options);
+  NlpResult solved = options.backend == "interior-point" ? solve_with_interior_point(nlp, options)
+                                                         : solve_with_ipopt(nlp, grid_options);
   GridBound b{solved.x.head(nlp.steps()).sum(), nlp.waypoint_states(solved.x), nlp.trajectory(solved.x), solved,
               false, {}};
   if (b.solver.max_violation > 1e-7) {

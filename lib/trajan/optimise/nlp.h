@@ -45,7 +45,7 @@ class Nlp {
 using IterationCallback = std::function<void(int iteration, double objective, double violation)>;
 
 struct NlpOptions {
-  std::string backend = "ipopt";        // ipopt | nlopt
+  std::string backend = "ipopt";        // ipopt | nlopt | interior-point (grid_bound.h's grids only)
   std::string nlopt_algorithm = "slsqp";  // slsqp | mma | ccsaq (NLopt's gradient-based local solvers)
   int max_iterations = 3000;
   double max_seconds = 60.0;  // wall-clock bound [s]
@@ -82,6 +82,11 @@ struct NlpResult {
 NlpResult solve(const Nlp& nlp, const NlpOptions& options);
 NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options);
 NlpResult solve_with_nlopt(const Nlp& nlp, const NlpOptions& options);
+// trajan's own primal-dual interior point on Eigen's sparse LDL^T (interior_point.cc), for NLPs with an exact
+// Hessian whose KKT matrices are banded (the grid transcriptions, grid_bound.h): backend "interior-point". It honours
+// tolerance, constraint_tolerance, max_iterations, max_seconds and on_iteration; the acceptable level and the MUMPS
+// options are Ipopt's.
+NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options);
 
 // max over variable bounds and constraints of how far x lies outside them.
 double max_violation(const Nlp& nlp, const Eigen::VectorXd& x);

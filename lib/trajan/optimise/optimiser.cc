@@ -195,7 +195,14 @@ std::optional<WaypointStates> seed_grid_states(const Problem& problem, const Way
   coarse.on_iteration = nullptr;
   coarse.max_iterations = kSeedGridIterations;
   as_start(coarse);
-  const GridBound grid = grid_bound(sub, kSeedGridSteps, coarse, jerk_limited_trajectory(sub, sub_states));
+  // trajan's interior point (interior_point.cc), Ipopt where it does not converge.
+  coarse.backend = "interior-point";
+  const PiecewisePolynomial from = jerk_limited_trajectory(sub, sub_states);
+  GridBound grid = grid_bound(sub, kSeedGridSteps, coarse, from);
+  if (grid.solver.termination != Termination::kSuccess) {
+    coarse.backend = "ipopt";
+    grid = grid_bound(sub, kSeedGridSteps, coarse, from);
+  }
   if (grid.solver.termination != Termination::kSuccess) return std::nullopt;
   WaypointStates merged = states;
   merged.durations = grid.states.durations;
