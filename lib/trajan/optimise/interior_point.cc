@@ -13,8 +13,9 @@
 //    keeps the matrix quasi-definite; delta_w is raised until D has exactly as many negative entries as there are
 //    constraints (the inertia of a step that descends), as Ipopt's inertia correction does;
 //  - fraction to the boundary tau = max(0.99, 1 - mu); a filter line search on (||c||_1, phi_mu) with Ipopt's
-//    switching condition and Armijo rule, without second-order corrections or a restoration phase (a failed line
-//    search ends the solve, and says so);
+//    switching condition and Armijo rule, without second-order corrections or a restoration phase (where no trial
+//    point is acceptable only the bound multipliers move; after kMaxFailedSearches such steps in a row the solve
+//    ends with Line_Search_Failed);
 //  - the constraint multipliers lambda move by the bound multipliers' step (Ipopt's alpha_for_y = dual): by the
 //    primal step they grew until the inertia correction dominated (the default problem's seed grid 332 iterations
 //    instead of 55, the 40 random problems' 100-step grids 4,013 instead of 2,911);
