@@ -51,7 +51,7 @@ void run(benchmark::State& state, const char* solver) {
   state.counters["iterations"] = r.solver.iterations;
   state.counters["duration_s"] = r.trajectory.duration();
   state.counters["seed_s"] = r.seed_objective;
-  if (r.nlp_duration) state.counters["nlp_s"] = *r.nlp_duration;
+  if (r.start_duration) state.counters["start_s"] = *r.start_duration;
   state.counters["evaluations"] = r.search_evaluations;
   // The 50-via grid (30,600 steps) takes about 50 s.
   const optimise::GridBound bound = optimise::grid_bound(p, optimise::kDefaultGridSteps, options, r.trajectory);

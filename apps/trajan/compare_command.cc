@@ -74,8 +74,8 @@ Outcome run_profile(const Problem& problem, const std::string& name, const std::
     }
     p.optimise.objective = name;
     const optimise::OptimisationResult r = optimise::optimise(p, optimise::solver_options(p.optimise.solver));
-    if (r.solver.termination != Termination::kSuccess) return {std::nullopt, "failed", p.optimise.solver + ": " + r.solver.status};
-    return {r.trajectory, "ok", p.optimise.solver + ": " + r.solver.status};
+    if (r.solver.termination != Termination::kSuccess) return {std::nullopt, "failed", r.solved_by + ": " + r.solver.status};
+    return {r.trajectory, "ok", r.solved_by + ": " + r.solver.status};
   } catch (const InvalidInput& e) {
     return {std::nullopt, "skipped", e.what()};
   }

@@ -62,16 +62,16 @@ std::string improvement(const optimise::OptimisationResult& r, const std::string
 
 void print_solver_summary(const Problem& p, const optimise::OptimisationResult& r) {
   std::cout << "optimise " << p.optimise.objective << " with "
-            << (r.analytic ? "the jerk-limited state-to-state solver" : p.optimise.solver) << ": " << r.solver.status
+            << r.solved_by << ": " << r.solver.status
             << " ("
             << to_string(r.solver.termination) << "), " << r.solver.iterations << " iterations, "
             << std::setprecision(4) << 1e3 * r.solver.seconds << " ms";
   if (r.refinements > 0) std::cout << ", " << r.refinements << " limit refinements";
   std::cout << "\nobjective " << improvement(r, p.optimise.objective) << ", max constraint violation "
             << std::setprecision(3) << r.solver.max_violation << "\n";
-  if (r.nlp_duration) {
-    std::cout << "exact search over the via states: " << std::setprecision(9) << r.trajectory.duration()
-              << " s from the NLP's " << *r.nlp_duration << " s (" << r.search_evaluations << " evaluations, "
+  if (r.start_duration) {
+    std::cout << "exact search over the via states: " << std::setprecision(9) << r.trajectory.duration() << " s from "
+              << r.start << "'s " << *r.start_duration << " s (" << r.search_evaluations << " evaluations, "
               << std::setprecision(4) << 1e3 * r.search_seconds << " ms)\n";
   }
 }
@@ -140,8 +140,8 @@ optimise::NlpOptions nlp_options(const Problem& p, bool quiet) {
   return o;
 }
 
-int report_failure(const Problem& p, const optimise::OptimisationResult& r) {
-  std::cerr << "trajan optimise: " << p.optimise.solver << " ended with " << r.solver.status << " ("
+int report_failure(const optimise::OptimisationResult& r) {
+  std::cerr << "trajan optimise: " << r.solved_by << " ended with " << r.solver.status << " ("
             << to_string(r.solver.termination) << ") after " << r.solver.iterations << " iterations, objective "
             << r.solver.objective << ", constraint violation " << r.solver.max_violation
             << "; nothing written\n";
@@ -167,7 +167,7 @@ int run_sweep(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outp
     }
     problem.optimise.weight_jerk = w;
     const optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
-    if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+    if (r.solver.termination != Termination::kSuccess) return report_failure(r);
     const TrajectorySummary s =
         summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
     double jerk_cost = 0.0;
@@ -278,7 +278,7 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
 
   if (gcode && spec.objective == "min-time") constrain_via_tool_speeds(problem, *gcode);
   optimise::OptimisationResult r = optimise::optimise(problem, nlp_options(problem, o.quiet));
-  if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+  if (r.solver.termination != Termination::kSuccess) return report_failure(r);
   if (gcode && spec.objective == "min-time") {
     // The feeds bound the tool speed at the via points inside the NLP; inside the moves they (and the tool
     // acceleration limit) become lower bounds on the segment durations: a move too fast by a factor gets its
@@ -293,7 +293,7 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
         if (ratios[k] > 1.0) spec.min_segment_durations[k] = durations[k] * ratios[k] * (1.0 + 1e-6);
       }
       r = optimise::optimise(problem, nlp_options(problem, o.quiet));
-      if (r.solver.termination != Termination::kSuccess) return report_failure(problem, r);
+      if (r.solver.termination != Termination::kSuccess) return report_failure(r);
       std::cout << "task-space limits, round " << round << ": segment duration bounds raised, optimum "
                 << std::setprecision(9) << r.trajectory.duration() << " s\n";
     }

@@ -274,7 +274,9 @@ void bind_trajectories(py::module_& m) {
       .def_property_readonly("iterations", [](const optimise::OptimisationResult& r) { return r.solver.iterations; })
       .def_property_readonly("seconds", [](const optimise::OptimisationResult& r) { return r.solver.seconds; })
       .def_property_readonly("objective", [](const optimise::OptimisationResult& r) { return r.solver.objective; })
-      .def_readonly("nlp_duration", &optimise::OptimisationResult::nlp_duration)
+      .def_readonly("solved_by", &optimise::OptimisationResult::solved_by)
+      .def_readonly("start", &optimise::OptimisationResult::start)
+      .def_readonly("start_duration", &optimise::OptimisationResult::start_duration)
       .def_readonly("search_evaluations", &optimise::OptimisationResult::search_evaluations)
       .def_readonly("analytic", &optimise::OptimisationResult::analytic);
   m.def(

@@ -66,11 +66,11 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
   // optimum; it is computed in CI for the 2- and 3-joint problems and problem 17 (9 of 20, a few seconds each;
   // 20 s in all) and for all 20 with TRAJAN_RANDOM_SCALE set; the others are held to the 30-step bound, which lies
   // 0.04-0.18 % above the optimum.
-  // Measured against the 100-step bound: -0.018 % to -0.0009 %. Problem 17 (4 joints, 5 via points) has moved
-  // between -0.002 % and +0.003 % with bit-level changes of the solver, and ended 0.0032 % above it until the grid
-  // start was repeated while it gains (optimiser.cc): it is held to its 100-step bound in CI too. The bound at 100
-  // steps is held to 1e-6 above, as the 30-step one. The NLP alone (via points at zero acceleration) ended 0.7-12 %
-  // above the bound.
+  // Measured against the 100-step bound: the closest -0.0032 %. Problem 17 (4 joints, 5 via points) has moved
+  // between -0.002 % and +0.003 % with bit-level changes of the solver and of its starts: it is held to its 100-step
+  // bound in CI too. The bound at 100 steps is held to 1e-6 above, as the 30-step one. The search starts from the
+  // 20-step grid's optimum (optimiser.cc), an upper bound on its own result; the NLP alone (via points at zero
+  // acceleration) ended 0.7-12 % above the bound.
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {
@@ -78,17 +78,18 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
     const Problem p = random_via_problem(joints, vias, 700 + static_cast<unsigned>(c));
     const OptimisationResult r = optimise(p, solver_options("ipopt"));
     INFO("problem " << c << ", " << joints << " joints, " << vias << " vias: " << describe(p));
-    REQUIRE(r.nlp_duration.has_value());
+    REQUIRE(r.start_duration.has_value());
     const bool fine = full || joints <= 3 || c == 17;  // 17: the one whose basin moved above its bound (below)
     const GridBound b = grid_bound(p, fine ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
-    INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, grid (" << (fine ? 100 : 30)
-                    << " steps) " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
+    INFO("optimum " << r.trajectory.duration() << " s, from " << r.start << "'s " << *r.start_duration << " s, grid ("
+                    << (fine ? 100 : 30) << " steps) " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
     REQUIRE(b.feasible);
     const double gap = r.trajectory.duration() / b.duration - 1.0;
     worst_above = std::max(worst_above, gap);
     CHECK(gap <= 1e-6);
     CHECK(gap >= (fine ? -1e-3 : -1e-2));
-    CHECK(r.trajectory.duration() <= *r.nlp_duration);
+    CHECK(r.start == "the 20-step grid");
+    CHECK(r.trajectory.duration() <= *r.start_duration);  // the grid's trajectory passes the same via states
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }
   WARN("optimum against the grid bound: at most " << 100.0 * worst_above << " % above it");
@@ -202,27 +203,28 @@ ViaStatePolish check_polish_from_rest(const Problem& p, double gain) {
   return polished;
 }
 
-TEST_CASE("min-time above 60 joint via states: the NLP only starts the grid, the result is the search's, never above "
-          "the grid bound", "[optimise][grid_bound]") {
-  // 4 joints through 16 via points (64 joint via states): one grid start from the NLP's via states, the NLP solved to
-  // a start's precision only (optimiser.cc). Measured: 26.39862 s against the NLP's 28.6266 s, 0.065 % below the
-  // 30-step bound and 0.0053 % below the 100-step one (computed with TRAJAN_RANDOM_SCALE set).
+TEST_CASE("min-time through 16 via points: the grid start and the search, never above the grid bound",
+          "[optimise][grid_bound]") {
+  // 4 joints through 16 via points (64 joint via states; the 20 problems above have at most 30), where the polish
+  // goes window by window (via_state_polish.h). Measured: 26.39861 s against the 20-step grid's 26.4383 s, 0.065 %
+  // below the 30-step bound and 0.0054 % below the 100-step one (computed with TRAJAN_RANDOM_SCALE set).
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   const Problem p = random_via_problem(4, 16, 1000);
   const OptimisationResult r = optimise(p, solver_options("ipopt"));
   REQUIRE(r.solver.termination == Termination::kSuccess);
-  REQUIRE(r.nlp_duration.has_value());
+  REQUIRE(r.start_duration.has_value());
   const GridBound b = grid_bound(p, full ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
-  INFO("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s (" << r.solver.status
-                  << "), grid " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
+  INFO("optimum " << r.trajectory.duration() << " s, from " << r.start << "'s " << *r.start_duration << " s ("
+                  << r.solver.status << "), grid " << b.duration << " s (" << b.solver.status << ") "
+                  << b.infeasibility);
   REQUIRE(b.feasible);
   const double gap = r.trajectory.duration() / b.duration - 1.0;
   CHECK(gap <= 1e-6);
   CHECK(gap >= (full ? -1e-3 : -1e-2));
-  CHECK(r.trajectory.duration() < *r.nlp_duration);
+  CHECK(r.trajectory.duration() < *r.start_duration);
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
-  WARN("optimum " << r.trajectory.duration() << " s, NLP " << *r.nlp_duration << " s, " << 100.0 * gap
-                  << " % against the grid bound");
+  WARN("optimum " << r.trajectory.duration() << " s, from " << r.start << "'s " << *r.start_duration << " s, "
+                  << 100.0 * gap << " % against the grid bound");
 }
 
 TEST_CASE("via-state polish: never raises the exact total, which the trajectory then takes", "[optimise]") {

@@ -129,8 +129,10 @@ TEST_CASE("min-time, Biagiotti Ex 3.11 and 3.12: the time optimum within 1e-4 s,
   }
 }
 
-TEST_CASE("min-time through via points: no longer than the seed, every promise kept, Ipopt and NLopt agree within "
-          "1e-3", "[optimise]") {
+TEST_CASE("min-time through via points: no longer than the seed, every promise kept, the grid start and NLopt's NLP "
+          "start agree within 1e-3", "[optimise]") {
+  // With "ipopt" the search starts from the 20-step grid (trajan's interior point); with NLopt named its NLP starts
+  // it first, then the grid, the better kept (optimiser.cc).
   struct Size {
     int joints, vias;
   };
@@ -149,12 +151,19 @@ TEST_CASE("min-time through via points: no longer than the seed, every promise k
     CHECK(check_promises(ipopt.trajectory, p).empty());
     CHECK(check_promises(nlopt.trajectory, p).empty());
     CHECK_THAT(nlopt.trajectory.duration(), WithinRel(ipopt.trajectory.duration(), 1e-3));
+    CHECK(ipopt.solved_by == "trajan's interior point (the 20-step grid start)");
+    CHECK(ipopt.start == "the 20-step grid");
+    CHECK(nlopt.solved_by == "nlopt:slsqp");
+    CHECK_THAT(nlopt.solver.status, Catch::Matchers::StartsWith("NLOPT_"));
+    CHECK((nlopt.start == "the NLP" || nlopt.start == "the 20-step grid"));
+    CHECK(nlopt.trajectory.duration() <= *nlopt.start_duration * (1.0 + 1e-9));
   }
 }
 
-TEST_CASE("min-time through via points: an NLP stopped short leaves the search to start from the seed, its status "
-          "named", "[optimise]") {
-  // Its iterate misses the via points; taken as the search's start it raised an internal error instead.
+TEST_CASE("min-time through via points: where neither the grid start nor the NLP converges the search starts from "
+          "the seed, the NLP's status named", "[optimise]") {
+  // The iteration limit holds for the grid start too (it needs 12-53), so the NLP is tried; its iterate misses the
+  // via points, and taken as the search's start it raised an internal error.
   const Problem p = random_problem(6, 2, 11);
   const OptimisationResult solved = optimise(p, solver_options("ipopt"));
   for (const int iterations : {1, 5}) {
@@ -165,7 +174,8 @@ TEST_CASE("min-time through via points: an NLP stopped short leaves the search t
     REQUIRE(r.solver.termination == Termination::kSuccess);
     CHECK_THAT(r.solver.status, Catch::Matchers::StartsWith("Maximum_Iterations_Exceeded in the NLP"));
     CHECK(r.solver.iterations == iterations);
-    CHECK_FALSE(r.nlp_duration.has_value());
+    CHECK(r.start == "the seed");
+    CHECK(r.solved_by == "ipopt");
     CHECK(r.search_evaluations > 0);
     CHECK(check_promises(r.trajectory, p).empty());
     CHECK(r.trajectory.duration() < r.seed_objective);
@@ -462,10 +472,13 @@ TEST_CASE("min-time through via points: a long excursion the NLP's trajectory me
                            5.16050251547, 0.0263357464695, 848.644043562);
   p.waypoints[0].qd = Eigen::VectorXd::Constant(1, 2.3942690179629684);
   p.waypoints[3].qd = Eigen::VectorXd::Constant(1, -0.41179541054531399);
-  const OptimisationResult r = optimise(p, solver_options("ipopt"));
-  REQUIRE(r.solver.termination == Termination::kSuccess);
-  CHECK(check_promises(r.trajectory, p).empty());
-  CHECK(r.trajectory.duration() <= *r.nlp_duration * (1.0 + 1e-9));
+  for (const char* solver : {"ipopt", "nlopt"}) {  // the grid start; NLopt's NLP start first
+    const OptimisationResult r = optimise(p, solver_options(solver));
+    INFO(solver << ": " << r.solver.status << ", from " << r.start);
+    REQUIRE(r.solver.termination == Termination::kSuccess);
+    CHECK(check_promises(r.trajectory, p).empty());
+    CHECK(r.trajectory.duration() <= *r.start_duration * (1.0 + 1e-9));
+  }
 }
 
 TEST_CASE("optimise: an infeasible min-jerk duration ends with the solver's own status, not an exception",

@@ -24,41 +24,21 @@ namespace {
 
 // Relative tolerance of the verification at exact extrema (issue 3).
 constexpr double kLimitTolerance = 1e-6;
-// Steps per segment of the coarse grid optimum that starts the second via-state search and its Ipopt iterations at
-// most (measured: 12-43 on the tests' random problems, 43 under the Panda's published limits).
-constexpr int kSeedGridSteps = 20;
-constexpr int kSeedGridIterations = 500;
-// The tolerances of a solve that only starts the search: Ipopt stops at the first iterate within kStartAcceptable.
-// The seed grid: solved to 1e-10 the benchmark's 10-via grid took 68 iterations, half of them on digits the search
-// does not need (34 iterations, the 20 random problems' results within 5e-6 relative of those from the fully solved
-// grid, all still below their 100-step bounds). The NLP of a problem of more than kMaxRestartedViaStates joint via
-// states, which only starts the grid and the search: on the benchmark's 50-via problem 167 -> 88 iterations,
-// 1.94 -> 0.92 s (its last 79 iterations lowered it by 2.7e-6 relative), the whole run 6.1 -> 5.2 s; on 23 random
-// problems of 3-6 joints and 11-60 via points 57.2 -> 50.9 s in all, 20 faster (by up to 24 %), two slower (6 joints
-// through 18 and 21 via points, by 24 and 7 %), the results within -9.4e-6..+2.1e-5 relative.
+// The exact search's start (grid_start): a coarse grid optimum of kStartGridSteps steps per segment from the seed,
+// at most kStartGridIterations iterations (measured: 20-65 on the tests' 20 random problems, 27-55 on the
+// benchmark's, 68 on the default problem).
+constexpr int kStartGridSteps = 20;
+constexpr int kStartGridIterations = 500;
+// The tolerances of the grid start, which only starts the search: it stops at the first iterate within
+// kStartAcceptable (Ipopt) or within kStartTolerance (trajan's interior point). Solved to 1e-10 the benchmark's
+// 10-via grid took 68 Ipopt iterations, half of them on digits the search does not need.
 constexpr double kStartTolerance = 1e-6;
 constexpr double kStartAcceptable = 1e-5;
-// The seed grid is solved for the joints within this fraction of the slowest of some segment alone (as the polish
-// constrains them, via_state_polish.h): the others have slack everywhere and keep their via states.
-constexpr double kSeedGridNearlySlowest = 0.05;
-// A grid start about the best so far is tried again while the last one lowered it by more than this fraction, at
-// most this many times, on problems of at most this many joint via states: a grid optimum about a better trajectory
-// leads the search into basins the one before did not (the bound test's problem 17, 4 joints, 5 via points: 6.8324 s
-// from the NLP's start, 6.81283 s from the first grid start, 6.81252 s from the second, below its 100-step bound
-// 6.81261 s; the benchmark's 2- and 10-via problems gain 0.006 % and 0.07 % from the first and stop there). On its
-// 50-via problem (300 joint via states) a second restart took 5.3 s for 1.3e-5 lower. Larger problems take one grid
-// start, from the NLP's via states, and no search from those: on 18 random problems of 4-6 joints and 12-27 via
-// points that search and a grid start from its result took 2.0-13.9 s and ended within -1.6e-5..+6.9e-5 relative of
-// the one grid start's 1.2-2.7 s (the benchmark's 50-via problem: 81.87422 s in 7.5 s against 81.87263 s in 5.7 s).
-// Not on smaller ones: a 6-joint, 8-via problem ended 0.37 % higher from one grid start alone.
-constexpr double kGridRestartGain = 1e-3;
 // Time-jerk's piecewise-constant-jerk stage (lower_by_grid): 100 steps per segment, fewer where the segments times
 // the joints would exceed 1,800 jerk values (the default problem's size: 1.3 s for both stages there), at least 8.
 constexpr int kTimeJerkGridSteps = 100;
 constexpr int kTimeJerkGridJerks = 1800;
 constexpr int kTimeJerkMinGridSteps = 8;
-constexpr int kMaxGridRestarts = 4;
-constexpr int kMaxRestartedViaStates = 60;
 
 struct Seed {
   PiecewisePolynomial trajectory;
@@ -153,62 +133,41 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
   return r;
 }
 
-// The problem for the joints `joints` alone, in that order.
-Problem with_joints(const Problem& problem, const std::vector<int>& joints) {
-  const auto pick = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return x(joints); };
-  Problem p = problem;
-  p.limits = {pick(problem.limits.velocity), pick(problem.limits.acceleration), pick(problem.limits.jerk)};
-  for (Waypoint& w : p.waypoints) {
-    w.q = pick(w.q);
-    if (w.qd) w.qd = pick(*w.qd);
-    if (w.qdd) w.qdd = pick(*w.qdd);
-  }
-  return p;
-}
+std::string grid_start_name() { return "the " + std::to_string(kStartGridSteps) + "-step grid"; }
 
-// Solves that only start the search stop at a start's precision.
-void as_start(NlpOptions& options) {
-  options.tolerance = kStartTolerance;
-  options.acceptable_tolerance = kStartAcceptable;
-  options.acceptable_iterations = 1;
-}
+struct GridStart {
+  GridBound grid;
+  std::string solved_by;  // what solved it, as the summary names it
+};
 
-// The second start: a coarse grid optimum (grid_bound.h) from the trajectory of `states`, solved for the joints
-// within kSeedGridNearlySlowest of the slowest of some segment alone, the others keeping their via states; none where
-// Ipopt does not converge. Measured: on the benchmark's 2-via problem 2 of the 6 joints, the grid 157 -> 31 ms and
-// the result 4.93741 -> 4.93737 s; on its 10-via problem all 6; on the 20 random problems of the tests 58 of their
-// 80 joints, every result within 4e-6 relative of the whole grid's start and below its 100-step bound (so on 20
-// other random problems, seeds 800-819, within 5e-5).
-std::optional<WaypointStates> seed_grid_states(const Problem& problem, const WaypointStates& states,
-                                               const NlpOptions& options) {
-  const Eigen::MatrixXd least = joint_least_durations(problem, states);
-  const Eigen::ArrayXd nearly_slowest =
-      (1.0 - kSeedGridNearlySlowest) * Eigen::Map<const Eigen::ArrayXd>(states.durations.data(), least.rows());
-  std::vector<int> joints;
-  for (int i = 0; i < problem.num_joints(); ++i) {
-    if ((least.col(i).array() >= nearly_slowest).any()) joints.push_back(i);
-  }
-  const Problem sub = with_joints(problem, joints);
-  const WaypointStates sub_states{states.durations, states.velocity(Eigen::all, joints),
-                                  states.acceleration(Eigen::all, joints)};
+// The start of the exact search (issue 14's way (a)): the optimum of a coarse grid transcription (grid_bound.h,
+// kStartGridSteps piecewise-constant jerks per segment) from the seed's trajectory, solved to a start's precision by
+// trajan's interior point (interior_point.cc), by Ipopt where that does not converge; none where neither does. For
+// fixed durations the grid is a linear program, so its optimum carries no seed's phase structure, and it is the
+// same from any start (to 1e-9 from the seed and from the search's best: repeating it only re-rolls the search).
+// Measured against the former starts (the NLP's via states, then grid optima about the search's best, repeated
+// while they gained 0.1 %): on 120 random problems of 2-6 joints and 1-10 via points 4.5 times faster in all, the
+// results within -2.9e-5..+6.6e-5 relative, two above their 100-step bounds (by 0.0032 and 0.0009 %; the former
+// starts: two, by 0.0004 and 0.0007 %); the benchmark's 10-via problem 0.87 -> 0.20 s. A 40-step grid ended lower
+// on 29 of 60 of those problems and higher on 9 (mean -6e-6 relative) in 1.6 times the time.
+std::optional<GridStart> grid_start(const Problem& problem, const PiecewisePolynomial& seed,
+                                    const NlpOptions& options) {
   NlpOptions coarse = options;
-  coarse.on_iteration = nullptr;
-  coarse.max_iterations = kSeedGridIterations;
-  as_start(coarse);
-  // trajan's interior point (interior_point.cc), Ipopt where it does not converge.
+  coarse.max_iterations = std::min(options.max_iterations, kStartGridIterations);
+  coarse.tolerance = kStartTolerance;
+  coarse.acceptable_tolerance = kStartAcceptable;
+  coarse.acceptable_iterations = 1;
   coarse.backend = "interior-point";
-  const PiecewisePolynomial from = jerk_limited_trajectory(sub, sub_states);
-  GridBound grid = grid_bound(sub, kSeedGridSteps, coarse, from);
-  if (grid.solver.termination != Termination::kSuccess) {
+  GridStart start{grid_bound(problem, kStartGridSteps, coarse, seed),
+                  "trajan's interior point (" + grid_start_name() + " start)"};
+  if (start.grid.solver.termination != Termination::kSuccess) {
     coarse.backend = "ipopt";
-    grid = grid_bound(sub, kSeedGridSteps, coarse, from);
+    start = {grid_bound(problem, kStartGridSteps, coarse, seed),
+             "ipopt (" + grid_start_name() + " start; trajan's interior point ended with " +
+                 start.grid.solver.status + ")"};
   }
-  if (grid.solver.termination != Termination::kSuccess) return std::nullopt;
-  WaypointStates merged = states;
-  merged.durations = grid.states.durations;
-  merged.velocity(Eigen::all, joints) = grid.states.velocity;
-  merged.acceleration(Eigen::all, joints) = grid.states.acceleration;
-  return merged;
+  if (start.grid.solver.termination != Termination::kSuccess) return std::nullopt;
+  return start;
 }
 
 // From a start the exact search between two polishes (via_state_polish.h: the search ends on kinks, the polish
@@ -222,77 +181,102 @@ ViaStatePolish exact_via_states(const Problem& problem, const WaypointStates& st
   return polish_via_states(problem, search.states, options);
 }
 
-OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
-  check_jerk_limited_problem(problem);
-  Seed seed = make_seed(problem);
-  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, 0, false, {}, 0,
-                       0.0};
-  if (problem.waypoints.size() == 2 && !problem.has_times()) {
-    r.solver = analytic_min_time(problem, r.trajectory);
-    r.analytic = true;
-    return r;
-  }
-  // The NLP passes the via points at zero acceleration in its seed's phase structure; the exact search frees both.
-  // Not with task-space rows (G-code): the feed inside a move is met by the caller's rounds of segment duration
-  // bounds, which converge on the NLP's cruise-family moves and not on the search's time-optimal ones (measured:
-  // eight rounds, each longer).
-  const bool searched = !problem.has_times() && problem.optimise.via_speed_limits.empty();
-  const int via_states = problem.num_joints() * (static_cast<int>(problem.waypoints.size()) - 2);
-  const bool small = via_states <= kMaxRestartedViaStates;
-  const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
-  NlpOptions nlp_options = options;
-  if (searched && !small) as_start(nlp_options);
-  r.solver = solve(*nlp, nlp_options);
-  r.trajectory = min_time_trajectory(*nlp, r.solver.x);
-  if (searched) {
-    const bool nlp_solved = r.solver.termination == Termination::kSuccess;
-    if (nlp_solved) r.nlp_duration = r.trajectory.duration();
-    // Two starts or more, each with half the time: the NLP's via states, then a coarse grid optimum's (grid_bound.h,
-    // 20 steps per segment) started from the first search's best trajectory: the grid's own structure near it, from
-    // which the exact search reaches basins the first did not; again from the best while that gains
-    // (kGridRestartGain), as long as the first half of the time lasts; problems of more than kMaxRestartedViaStates
-    // joint via states take the grid start alone, from the NLP's via states (the NLP solved to a start's precision
-    // only, kStartTolerance). Measured on the 20 random problems of the tests
-    // against the former second start, a 16-step grid from the stopping seed, in the same total time: problem 17
-    // (4 joints, 5 via points) 0.057 % lower (it had ended 0.047 % above the 100-step bound), the others within
-    // +0.003 / -0.003 %; at 8 steps the grid gained nothing. From a 16-step grid problem 17 ends 0.003 % above its
-    // 100-step bound, from a 20-step one 0.002 % below, the others within +0.003 / -0.003 %. The stopping states as
-    // a start gained nothing on 25 random problems.
-    const auto began = std::chrono::steady_clock::now();
-    NlpOptions half = options;
-    half.max_seconds = options.max_seconds / 2.0;
+// What solved an NLP of these options, as the summary names it.
+std::string backend_name(const NlpOptions& options) {
+  return options.backend == "nlopt" ? "nlopt:" + options.nlopt_algorithm : options.backend;
+}
+
+// min-time through via points without waypoint times (issue 14): the exact search over the via states from the
+// coarse grid's optimum (grid_start). The NLP (the cruise family, via points at zero acceleration) starts it too
+// where NLopt is named, first, so that the solver the user chose solves a start (the grid's follows, the better
+// kept), and where no grid converged. Fills the result's trajectory (the search's, or the NLP's where that is
+// shorter), solver, start and search figures.
+void search_min_time(const Problem& problem, const NlpOptions& options, const Seed& seed, OptimisationResult& r) {
+  const auto began = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  };
+  // Each exact search has what is left of the time bound, and its own wall clock is the search's figure.
+  const auto search_from = [&](const WaypointStates& start) {
+    NlpOptions left = options;
+    left.max_seconds = options.max_seconds - elapsed();
+    const auto search_began = std::chrono::steady_clock::now();
+    ViaStatePolish reached = exact_via_states(problem, start, left, r.search_evaluations);
+    r.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - search_began).count();
+    return reached;
+  };
+  const bool nlp_first = options.backend == "nlopt";
+  NlpOptions grid_options = options;
+  if (nlp_first) grid_options.on_iteration = nullptr;  // the NLP's iterations are the progress lines
+  std::optional<GridStart> grid = nlp_first ? std::nullopt : grid_start(problem, seed.trajectory, grid_options);
+  std::optional<ViaStatePolish> best;
+  std::optional<PiecewisePolynomial> nlp_result;  // the NLP's trajectory, where it solved
+  bool nlp_failed = false;
+  if (!grid) {
+    const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
+    r.solver = solve(*nlp, options);
+    r.solved_by = backend_name(options);
+    const PiecewisePolynomial trajectory = min_time_trajectory(*nlp, r.solver.x);
+    nlp_failed = r.solver.termination != Termination::kSuccess;
     // The states where the NLP's trajectory passes the via points; where it meets one only within the NLP's
     // tolerance (a long excursion) the NLP's own; where the NLP stopped short (an iteration or time limit, Ipopt's
     // restoration failing under jerk limits far below the others), whose iterate need not pass them, the seed's.
     const WaypointStates start =
-        nlp_solved ? find_states_along(r.trajectory, problem).value_or(min_time_states(*nlp, r.solver.x))
-                   : seed.states;
-    std::optional<ViaStatePolish> best;
-    if (small) best = exact_via_states(problem, start, half, r.search_evaluations);
-    for (int restart = 0; restart < (small ? kMaxGridRestarts : 1); ++restart) {
-      const std::optional<WaypointStates> grid = seed_grid_states(problem, best ? best->states : start, options);
-      if (!grid) break;
-      ViaStatePolish next = exact_via_states(problem, *grid, half, r.search_evaluations);
-      const bool gained = best && next.duration < best->duration * (1.0 - kGridRestartGain);
-      if (!best || next.duration < best->duration) best = std::move(next);
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-      if (!gained || elapsed > half.max_seconds) break;
+        nlp_failed ? seed.states : find_states_along(trajectory, problem).value_or(min_time_states(*nlp, r.solver.x));
+    r.start = nlp_failed ? "the seed" : "the NLP";
+    r.start_duration = nlp_failed ? seed.trajectory.duration() : trajectory.duration();
+    if (!nlp_failed) nlp_result = trajectory;
+    best = search_from(start);
+    if (nlp_first) grid = grid_start(problem, seed.trajectory, grid_options);
+  }
+  if (grid) {
+    ViaStatePolish reached = search_from(grid->grid.states);
+    if (!best || reached.duration < best->duration) {
+      best = std::move(reached);
+      r.start = grid_start_name();
+      r.start_duration = grid->grid.duration;
     }
-    if (!best) best = exact_via_states(problem, start, half, r.search_evaluations);  // no grid start converged
-    r.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    PiecewisePolynomial searched = jerk_limited_trajectory(problem, best->states);
-    if (!nlp_solved) {
-      // The result is the search's, verified as every result is; the status still names the NLP's.
-      r.solver.status += " in the NLP; the result is the via-state search's, from the seed's via states";
-      r.solver.termination = Termination::kSuccess;
-      r.solver.max_violation =
-          summarise(searched, problem.limits, problem.start_acceleration(), problem.goal_acceleration())
-              .max_violation;
-      r.trajectory = std::move(searched);
-    } else if (!small || searched.duration() < r.trajectory.duration()) {
-      // A large problem's NLP, solved to a start's precision (as_start), is a start and never the result.
-      r.trajectory = std::move(searched);
+    if (!nlp_first) {
+      r.solver = grid->grid.solver;
+      r.solved_by = grid->solved_by;
     }
+  }
+  PiecewisePolynomial searched = jerk_limited_trajectory(problem, best->states);
+  if (nlp_result && nlp_result->duration() <= searched.duration()) {
+    r.trajectory = std::move(*nlp_result);
+    return;
+  }
+  // The result is the search's, verified as every result is; the status still names the NLP's where it failed.
+  if (nlp_failed) {
+    r.solver.status += " in the NLP; the result is the via-state search's, from " + r.start + "'s via states";
+    r.solver.termination = Termination::kSuccess;
+  }
+  r.solver.max_violation =
+      summarise(searched, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
+  r.trajectory = std::move(searched);
+}
+
+OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {
+  check_jerk_limited_problem(problem);
+  Seed seed = make_seed(problem);
+  OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, {}, 0, false,
+                       {}, {}, 0, 0.0};
+  if (problem.waypoints.size() == 2 && !problem.has_times()) {
+    r.solver = analytic_min_time(problem, r.trajectory);
+    r.solved_by = "the jerk-limited state-to-state solver";
+    r.analytic = true;
+    return r;
+  }
+  // Not with waypoint times, nor with task-space rows (G-code): the feed inside a move is met by the caller's rounds
+  // of segment duration bounds, which converge on the NLP's cruise-family moves and not on the search's time-optimal
+  // ones (measured: eight rounds, each longer). The NLP is then the result.
+  if (problem.has_times() || !problem.optimise.via_speed_limits.empty()) {
+    const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
+    r.solver = solve(*nlp, options);
+    r.solved_by = backend_name(options);
+    r.trajectory = min_time_trajectory(*nlp, r.solver.x);
+  } else {
+    search_min_time(problem, options, seed, r);
   }
   r.solver.objective = r.trajectory.duration();
   return r;
@@ -321,7 +305,8 @@ std::string lower_by_grid(const Problem& problem, const NlpOptions& options, con
     return std::string("; no piecewise-constant-jerk stage: ") + e.what();
   }
   const auto began = std::chrono::steady_clock::now();
-  // Ipopt whatever the backend: the grid is large and sparse (grid_bound.h), and so is the min-time NLP.
+  // Ipopt whatever the backend: the grid is large and sparse (grid_bound.h); min-time then starts from its own
+  // coarse grid, not from NLopt's NLP.
   NlpOptions quiet = options;
   quiet.on_iteration = nullptr;
   quiet.backend = "ipopt";
@@ -394,7 +379,8 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
   const PiecewisePolynomial seed_at_duration =
       objective.duration ? seed.trajectory.time_scaled(*objective.duration / seed_duration) : seed.trajectory;
   OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile,
-                       smooth_objective_value(seed_at_duration, problem, objective), {}, 0, false, {}, 0, 0.0};
+                       smooth_objective_value(seed_at_duration, problem, objective), {}, backend_name(options), 0,
+                       false, {}, {}, 0, 0.0};
   constexpr int kMaxRefinements = 8;
   for (;;) {
     const std::unique_ptr<Nlp> nlp = smooth_nlp(problem, objective, checkpoints, start);

@@ -1,9 +1,9 @@
 #pragma once
 
 // `trajan optimise` as a library call: seed, transcribe, solve, rebuild, verify (issue 3). Three objectives:
-//  - min-time: the jerk-limited transcription of min_time.h (the cruise family, via points at zero acceleration),
-//    then, without waypoint times, the exact search over the via states of via_state_search.h (issue 14), started
-//    from the NLP's via states and from a coarse grid optimum's (grid_bound.h);
+//  - min-time: without waypoint times the exact search over the via states of via_state_search.h (issue 14),
+//    started from a coarse grid optimum's (grid_bound.h); with them (or task-space rows) the jerk-limited
+//    transcription of min_time.h (the cruise family, via points at zero acceleration);
 //  - min-jerk: quintic segments through the waypoints, total time fixed, time allocation and via states free
 //    (smooth_transcription.h), minimising sum_i integral (qddd_i / jmax_i)^2 dt;
 //  - time-jerk: the same segments minimising w_t T + w_j sum_i integral (qddd_i / jmax_i)^2 dt (Gasparetto &
@@ -24,16 +24,19 @@ struct OptimisationResult {
   std::string seed_profile;        // its profile name
   double seed_objective = 0.0;     // the objective at the seed (min-time: its duration)
   NlpResult solver;                // termination, status, iterations, time, objective, violation
+  std::string solved_by;           // what `solver` is of: "ipopt", "nlopt:slsqp", "trajan's interior point (...)", ...
   int refinements = 0;             // smooth objectives: re-solves after adding the points where a limit was exceeded
   // min-time between two waypoints without times: the jerk-limited state-to-state solver's time-synchronised optimum
   // (profiles/synchronised_motion.h), exact, where the NLP's transcription (the cruise family) cannot represent every
   // optimum (nonzero boundary accelerations); no NLP is solved.
   bool analytic = false;
-  // min-time through via points without waypoint times: the NLP's duration, before the exact via-state search
-  // (via_state_search.h) that starts from its via states and from a coarse grid optimum's; the search's evaluations.
-  std::optional<double> nlp_duration;
+  // min-time through via points without waypoint times: where the exact via-state search (via_state_search.h)
+  // that gave the result started ("the 20-step grid", "the NLP" or "the seed") and that start's duration; the
+  // search's evaluations and wall clock [s] over all its starts.
+  std::string start;
+  std::optional<double> start_duration;
   int search_evaluations = 0;
-  double search_seconds = 0.0;  // the coarse grid and the search, wall clock [s]
+  double search_seconds = 0.0;
 };
 
 // The solver string "ipopt", "nlopt" or "nlopt:ALGORITHM" as options (throws InvalidInput for anything else).
