@@ -71,8 +71,8 @@ void print_solver_summary(const Problem& p, const optimise::OptimisationResult& 
             << std::setprecision(3) << r.solver.max_violation << "\n";
   if (r.start_duration) {
     std::cout << "exact search over the via states: " << std::setprecision(9) << r.trajectory.duration() << " s from "
-              << r.start << "'s " << *r.start_duration << " s (" << r.search_evaluations << " evaluations, "
-              << std::setprecision(4) << 1e3 * r.search_seconds << " ms)\n";
+              << *r.start_duration << " s at " << r.start << "'s via states (" << r.search_evaluations
+              << " evaluations, " << std::setprecision(4) << 1e3 * r.search_seconds << " ms)\n";
   }
 }
 

@@ -81,15 +81,16 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
     REQUIRE(r.start_duration.has_value());
     const bool fine = full || joints <= 3 || c == 17;  // 17: the one whose basin moved above its bound (below)
     const GridBound b = grid_bound(p, fine ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
-    INFO("optimum " << r.trajectory.duration() << " s, from " << r.start << "'s " << *r.start_duration << " s, grid ("
-                    << (fine ? 100 : 30) << " steps) " << b.duration << " s (" << b.solver.status << ") " << b.infeasibility);
+    INFO("optimum " << r.trajectory.duration() << " s, from " << *r.start_duration << " s at " << r.start
+                    << "'s via states, grid (" << (fine ? 100 : 30) << " steps) " << b.duration << " s ("
+                    << b.solver.status << ") " << b.infeasibility);
     REQUIRE(b.feasible);
     const double gap = r.trajectory.duration() / b.duration - 1.0;
     worst_above = std::max(worst_above, gap);
     CHECK(gap <= 1e-6);
     CHECK(gap >= (fine ? -1e-3 : -1e-2));
     CHECK(r.start == "the 20-step grid");
-    CHECK(r.trajectory.duration() <= *r.start_duration);  // the grid's trajectory passes the same via states
+    CHECK(r.trajectory.duration() <= *r.start_duration);  // the exact total at the grid's via states
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }
   WARN("optimum against the grid bound: at most " << 100.0 * worst_above << " % above it");
@@ -206,25 +207,26 @@ ViaStatePolish check_polish_from_rest(const Problem& p, double gain) {
 TEST_CASE("min-time through 16 via points: the grid start and the search, never above the grid bound",
           "[optimise][grid_bound]") {
   // 4 joints through 16 via points (64 joint via states; the 20 problems above have at most 30), where the polish
-  // goes window by window (via_state_polish.h). Measured: 26.39861 s against the 20-step grid's 26.4383 s, 0.065 %
-  // below the 30-step bound and 0.0054 % below the 100-step one (computed with TRAJAN_RANDOM_SCALE set).
+  // goes window by window (via_state_polish.h). Measured: 26.39861 s from 26.4028 s at the 20-step grid's via
+  // states, 0.065 % below the 30-step bound and 0.0054 % below the 100-step one (computed with TRAJAN_RANDOM_SCALE
+  // set).
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   const Problem p = random_via_problem(4, 16, 1000);
   const OptimisationResult r = optimise(p, solver_options("ipopt"));
   REQUIRE(r.solver.termination == Termination::kSuccess);
   REQUIRE(r.start_duration.has_value());
   const GridBound b = grid_bound(p, full ? kDefaultGridSteps : 30, solver_options("ipopt"), r.trajectory);
-  INFO("optimum " << r.trajectory.duration() << " s, from " << r.start << "'s " << *r.start_duration << " s ("
-                  << r.solver.status << "), grid " << b.duration << " s (" << b.solver.status << ") "
-                  << b.infeasibility);
+  INFO("optimum " << r.trajectory.duration() << " s, from " << *r.start_duration << " s at " << r.start
+                  << "'s via states (" << r.solver.status << "), grid " << b.duration << " s (" << b.solver.status
+                  << ") " << b.infeasibility);
   REQUIRE(b.feasible);
   const double gap = r.trajectory.duration() / b.duration - 1.0;
   CHECK(gap <= 1e-6);
   CHECK(gap >= (full ? -1e-3 : -1e-2));
   CHECK(r.trajectory.duration() < *r.start_duration);
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
-  WARN("optimum " << r.trajectory.duration() << " s, from " << r.start << "'s " << *r.start_duration << " s, "
-                  << 100.0 * gap << " % against the grid bound");
+  WARN("optimum " << r.trajectory.duration() << " s, from " << *r.start_duration << " s at " << r.start
+                  << "'s via states, " << 100.0 * gap << " % against the grid bound");
 }
 
 TEST_CASE("via-state polish: never raises the exact total, which the trajectory then takes", "[optimise]") {

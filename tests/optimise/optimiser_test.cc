@@ -265,13 +265,59 @@ TEST_CASE("min-time through via points: problems at extreme scales, found by a r
   excursion.waypoints[2].qd = Eigen::Vector3d(3.7551245963782365, 4.772671701893195, 2.4661397777017946);
   excursion.waypoints[2].qdd = Eigen::Vector3d(-0.0017385971660937032, -0.0027401203898438429, 0.00038319793841633205);
   cases.push_back({"a long excursion", excursion});
+  // Long excursions between waypoints within 0.03 rad. Here a 14 ms segment of the 20-step grid start (25.2154 s)
+  // has a common duration in a joint's blocked interval, the next feasible one 13.7 s: the exact search from its via
+  // states ended at 28.27 s, above the seed (27.845 s); the grid's own trajectory is the result.
+  Problem blocked = problem_of({0.99559406779990922, 2.2347217270037607}, {0.61647888240411641, 0.97740942722044188},
+                               {0.13387243624004072, 0.12014909283880273},
+                               {{0.01071627088046136, -0.00039905616850216915},
+                                {0.01000243498946576, 0.016550889935517479},
+                                {0.010039877583192337, -0.0066570443587424715},
+                                {0.013906353866378155, -0.0070661871964647635},
+                                {-0.017440792118844438, -0.0021447389821853415}});
+  blocked.waypoints[0].qd = Eigen::Vector2d(-0.55044298685954263, -1.488569627670969);
+  blocked.waypoints[0].qdd = Eigen::Vector2d(0.070490062366490913, 0.086464193883456664);
+  blocked.waypoints[4].qd = Eigen::Vector2d(-0.88193118658159064, 1.5364943008662506);
+  blocked.waypoints[4].qdd = Eigen::Vector2d(0.080750375856743495, 0.2591521136277013);
+  cases.push_back({"a grid start whose durations the exact motions cannot take", blocked});
+  // Here the grid start itself lies above the seed (551.9 s against 538.0 s): the search starts from the seed too.
+  Problem above = problem_of(
+      {117.94515698630885, 109.43708987790194, 133.23762450741899, 52.257000798233449, 57.64481750367699,
+       144.78631220159644},
+      {1.5654739443977115, 2.136957810417063, 0.96893234978412968, 2.7332151293724323, 1.9829980039553003,
+       1.4667122000126007},
+      {0.1180429146447141, 0.072609719868123618, 0.12135333927069, 0.09025851719465916, 0.10456888284900702,
+       0.10458721844948175},
+      {{-0.02150091248168071, -0.018035346882953759, 0.021119789678925451, -0.009275158627268151,
+        0.027087563916011456, 0.0053705390226139451},
+       {-0.016817640847099097, 0.022142384493605272, -0.0056136225989490062, -0.0040985641017956273,
+        0.0026508018319770965, 0.01505403565665126},
+       {-0.0088238474072910075, -0.0040081576697052748, -0.0025671570461855628, -0.014873352698468944,
+        0.029268681280689629, -0.015058200439734238},
+       {0.026935855494615583, 0.012638472427458356, -0.014931639817567861, -0.022366023730810217,
+        0.021442858261644285, -0.0070978742214604425}});
+  Eigen::VectorXd v0(6), a0(6), v3(6), a3(6);
+  v0 << 59.872541294425758, -14.296365394757553, 69.88357122444107, 32.500204629233878, -35.834714749807333,
+      89.943662055462369;
+  a0 << -0.59537791762088421, -0.057198158034145283, 0.36445942192487224, -1.1435051556598512, 0.5480389143410711,
+      0.38370387403417328;
+  v3 << -103.33400248127903, -37.000814908721232, 129.69486407518224, -28.613064007809111, -18.177483375975996,
+      43.684792144830034;
+  a3 << 0.78166628653732262, 0.84597394248712887, -0.12873442498325485, 1.1124071879702833, -0.891373268317181,
+      -0.20495313100574136;
+  above.waypoints[0].qd = v0;
+  above.waypoints[0].qdd = a0;
+  above.waypoints[3].qd = v3;
+  above.waypoints[3].qdd = a3;
+  cases.push_back({"a grid start above the seed", above});
   for (const Case& c : cases) {
     INFO(c.name << ": " << describe(c.problem));
     const OptimisationResult r = optimise(c.problem, solver_options("ipopt"));
-    INFO(r.solver.status);
+    INFO(r.solver.status << ", from " << r.start);
     REQUIRE(r.solver.termination == Termination::kSuccess);
     CHECK(check_promises(r.trajectory, c.problem).empty());
     CHECK(r.trajectory.duration() <= r.seed_objective * (1.0 + 1e-9));
+    if (r.start_duration) CHECK(r.trajectory.duration() <= *r.start_duration * (1.0 + 1e-9));
   }
 }
 

@@ -345,6 +345,11 @@ std::string check_trajectory(const PiecewisePolynomial& t, const Problem& proble
   const TrajectorySummary s = summarise(t, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   std::ostringstream why;
   if (s.max_violation > 1e-8) why << "a limit is exceeded by " << s.max_violation * 100 << " % at its exact extrema";
+  // The waypoints at the nodes as the optimiser's verification reads them (within 1e-9 of their positions, or of
+  // the distance travelled): the position rows hold only to the solver's absolute tolerance, which between
+  // waypoints 1e-6 rad apart is a tenth of the motion (an acceptable-level Ipopt iterate through them in 3e-9 s
+  // where 0.54 s are needed).
+  if (!find_states_along(t, problem)) why << (s.max_violation > 1e-8 ? "; " : "") << "a waypoint is missed";
   return why.str();
 }
 
@@ -392,7 +397,7 @@ GridBound grid_optimum(const Problem& problem, int steps_per_segment, const NlpO
                        const PiecewisePolynomial& start, const GridObjective& objective) {
   const std::unique_ptr<GridNlp> grid = make_grid_nlp(problem, steps_per_segment, start, objective);
   const GridNlp& nlp = *grid;
-  // Ipopt unless the backend asked is trajan's interior point (the optimiser's seed grid): the grid NLP is large and
+  // Ipopt unless the backend asked is trajan's interior point (the optimiser's grid start): the grid NLP is large and
   // sparse, and NLopt's SLSQP works on dense matrices.
   // The adaptive barrier: measured on the 20 random problems of the tests at 100 steps, 1,937 -> 1,153 iterations
   // in all, every bound the same within 1.5e-8 relative. MUMPS's diagonal scaling (nlp.h): the bound tests

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -29,11 +30,9 @@ constexpr double kLimitTolerance = 1e-6;
 // benchmark's, 68 on the default problem).
 constexpr int kStartGridSteps = 20;
 constexpr int kStartGridIterations = 500;
-// The tolerances of the grid start, which only starts the search: it stops at the first iterate within
-// kStartAcceptable (Ipopt) or within kStartTolerance (trajan's interior point). Solved to 1e-10 the benchmark's
-// 10-via grid took 68 Ipopt iterations, half of them on digits the search does not need.
+// The tolerance of the grid start, which only starts the search (trajan's interior point): solved to 1e-10 the
+// benchmark's 10-via grid took 68 Ipopt iterations, half of them on digits the search does not need.
 constexpr double kStartTolerance = 1e-6;
-constexpr double kStartAcceptable = 1e-5;
 // Time-jerk's piecewise-constant-jerk stage (lower_by_grid): 100 steps per segment, fewer where the segments times
 // the joints would exceed 1,800 jerk values (the default problem's size: 1.3 s for both stages there), at least 8.
 constexpr int kTimeJerkGridSteps = 100;
@@ -142,31 +141,36 @@ struct GridStart {
 
 // The start of the exact search (issue 14's way (a)): the optimum of a coarse grid transcription (grid_bound.h,
 // kStartGridSteps piecewise-constant jerks per segment) from the seed's trajectory, solved to a start's precision by
-// trajan's interior point (interior_point.cc), by Ipopt where that does not converge; none where neither does. For
-// fixed durations the grid is a linear program, so its optimum carries no seed's phase structure, and it is the
-// same from any start (to 1e-9 from the seed and from the search's best: repeating it only re-rolls the search).
-// Measured against the former starts (the NLP's via states, then grid optima about the search's best, repeated
+// trajan's interior point (interior_point.cc), by Ipopt where that does not reach a feasible trajectory; none where
+// neither does. For fixed durations the grid is a linear program, so its optimum carries no seed's phase structure, and
+// it is the same from any start (to 1e-9 from the seed and from the search's best: repeating it only re-rolls the
+// search). Measured against the former starts (the NLP's via states, then grid optima about the search's best, repeated
 // while they gained 0.1 %): on 120 random problems of 2-6 joints and 1-10 via points 4.5 times faster in all, the
-// results within -2.9e-5..+6.6e-5 relative, two above their 100-step bounds (by 0.0032 and 0.0009 %; the former
-// starts: two, by 0.0004 and 0.0007 %); the benchmark's 10-via problem 0.87 -> 0.20 s. A 40-step grid ended lower
-// on 29 of 60 of those problems and higher on 9 (mean -6e-6 relative) in 1.6 times the time.
+// results within -2.9e-5..+6.6e-5 relative, two above their 100-step bounds (by 0.0032 and 0.0009 %; the former starts:
+// two, by 0.0004 and 0.0007 %); the benchmark's 10-via problem 0.87 -> 0.20 s. A 40-step grid ended lower on 29 of 60
+// of those problems and higher on 9 (mean -6e-6 relative) in 1.6 times the time.
 std::optional<GridStart> grid_start(const Problem& problem, const PiecewisePolynomial& seed,
                                     const NlpOptions& options) {
+  // A start only where the grid's trajectory keeps every limit and passes every waypoint (grid_bound.h).
+  const auto usable = [](const GridBound& g) { return g.solver.termination == Termination::kSuccess && g.feasible; };
+  const auto why_not = [](const GridBound& g) {
+    return g.solver.termination == Termination::kSuccess ? g.infeasibility : g.solver.status;
+  };
   NlpOptions coarse = options;
   coarse.max_iterations = std::min(options.max_iterations, kStartGridIterations);
   coarse.tolerance = kStartTolerance;
-  coarse.acceptable_tolerance = kStartAcceptable;
-  coarse.acceptable_iterations = 1;
   coarse.backend = "interior-point";
   GridStart start{grid_bound(problem, kStartGridSteps, coarse, seed),
                   "trajan's interior point (" + grid_start_name() + " start)"};
-  if (start.grid.solver.termination != Termination::kSuccess) {
-    coarse.backend = "ipopt";
-    start = {grid_bound(problem, kStartGridSteps, coarse, seed),
-             "ipopt (" + grid_start_name() + " start; trajan's interior point ended with " +
-                 start.grid.solver.status + ")"};
+  if (!usable(start.grid)) {
+    // Ipopt to the options' own precision: its first iterate within a start's (acceptable) one missed the waypoints
+    // of a tiny-step problem by a tenth of their distance, and kept a limit violation of 9e-6 on a tests' problem.
+    NlpOptions fine = options;
+    fine.max_iterations = coarse.max_iterations;
+    start = {grid_bound(problem, kStartGridSteps, fine, seed),
+             "ipopt (" + grid_start_name() + " start; trajan's interior point: " + why_not(start.grid) + ")"};
   }
-  if (start.grid.solver.termination != Termination::kSuccess) return std::nullopt;
+  if (!usable(start.grid)) return std::nullopt;
   return start;
 }
 
@@ -189,71 +193,91 @@ std::string backend_name(const NlpOptions& options) {
 // min-time through via points without waypoint times (issue 14): the exact search over the via states from the
 // coarse grid's optimum (grid_start). The NLP (the cruise family, via points at zero acceleration) starts it too
 // where NLopt is named, first, so that the solver the user chose solves a start (the grid's follows, the better
-// kept), and where no grid converged. Fills the result's trajectory (the search's, or the NLP's where that is
-// shorter), solver, start and search figures.
+// kept), and where no grid converged; the seed's via states where the NLP failed or the best start ended above the
+// seed. Fills the result's trajectory, solver, start and search figures.
 void search_min_time(const Problem& problem, const NlpOptions& options, const Seed& seed, OptimisationResult& r) {
   const auto began = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   };
-  // Each exact search has what is left of the time bound, and its own wall clock is the search's figure.
-  const auto search_from = [&](const WaypointStates& start) {
+  // The search from `states` with what is left of the time bound, kept where it is the best so far (`name` its
+  // start's, and the exact total at those states the start's duration); its own wall clock is the search's figure.
+  std::optional<ViaStatePolish> best;
+  bool seed_searched = false;
+  const auto search_from = [&](const WaypointStates& states, const std::string& name) {
     NlpOptions left = options;
     left.max_seconds = options.max_seconds - elapsed();
     const auto search_began = std::chrono::steady_clock::now();
-    ViaStatePolish reached = exact_via_states(problem, start, left, r.search_evaluations);
+    const std::vector<double> at_start = least_durations(problem, states);
+    ViaStatePolish reached = exact_via_states(problem, states, left, r.search_evaluations);
     r.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - search_began).count();
-    return reached;
+    seed_searched = seed_searched || name == "the seed";
+    if (!best || reached.duration < best->duration) {
+      best = std::move(reached);
+      r.start = name;
+      r.start_duration = std::accumulate(at_start.begin(), at_start.end(), 0.0);
+    }
   };
   const bool nlp_first = options.backend == "nlopt";
   NlpOptions grid_options = options;
   if (nlp_first) grid_options.on_iteration = nullptr;  // the NLP's iterations are the progress lines
   std::optional<GridStart> grid = nlp_first ? std::nullopt : grid_start(problem, seed.trajectory, grid_options);
-  std::optional<ViaStatePolish> best;
   std::optional<PiecewisePolynomial> nlp_result;  // the NLP's trajectory, where it solved
   bool nlp_failed = false;
   if (!grid) {
     const std::unique_ptr<Nlp> nlp = min_time_nlp(problem, seed.states);
     r.solver = solve(*nlp, options);
     r.solved_by = backend_name(options);
-    const PiecewisePolynomial trajectory = min_time_trajectory(*nlp, r.solver.x);
     nlp_failed = r.solver.termination != Termination::kSuccess;
-    // The states where the NLP's trajectory passes the via points; where it meets one only within the NLP's
-    // tolerance (a long excursion) the NLP's own; where the NLP stopped short (an iteration or time limit, Ipopt's
-    // restoration failing under jerk limits far below the others), whose iterate need not pass them, the seed's.
-    const WaypointStates start =
-        nlp_failed ? seed.states : find_states_along(trajectory, problem).value_or(min_time_states(*nlp, r.solver.x));
-    r.start = nlp_failed ? "the seed" : "the NLP";
-    r.start_duration = nlp_failed ? seed.trajectory.duration() : trajectory.duration();
-    if (!nlp_failed) nlp_result = trajectory;
-    best = search_from(start);
+    if (nlp_failed) {
+      // Its iterate need not pass the via points (an iteration or time limit, Ipopt's restoration failing under
+      // jerk limits far below the others).
+      search_from(seed.states, "the seed");
+    } else {
+      // The states where its trajectory passes the via points; where it meets one only within the NLP's tolerance
+      // (a long excursion) the NLP's own.
+      nlp_result = min_time_trajectory(*nlp, r.solver.x);
+      search_from(find_states_along(*nlp_result, problem).value_or(min_time_states(*nlp, r.solver.x)), "the NLP");
+    }
     if (nlp_first) grid = grid_start(problem, seed.trajectory, grid_options);
   }
   if (grid) {
-    ViaStatePolish reached = search_from(grid->grid.states);
-    if (!best || reached.duration < best->duration) {
-      best = std::move(reached);
-      r.start = grid_start_name();
-      r.start_duration = grid->grid.duration;
-    }
+    search_from(grid->grid.states, grid_start_name());
     if (!nlp_first) {
       r.solver = grid->grid.solver;
       r.solved_by = grid->solved_by;
     }
   }
-  PiecewisePolynomial searched = jerk_limited_trajectory(problem, best->states);
-  if (nlp_result && nlp_result->duration() <= searched.duration()) {
+  // A grid whose steps cannot hold the seed's motions can lie above it (a random 6-joint problem of long excursions
+  // between close waypoints: 551.9 s against the seed's 538.0 s), and so can the search from it.
+  if (best->duration > seed.trajectory.duration() && !seed_searched) {
+    search_from(seed.states, "the seed");
+  }
+  // The result: the shortest of the search's trajectory, the NLP's and the grid start's own (feasible at its exact
+  // extrema; shorter where the exact motions cannot realise the grid's durations: on a random 2-joint problem a
+  // 14 ms segment whose joints' common duration falls into a blocked interval, the next feasible one 13.7 s).
+  PiecewisePolynomial result = jerk_limited_trajectory(problem, best->states);
+  const bool grid_shortest = grid && grid->grid.duration < result.duration() &&
+                             (!nlp_result || grid->grid.duration < nlp_result->duration());
+  if (!grid_shortest && nlp_result && nlp_result->duration() <= result.duration()) {
     r.trajectory = std::move(*nlp_result);
     return;
   }
-  // The result is the search's, verified as every result is; the status still names the NLP's where it failed.
-  if (nlp_failed) {
+  if (nlp_failed) {  // the status names the NLP's end
     r.solver.status += " in the NLP; the result is the via-state search's, from " + r.start + "'s via states";
     r.solver.termination = Termination::kSuccess;
   }
+  if (grid_shortest) {
+    std::ostringstream m;
+    m.precision(9);
+    m << "; the result is " << grid_start_name() << "'s own trajectory (" << grid->grid.duration
+      << " s): the exact motions through its via states took " << result.duration() << " s";
+    r.solver.status += m.str();
+    result = grid->grid.trajectory;
+  }
   r.solver.max_violation =
-      summarise(searched, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
-  r.trajectory = std::move(searched);
+      summarise(result, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
+  r.trajectory = std::move(result);
 }
 
 OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& options) {

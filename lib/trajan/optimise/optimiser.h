@@ -31,8 +31,9 @@ struct OptimisationResult {
   // optimum (nonzero boundary accelerations); no NLP is solved.
   bool analytic = false;
   // min-time through via points without waypoint times: where the exact via-state search (via_state_search.h)
-  // that gave the result started ("the 20-step grid", "the NLP" or "the seed") and that start's duration; the
-  // search's evaluations and wall clock [s] over all its starts.
+  // that gave the result started ("the 20-step grid", "the NLP" or "the seed") and the exact total at the start's
+  // via states (least_durations), which the search never raises; its evaluations and wall clock [s] over all its
+  // starts.
   std::string start;
   std::optional<double> start_duration;
   int search_evaluations = 0;
