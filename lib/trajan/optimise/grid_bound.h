@@ -50,8 +50,9 @@ struct GridBound {
   WaypointStates states;                  // segment durations, velocities and accelerations at the waypoints
   PiecewisePolynomial trajectory;         // the grid optimum, piecewise cubic
   NlpResult solver;
-  // The trajectory keeps every limit at its exact extrema (within 1e-8 relative), passes every waypoint and meets
-  // the boundary states: only then is `duration` an upper bound on the minimum time.
+  // The trajectory keeps every limit at its exact extrema (within 1e-8 relative), passes every waypoint at its node
+  // as the optimiser's verification reads it (waypoint_states.h) and meets the boundary states: only then is
+  // `duration` an upper bound on the minimum time.
   bool feasible;
   std::string infeasibility;  // why not, when !feasible
 };
