@@ -42,7 +42,8 @@ constexpr double kInitialBarrier = 0.1;
 constexpr double kBoundPush = 1e-2;          // Ipopt's bound_push and bound_frac
 constexpr double kConstraintRegularisation = 1e-8;
 constexpr double kMultiplierSafeguard = 1e10;  // Ipopt's kappa_Sigma
-constexpr double kFilterMargin = 1e-5;         // gamma_theta; gamma_phi is 1e-8
+constexpr double kFilterMargin = 1e-5;         // gamma_theta
+constexpr double kFilterObjectiveMargin = 1e-8;  // gamma_phi
 constexpr double kArmijo = 1e-4;
 constexpr double kSmallestStep = 1e-12;
 constexpr int kMaxFailedSearches = 50;  // in a row
@@ -337,7 +338,7 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
     // Filter line search: a trial point is acceptable to the filter and either lowers phi by the Armijo rule
     // (where the step is a descent for phi that dominates the infeasibility) or lowers theta or phi enough.
     const double phi = form.barrier_objective(y, mu), slope = barrier_gradient.dot(dy);
-    double alpha = primal_max;
+    double alpha = 0.0;  // the accepted step, set by the line search
     const auto line_search = [&] {
       for (alpha = primal_max; alpha >= kSmallestStep; alpha /= 2.0) {
         const Eigen::VectorXd trial = y + alpha * dy;
@@ -352,8 +353,10 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
         const bool armijo = phi_trial <= phi + kArmijo * alpha * slope;
         if (switching && theta <= theta_min) {
           if (armijo) return true;
-        } else if (theta_trial <= (1.0 - kFilterMargin) * theta || phi_trial <= phi - 1e-8 * theta) {
-          if (!(switching && armijo)) filter.emplace_back((1.0 - kFilterMargin) * theta, phi - 1e-8 * theta);
+        } else if (theta_trial <= (1.0 - kFilterMargin) * theta || phi_trial <= phi - kFilterObjectiveMargin * theta) {
+          if (!(switching && armijo)) {
+            filter.emplace_back((1.0 - kFilterMargin) * theta, phi - kFilterObjectiveMargin * theta);
+          }
           return true;
         }
       }
