@@ -162,7 +162,7 @@ TEST_CASE("min-time through via points: no longer than the seed, every promise k
 
 TEST_CASE("min-time through via points: where neither the grid start nor the NLP converges the search starts from "
           "the seed, the NLP's status named", "[optimise]") {
-  // The iteration limit holds for the grid start too (it needs 12-53), so the NLP is tried; its iterate misses the
+  // The iteration limit holds for the grid start too (it needs 20-68), so the NLP is tried; its iterate misses the
   // via points, and taken as the search's start it raised an internal error.
   const Problem p = random_problem(6, 2, 11);
   const OptimisationResult solved = optimise(p, solver_options("ipopt"));
@@ -267,7 +267,8 @@ TEST_CASE("min-time through via points: problems at extreme scales, found by a r
   cases.push_back({"a long excursion", excursion});
   // Long excursions between waypoints within 0.03 rad. Here a 14 ms segment of the 20-step grid start (25.2154 s)
   // has a common duration in a joint's blocked interval, the next feasible one 13.7 s: the exact search from its via
-  // states ended at 28.27 s, above the seed (27.845 s); the grid's own trajectory is the result.
+  // states ended at 28.27 s, above the seed (27.845 s), and from the seed's at 25.958 s; the grid's own trajectory
+  // is the result.
   Problem blocked = problem_of({0.99559406779990922, 2.2347217270037607}, {0.61647888240411641, 0.97740942722044188},
                                {0.13387243624004072, 0.12014909283880273},
                                {{0.01071627088046136, -0.00039905616850216915},
