@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -205,6 +206,81 @@ class KktMatrix {
   Eigen::VectorXd primal_diagonal_;
 };
 
+using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+// Factors the KKT matrix with Ipopt's inertia correction: delta_w from 0, then from a third of the last iteration's
+// (1e-4 where that needed none), raised by 8 (by 100 from 1e-4), until D has exactly as many negative entries as
+// there are constraints. Returns the delta_w that gave that inertia, none where no attempt did.
+std::optional<double> factor_with_inertia(KktMatrix& kkt, Ldlt& ldlt, int constraints, double last_delta_w) {
+  double delta_w = 0.0;
+  for (int attempt = 0; attempt < 60 && delta_w < 1e40; ++attempt) {
+    kkt.regularise(delta_w);
+    ldlt.factorize(kkt.matrix());
+    if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() < 0.0).count() == constraints) return delta_w;
+    if (delta_w == 0.0) {
+      delta_w = last_delta_w == 0.0 ? 1e-4 : std::max(1e-20, last_delta_w / 3.0);
+    } else {
+      delta_w *= last_delta_w == 0.0 ? 100.0 : 8.0;
+    }
+  }
+  return std::nullopt;
+}
+
+// Ipopt's filter line search on (theta, phi) = (||c||_1, the barrier objective): a trial point is acceptable to the
+// filter and either lowers phi by the Armijo rule (where the step is a descent for phi that dominates the
+// infeasibility, the switching condition) or lowers theta or phi enough; theta may never exceed 1e4 times the
+// start's (at least 1e4).
+class FilterLineSearch {
+ public:
+  explicit FilterLineSearch(double start_theta)
+      : theta_max_(1e4 * std::max(1.0, start_theta)), theta_min_(1e-4 * std::max(1.0, start_theta)) {}
+
+  // A new barrier parameter makes a new problem: the filter starts again.
+  void clear() { filter_.clear(); }
+
+  // The largest step primal_max / 2^k (down to kSmallestStep) along dy from y whose trial point is acceptable, at
+  // the iterate's theta, phi and phi's slope along dy; where the filter blocks every one, the search is repeated
+  // without it; none where nothing is acceptable.
+  std::optional<double> search(const SlackForm& form, const Eigen::VectorXd& y, const Eigen::VectorXd& dy, double mu,
+                               double primal_max, double theta, double phi, double slope) {
+    std::optional<double> alpha = pass(form, y, dy, mu, primal_max, theta, phi, slope);
+    if (!alpha && !filter_.empty()) {
+      filter_.clear();
+      alpha = pass(form, y, dy, mu, primal_max, theta, phi, slope);
+    }
+    return alpha;
+  }
+
+ private:
+  std::optional<double> pass(const SlackForm& form, const Eigen::VectorXd& y, const Eigen::VectorXd& dy, double mu,
+                             double primal_max, double theta, double phi, double slope) {
+    for (double alpha = primal_max; alpha >= kSmallestStep; alpha /= 2.0) {
+      const Eigen::VectorXd trial = y + alpha * dy;
+      const double theta_trial = form.constraints(trial).lpNorm<1>();
+      const double phi_trial = form.barrier_objective(trial, mu);
+      if (!std::isfinite(phi_trial) || !(theta_trial <= theta_max_)) continue;
+      const bool in_filter = std::any_of(filter_.begin(), filter_.end(), [&](const std::pair<double, double>& f) {
+        return theta_trial >= f.first && phi_trial >= f.second;
+      });
+      if (in_filter) continue;
+      const bool switching = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta, 1.1);
+      const bool armijo = phi_trial <= phi + kArmijo * alpha * slope;
+      if (switching && theta <= theta_min_) {
+        if (armijo) return alpha;
+      } else if (theta_trial <= (1.0 - kFilterMargin) * theta || phi_trial <= phi - kFilterObjectiveMargin * theta) {
+        if (!(switching && armijo)) {
+          filter_.emplace_back((1.0 - kFilterMargin) * theta, phi - kFilterObjectiveMargin * theta);
+        }
+        return alpha;
+      }
+    }
+    return std::nullopt;
+  }
+
+  double theta_max_, theta_min_;
+  std::vector<std::pair<double, double>> filter_;  // (theta, phi) pairs a trial point must improve on
+};
+
 }  // namespace
 
 NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
@@ -213,7 +289,7 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
   const int N = form.size(), m = form.rows(), n = form.variables();
   const Eigen::VectorXd &l = form.lower(), &u = form.upper();
   KktMatrix kkt(form);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  Ldlt ldlt;
   ldlt.analyzePattern(kkt.matrix());
 
   Eigen::VectorXd y = form.start(), lambda = Eigen::VectorXd::Zero(m);
@@ -222,9 +298,9 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
     if (form.has_lower(i)) z_lower[i] = 1.0;
     if (form.has_upper(i)) z_upper[i] = 1.0;
   }
-  double mu = kInitialBarrier, last_delta_w = 0.0, theta_max = 0.0, theta_min = 0.0;
+  double mu = kInitialBarrier, last_delta_w = 0.0;
   int failed_searches = 0;
-  std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs a trial point must improve on
+  FilterLineSearch line_search(form.constraints(y).lpNorm<1>());
   NlpResult result;
   result.status = "Maximum_Iterations_Exceeded";
   result.termination = Termination::kNoConvergence;
@@ -271,11 +347,7 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
       mu = std::max(options.tolerance / 10.0, std::min(0.2 * mu, std::pow(mu, 1.5)));
     }
     const double theta = c.lpNorm<1>();
-    if (iteration == 0) {
-      theta_max = 1e4 * std::max(1.0, theta);
-      theta_min = 1e-4 * std::max(1.0, theta);
-    }
-    if (mu != mu_before) filter.clear();
+    if (mu != mu_before) line_search.clear();
 
     Eigen::VectorXd sigma = Eigen::VectorXd::Zero(N), barrier_gradient = gradient;
     for (int i = 0; i < N; ++i) {
@@ -295,29 +367,13 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
       if (form.fixed(i)) rhs[i] = 0.0;
     }
     rhs.tail(m) = -c;
-    // Inertia correction: delta_w from 0, then from a third of the last iteration's (1e-4 where that needed none),
-    // raised by 8 (by 100 from 1e-4).
-    double delta_w = 0.0;
-    bool factored = false;
-    for (int attempt = 0; attempt < 60 && delta_w < 1e40; ++attempt) {
-      kkt.regularise(delta_w);
-      ldlt.factorize(kkt.matrix());
-      if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() < 0.0).count() == m) {
-        factored = true;
-        break;
-      }
-      if (delta_w == 0.0) {
-        delta_w = last_delta_w == 0.0 ? 1e-4 : std::max(1e-20, last_delta_w / 3.0);
-      } else {
-        delta_w *= last_delta_w == 0.0 ? 100.0 : 8.0;
-      }
-    }
-    if (!factored) {
+    const std::optional<double> delta_w = factor_with_inertia(kkt, ldlt, m, last_delta_w);
+    if (!delta_w) {
       result.status = "Factorisation_Failed";
       result.termination = Termination::kFailure;
       break;
     }
-    last_delta_w = delta_w;
+    last_delta_w = *delta_w;
     const Eigen::VectorXd step = ldlt.solve(rhs);
     const Eigen::VectorXd dy = step.head(N), dlambda = step.tail(m);
     Eigen::VectorXd dz_lower = Eigen::VectorXd::Zero(N), dz_upper = Eigen::VectorXd::Zero(N);
@@ -335,45 +391,14 @@ NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options) {
         if (dz_upper[i] < 0.0) dual_step = std::min(dual_step, -tau * z_upper[i] / dz_upper[i]);
       }
     }
-    // Filter line search: a trial point is acceptable to the filter and either lowers phi by the Armijo rule
-    // (where the step is a descent for phi that dominates the infeasibility) or lowers theta or phi enough.
-    const double phi = form.barrier_objective(y, mu), slope = barrier_gradient.dot(dy);
-    double alpha = 0.0;  // the accepted step, set by the line search
-    const auto line_search = [&] {
-      for (alpha = primal_max; alpha >= kSmallestStep; alpha /= 2.0) {
-        const Eigen::VectorXd trial = y + alpha * dy;
-        const double theta_trial = form.constraints(trial).lpNorm<1>();
-        const double phi_trial = form.barrier_objective(trial, mu);
-        if (!std::isfinite(phi_trial) || !(theta_trial <= theta_max)) continue;
-        const bool in_filter = std::any_of(filter.begin(), filter.end(), [&](const std::pair<double, double>& f) {
-          return theta_trial >= f.first && phi_trial >= f.second;
-        });
-        if (in_filter) continue;
-        const bool switching = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta, 1.1);
-        const bool armijo = phi_trial <= phi + kArmijo * alpha * slope;
-        if (switching && theta <= theta_min) {
-          if (armijo) return true;
-        } else if (theta_trial <= (1.0 - kFilterMargin) * theta || phi_trial <= phi - kFilterObjectiveMargin * theta) {
-          if (!(switching && armijo)) {
-            filter.emplace_back((1.0 - kFilterMargin) * theta, phi - kFilterObjectiveMargin * theta);
-          }
-          return true;
-        }
-      }
-      return false;
-    };
-    // Where the filter blocks every trial point, the search is repeated without it.
-    bool accepted = line_search();
-    if (!accepted && !filter.empty()) {
-      filter.clear();
-      accepted = line_search();
-    }
+    const std::optional<double> alpha = line_search.search(form, y, dy, mu, primal_max, theta,
+                                                           form.barrier_objective(y, mu), barrier_gradient.dot(dy));
     // No acceptable trial point: the primal iterate stays and only the bound multipliers move, which changes Sigma
-    // and so the next direction (where Ipopt would enter its restoration phase). Measured on the seed grids of the
+    // and so the next direction (where Ipopt would enter its restoration phase). Measured on the 20-step grids of the
     // tests' 40 random problems: every one then converges, 11 of them through such steps.
-    if (accepted) {
+    if (alpha) {
       failed_searches = 0;
-      y += alpha * dy;
+      y += *alpha * dy;
       lambda += dual_step * dlambda;
     } else if (++failed_searches > kMaxFailedSearches) {
       result.status = "Line_Search_Failed";

@@ -171,8 +171,8 @@ NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options) {
                   o.SetNumericValue("max_cpu_time", options.max_seconds) &&
                   o.SetNumericValue("tol", options.tolerance) &&
                   o.SetNumericValue("constr_viol_tol", options.constraint_tolerance) &&
-                  o.SetNumericValue("acceptable_tol", options.acceptable_tolerance) &&
-                  o.SetIntegerValue("acceptable_iter", options.acceptable_iterations) &&
+                  // It also stops after 15 consecutive iterates within 1e-7 (its acceptable level).
+                  o.SetNumericValue("acceptable_tol", 1e-7) && o.SetIntegerValue("acceptable_iter", 15) &&
                   // Bounds are exact (phase durations >= 0, velocity limits): no relaxation.
                   o.SetNumericValue("bound_relax_factor", 0.0) && o.SetStringValue("honor_original_bounds", "yes");
   if (options.adaptive_barrier) accepted = accepted && o.SetStringValue("mu_strategy", "adaptive");

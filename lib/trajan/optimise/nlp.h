@@ -51,10 +51,6 @@ struct NlpOptions {
   double max_seconds = 60.0;  // wall-clock bound [s]
   double tolerance = 1e-10;   // relative objective tolerance (Ipopt: tol; NLopt: ftol_rel)
   double constraint_tolerance = 1e-9;
-  // Ipopt also stops after `acceptable_iterations` consecutive iterates within `acceptable_tolerance` (its
-  // acceptable_tol, acceptable_iter): a start for another search needs no more (optimiser.cc's seed grid).
-  double acceptable_tolerance = 1e-7;
-  int acceptable_iterations = 15;  // Ipopt's default
   // Ipopt's adaptive barrier update (mu_strategy adaptive) instead of the monotone one: the grid bound's NLP
   // (grid_bound.h) needs about 40 % fewer iterations with it.
   bool adaptive_barrier = false;
@@ -84,8 +80,7 @@ NlpResult solve_with_ipopt(const Nlp& nlp, const NlpOptions& options);
 NlpResult solve_with_nlopt(const Nlp& nlp, const NlpOptions& options);
 // trajan's own primal-dual interior point on Eigen's sparse LDL^T (interior_point.cc), for NLPs with an exact
 // Hessian whose KKT matrices are banded (the grid transcriptions, grid_bound.h): backend "interior-point". It honours
-// tolerance, constraint_tolerance, max_iterations, max_seconds and on_iteration; the acceptable level and the MUMPS
-// options are Ipopt's.
+// tolerance, constraint_tolerance, max_iterations, max_seconds and on_iteration; the MUMPS options are Ipopt's.
 NlpResult solve_with_interior_point(const Nlp& nlp, const NlpOptions& options);
 
 // max over variable bounds and constraints of how far x lies outside them.
