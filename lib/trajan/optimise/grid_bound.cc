@@ -349,7 +349,7 @@ std::string check_trajectory(const PiecewisePolynomial& t, const Problem& proble
   // the distance travelled): the position rows hold only to the solver's absolute tolerance, which between
   // waypoints 1e-6 rad apart is a tenth of the motion (an acceptable-level Ipopt iterate through them in 3e-9 s
   // where 0.54 s are needed).
-  if (!find_states_along(t, problem)) why << (s.max_violation > 1e-8 ? "; " : "") << "a waypoint is missed";
+  if (!find_states_along(t, problem)) why << (why.tellp() > 0 ? "; " : "") << "a waypoint is missed";
   return why.str();
 }
 

@@ -203,7 +203,6 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   // The search from `states` with what is left of the time bound, kept where it is the best so far (`name` its
   // start's, and the exact total at those states the start's duration); its own wall clock is the search's figure.
   std::optional<ViaStatePolish> best;
-  bool seed_searched = false;
   const auto search_from = [&](const WaypointStates& states, const std::string& name) {
     NlpOptions left = options;
     left.max_seconds = options.max_seconds - elapsed();
@@ -211,7 +210,6 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
     const std::vector<double> at_start = least_durations(problem, states);
     ViaStatePolish reached = exact_via_states(problem, states, left, r.search_evaluations);
     r.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - search_began).count();
-    seed_searched = seed_searched || name == "the seed";
     if (!best || reached.duration < best->duration) {
       best = std::move(reached);
       r.start = name;
@@ -250,7 +248,7 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   }
   // A grid whose steps cannot hold the seed's motions can lie above it (a random 6-joint problem of long excursions
   // between close waypoints: 551.9 s against the seed's 538.0 s), and so can the search from it.
-  if (best->duration > seed.trajectory.duration() && !seed_searched) {
+  if (best->duration > seed.trajectory.duration() && !nlp_failed) {  // where the NLP failed the seed was a start
     search_from(seed.states, "the seed");
   }
   // The result: the shortest of the search's trajectory, the NLP's and the grid start's own (feasible at its exact
