@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -81,9 +82,68 @@ std::map<std::string, DriveExtension> drive_extensions(const std::string& xml, c
   return drives;
 }
 
+// TinyXML 2.6.2 (urdfdom's parser, and the one trajan edits files with) steps over a UTF-8 sequence by the length
+// its first byte announces, past the end of the text where the sequence is cut short: an out-of-bounds read the URDF
+// fuzzer found. So the text must be UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF) and
+// without NUL bytes, which TinyXML would take for the end of the text, before a parser sees it.
+void require_utf8_text(const std::string& text, const std::string& source) {
+  int line = 1, column = 1;
+  const auto refuse = [&](const std::string& what) {
+    throw InvalidInput(source + ": line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what +
+                       ": a URDF file must be UTF-8 text");
+  };
+  const auto byte_at = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
+  const auto hex = [](unsigned byte) {
+    char digits[3];
+    std::snprintf(digits, sizeof digits, "%02X", byte);
+    return std::string(digits);
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned lead = byte_at(i);
+    std::size_t length = 1;
+    unsigned low = 0x80, high = 0xBF;  // the range of the second byte (RFC 3629, section 4)
+    if (lead == 0) {
+      refuse("a NUL byte");
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) low = 0xA0;
+      if (lead == 0xED) high = 0x9F;
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) low = 0x90;
+      if (lead == 0xF4) high = 0x8F;
+    } else if (lead >= 0x80) {
+      refuse("byte 0x" + hex(lead) + " begins no UTF-8 sequence");
+    }
+    for (std::size_t k = 1; k < length; ++k) {
+      const unsigned next = byte_at(i + k);
+      if (k == 1 ? (next < low || next > high) : (next < 0x80 || next > 0xBF)) {
+        refuse("byte 0x" + hex(lead) + " begins a UTF-8 sequence of " + std::to_string(length) +
+               " bytes that is " + (i + k >= text.size() ? "cut short by the end of the file" : "broken"));
+      }
+    }
+    if (lead == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
 }  // namespace
 
 namespace detail {
+
+urdf::ModelInterfaceSharedPtr read_urdf_model(const std::string& xml, const std::string& source) {
+  require_utf8_text(xml, source);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) throw InvalidInput(source + ": not a valid URDF (urdfdom could not parse it; see its message above)");
+  return model;
+}
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -129,8 +189,7 @@ UrdfChain serial_chain(const urdf::ModelInterface& model, const std::string& sou
 }  // namespace detail
 
 Robot parse_robot_urdf(const std::string& xml, const std::string& source) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) throw InvalidInput(source + ": not a valid URDF (urdfdom could not parse it; see its message above)");
+  const urdf::ModelInterfaceSharedPtr model = detail::read_urdf_model(xml, source);
   const detail::UrdfChain chain = detail::serial_chain(*model, source);
   const std::map<std::string, DriveExtension> drives = drive_extensions(xml, source);
   Robot robot;

@@ -1,5 +1,4 @@
 #include <tinyxml.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <map>
 
@@ -72,8 +71,7 @@ void set_inertial(TiXmlElement& link, const Link& l) {
 }  // namespace
 
 std::string robot_urdf(const Robot& robot, const std::string& original_xml, const std::string& source) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(original_xml);
-  if (!model) throw InvalidInput(source + ": not a valid URDF (urdfdom could not parse it; see its message above)");
+  const urdf::ModelInterfaceSharedPtr model = detail::read_urdf_model(original_xml, source);
   const detail::UrdfChain chain = detail::serial_chain(*model, source);
   if (static_cast<int>(chain.joints.size()) != robot.num_joints()) {
     throw InvalidInput(source + ": has " + std::to_string(chain.joints.size()) + " moving joints; the robot to write has " +

@@ -5,6 +5,7 @@
 // the moving link). The reader and the writer walk it the same way.
 
 #include <urdf_model/model.h>
+#include <urdf_world/types.h>
 
 #include <Eigen/Geometry>
 #include <string>
@@ -33,6 +34,10 @@ struct UrdfChain {
   std::vector<UrdfMovingJoint> joints;
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // the last fixed transforms, in the last link's frame
 };
+
+// urdfdom's model of the text. Throws InvalidInput naming the source, and the line and column, for text that is not
+// UTF-8 (which TinyXML, urdfdom's parser, could read past the end of), and for a file urdfdom does not accept.
+urdf::ModelInterfaceSharedPtr read_urdf_model(const std::string& xml, const std::string& source);
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose);
 
