@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "exit_codes.h"
@@ -128,6 +129,25 @@ optimise::GridBound print_bound(const Problem& p, const PiecewisePolynomial& opt
               << resolving << " resolves the ramps (and takes longer)\n";
   }
   return bound;
+}
+
+// Where the bound lies below the via-state search's result, the search again from the bound's via states (their
+// exact total is at most the bound wherever the exact motions realise its segment durations): the result is it
+// where it ends shorter, so that what --verify writes is never above what it printed as the bound.
+void search_from_bound(const Problem& p, const optimise::GridBound& bound, int steps,
+                       const optimise::NlpOptions& options, optimise::OptimisationResult& r) {
+  const double before = r.trajectory.duration();
+  const std::string name = "the " + std::to_string(steps) + "-step grid bound";
+  const bool shorter = optimise::search_min_time_from(p, bound.states, name, options, r);
+  std::cout << "exact search from " << name << "'s via states: " << std::setprecision(9) << r.trajectory.duration()
+            << " s";
+  if (shorter) {
+    const double gap = 100.0 * (r.trajectory.duration() - bound.duration) / bound.duration;
+    std::cout << " (was " << before << " s), " << std::setprecision(3) << std::abs(gap)
+              << (gap <= 0.0 ? " % below" : " % above") << " the bound: the result\n";
+  } else {
+    std::cout << ", not shorter: the result stays the optimum's\n";
+  }
 }
 
 optimise::NlpOptions nlp_options(const Problem& p, bool quiet) {
@@ -274,6 +294,9 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
                        spec.objective + " solves one run from rest to rest: split the program there, or use " +
                        "generate or path-min-time, which do");
   }
+  if (o.verify && spec.objective != "min-time") {
+    throw InvalidInput("--verify bounds the minimum time; the objective is " + spec.objective);
+  }
   if (!o.sweep.empty()) return run_sweep(problem, o, outputs);
 
   if (gcode && spec.objective == "min-time") constrain_via_tool_speeds(problem, *gcode);
@@ -304,22 +327,23 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
       return keep_feed_rates(r.trajectory, part, run, o.inputs.tool_acceleration);
     });
   }
+  print_solver_summary(problem, r);
+  std::optional<optimise::GridBound> bound;
+  if (o.verify) {
+    bound = print_bound(problem, r.trajectory, o.grid_steps, nlp_options(problem, true));
+    if (bound->feasible && bound->duration < r.trajectory.duration() && r.start_duration) {
+      search_from_bound(problem, *bound, o.grid_steps, nlp_options(problem, true), r);
+    }
+  }
   const TrajectorySummary summary =
       summarise(r.trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySummary seed =
       summarise(r.seed, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   const TrajectorySamples samples = r.trajectory.sample(problem.sample_rate);
-  if (o.verify && spec.objective != "min-time") {
-    throw InvalidInput("--verify bounds the minimum time; the objective is " + spec.objective);
-  }
   std::vector<io::SummaryRow> rows{{r.seed_profile, seed}, {spec.objective, summary}};
-  print_solver_summary(problem, r);
-  if (o.verify) {
-    const optimise::GridBound bound = print_bound(problem, r.trajectory, o.grid_steps, nlp_options(problem, true));
-    if (bound.feasible) {
-      rows.push_back({"grid-bound", summarise(bound.trajectory, problem.limits, problem.start_acceleration(),
-                                              problem.goal_acceleration())});
-    }
+  if (bound && bound->feasible) {
+    rows.push_back({"grid-bound", summarise(bound->trajectory, problem.limits, problem.start_acceleration(),
+                                            problem.goal_acceleration())});
   }
   if (!o.output.empty()) outputs.add(o.output, io::trajectory_csv(samples));
   if (!o.summary.empty()) outputs.add(o.summary, io::summary_csv(rows));
@@ -354,7 +378,8 @@ void add_optimise_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("-q,--quiet", options->quiet, "No per-iteration progress on stderr");
   cmd->add_flag("--verify", options->verify,
                 "min-time: an independent upper bound on the minimum time (piecewise-constant jerk on a fine grid, "
-                "Ipopt) and the optimum's gap to it; adds a grid-bound row to --summary");
+                "Ipopt) and the optimum's gap to it; where the bound is below, the search again from its via states "
+                "(the result where shorter); adds a grid-bound row to --summary");
   cmd->add_option("--grid-steps", options->grid_steps, "Steps per segment of the --verify grid (default 100)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--path-intervals", options->path_intervals,

@@ -388,6 +388,28 @@ ramps=$(problem ramps.yaml 'limits: {velocity: 2, acceleration: 10, jerk: 5000}
 waypoints: [{q: [0]}, {q: [1]}, {q: [0]}]')
 expect 0 "resolves the ramps" -- optimise "$ramps" --quiet --verify --grid-steps 10
 check "no ramp note where the steps resolve the ramps" bash -c "! '$trajan' optimise '$source_dir/problems/default.yaml' --quiet --verify --grid-steps 20 | grep -q 'resolves the ramps'"
+# The tests' random_via_problem(6, 5, 874), whose via-state search ends 0.0032 % above its 100-step bound: --verify
+# searches again from the bound's via states, and what it writes is below the bound it printed. (Should the search
+# itself end below the bound one day, the first check fails: find another problem above it.)
+above=$(problem above_bound.yaml "units: rad
+limits:
+  velocity: [2.5524702004233726, 2.1461948258836721, 2.302588975528693, 1.756984859603316, 2.4762581297423312, 2.4492854422826489]
+  acceleration: [5.0411266171303595, 4.7019275190525738, 2.8878090903639033, 4.2354492155191847, 3.7042094055627377, 4.1808972789139585]
+  jerk: [15.898549353445468, 19.00934385281608, 20.455300320568625, 15.068196043170673, 16.80153632407098, 24.132465112505457]
+waypoints:
+  - q: [0.26208243326354586, 1.4768488121484551, -0.53484538852686803, 0.30839038120552553, 0.7989591099262876, -1.101778586703211]
+  - q: [1.6988302427852386, 1.0164087123727343, -0.19815104999429134, -0.80603266138409535, 0.1698428924523836, -0.98132580419311655]
+  - q: [-1.7611092064670268, -1.7890426057838744, 0.81907965941840999, 0.31326859967014942, 1.7466017340560036, -0.67820925840850177]
+  - q: [-1.7461582329870877, -1.1389608614537985, -0.5155095465078563, -1.8462257622012486, 0.048638246933354168, 1.6036363927473105]
+  - q: [0.26537015332427449, -0.90351604192731338, 0.72236664944119466, -1.7647051462323631, 1.1098038289945218, 0.82669880899045323]
+  - q: [-0.80174533075874033, 0.034061190916271133, 0.70483767332547442, -1.9173367481117924, 0.53643113764854977, -1.8258836310724746]
+  - q: [-1.3016705310126677, -1.5113099549500277, 0.43550753119838426, 1.062545049305307, -0.26347449735042683, 1.7401656791258326]
+optimise:
+  objective: min-time
+  seed: double-s-stop")
+expect 0 "exact search from the 100-step grid bound's via states" -- optimise "$above" --quiet --verify --summary "$work/above_s.csv" --output "$work/above.csv"
+check "what --verify writes is below the bound it printed" awk -F, '$1 == "min-time" { t = $2 } $1 == "grid-bound" { b = $2 } END { exit !(t > 0 && t < b) }' "$work/above_s.csv"
+check "its trajectory CSV ends at the summary's duration" bash -c "awk -F, 'NR == FNR && \$1 == \"min-time\" { t = \$2 } NR > FNR { last = \$1 } END { exit !(t > 0 && (last - t)^2 < 1e-18) }' '$work/above_s.csv' '$work/above.csv'"
 expect 0 "1.7542" -- optimise "$source_dir/problems/biagiotti_ex_3_12.yaml" --quiet
 # Issue 21: time-optimal motion along the path (TOPP-RA), torque limits from the problem's robot.
 expect 0 "path-min-time (reachability analysis, TOPP-RA)" -- optimise "$source_dir/problems/default.yaml" --objective path-min-time --output "$work/path.csv" --summary "$work/path_s.csv"

@@ -467,4 +467,23 @@ OptimisationResult optimise(const Problem& problem, const NlpOptions& options) {
   return r;
 }
 
+bool search_min_time_from(const Problem& problem, const WaypointStates& start, const std::string& start_name,
+                          const NlpOptions& options, OptimisationResult& result) {
+  if (!result.start_duration) throw std::logic_error("search_min_time_from: the result is not the via-state search's");
+  const auto began = std::chrono::steady_clock::now();
+  const std::vector<double> at_start = least_durations(problem, start);
+  const ViaStatePolish reached = exact_via_states(problem, start, options, result.search_evaluations);
+  result.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  PiecewisePolynomial trajectory = jerk_limited_trajectory(problem, reached.states);
+  if (trajectory.duration() >= result.trajectory.duration()) return false;
+  verify(trajectory, problem);
+  result.start = start_name;
+  result.start_duration = std::accumulate(at_start.begin(), at_start.end(), 0.0);
+  result.solver.objective = trajectory.duration();
+  result.solver.max_violation =
+      summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
+  result.trajectory = std::move(trajectory);
+  return true;
+}
+
 }  // namespace trajan::optimise

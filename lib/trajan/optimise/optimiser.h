@@ -14,6 +14,7 @@
 
 #include "trajan/core/piecewise_polynomial.h"
 #include "trajan/optimise/nlp.h"
+#include "trajan/optimise/waypoint_states.h"
 #include "trajan/profiles/problem.h"
 
 namespace trajan::optimise {
@@ -47,5 +48,12 @@ NlpOptions solver_options(const std::string& solver);
 // that fails verification (limits at exact extrema within 1e-6 relative, waypoints, boundary states) is a
 // std::logic_error. Solver non-convergence is not an exception: see result.solver.termination.
 OptimisationResult optimise(const Problem& problem, const NlpOptions& options);
+
+// A min-time result of the via-state search (result.start_duration set) searched again from other via states, e.g. a
+// grid bound's (grid_bound.h): their exact total is at most the grid's duration, so a bound below the result gives a
+// start that ends below it. Where the search from `start` ends shorter, `result` becomes its (verified) trajectory,
+// `start_name` its start; its evaluations and time are added either way. Returns whether the result changed.
+bool search_min_time_from(const Problem& problem, const WaypointStates& start, const std::string& start_name,
+                          const NlpOptions& options, OptimisationResult& result);
 
 }  // namespace trajan::optimise
