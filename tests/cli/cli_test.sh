@@ -382,6 +382,7 @@ expect 0 "grid bound, 20 constant-jerk steps per segment" -- optimise "$source_d
 check "--verify adds the grid-bound row, at least the optimum's duration" awk -F, '$1 == "min-time" { t = $2 } $1 == "grid-bound" { b = $2 } END { exit !(b > 0 && b >= t * (1 - 1e-2)) }' "$work/verify.csv"
 expect 2 "--verify bounds the minimum time; the objective is min-jerk" -- optimise "$source_dir/problems/default.yaml" --objective min-jerk --duration 3 --verify --quiet
 expect 2 "--grid-steps" -- optimise "$source_dir/problems/default.yaml" --verify --grid-steps 0 --quiet
+expect 2 "--verify bounds the minimum time; the objective is time-jerk" -- optimise "$source_dir/problems/default.yaml" --objective time-jerk --sweep 0.01,0.1 --verify --quiet
 # A grid whose steps are longer than the shortest jerk ramp says so, and how many steps resolve the ramps (A/J = 2 ms,
 # segments of about 0.6 s); the default problem's ramps (A/J >= 0.1 s) are resolved at 20 steps, and nothing is said.
 ramps=$(problem ramps.yaml 'limits: {velocity: 2, acceleration: 10, jerk: 5000}
