@@ -331,7 +331,8 @@ int run(Problem problem, const OptimiseOptions& o, io::AtomicOutputs& outputs) {
   std::optional<optimise::GridBound> bound;
   if (o.verify) {
     bound = print_bound(problem, r.trajectory, o.grid_steps, nlp_options(problem, true));
-    if (bound->feasible && bound->duration < r.trajectory.duration() && r.start_duration) {
+    // Not with a program's feeds, which the bound does not know and the time scaling above has met.
+    if (bound->feasible && bound->duration < r.trajectory.duration() && r.start_duration && !gcode) {
       search_from_bound(problem, *bound, o.grid_steps, nlp_options(problem, true), r);
     }
   }
