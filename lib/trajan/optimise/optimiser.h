@@ -32,9 +32,9 @@ struct OptimisationResult {
   // optimum (nonzero boundary accelerations); no NLP is solved.
   bool analytic = false;
   // min-time through via points without waypoint times: where the exact via-state search (via_state_search.h)
-  // that gave the result started ("the 20-step grid", "the NLP" or "the seed") and the exact total at the start's
-  // via states (least_durations), which the search never raises; its evaluations and wall clock [s] over all its
-  // starts.
+  // that gave the result started ("the 20-step grid", "the NLP", "the seed", or search_min_time_from's start, e.g.
+  // "the 100-step grid bound") and the exact total at the start's via states (least_durations), which the search
+  // never raises; its evaluations and wall clock [s] over all its starts.
   std::string start;
   std::optional<double> start_duration;
   int search_evaluations = 0;
@@ -50,8 +50,8 @@ NlpOptions solver_options(const std::string& solver);
 OptimisationResult optimise(const Problem& problem, const NlpOptions& options);
 
 // A min-time result of the via-state search (result.start_duration set) searched again from other via states, e.g. a
-// grid bound's (grid_bound.h): their exact total is at most the grid's duration, so a bound below the result gives a
-// start that ends below it. Where the search from `start` ends shorter, `result` becomes its (verified) trajectory,
+// grid bound's (grid_bound.h): their exact total is at most the grid's duration wherever the exact motions realise
+// its segment durations, so a bound below the result gives a start that ends below it. Where the search from `start` ends shorter, `result` becomes its (verified) trajectory,
 // `start_name` its start; its evaluations and time are added either way. Returns whether the result changed.
 bool search_min_time_from(const Problem& problem, const WaypointStates& start, const std::string& start_name,
                           const NlpOptions& options, OptimisationResult& result);
