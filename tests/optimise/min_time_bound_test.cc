@@ -288,6 +288,38 @@ TEST_CASE("structure of the optimum: the slowest joint and the limits each joint
   CHECK_FALSE(s[0].reached[1][1]);
 }
 
+TEST_CASE("grid bound between waypoints 1e-7 rad apart: a grid that moves only by its integration rows' residuals "
+          "is no bound", "[optimise][grid_bound]") {
+  // Found by a random search of --verify: Ipopt's 100-step optimum reached these waypoints in 3.06e-9 s, its steps
+  // each starting on its node's state and the positions carried by the rows' residuals alone; the optimum (the
+  // exact search through exact motions) takes 0.039 s.
+  Problem p;
+  p.limits.velocity = Eigen::Vector<double, 5>(8.7297648015559464, 9.7678641491025413, 5.3083560345666436,
+                                               6.4563827195391079, 3.5020695651155136);
+  p.limits.acceleration = Eigen::Vector<double, 5>(14.059383207656078, 21.970766089798403, 39.490594982551521,
+                                                   17.498468195080907, 28.256991654945562);
+  p.limits.jerk = Eigen::Vector<double, 5>(0.66369700389879516, 0.31833075458317045, 0.74434322979668532,
+                                           0.33551036313178301, 0.29446926289476633);
+  for (const Eigen::Vector<double, 5>& q :
+       {Eigen::Vector<double, 5>(0.098889538574800748, 0.077550617451275949, -0.094268889010892448,
+                                 0.033013785413046073, -0.094648070094106543),
+        Eigen::Vector<double, 5>(0.098889600400332137, 0.07755066805105866, -0.094268904207327156,
+                                 0.033013687939609952, -0.094648006121435133),
+        Eigen::Vector<double, 5>(0.098889559601565369, 0.077550637663580932, -0.094268985758798871,
+                                 0.033013777202610312, -0.094647989867356272),
+        Eigen::Vector<double, 5>(0.098889538573744509, 0.07755066532458417, -0.094268952093135433,
+                                 0.033013837349819337, -0.094647988785298759)}) {
+    p.waypoints.push_back({q, std::nullopt, std::nullopt, std::nullopt});
+  }
+  const OptimisationResult r = optimise(p, solver_options("ipopt"));
+  REQUIRE(r.solver.termination == Termination::kSuccess);
+  CHECK(r.trajectory.duration() > 0.03);
+  const GridBound bound = grid_bound(p, kDefaultGridSteps, solver_options("ipopt"));
+  INFO("bound " << bound.duration << " s, " << bound.infeasibility);
+  CHECK((!bound.feasible || bound.duration >= r.trajectory.duration() * (1.0 - 1e-3)));
+  if (!bound.feasible) CHECK_THAT(bound.infeasibility, Catch::Matchers::Contains("jumps by"));
+}
+
 TEST_CASE("grid bound: bad input", "[optimise][grid_bound]") {
   const Problem p = random_via_problem(2, 1, 3);
   CHECK_THROWS_AS(grid_bound(p, 0, solver_options("ipopt")), InvalidInput);

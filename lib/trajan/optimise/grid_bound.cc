@@ -340,11 +340,47 @@ class GridNlp final : public Nlp {
   int hessian_jerk_ = 0, hessian_tool_ = 0, equal_row_ = 0, tool_row_ = 0, rows_ = 0;
 };
 
+// Every step of the grid trajectory starts on its node's state (GridNlp::trajectory), so where the integration rows
+// hold only to the solver's tolerance its positions jump at the steps. Between waypoints 1e-7 rad apart Ipopt's
+// 100-step optimum moved the joints by those jumps alone, in 3e-9 s where 0.04 s are needed (found by a random search
+// of `--verify`). So per segment and joint the jumps may carry at most kJumpShare of the joint's travel in it, or the
+// waypoints' own tolerance (1e-9 of the position) where it does not move. Measured on the tests' 20 random problems:
+// at most 4e-8 of the travel in the 20-step start (trajan's interior point to 1e-6), 4e-11 at 100 steps (Ipopt).
+constexpr double kJumpShare = 1e-6;
+
+// The first joint and segment whose positions jump by more than that, as a reason, or an empty string.
+std::string position_jumps(const PiecewisePolynomial& t, const Problem& problem, int steps_per_segment) {
+  const std::vector<double>& breaks = t.breaks();
+  const int steps = t.num_segments();
+  for (int first = 0, k = 0; first < steps; first += steps_per_segment, ++k) {
+    const int end = std::min(steps, first + steps_per_segment);
+    for (int i = 0; i < problem.num_joints(); ++i) {
+      double jumps = 0.0, travel = 0.0;
+      for (int m = first; m < end; ++m) {
+        const double leaves = t.derivative_on_segment(m, breaks[m + 1], 0)[i];
+        travel += std::abs(leaves - t.derivative_on_segment(m, breaks[m], 0)[i]);
+        if (m + 1 < steps) jumps += std::abs(t.derivative_on_segment(m + 1, breaks[m + 1], 0)[i] - leaves);
+      }
+      const double position = problem.waypoints[static_cast<std::size_t>(k)].q.cwiseAbs().maxCoeff();
+      if (jumps > std::max(kJumpShare * travel, 1e-9 * std::max(1.0, position))) {
+        std::ostringstream why;
+        why << "joint " << i + 1 << " jumps by " << jumps << " between the steps of segment " << k << ", where it moves "
+            << travel << " (the grid's integration holds only to the solver's tolerance)";
+        return why.str();
+      }
+    }
+  }
+  return "";
+}
+
 // Why the grid trajectory is not a feasible trajectory of the problem, or an empty string.
-std::string check_trajectory(const PiecewisePolynomial& t, const Problem& problem) {
+std::string check_trajectory(const PiecewisePolynomial& t, const Problem& problem, int steps_per_segment) {
   const TrajectorySummary s = summarise(t, problem.limits, problem.start_acceleration(), problem.goal_acceleration());
   std::ostringstream why;
   if (s.max_violation > 1e-8) why << "a limit is exceeded by " << s.max_violation * 100 << " % at its exact extrema";
+  if (const std::string jumps = position_jumps(t, problem, steps_per_segment); !jumps.empty()) {
+    why << (why.tellp() > 0 ? "; " : "") << jumps;
+  }
   // The waypoints at the nodes as the optimiser's verification reads them (within 1e-9 of their positions, or of
   // the distance travelled): the position rows hold only to the solver's absolute tolerance, which between
   // waypoints 1e-6 rad apart is a tenth of the motion (an acceptable-level Ipopt iterate through them in 3e-9 s
@@ -415,7 +451,7 @@ GridBound grid_optimum(const Problem& problem, int steps_per_segment, const NlpO
         << ")";
     b.infeasibility = why.str();
   } else {
-    b.infeasibility = check_trajectory(b.trajectory, problem);
+    b.infeasibility = check_trajectory(b.trajectory, problem, steps_per_segment);
   }
   b.feasible = b.infeasibility.empty();
   return b;
