@@ -133,7 +133,8 @@ optimise::GridBound print_bound(const Problem& p, const PiecewisePolynomial& opt
 
 // Where the bound lies below the via-state search's result, the search again from the bound's via states (their
 // exact total is at most the bound wherever the exact motions realise its segment durations): the result is it
-// where it ends shorter, so that what --verify writes is never above what it printed as the bound.
+// where it ends shorter. Where the exact motions cannot realise the bound's durations (README, Known limits) it stays
+// above the bound, and the line printed says so.
 void search_from_bound(const Problem& p, const optimise::GridBound& bound, int steps,
                        const optimise::NlpOptions& options, optimise::OptimisationResult& r) {
   const double before = r.trajectory.duration();
