@@ -609,6 +609,38 @@ TEST_CASE("jerk-limited motion: durations from the optimum on, except the blocke
   }
 }
 
+TEST_CASE("jerk-limited motion: a duration within rounding of a blocked interval's end is that end", "[profiles][jerk]") {
+  // The dip of the case above: its deepest dip ends a blocked interval's start. A common duration a rounding error
+  // above it is that dip (motion_of_duration takes it), so synchronisation must not move it to the interval's end.
+  const MotionLimits l{1.0, 1.0, 1.0};
+  const MotionState from{0.0, 1.0, 0.0}, to{0.5, 1.0, 0.0};
+  const JointTiming timing = plan_joint_motion(from, to, l);
+  REQUIRE(timing.blocked.count >= 1);
+  const auto [lower, upper] = timing.blocked.interval[0];
+  const double rounding = 1e-9 * std::max(1.0, upper);  // of the upper end; the lower is below 1 s
+  for (const double T : {lower + 4e-10, upper - 0.4 * rounding}) {
+    INFO("T " << T << " s, the interval (" << lower << ", " << upper << ") s");
+    CHECK_FALSE(timing.blocked.blocks(T));
+    CHECK(timing.blocked.next_feasible(T) == T);
+    const std::optional<JointMotion> m = motion_of_duration(from, to, l, T);
+    REQUIRE(m.has_value());
+    CHECK_THAT(m->duration(), WithinAbs(T, 1e-9 * std::max(1.0, T)));  // the end's own motion
+    CHECK(check_motion(*m, to, l).empty());
+  }
+  for (const double T : {lower + 2e-9, 0.5 * (lower + upper), upper - 2.0 * rounding}) {
+    INFO("T " << T << " s");
+    CHECK(timing.blocked.blocks(T));
+    CHECK(timing.blocked.next_feasible(T) == upper);
+    CHECK_FALSE(motion_of_duration(from, to, l, T).has_value());
+  }
+  // Synchronised with a joint whose own optimum is that duration, the common duration stays there.
+  const MotionLimits other{1.0, 1.0, 1.0};
+  const double slower = lower + 4e-10;
+  const SynchronisedMotion s = synchronise_motions({from, {}}, {to, {0.0, 0.0, 0.0}}, {l, other},
+                                                   {Synchronisation::time, slower});
+  CHECK_THAT(s.duration, WithinAbs(slower, 1e-9));
+}
+
 TEST_CASE("jerk-limited motion: a blocked interval from just above a short optimum is kept, and synchronisation "
           "skips it", "[profiles][jerk]") {
   // Cruising at V to a goal 5.2 mm ahead at the same speed: the cruise takes 1.5689053 ms, the shallowest dip below V

@@ -16,6 +16,10 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// Two durations closer than this are the same duration: a motion found for T is kept where it takes T to within it
+// (keep_if_verified), and a T that close to a blocked interval's end is that end (BlockedIntervals::blocks).
+double duration_tolerance(double T) { return 1e-9 * std::max(1.0, T); }
+
 
 // ---------------------------------------------------------------------------------------------------------------
 // The problem in a frame where the first jerk is +J: dir = +1 is the problem itself, dir = -1 its mirror image
@@ -1006,7 +1010,7 @@ std::optional<JointMotion> blend_of_duration(const MotionState& from, const Moti
       (fastest_to(mid).duration() <= T ? inner : outer) = mid;
     }
     JointMotion candidate = fastest_to(inner);
-    if (std::abs(candidate.duration() - T) > 1e-9 * std::max(1.0, T)) return std::nullopt;  // a jump of T*(q')
+    if (std::abs(candidate.duration() - T) > duration_tolerance(T)) return std::nullopt;  // a jump of T*(q')
     side[k] = candidate;
   }
   const double below = side[0]->end().position, above = side[1]->end().position;
@@ -1049,16 +1053,28 @@ std::optional<JointMotion> cruise_after(const JointMotion& braked, const MotionS
 
 // Only a motion that verifiably takes T and ends at the goal is returned: `m` is emptied otherwise.
 void keep_if_verified(std::optional<JointMotion>& m, const MotionState& to, const MotionLimits& l, double T) {
-  if (m && (std::abs(m->duration() - T) > 1e-9 * std::max(1.0, T) || !reaches(*m, to, l))) m.reset();
+  if (m && (std::abs(m->duration() - T) > duration_tolerance(T) || !reaches(*m, to, l))) m.reset();
 }
 
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------------
 
+bool BlockedIntervals::blocks(int k, double t) const {
+  const double tol = duration_tolerance(t);
+  return t > interval[k][0] + tol && t < interval[k][1] - tol;
+}
+
+bool BlockedIntervals::blocks(double t) const {
+  for (int k = 0; k < count; ++k) {
+    if (blocks(k, t)) return true;
+  }
+  return false;
+}
+
 double BlockedIntervals::next_feasible(double t) const {
   for (int k = 0; k < count; ++k) {
-    if (t > interval[k][0] && t < interval[k][1]) t = interval[k][1];
+    if (blocks(k, t)) t = interval[k][1];
   }
   return t;
 }
@@ -1103,14 +1119,10 @@ std::optional<JointMotion> motion_of_duration(const MotionState& from, const Mot
 
 std::optional<JointMotion> motion_of_duration(const MotionState& from, const MotionState& to,
                                               const MotionLimits& limits, double duration, const JointTiming& timing) {
-  const double T = duration, tol = 1e-9 * std::max(1.0, T);
+  const double T = duration, tol = duration_tolerance(T);
   if (T < timing.fastest.duration() - tol) return std::nullopt;
   if (T <= timing.fastest.duration() + tol) return timing.fastest;
-  for (int k = 0; k < timing.blocked.count; ++k) {
-    const auto [lower, upper] = timing.blocked.interval[k];
-    if (std::abs(T - lower) <= tol || std::abs(T - upper) <= tol) break;  // an end: handled below
-    if (T > lower && T < upper) return std::nullopt;
-  }
+  if (timing.blocked.blocks(T)) return std::nullopt;  // an interval's end is a solution: handled below
   for (int k = 1; k < timing.solution_count; ++k) {  // another family's solution takes exactly T
     if (std::abs(T - timing.solutions[k]) > tol) continue;
     const Solved s = solve(from, to, limits);

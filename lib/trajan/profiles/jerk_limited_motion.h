@@ -26,12 +26,21 @@
 
 namespace trajan {
 
-// The durations a joint cannot take beyond its minimum: at most two open intervals (lower, upper).
+// The durations a joint cannot take beyond its minimum: at most two open intervals (lower, upper), whose ends are
+// family solutions' durations.
 struct BlockedIntervals {
   std::array<std::array<double, 2>, 2> interval{};
   int count = 0;
+  // Whether t lies inside an interval by more than 1e-9 of max(1 s, t): a duration that close to an end is that end,
+  // as motion_of_duration finds and verifies it. (Compared strictly, a common duration less than 1e-9 s above a joint's
+  // interval start was moved to its end, 0.99 -> 19.34 s, in a random 166-s problem: the via-state search then
+  // avoided those via states, and `--verify`'s restart ended above the bound.)
+  bool blocks(double t) const;
   // The smallest duration >= t that is not blocked.
   double next_feasible(double t) const;
+
+ private:
+  bool blocks(int k, double t) const;
 };
 
 // The time optimum and the blocked durations of one joint, and the durations of every valid family solution
