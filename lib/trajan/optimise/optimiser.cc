@@ -185,6 +185,28 @@ ViaStatePolish exact_via_states(const Problem& problem, const WaypointStates& st
   return polish_via_states(problem, search.states, options);
 }
 
+// One exact search from `states` (exact_via_states) and the exact total at `states` (least_durations), which the
+// search never raises; its evaluations and wall clock are added to the result's figures.
+struct SearchRun {
+  ViaStatePolish reached;
+  double start_duration;
+};
+
+SearchRun search_once(const Problem& problem, const WaypointStates& states, const NlpOptions& options,
+                      OptimisationResult& r) {
+  const auto began = std::chrono::steady_clock::now();
+  const std::vector<double> at_start = least_durations(problem, states);
+  SearchRun run{exact_via_states(problem, states, options, r.search_evaluations),
+                std::accumulate(at_start.begin(), at_start.end(), 0.0)};
+  r.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return run;
+}
+
+// The largest limit violation at exact extrema, relative (the solver figure a search's result reports).
+double max_violation(const PiecewisePolynomial& t, const Problem& problem) {
+  return summarise(t, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
+}
+
 // What solved an NLP of these options, as the summary names it.
 std::string backend_name(const NlpOptions& options) {
   return options.backend == "nlopt" ? "nlopt:" + options.nlopt_algorithm : options.backend;
@@ -201,19 +223,16 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   };
   // The search from `states` with what is left of the time bound, kept where it is the best so far (`name` its
-  // start's, and the exact total at those states the start's duration); its own wall clock is the search's figure.
+  // start's).
   std::optional<ViaStatePolish> best;
   const auto search_from = [&](const WaypointStates& states, const std::string& name) {
     NlpOptions left = options;
     left.max_seconds = options.max_seconds - elapsed();
-    const auto search_began = std::chrono::steady_clock::now();
-    const std::vector<double> at_start = least_durations(problem, states);
-    ViaStatePolish reached = exact_via_states(problem, states, left, r.search_evaluations);
-    r.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - search_began).count();
-    if (!best || reached.duration < best->duration) {
-      best = std::move(reached);
+    SearchRun run = search_once(problem, states, left, r);
+    if (!best || run.reached.duration < best->duration) {
+      best = std::move(run.reached);
       r.start = name;
-      r.start_duration = std::accumulate(at_start.begin(), at_start.end(), 0.0);
+      r.start_duration = run.start_duration;
     }
   };
   const bool nlp_first = options.backend == "nlopt";
@@ -273,8 +292,7 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
     r.solver.status += m.str();
     result = grid->grid.trajectory;
   }
-  r.solver.max_violation =
-      summarise(result, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
+  r.solver.max_violation = max_violation(result, problem);
   r.trajectory = std::move(result);
 }
 
@@ -470,18 +488,14 @@ OptimisationResult optimise(const Problem& problem, const NlpOptions& options) {
 bool search_min_time_from(const Problem& problem, const WaypointStates& start, const std::string& start_name,
                           const NlpOptions& options, OptimisationResult& result) {
   if (!result.start_duration) throw std::logic_error("search_min_time_from: the result is not the via-state search's");
-  const auto began = std::chrono::steady_clock::now();
-  const std::vector<double> at_start = least_durations(problem, start);
-  const ViaStatePolish reached = exact_via_states(problem, start, options, result.search_evaluations);
-  result.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  PiecewisePolynomial trajectory = jerk_limited_trajectory(problem, reached.states);
+  const SearchRun run = search_once(problem, start, options, result);
+  PiecewisePolynomial trajectory = jerk_limited_trajectory(problem, run.reached.states);
   if (trajectory.duration() >= result.trajectory.duration()) return false;
   verify(trajectory, problem);
   result.start = start_name;
-  result.start_duration = std::accumulate(at_start.begin(), at_start.end(), 0.0);
+  result.start_duration = run.start_duration;
   result.solver.objective = trajectory.duration();
-  result.solver.max_violation =
-      summarise(trajectory, problem.limits, problem.start_acceleration(), problem.goal_acceleration()).max_violation;
+  result.solver.max_violation = max_violation(trajectory, problem);
   result.trajectory = std::move(trajectory);
   return true;
 }
