@@ -344,7 +344,7 @@ class GridNlp final : public Nlp {
 // hold only to the solver's tolerance its positions jump at the steps. Between waypoints 1e-7 rad apart Ipopt's
 // 100-step optimum moved the joints by those jumps alone, in 3e-9 s where 0.04 s are needed (found by a random search
 // of `--verify`). So per segment and joint the jumps may carry at most kJumpShare of the joint's travel in it, or the
-// waypoints' own tolerance (1e-9 of the position) where it does not move. Measured on the tests' 20 random problems:
+// waypoints' own tolerance (kWaypointTolerance) where it does not move. Measured on the tests' 20 random problems:
 // at most 4e-8 of the travel in the 20-step start (trajan's interior point to 1e-6), 4e-11 at 100 steps (Ipopt).
 constexpr double kJumpShare = 1e-6;
 
@@ -354,18 +354,18 @@ std::string position_jumps(const PiecewisePolynomial& t, const Problem& problem,
   const int steps = t.num_segments();
   for (int first = 0, k = 0; first < steps; first += steps_per_segment, ++k) {
     const int end = std::min(steps, first + steps_per_segment);
+    Eigen::VectorXd jumps = Eigen::VectorXd::Zero(problem.num_joints()), travel = jumps;
+    for (int m = first; m < end; ++m) {
+      const Eigen::VectorXd leaves = t.derivative_on_segment(m, breaks[m + 1], 0);
+      travel += (leaves - t.derivative_on_segment(m, breaks[m], 0)).cwiseAbs();
+      if (m + 1 < steps) jumps += (t.derivative_on_segment(m + 1, breaks[m + 1], 0) - leaves).cwiseAbs();
+    }
+    const double position = problem.waypoints[static_cast<std::size_t>(k)].q.cwiseAbs().maxCoeff();
     for (int i = 0; i < problem.num_joints(); ++i) {
-      double jumps = 0.0, travel = 0.0;
-      for (int m = first; m < end; ++m) {
-        const double leaves = t.derivative_on_segment(m, breaks[m + 1], 0)[i];
-        travel += std::abs(leaves - t.derivative_on_segment(m, breaks[m], 0)[i]);
-        if (m + 1 < steps) jumps += std::abs(t.derivative_on_segment(m + 1, breaks[m + 1], 0)[i] - leaves);
-      }
-      const double position = problem.waypoints[static_cast<std::size_t>(k)].q.cwiseAbs().maxCoeff();
-      if (jumps > std::max(kJumpShare * travel, 1e-9 * std::max(1.0, position))) {
+      if (jumps[i] > std::max(kJumpShare * travel[i], kWaypointTolerance * std::max(1.0, position))) {
         std::ostringstream why;
-        why << "joint " << i + 1 << " jumps by " << jumps << " between the steps of segment " << k << ", where it moves "
-            << travel << " (the grid's integration holds only to the solver's tolerance)";
+        why << "joint " << i + 1 << " jumps by " << jumps[i] << " between the steps of segment " << k
+            << ", where it moves " << travel[i] << " (the grid's integration holds only to the solver's tolerance)";
         return why.str();
       }
     }

@@ -73,7 +73,7 @@ int states_at_breaks(const PiecewisePolynomial& seed, const Problem& problem, Wa
       while (m < breaks.size() && (seed.value(breaks[m]) - q).cwiseAbs().maxCoeff() > tolerance) ++m;
       return m;
     };
-    const std::size_t strict = first_within(1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff()));
+    const std::size_t strict = first_within(kWaypointTolerance * std::max(1.0, q.cwiseAbs().maxCoeff()));
     b = strict < breaks.size() ? strict : first_within(1e-8 * std::max(1.0, travel()));
     if (b == breaks.size()) return k;
     const double t = breaks[b];

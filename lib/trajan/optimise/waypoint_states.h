@@ -32,9 +32,13 @@ Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states
 // The variables as states; the start's and goal's come from the problem (default rest).
 WaypointStates unpack_states(const Problem& problem, const Eigen::VectorXd& x);
 
+// A trajectory passes a waypoint where every joint is within this of its position, relative to max(1, the largest
+// |q| of the waypoint).
+constexpr double kWaypointTolerance = 1e-9;
+
 // The times, velocities and accelerations of `seed` where it passes the problem's waypoints, which it must reach at
 // breaks in order (every generator with passes_via_points does): each via point at the first break after the previous
-// one where all joints are within 1e-9 (relative) of it, or where none is, within 1e-8 of the distance travelled
+// one where all joints are within kWaypointTolerance of it, or where none is, within 1e-8 of the distance travelled
 // between breaks (a long excursion's positions are integrated on that scale); the goal at the end. Throws
 // std::logic_error when the seed misses one; find_states_along returns std::nullopt then.
 WaypointStates states_along(const PiecewisePolynomial& seed, const Problem& problem);
