@@ -33,6 +33,29 @@ double limit_violation(const PiecewisePolynomial& t, const Problem& p) {
   return summarise(t, p.limits, p.start_acceleration(), p.goal_acceleration()).max_violation;
 }
 
+// `trajan optimise --verify`'s flow without the CLI: the optimum, the better of the 100-step bounds from the stopping
+// seed and from the optimum, and where the bound is below, the search again from its via states.
+struct VerifiedOptimum {
+  OptimisationResult result;
+  GridBound bound;
+  double search;  // the optimum before the restart [s]
+};
+
+VerifiedOptimum optimise_and_verify(const Problem& p) {
+  const NlpOptions options = solver_options("ipopt");
+  OptimisationResult r = optimise(p, options);
+  REQUIRE(r.solver.termination == Termination::kSuccess);
+  GridBound from_seed = grid_bound(p, kDefaultGridSteps, options);
+  GridBound from_optimum = grid_bound(p, kDefaultGridSteps, options, r.trajectory);
+  REQUIRE((from_seed.feasible || from_optimum.feasible));
+  const bool seed_better =
+      from_seed.feasible && (!from_optimum.feasible || from_seed.duration <= from_optimum.duration);
+  GridBound bound = seed_better ? std::move(from_seed) : std::move(from_optimum);
+  const double search = r.trajectory.duration();
+  if (bound.duration < search) CHECK(search_min_time_from(p, bound.states, "the bound", options, r));
+  return {std::move(r), std::move(bound), search};
+}
+
 TEST_CASE("grid bound, one segment: never below the analytic time optimum, within 0.1 % of it at 100 steps",
           "[optimise][grid_bound]") {
   // Any state to any state (nonzero qd and qdd at both ends): the grid trajectory is feasible, so it cannot be
@@ -341,23 +364,31 @@ TEST_CASE("min-time at extreme scale: the search from the bound's via states end
   p.waypoints.front().qdd = Eigen::Vector3d(-0.0073503665932114623, -0.00066186025041045443, 0.0052821184295678307);
   p.waypoints.back().qd = Eigen::Vector3d(0.91005899994649164, 0.059279218860713863, -0.39620370246176378);
   p.waypoints.back().qdd = Eigen::Vector3d(0.0019795875016274476, 0.0067193420353516622, 0.0071679357055513355);
-  const NlpOptions options = solver_options("ipopt");
-  OptimisationResult r = optimise(p, options);
-  REQUIRE(r.solver.termination == Termination::kSuccess);
-  // --verify's bound: the better of the grids from the stopping seed and from the optimum.
-  const GridBound from_seed = grid_bound(p, kDefaultGridSteps, options);
-  const GridBound from_optimum = grid_bound(p, kDefaultGridSteps, options, r.trajectory);
-  REQUIRE((from_seed.feasible || from_optimum.feasible));
-  const GridBound& bound =
-      !from_optimum.feasible || (from_seed.feasible && from_seed.duration <= from_optimum.duration) ? from_seed
-                                                                                                     : from_optimum;
-  const double plain = r.trajectory.duration();
-  if (bound.duration < plain) CHECK(search_min_time_from(p, bound.states, "the bound", options, r));
+  const auto [r, bound, plain] = optimise_and_verify(p);
   INFO("search " << plain << " s, from the bound's via states " << r.trajectory.duration() << " s, bound "
                  << bound.duration << " s");
   CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
   CHECK(r.trajectory.duration() >= bound.duration * (1.0 - 1e-3));
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
+}
+
+TEST_CASE("min-time at extreme scale: random problems with moving ends end below the 100-step bound under "
+          "--verify's flow", "[optimise][grid_bound]") {
+  // Jerk-dominated motions of 30-214 s (random_moving_ends_problem). The plain search ends above the bound on 87 of
+  // the 150 seeds 100000-100149 (up to 0.126 %: README, Known limits); the restart from the bound's via states ended
+  // above it on 20 of them while synchronisation skipped durations a rounding error inside blocked intervals, and on
+  // none since. 12 seeds in CI (about 15 s), all 150 with TRAJAN_RANDOM_SCALE set.
+  const int count = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr ? 150 : 12;
+  for (unsigned seed = 100000; seed < 100000U + static_cast<unsigned>(count); ++seed) {
+    const Problem p = test::random_moving_ends_problem(seed);
+    INFO("seed " << seed << ": " << describe(p));
+    const auto [r, bound, plain] = optimise_and_verify(p);
+    INFO("search " << plain << " s, after the restart " << r.trajectory.duration() << " s, bound " << bound.duration
+                   << " s");
+    CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
+    CHECK(r.trajectory.duration() >= bound.duration * (1.0 - 1e-3));
+    CHECK(limit_violation(r.trajectory, p) <= 1e-6);
+  }
 }
 
 TEST_CASE("grid bound: bad input", "[optimise][grid_bound]") {
