@@ -111,8 +111,7 @@ optimise::GridBound print_bound(const Problem& p, const PiecewisePolynomial& opt
   for (const optimise::GridBound* b : {&from_seed, &from_optimum}) {
     if (!b->feasible) std::cout << "grid bound not usable: " << b->infeasibility << "\n";
   }
-  const bool seed_better = from_seed.feasible && (!from_optimum.feasible || from_seed.duration <= from_optimum.duration);
-  const optimise::GridBound& bound = seed_better ? from_seed : from_optimum;
+  const optimise::GridBound& bound = optimise::better_bound(from_seed, from_optimum);
   if (!bound.feasible) return bound;
   const double gap = 100.0 * (optimum.duration() - bound.duration) / bound.duration;
   std::cout << "grid bound, " << steps << " constant-jerk steps per segment: " << std::setprecision(9)

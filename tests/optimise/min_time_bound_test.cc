@@ -45,12 +45,10 @@ VerifiedOptimum optimise_and_verify(const Problem& p) {
   const NlpOptions options = solver_options("ipopt");
   OptimisationResult r = optimise(p, options);
   REQUIRE(r.solver.termination == Termination::kSuccess);
-  GridBound from_seed = grid_bound(p, kDefaultGridSteps, options);
-  GridBound from_optimum = grid_bound(p, kDefaultGridSteps, options, r.trajectory);
+  const GridBound from_seed = grid_bound(p, kDefaultGridSteps, options);
+  const GridBound from_optimum = grid_bound(p, kDefaultGridSteps, options, r.trajectory);
   REQUIRE((from_seed.feasible || from_optimum.feasible));
-  const bool seed_better =
-      from_seed.feasible && (!from_optimum.feasible || from_seed.duration <= from_optimum.duration);
-  GridBound bound = seed_better ? std::move(from_seed) : std::move(from_optimum);
+  GridBound bound = better_bound(from_seed, from_optimum);
   const double search = r.trajectory.duration();
   if (bound.duration < search) CHECK(search_min_time_from(p, bound.states, "the bound", options, r));
   return {std::move(r), std::move(bound), search};
@@ -346,24 +344,11 @@ TEST_CASE("grid bound between waypoints 1e-7 rad apart: a grid that moves only b
 // (The name's colon stays early: Catch 2.13 indents a wrapped name to its colon and loops forever past 80 columns.)
 TEST_CASE("min-time at extreme scale: the search from the bound's via states ends below the bound (jerk limits 1e-3 "
           "of the accelerations, moving ends)", "[optimise][grid_bound]") {
-  // Found by a random search of --verify (its flow, here without the CLI): 3 joints, 2 via points, ramps A/J of
-  // 800-1,400 s in a 98-s motion. The restart from the 100-step bound's via states ended 0.036 % above the bound while
-  // synchronisation moved common durations that lay a rounding error above a joint's blocked-interval start to the
-  // interval's end (BlockedIntervals::blocks); now 0.0054 % below it.
-  Problem p;
-  p.limits.velocity = Eigen::Vector3d(1.8724328841000357, 1.4619512158890409, 2.3293838286611797);
-  p.limits.acceleration = Eigen::Vector3d(4.5697793026915097, 3.8390153484415572, 4.6352319263057522);
-  p.limits.jerk = Eigen::Vector3d(0.00581280830200861, 0.0027134911953036098, 0.0049317827929202512);
-  for (const Eigen::Vector3d& q : {Eigen::Vector3d(1.813404859741595, -1.954536169619383, 0.42651712122755692),
-                                   Eigen::Vector3d(1.3116831381423326, 1.215075594530457, -1.3403941609904886),
-                                   Eigen::Vector3d(0.36099254298442629, -0.24663528904100707, 0.10137003584053428),
-                                   Eigen::Vector3d(-0.14366970658225675, 1.4585645505167033, -1.1528876777838577)}) {
-    p.waypoints.push_back({q, std::nullopt, std::nullopt, std::nullopt});
-  }
-  p.waypoints.front().qd = Eigen::Vector3d(0.98241545655089346, -0.1442275042778581, -1.0742071651569838);
-  p.waypoints.front().qdd = Eigen::Vector3d(-0.0073503665932114623, -0.00066186025041045443, 0.0052821184295678307);
-  p.waypoints.back().qd = Eigen::Vector3d(0.91005899994649164, 0.059279218860713863, -0.39620370246176378);
-  p.waypoints.back().qdd = Eigen::Vector3d(0.0019795875016274476, 0.0067193420353516622, 0.0071679357055513355);
+  // Found by a random search of --verify (its flow, here without the CLI): seed 100024 of the class below, 3 joints,
+  // 2 via points, ramps A/J of 800-1,400 s in a 98-s motion. The restart from the 100-step bound's via states ended
+  // 0.036 % above the bound while synchronisation moved common durations that lay a rounding error above a joint's
+  // blocked-interval start to the interval's end (BlockedIntervals::blocks); now 0.0054 % below it.
+  const Problem p = test::random_moving_ends_problem(100024);
   const auto [r, bound, plain] = optimise_and_verify(p);
   INFO("search " << plain << " s, from the bound's via states " << r.trajectory.duration() << " s, bound "
                  << bound.duration << " s");

@@ -399,6 +399,10 @@ int ramp_resolving_steps(const Problem& problem, double longest_segment) {
   return static_cast<int>(std::min(std::ceil(longest_segment / shortest_ramp), 1e9));
 }
 
+const GridBound& better_bound(const GridBound& first, const GridBound& second) {
+  return first.feasible && (!second.feasible || first.duration <= second.duration) ? first : second;
+}
+
 GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOptions& options) {
   check_jerk_limited_problem(problem);
   return grid_bound(problem, steps_per_segment, options, jerk_limited_trajectory(problem, stopping_states(problem)));

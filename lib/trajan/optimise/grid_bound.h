@@ -68,6 +68,9 @@ GridBound grid_bound(const Problem& problem, int steps_per_segment, const NlpOpt
 // optimum approaches the grid bound, and so the minimum time (issue 14).
 GridBound grid_optimum(const Problem& problem, int steps_per_segment, const NlpOptions& options,
                        const PiecewisePolynomial& start, const GridObjective& objective);
+// The lower of two bounds of the same problem: `first` where it is feasible and no longer than `second` (or `second`
+// is not feasible), else `second`. `trajan optimise --verify` takes it of the grids from the seed and the optimum.
+const GridBound& better_bound(const GridBound& first, const GridBound& second);
 // The grid's NLP itself (for its derivative tests).
 std::unique_ptr<Nlp> grid_nlp(const Problem& problem, int steps_per_segment, const PiecewisePolynomial& start,
                               const GridObjective& objective);

@@ -16,11 +16,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Two durations closer than this are the same duration: a motion found for T is kept where it takes T to within it
-// (keep_if_verified), and a T that close to a blocked interval's end is that end (BlockedIntervals::blocks).
-double duration_tolerance(double T) { return 1e-9 * std::max(1.0, T); }
-
-
 // ---------------------------------------------------------------------------------------------------------------
 // The problem in a frame where the first jerk is +J: dir = +1 is the problem itself, dir = -1 its mirror image
 // (every position, velocity and acceleration negated). Displacement h = q1 - q0.
@@ -1059,6 +1054,8 @@ void keep_if_verified(std::optional<JointMotion>& m, const MotionState& to, cons
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------------
+
+double duration_tolerance(double T) { return 1e-9 * std::max(1.0, T); }
 
 bool BlockedIntervals::blocks(int k, double t) const {
   const double tol = duration_tolerance(t);

@@ -26,6 +26,10 @@
 
 namespace trajan {
 
+// Two durations closer than this are the same duration: a motion found for T is kept where it takes T to within it,
+// and a T that close to a blocked interval's end or a family solution is that end or solution.
+double duration_tolerance(double T);
+
 // The durations a joint cannot take beyond its minimum: at most two open intervals (lower, upper), whose ends are
 // family solutions' durations.
 struct BlockedIntervals {

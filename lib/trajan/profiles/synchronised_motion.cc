@@ -236,7 +236,7 @@ SynchronisedMotion synchronise(const std::vector<MotionState>& from, const std::
     out.smallest = false;
     const JointTiming& t = *timing.find(failed);
     double next = std::numeric_limits<double>::infinity();
-    const double tol = 1e-9 * std::max(1.0, T);
+    const double tol = duration_tolerance(T);
     for (int k = 0; k < t.solution_count; ++k) {
       if (t.solutions[k] > T + tol) next = std::min(next, t.solutions[k]);
     }
