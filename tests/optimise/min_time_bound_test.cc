@@ -90,8 +90,9 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
   // Measured against the 100-step bound: the closest -0.0032 %. Problem 17 (4 joints, 5 via points) has moved
   // between -0.002 % and +0.003 % with bit-level changes of the solver and of its starts: it is held to its 100-step
   // bound in CI too. The bound at 100 steps is held to 1e-6 above, as the 30-step one. The search starts from the
-  // 20-step grid's optimum (optimiser.cc), an upper bound on its own result; the NLP alone (via points at zero
-  // acceleration) ended 0.7-12 % above the bound.
+  // 20-step grid's optimum (optimiser.cc), an upper bound on its own result, and again from the 100-step grid about
+  // its result where it ends on a blocked interval's edge (problem 10: 4.67969 -> 4.67967 s); the NLP alone (via
+  // points at zero acceleration) ended 0.7-12 % above the bound.
   const bool full = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr;
   double worst_above = -1.0;
   for (int c = 0; c < 20; ++c) {
@@ -110,7 +111,7 @@ TEST_CASE("min-time through via points: 20 random problems never above the grid 
     worst_above = std::max(worst_above, gap);
     CHECK(gap <= 1e-6);
     CHECK(gap >= (fine ? -1e-3 : -1e-2));
-    CHECK(r.start == "the 20-step grid");
+    CHECK((r.start == "the 20-step grid" || r.start == "the 100-step grid about the search's result"));
     CHECK(r.trajectory.duration() <= *r.start_duration);  // the exact total at the grid's via states
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }
@@ -358,11 +359,13 @@ TEST_CASE("min-time at extreme scale: the search from the bound's via states end
 }
 
 TEST_CASE("min-time at extreme scale: random problems with moving ends end below the 100-step bound under "
-          "--verify's flow", "[optimise][grid_bound]") {
-  // Jerk-dominated motions of 30-214 s (random_moving_ends_problem). The plain search ends above the bound on 87 of
-  // the 150 seeds 100000-100149 (up to 0.126 %: README, Known limits); the restart from the bound's via states ended
-  // above it on 20 of them while synchronisation skipped durations a rounding error inside blocked intervals, and on
-  // none since. 12 seeds in CI (about 15 s), all 150 with TRAJAN_RANDOM_SCALE set.
+          "--verify's flow, within 0.1 % of it without", "[optimise][grid_bound]") {
+  // Jerk-dominated motions of 30-214 s (random_moving_ends_problem). The plain search ended above the bound on 87 of
+  // the 150 seeds 100000-100149 (up to 0.126 %), on 6 of the first 12; since it searches again from a fine grid where
+  // it ends on a blocked interval's edge, on 3 of 150 (up to 0.029 %: README, Known limits) and none of the 12. The
+  // restart from the bound's via states ended above it on 20 of them while synchronisation skipped durations a
+  // rounding error inside blocked intervals, and on none since. 12 seeds in CI (about 17 s), all 150 with
+  // TRAJAN_RANDOM_SCALE set.
   const int count = std::getenv("TRAJAN_RANDOM_SCALE") != nullptr ? 150 : 12;
   for (unsigned seed = 100000; seed < 100000U + static_cast<unsigned>(count); ++seed) {
     const Problem p = test::random_moving_ends_problem(seed);
@@ -370,10 +373,67 @@ TEST_CASE("min-time at extreme scale: random problems with moving ends end below
     const auto [r, bound, plain] = optimise_and_verify(p);
     INFO("search " << plain << " s, after the restart " << r.trajectory.duration() << " s, bound " << bound.duration
                    << " s");
+    CHECK(plain <= bound.duration * (1.0 + 1e-3));
     CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
     CHECK(r.trajectory.duration() >= bound.duration * (1.0 - 1e-3));
     CHECK(limit_violation(r.trajectory, p) <= 1e-6);
   }
+}
+
+TEST_CASE("min-time at extreme scale: a search ending on a blocked interval's edge searches again from the fine "
+          "grid about its result", "[optimise][grid_bound]") {
+  // 4 joints, 2 via points, jerk limits a hundredth of the accelerations (random_moving_ends_problem(100025)). The
+  // search from the 20-step grid ends where joint 2's fastest motion over segment 1 (8.13 s) is also the start of
+  // its blocked interval (8.13, 26.70) s: a via state moved by 1e-6 lengthens that segment to 26.7 s, so the search
+  // stays at 65.6868 s, 0.119 % above the 100-step bound. From the 100-step grid about it the search moves along
+  // that edge and ends below the bound.
+  const Problem p = test::random_moving_ends_problem(100025);
+  const NlpOptions options = solver_options("ipopt");
+  const OptimisationResult r = optimise(p, options);
+  const GridBound bound = grid_bound(p, kDefaultGridSteps, options);
+  REQUIRE(bound.feasible);
+  INFO(r.solver.status << "; result " << r.trajectory.duration() << " s from " << r.start << ", bound "
+                       << bound.duration << " s");
+  CHECK_THAT(r.solver.status, Catch::Matchers::Contains("ended on a blocked interval's edge"));
+  CHECK(r.start == "the 100-step grid about the search's result");
+  CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
+  CHECK(limit_violation(r.trajectory, p) <= 1e-6);
+}
+
+TEST_CASE("via-state search: a segment's duration within 1e-4 below a joint's blocked interval ends on its edge",
+          "[optimise]") {
+  // One joint over one segment, random boundary states until its durations have a blocked interval; the segment's
+  // duration set at, just below and 1e-3 below that interval's start.
+  std::mt19937 rng(25);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int found = 0;
+  for (int c = 0; c < 2000 && found < 20; ++c) {
+    Problem p = one_joint(0.0, 2.0 * u(rng), 2.0, 4.0, 20.0);
+    const double v0 = 0.9 * 2.0 * u(rng), v1 = 0.9 * 2.0 * u(rng), a0 = 0.3 * 4.0 * u(rng), a1 = 0.3 * 4.0 * u(rng);
+    p.waypoints[0].qd = Eigen::VectorXd::Constant(1, v0);
+    p.waypoints[0].qdd = Eigen::VectorXd::Constant(1, a0);
+    p.waypoints[1].qd = Eigen::VectorXd::Constant(1, v1);
+    p.waypoints[1].qdd = Eigen::VectorXd::Constant(1, a1);
+    JointTiming timing;
+    try {
+      timing = plan_joint_motion({0.0, v0, a0}, {p.waypoints[1].q[0], v1, a1}, {2.0, 4.0, 20.0});
+    } catch (const InvalidInput&) {
+      continue;  // a boundary state beyond what the limits can hold
+    }
+    if (timing.blocked.count == 0) continue;
+    ++found;
+    const double start = timing.blocked.interval[0][0];
+    WaypointStates states{{start}, Eigen::MatrixXd(2, 1), Eigen::MatrixXd(2, 1)};
+    states.velocity << v0, v1;
+    states.acceleration << a0, a1;
+    INFO(describe(p) << ": blocked from " << start << " s");
+    CHECK(ends_at_blocked_edge(p, states));
+    states.durations[0] = start / (1.0 + 0.5e-4);
+    CHECK(ends_at_blocked_edge(p, states));
+    states.durations[0] = start * (1.0 - 1e-3);
+    CHECK_FALSE(ends_at_blocked_edge(p, states));
+  }
+  CHECK(found == 20);
 }
 
 TEST_CASE("grid bound: bad input", "[optimise][grid_bound]") {

@@ -132,11 +132,12 @@ NlpResult analytic_min_time(const Problem& problem, PiecewisePolynomial& traject
   return r;
 }
 
-std::string grid_start_name() { return "the " + std::to_string(kStartGridSteps) + "-step grid"; }
+std::string grid_name(int steps) { return "the " + std::to_string(steps) + "-step grid"; }
 
 struct GridStart {
   GridBound grid;
   std::string solved_by;  // what solved it, as the summary names it
+  int steps;              // per segment
 };
 
 // The start of the exact search (issue 14's way (a)): the optimum of a coarse grid transcription (grid_bound.h,
@@ -149,8 +150,12 @@ struct GridStart {
 // results within -2.9e-5..+6.6e-5 relative, two above their 100-step bounds (by 0.0032 and 0.0009 %; the former starts:
 // two, by 0.0004 and 0.0007 %); the benchmark's 10-via problem 0.87 -> 0.20 s. A 40-step grid ended lower on 29 of 60
 // of those problems and higher on 9 (mean -6e-6 relative) in 1.6 times the time.
-std::optional<GridStart> grid_start(const Problem& problem, const PiecewisePolynomial& seed,
-                                    const NlpOptions& options) {
+//
+// Also the restart where the search ends on a blocked interval's edge (search_min_time): a kDefaultGridSteps grid
+// about the search's result, to the options' tolerance (the interior point to 1e-6 stalled at its 500 iterations on
+// 3 of 108 such grids, converging to 1e-9 in 53; Ipopt took ten times as long).
+std::optional<GridStart> grid_start(const Problem& problem, int steps, const PiecewisePolynomial& from,
+                                    double tolerance, const NlpOptions& options) {
   // A start only where the grid's trajectory keeps every limit and passes every waypoint (grid_bound.h).
   const auto usable = [](const GridBound& g) { return g.solver.termination == Termination::kSuccess && g.feasible; };
   const auto why_not = [](const GridBound& g) {
@@ -158,17 +163,17 @@ std::optional<GridStart> grid_start(const Problem& problem, const PiecewisePolyn
   };
   NlpOptions coarse = options;
   coarse.max_iterations = std::min(options.max_iterations, kStartGridIterations);
-  coarse.tolerance = kStartTolerance;
+  coarse.tolerance = tolerance;
   coarse.backend = "interior-point";
-  GridStart start{grid_bound(problem, kStartGridSteps, coarse, seed),
-                  "trajan's interior point (" + grid_start_name() + " start)"};
+  GridStart start{grid_bound(problem, steps, coarse, from), "trajan's interior point (" + grid_name(steps) + " start)",
+                  steps};
   if (!usable(start.grid)) {
     // Ipopt to the options' own precision: its first iterate within a start's (acceptable) one missed the waypoints
     // of a tiny-step problem by a tenth of their distance, and kept a limit violation of 9e-6 on a tests' problem.
     NlpOptions fine = options;
     fine.max_iterations = coarse.max_iterations;
-    start = {grid_bound(problem, kStartGridSteps, fine, seed),
-             "ipopt (" + grid_start_name() + " start; trajan's interior point: " + why_not(start.grid) + ")"};
+    start = {grid_bound(problem, steps, fine, from),
+             "ipopt (" + grid_name(steps) + " start; trajan's interior point: " + why_not(start.grid) + ")", steps};
   }
   if (!usable(start.grid)) return std::nullopt;
   return start;
@@ -238,7 +243,10 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   const bool nlp_first = options.backend == "nlopt";
   NlpOptions grid_options = options;
   if (nlp_first) grid_options.on_iteration = nullptr;  // the NLP's iterations are the progress lines
-  std::optional<GridStart> grid = nlp_first ? std::nullopt : grid_start(problem, seed.trajectory, grid_options);
+  const auto coarse_grid = [&] {
+    return grid_start(problem, kStartGridSteps, seed.trajectory, kStartTolerance, grid_options);
+  };
+  std::optional<GridStart> grid = nlp_first ? std::nullopt : coarse_grid();
   std::optional<PiecewisePolynomial> nlp_result;  // the NLP's trajectory, where it solved
   bool nlp_failed = false;
   if (!grid) {
@@ -256,10 +264,10 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
       nlp_result = min_time_trajectory(*nlp, r.solver.x);
       search_from(find_states_along(*nlp_result, problem).value_or(min_time_states(*nlp, r.solver.x)), "the NLP");
     }
-    if (nlp_first) grid = grid_start(problem, seed.trajectory, grid_options);
+    if (nlp_first) grid = coarse_grid();
   }
   if (grid) {
-    search_from(grid->grid.states, grid_start_name());
+    search_from(grid->grid.states, grid_name(kStartGridSteps));
     if (!nlp_first) {
       r.solver = grid->grid.solver;
       r.solved_by = grid->solved_by;
@@ -270,13 +278,38 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   if (best->duration > seed.trajectory.duration() && !nlp_failed) {  // where the NLP failed the seed was a start
     search_from(seed.states, "the seed");
   }
-  // The result: the shortest of the search's trajectory, the NLP's and the grid start's own (feasible at its exact
+  // A search ending on a blocked interval's edge (ends_at_blocked_edge) starts again from the fine grid about its
+  // result, which moves along that edge as a smooth NLP. Measured on the 150 random problems of via_state_search.h
+  // (jerk limits 1e-3 to 1e-2 of the accelerations): ended above their 100-step bounds 87 -> 4 (at most 0.126 % ->
+  // 0.029 %) in 1.9 times the time; on 120 realistic ones 9 restarts, no result changed by more than 1e-5.
+  std::optional<GridStart> edge_grid;
+  std::string edge_note;  // for the status
+  if (ends_at_blocked_edge(problem, best->states)) {
+    edge_grid = grid_start(problem, kDefaultGridSteps, jerk_limited_trajectory(problem, best->states),
+                           options.tolerance, grid_options);
+    std::ostringstream m;
+    m.precision(4);
+    m << "; the search ended on a blocked interval's edge and searched again from " << grid_name(kDefaultGridSteps)
+      << " about its result (";
+    if (edge_grid) {
+      m << edge_grid->solved_by << ", " << edge_grid->grid.solver.iterations << " iterations, "
+        << 1e3 * edge_grid->grid.solver.seconds << " ms)";
+      search_from(edge_grid->grid.states, grid_name(kDefaultGridSteps) + " about the search's result");
+    } else {
+      m << "not solved)";
+    }
+    edge_note = m.str();
+  }
+  // The result: the shortest of the search's trajectory, the NLP's and the grids' own (feasible at its exact
   // extrema; shorter where the exact motions cannot realise the grid's durations: on a random 2-joint problem a
   // 14 ms segment whose joints' common duration falls into a blocked interval, the next feasible one 13.7 s).
   PiecewisePolynomial result = jerk_limited_trajectory(problem, best->states);
-  const bool grid_shortest = grid && grid->grid.duration < result.duration() &&
-                             (!nlp_result || grid->grid.duration < nlp_result->duration());
+  const GridStart* own = grid ? &*grid : nullptr;  // the shorter grid
+  if (edge_grid && (!own || edge_grid->grid.duration < own->grid.duration)) own = &*edge_grid;
+  const bool grid_shortest = own && own->grid.duration < result.duration() &&
+                             (!nlp_result || own->grid.duration < nlp_result->duration());
   if (!grid_shortest && nlp_result && nlp_result->duration() <= result.duration()) {
+    r.solver.status += edge_note;
     r.trajectory = std::move(*nlp_result);
     return;
   }
@@ -284,13 +317,14 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
     r.solver.status += " in the NLP; the result is the via-state search's, from " + r.start + "'s via states";
     r.solver.termination = Termination::kSuccess;
   }
+  r.solver.status += edge_note;
   if (grid_shortest) {
     std::ostringstream m;
     m.precision(9);
-    m << "; the result is " << grid_start_name() << "'s own trajectory (" << grid->grid.duration
+    m << "; the result is " << grid_name(own->steps) << "'s own trajectory (" << own->grid.duration
       << " s): the exact motions through its via states took " << result.duration() << " s";
     r.solver.status += m.str();
-    result = grid->grid.trajectory;
+    result = own->grid.trajectory;
   }
   r.solver.max_violation = max_violation(result, problem);
   r.trajectory = std::move(result);

@@ -28,6 +28,9 @@ constexpr double kInitialStep = 0.1;   // of each variable's limit
 constexpr double kTolerance = 1e-10;   // on each variable, relative to its limit
 constexpr int kMaxRestarts = 6;
 constexpr double kRestartGain = 1e-6;  // a restart that gains less (relative) ends the search from that start
+// How close below a blocked interval's start a segment's duration ends on its edge (ends_at_blocked_edge): with 1e-6
+// 104 of the 150 problems of the header's measurement were found (8 then above their bounds), with 1e-4 108 (6).
+constexpr double kBlockedEdge = 1e-4;
 
 // A via state must be reachable and leavable within the limits (the solver would brake a start beyond them).
 bool admissible(const Problem& p, const WaypointStates& s, int w, int i) {
@@ -319,6 +322,21 @@ std::vector<double> least_durations(const Problem& problem, const WaypointStates
                : kInfinity;
   }
   return T;
+}
+
+bool ends_at_blocked_edge(const Problem& problem, const WaypointStates& states) {
+  for (int k = 0; k + 1 < static_cast<int>(problem.waypoints.size()); ++k) {
+    const double T = states.durations[static_cast<std::size_t>(k)];
+    for (int i = 0; i < problem.num_joints(); ++i) {
+      const std::optional<JointTiming> timing = joint_timing(problem, states, k, i);
+      if (!timing) continue;
+      for (int b = 0; b < timing->blocked.count; ++b) {
+        const double start = timing->blocked.interval[static_cast<std::size_t>(b)][0];
+        if (start >= T - duration_tolerance(T) && start <= T * (1.0 + kBlockedEdge)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 ViaStateSearch search_via_states(const Problem& problem, const std::vector<WaypointStates>& starts,

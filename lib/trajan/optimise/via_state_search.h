@@ -46,6 +46,15 @@ std::vector<double> least_durations(const Problem& problem, const WaypointStates
 double joint_least_duration(const Problem& problem, const WaypointStates& states, int segment, int joint);
 Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStates& states);
 
+// Whether the search's states sit on a jump of F: some segment's duration (states.durations, the least durations)
+// within kBlockedEdge = 1e-4 relative below the start of a joint's blocked interval. There the joint's fastest
+// motion family ends (beyond it the next feasible duration is the interval's end: 8.1 -> 26.7 s for a 1e-6 change of
+// a via state on a random 4-joint problem with jerk limits a hundredth of the accelerations), and the feasible via
+// states around the optimum form a thin region along that edge, which a search comparing values cannot follow.
+// Measured on 150 random problems at that scale (random_moving_ends_problem): 77 of the 87 whose search ended above
+// their 100-step bound ended there, against 22 of the 63 below it and 9 of 120 realistic problems.
+bool ends_at_blocked_edge(const Problem& problem, const WaypointStates& states);
+
 // The search from each of `starts` (via states clamped into the limits), within options.max_seconds overall. The
 // problem has no waypoint times, no task-space rows (optimise.via_speed_limits) and at least one via point.
 ViaStateSearch search_via_states(const Problem& problem, const std::vector<WaypointStates>& starts,
