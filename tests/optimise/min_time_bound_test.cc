@@ -15,7 +15,9 @@
 #include "trajan/optimise/min_time.h"
 #include "trajan/optimise/via_state_polish.h"
 #include "trajan/optimise/via_state_search.h"
+#include "trajan/optimise/waypoint_states.h"
 #include "trajan/profiles/jerk_limited_motion.h"
+#include "trajan/profiles/joint_motion.h"
 
 namespace trajan::optimise {
 namespace {
@@ -362,7 +364,8 @@ TEST_CASE("min-time at extreme scale: random problems with moving ends end below
           "--verify's flow, within 0.1 % of it without", "[optimise][grid_bound]") {
   // Jerk-dominated motions of 30-214 s (random_moving_ends_problem). The plain search ended above the bound on 87 of
   // the 150 seeds 100000-100149 (up to 0.126 %), on 6 of the first 12; since it searches again from a fine grid where
-  // it ends on a blocked interval's edge, on 3 of 150 (up to 0.029 %: README, Known limits) and none of the 12. The
+  // it ends on a blocked interval's edge, and polishes in units of the holdable accelerations, on 1 (100001, by
+  // 0.011 %, a local minimum: the exact total rises between it and the bound's via states; README, Known limits). The
   // restart from the bound's via states ended above it on 20 of them while synchronisation skipped durations a
   // rounding error inside blocked intervals, and on none since. 12 seeds in CI (about 17 s), all 150 with
   // TRAJAN_RANDOM_SCALE set.
@@ -398,6 +401,38 @@ TEST_CASE("min-time at extreme scale: a search ending on a blocked interval's ed
   CHECK(r.start == "the 100-step grid about the search's result");
   CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
+}
+
+TEST_CASE("via-state polish: trust region and slopes in units of the holdable acceleration, min(A, 2 sqrt(J V))",
+          "[optimise]") {
+  // The holdable acceleration is the largest |a| of a state within the limits: at it, from -V, the velocity the
+  // ramp to zero adds ends on +V, and 1e-6 more ends beyond it.
+  std::mt19937 rng(140);
+  std::uniform_real_distribution<double> log_ratio(-4.0, 2.0), scale(0.5, 2.0);
+  for (int c = 0; c < 200; ++c) {
+    const double V = scale(rng), A = scale(rng), J = A * std::pow(10.0, log_ratio(rng));
+    Problem p = one_joint(0.0, 1.0, V, A, J);
+    const double h = holdable_acceleration(p, 0);
+    INFO("V " << V << " A " << A << " J " << J << ": holdable " << h);
+    CHECK(h <= A);
+    if (h < A) {
+      CHECK(std::abs(velocity_overshoot(-V, h, J)) <= V * (1.0 + 1e-12));
+      CHECK(velocity_overshoot(-V, h * (1.0 + 1e-6), J) > V);
+    } else {
+      CHECK(std::abs(velocity_overshoot(-V, A, J)) <= V);
+    }
+  }
+  // 2 joints, 1 via point, jerk limits 1e-3 of the accelerations (random_moving_ends_problem(100140)): holdable
+  // accelerations 0.20 and 0.13 where A is 3.6 and 3.0. With the trust region and difference steps in units of A the
+  // polish made no step from a state 0.0047 % above the 100-step bound, though the exact total falls all the way
+  // along the line to the bound's via states; in units of the holdable acceleration the search ends below the bound.
+  const Problem extreme = test::random_moving_ends_problem(100140);
+  const NlpOptions options = solver_options("ipopt");
+  const OptimisationResult r = optimise(extreme, options);
+  const GridBound bound = grid_bound(extreme, kDefaultGridSteps, options);
+  REQUIRE(bound.feasible);
+  INFO("result " << r.trajectory.duration() << " s, bound " << bound.duration << " s");
+  CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
 }
 
 TEST_CASE("via-state search: a segment's duration within 1e-4 below a joint's blocked interval ends on its edge",

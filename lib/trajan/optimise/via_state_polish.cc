@@ -10,8 +10,13 @@ namespace trajan::optimise {
 namespace {
 
 constexpr double kNearlySlowest = 0.05;   // joints within this fraction of a segment's slowest are constrained
-constexpr double kTrustRegion = 0.05;     // each via variable moves at most this fraction of its limit
-constexpr double kDifferenceStep = 1e-7;  // of each variable's limit, for the central differences of T*
+// The via variables' ranges, in whose units the trust region and difference steps are set: V, and for accelerations
+// the holdable one (waypoint_states.h), below A where the jerk limit is far below it. In units of A (3.6 where the
+// holdable is 0.20 on a random 2-joint problem) the trust region spanned every holdable acceleration, and the polish
+// made no step where the exact total fell along a line to the 100-step bound's via states (0.0047 % below); on the
+// 150 random problems of that class ended above their bound 3 -> 1, the realistic ones unchanged (there A is holdable).
+constexpr double kTrustRegion = 0.05;     // each via variable moves at most this fraction of its range
+constexpr double kDifferenceStep = 1e-7;  // of each variable's range, for the central differences of T*
 constexpr int kMaxRounds = 10;
 // SLSQP is dense (a least-squares QP of all variables per iteration): above this many via variables (16 via points
 // of 6 joints) one round took seconds, so no NLP has more.
@@ -60,8 +65,8 @@ class EpigraphNlp final : public Nlp {
       const Waypoint& via = p_.waypoints[static_cast<std::size_t>(w)];
       for (int i = 0; i < n_; ++i) {
         const int v = via_state_index(segments_, n_, w, i);
-        bound(lo, hi, v, p_.limits.velocity[i], via.qd.has_value());
-        bound(lo, hi, v + 1, p_.limits.acceleration[i], via.qdd.has_value());
+        bound(lo, hi, v, via.qd.has_value());
+        bound(lo, hi, v + 1, via.qdd.has_value());
       }
     }
   }
@@ -136,11 +141,11 @@ class EpigraphNlp final : public Nlp {
     int segment, joint;
   };
 
-  // A via variable's bounds: its limit, within the trust region around the start; fixed where the problem gives it.
-  void bound(Eigen::VectorXd& lo, Eigen::VectorXd& hi, int c, double limit, bool given) const {
-    const double radius = given ? 0.0 : kTrustRegion * limit;
-    lo[c] = std::max(-limit, x0_[c] - radius);
-    hi[c] = std::min(limit, x0_[c] + radius);
+  // A via variable's bounds: its range, within the trust region around the start; fixed where the problem gives it.
+  void bound(Eigen::VectorXd& lo, Eigen::VectorXd& hi, int c, bool given) const {
+    const double range = range_of(c), radius = given ? 0.0 : kTrustRegion * range;
+    lo[c] = std::max(-range, x0_[c] - radius);
+    hi[c] = std::min(range, x0_[c] + radius);
   }
 
   // The via variables T*_ik depends on: the (v, a) at either end of segment k that is a via point.
@@ -155,14 +160,14 @@ class EpigraphNlp final : public Nlp {
     return c;
   }
 
-  double limit_of(int c) const {
+  double range_of(int c) const {
     const int joint = ((c - segments_) / 2) % n_;
-    return (c - segments_) % 2 == 0 ? p_.limits.velocity[joint] : p_.limits.acceleration[joint];
+    return (c - segments_) % 2 == 0 ? p_.limits.velocity[joint] : holdable_acceleration(p_, joint);
   }
 
   // dT*_ik / dx_c by central differences; one-sided where one side leaves the states that can be held.
   double slope(const Eigen::VectorXd& x, const Pair& pr, int c) const {
-    const double h = kDifferenceStep * limit_of(c);
+    const double h = kDifferenceStep * range_of(c);
     Eigen::VectorXd y = x;
     y[c] = x[c] + h;
     const double up = joint_least_duration(p_, unpack_states(p_, y), pr.segment, pr.joint);

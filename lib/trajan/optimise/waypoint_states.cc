@@ -1,5 +1,7 @@
 #include "trajan/optimise/waypoint_states.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +14,11 @@ int num_state_variables(const Problem& problem) {
 
 MotionLimits joint_motion_limits(const Problem& problem, int joint) {
   return {problem.limits.velocity[joint], problem.limits.acceleration[joint], problem.limits.jerk[joint]};
+}
+
+double holdable_acceleration(const Problem& problem, int joint) {
+  return std::min(problem.limits.acceleration[joint],
+                  2.0 * std::sqrt(problem.limits.jerk[joint] * problem.limits.velocity[joint]));
 }
 
 Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states) {
