@@ -364,8 +364,8 @@ TEST_CASE("min-time at extreme scale: random problems with moving ends end below
           "--verify's flow, within 0.1 % of it without", "[optimise][grid_bound]") {
   // Jerk-dominated motions of 30-214 s (random_moving_ends_problem). The plain search ended above the bound on 87 of
   // the 150 seeds 100000-100149 (up to 0.126 %), on 6 of the first 12; since it searches again from a fine grid where
-  // it ends on a blocked interval's edge, and polishes in units of the holdable accelerations, on 1 (100001, by
-  // 0.011 %, a local minimum: the exact total rises between it and the bound's via states; README, Known limits). The
+  // it ends on a blocked interval's edge, and polishes in units of the holdable accelerations with via states that
+  // can be reached as well as left, on 1 (100049, by 0.0019 %: README, Known limits); without the fine grid on 84. The
   // restart from the bound's via states ended above it on 20 of them while synchronisation skipped durations a
   // rounding error inside blocked intervals, and on none since. 12 seeds in CI (about 17 s), all 150 with
   // TRAJAN_RANDOM_SCALE set.
@@ -385,12 +385,12 @@ TEST_CASE("min-time at extreme scale: random problems with moving ends end below
 
 TEST_CASE("min-time at extreme scale: a search ending on a blocked interval's edge searches again from the fine "
           "grid about its result", "[optimise][grid_bound]") {
-  // 4 joints, 2 via points, jerk limits a hundredth of the accelerations (random_moving_ends_problem(100025)). The
-  // search from the 20-step grid ends where joint 2's fastest motion over segment 1 (8.13 s) is also the start of
-  // its blocked interval (8.13, 26.70) s: a via state moved by 1e-6 lengthens that segment to 26.7 s, so the search
-  // stays at 65.6868 s, 0.119 % above the 100-step bound. From the 100-step grid about it the search moves along
-  // that edge and ends below the bound.
-  const Problem p = test::random_moving_ends_problem(100025);
+  // 3 joints, 2 via points, jerk limits a thousandth of the accelerations (random_moving_ends_problem(100132)). The
+  // search from the 20-step grid and its polish end where a segment's duration is the start of a joint's blocked
+  // interval: there that joint's fastest motion family ends, a via state moved by a rounding error can lengthen the
+  // segment by its interval, and the search stays 0.112 % above the 100-step bound (118.3252 s). From the 100-step
+  // grid about it the search moves along that edge and ends below the bound.
+  const Problem p = test::random_moving_ends_problem(100132);
   const NlpOptions options = solver_options("ipopt");
   const OptimisationResult r = optimise(p, options);
   const GridBound bound = grid_bound(p, kDefaultGridSteps, options);
@@ -403,10 +403,10 @@ TEST_CASE("min-time at extreme scale: a search ending on a blocked interval's ed
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
 }
 
-TEST_CASE("via-state polish: trust region and slopes in units of the holdable acceleration, min(A, 2 sqrt(J V))",
+TEST_CASE("via-state polish: trust region and slopes in units of the holdable acceleration, min(A, sqrt(2 J V))",
           "[optimise]") {
-  // The holdable acceleration is the largest |a| of a state within the limits: at it, from -V, the velocity the
-  // ramp to zero adds ends on +V, and 1e-6 more ends beyond it.
+  // The holdable acceleration is the largest |a| of a via state within the limits: at it, at zero velocity, the
+  // velocity the ramp to zero adds (or the one it was reached from) ends on V, and 1e-6 more ends beyond it.
   std::mt19937 rng(140);
   std::uniform_real_distribution<double> log_ratio(-4.0, 2.0), scale(0.5, 2.0);
   for (int c = 0; c < 200; ++c) {
@@ -416,14 +416,15 @@ TEST_CASE("via-state polish: trust region and slopes in units of the holdable ac
     INFO("V " << V << " A " << A << " J " << J << ": holdable " << h);
     CHECK(h <= A);
     if (h < A) {
-      CHECK(std::abs(velocity_overshoot(-V, h, J)) <= V * (1.0 + 1e-12));
-      CHECK(velocity_overshoot(-V, h * (1.0 + 1e-6), J) > V);
+      CHECK_THAT(velocity_overshoot(0.0, h, J), WithinRel(V, 1e-12));
+      CHECK_THAT(velocity_overshoot(0.0, -h, J), WithinRel(-V, 1e-12));
+      CHECK(velocity_overshoot(0.0, h * (1.0 + 1e-6), J) > V);
     } else {
-      CHECK(std::abs(velocity_overshoot(-V, A, J)) <= V);
+      CHECK(velocity_overshoot(0.0, A, J) <= V);
     }
   }
   // 2 joints, 1 via point, jerk limits 1e-3 of the accelerations (random_moving_ends_problem(100140)): holdable
-  // accelerations 0.20 and 0.13 where A is 3.6 and 3.0. With the trust region and difference steps in units of A the
+  // accelerations 0.14 and 0.09 where A is 3.6 and 3.0. With the trust region and difference steps in units of A the
   // polish made no step from a state 0.0047 % above the 100-step bound, though the exact total falls all the way
   // along the line to the bound's via states; in units of the holdable acceleration the search ends below the bound.
   const Problem extreme = test::random_moving_ends_problem(100140);
@@ -433,6 +434,22 @@ TEST_CASE("via-state polish: trust region and slopes in units of the holdable ac
   REQUIRE(bound.feasible);
   INFO("result " << r.trajectory.duration() << " s, bound " << bound.duration << " s");
   CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
+}
+
+TEST_CASE("via-state polish: via states that can be reached as well as left, |v +- a|a| / (2J)| <= V",
+          "[optimise][grid_bound]") {
+  // 6 joints, 3 via points (random_via_problem seed 864). The polish's NLP held only the velocity after a via point,
+  // v + a|a| / (2J), within the limit: its optimum, 0.019 % lower, put joint 3 at via point 2 where the segment
+  // before could not reach it (the velocity it came from, v - a|a| / (2J), beyond -V), so it was discarded and the
+  // search ended 0.014 % above the 100-step bound. With both rows it ends below the bound.
+  const Problem p = random_via_problem(6, 3, 864);
+  const NlpOptions options = solver_options("ipopt");
+  const OptimisationResult r = optimise(p, options);
+  const GridBound bound = grid_bound(p, kDefaultGridSteps, options, r.trajectory);
+  REQUIRE(bound.feasible);
+  INFO("result " << r.trajectory.duration() << " s, bound " << bound.duration << " s");
+  CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
+  CHECK(limit_violation(r.trajectory, p) <= 1e-6);
 }
 
 TEST_CASE("via-state search: a segment's duration within 1e-4 below a joint's blocked interval ends on its edge",

@@ -12,7 +12,7 @@ namespace {
 constexpr double kNearlySlowest = 0.05;   // joints within this fraction of a segment's slowest are constrained
 // The via variables' ranges, in whose units the trust region and difference steps are set: V, and for accelerations
 // the holdable one (waypoint_states.h), below A where the jerk limit is far below it. In units of A (3.6 where the
-// holdable is 0.20 on a random 2-joint problem) the trust region spanned every holdable acceleration, and the polish
+// holdable is 0.14 on a random 2-joint problem) the trust region spanned every holdable acceleration, and the polish
 // made no step where the exact total fell along a line to the 100-step bound's via states (0.0047 % below); on the
 // 150 random problems of that class ended above their bound 3 -> 1, the realistic ones unchanged (there A is holdable).
 constexpr double kTrustRegion = 0.05;     // each via variable moves at most this fraction of its range
@@ -40,7 +40,9 @@ double sum(const std::vector<double>& v) {
 }
 
 // x = pack_states: T_0 .. T_{K-1}, then (v, a) of every via point and joint. Constraint rows: one T*_ik - T_k <= 0
-// per constrained pair, then one v + a |a| / (2 J) in [-V, V] per via point and joint.
+// per constrained pair, then v + a |a| / (2 J) and v - a |a| / (2 J) in [-V, V] per via point and joint (a state that
+// can be left and reached within the limits: without the second, the polish of a random 6-joint, 3-via problem ended
+// on a via state the segment before could not reach, and was discarded).
 class EpigraphNlp final : public Nlp {
  public:
   EpigraphNlp(const Problem& p, const WaypointStates& start) : p_(p), x0_(pack_states(p, start)) {
@@ -56,7 +58,7 @@ class EpigraphNlp final : public Nlp {
   }
 
   int num_variables() const override { return static_cast<int>(x0_.size()); }
-  int num_constraints() const override { return static_cast<int>(pairs_.size()) + (segments_ - 1) * n_; }
+  int num_constraints() const override { return static_cast<int>(pairs_.size()) + 2 * (segments_ - 1) * n_; }
 
   void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
     lo.setConstant(num_variables(), 0.0);
@@ -76,7 +78,9 @@ class EpigraphNlp final : public Nlp {
     hi.setZero(num_constraints());
     int r = static_cast<int>(pairs_.size());
     for (int w = 1; w < segments_; ++w) {
-      for (int i = 0; i < n_; ++i, ++r) lo[r] = -p_.limits.velocity[i], hi[r] = p_.limits.velocity[i];
+      for (int i = 0; i < n_; ++i) {
+        for (int side = 0; side < 2; ++side, ++r) lo[r] = -p_.limits.velocity[i], hi[r] = p_.limits.velocity[i];
+      }
     }
   }
 
@@ -95,8 +99,9 @@ class EpigraphNlp final : public Nlp {
     for (const Pair& pr : pairs_) g[r++] = joint_least_duration(p_, s, pr.segment, pr.joint) - x[pr.segment];
     for (int w = 1; w < segments_; ++w) {
       for (int i = 0; i < n_; ++i) {
-        const double a = s.acceleration(w, i);
-        g[r++] = s.velocity(w, i) + a * std::abs(a) / (2.0 * p_.limits.jerk[i]);
+        const double a = s.acceleration(w, i), added = a * std::abs(a) / (2.0 * p_.limits.jerk[i]);
+        g[r++] = s.velocity(w, i) + added;  // leaving: the velocity once the acceleration has ramped to zero
+        g[r++] = s.velocity(w, i) - added;  // arriving: the velocity it was reached from
       }
     }
     return g;
@@ -111,10 +116,12 @@ class EpigraphNlp final : public Nlp {
       ++r;
     }
     for (int w = 1; w < segments_; ++w) {
-      for (int i = 0; i < n_; ++i, ++r) {
+      for (int i = 0; i < n_; ++i) {
         const int v = via_state_index(segments_, n_, w, i);
-        nz.push_back({r, v});
-        nz.push_back({r, v + 1});
+        for (int side = 0; side < 2; ++side, ++r) {
+          nz.push_back({r, v});
+          nz.push_back({r, v + 1});
+        }
       }
     }
     return nz;
@@ -129,8 +136,8 @@ class EpigraphNlp final : public Nlp {
     const WaypointStates s = unpack_states(p_, x);
     for (int w = 1; w < segments_; ++w) {
       for (int i = 0; i < n_; ++i) {
-        values.push_back(1.0);
-        values.push_back(std::abs(s.acceleration(w, i)) / p_.limits.jerk[i]);
+        const double slope_of_added = std::abs(s.acceleration(w, i)) / p_.limits.jerk[i];
+        values.insert(values.end(), {1.0, slope_of_added, 1.0, -slope_of_added});
       }
     }
     return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));

@@ -18,7 +18,7 @@ MotionLimits joint_motion_limits(const Problem& problem, int joint) {
 
 double holdable_acceleration(const Problem& problem, int joint) {
   return std::min(problem.limits.acceleration[joint],
-                  2.0 * std::sqrt(problem.limits.jerk[joint] * problem.limits.velocity[joint]));
+                  std::sqrt(2.0 * problem.limits.jerk[joint] * problem.limits.velocity[joint]));
 }
 
 Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states) {

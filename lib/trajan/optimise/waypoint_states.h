@@ -28,9 +28,10 @@ inline int via_state_index(int segments, int joints, int waypoint, int joint) {
 int num_state_variables(const Problem& problem);
 // Joint i's velocity, acceleration and jerk limits as the jerk-limited solver takes them.
 MotionLimits joint_motion_limits(const Problem& problem, int joint);
-// The largest |a| of any state joint i can hold within its limits, min(A, 2 sqrt(J V)): |v| <= V and the velocity
-// the acceleration still adds while it ramps to zero, |v + a|a| / (2J)| <= V, give a^2 / (2J) <= 2V. Under jerk
-// limits far below the accelerations (ramps A / J longer than the motion) it is a small part of A.
+// The largest |a| of any via state joint i can pass within its limits, min(A, sqrt(2 J V)): the velocity the
+// acceleration adds while it ramps to zero after the via point, and the one it was reached from before it, stay
+// within the limit, |v +- a|a| / (2J)| <= V, i.e. |v| + a^2 / (2J) <= V. Under jerk limits far below the
+// accelerations (ramps A / J longer than the motion) it is a small part of A.
 double holdable_acceleration(const Problem& problem, int joint);
 Eigen::VectorXd pack_states(const Problem& problem, const WaypointStates& states);
 // The variables as states; the start's and goal's come from the problem (default rest).
