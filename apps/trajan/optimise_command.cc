@@ -74,6 +74,9 @@ void print_solver_summary(const Problem& p, const optimise::OptimisationResult& 
     std::cout << "exact search over the via states: " << std::setprecision(9) << r.trajectory.duration() << " s from "
               << *r.start_duration << " s at " << r.start << "'s via states (" << r.search_evaluations
               << " evaluations, " << std::setprecision(4) << 1e3 * r.search_seconds << " ms)\n";
+    if (!r.edge_restart.empty()) {
+      std::cout << "  it ended on a blocked interval's edge and searched again from " << r.edge_restart << "\n";
+    }
   }
 }
 

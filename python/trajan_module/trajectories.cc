@@ -278,6 +278,7 @@ void bind_trajectories(py::module_& m) {
       .def_readonly("start", &optimise::OptimisationResult::start)
       .def_readonly("start_duration", &optimise::OptimisationResult::start_duration)
       .def_readonly("search_evaluations", &optimise::OptimisationResult::search_evaluations)
+      .def_readonly("edge_restart", &optimise::OptimisationResult::edge_restart)
       .def_readonly("analytic", &optimise::OptimisationResult::analytic);
   m.def(
       "path_min_time",

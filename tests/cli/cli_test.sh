@@ -378,6 +378,8 @@ check "solver failure wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/
 expect 0 "Solve_Succeeded" -- optimise "$source_dir/problems/default.yaml" --quiet
 # Issue 14: the exact via-state search, the structure of the optimum, the independent grid bound.
 expect 0 "structure: per segment the slowest joint" -- optimise "$source_dir/problems/default.yaml" --quiet
+# The default problem's search ends on a blocked interval's edge (via_state_search.h): the summary names the restart.
+expect 0 "it ended on a blocked interval's edge and searched again from the 100-step grid about its result, by trajan's interior point" -- optimise "$source_dir/problems/default.yaml" --quiet
 expect 0 "grid bound, 20 constant-jerk steps per segment" -- optimise "$source_dir/problems/default.yaml" --quiet --verify --grid-steps 20 --summary "$work/verify.csv"
 check "--verify adds the grid-bound row, at least the optimum's duration" awk -F, '$1 == "min-time" { t = $2 } $1 == "grid-bound" { b = $2 } END { exit !(b > 0 && b >= t * (1 - 1e-2)) }' "$work/verify.csv"
 expect 2 "--verify bounds the minimum time; the objective is min-jerk" -- optimise "$source_dir/problems/default.yaml" --objective min-jerk --duration 3 --verify --quiet

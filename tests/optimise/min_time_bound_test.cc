@@ -365,7 +365,8 @@ TEST_CASE("min-time at extreme scale: random problems with moving ends end below
   // Jerk-dominated motions of 30-214 s (random_moving_ends_problem). The plain search ended above the bound on 87 of
   // the 150 seeds 100000-100149 (up to 0.126 %), on 6 of the first 12; since it searches again from a fine grid where
   // it ends on a blocked interval's edge, and polishes in units of the holdable accelerations with via states that
-  // can be reached as well as left, on 1 (100049, by 0.0019 %: README, Known limits); without the fine grid on 84. The
+  // can be reached as well as left, on 2 (100085 by 0.0054 %, 100049 by 0.0005 %: README, Known limits); without the
+  // fine grid on 84. The
   // restart from the bound's via states ended above it on 20 of them while synchronisation skipped durations a
   // rounding error inside blocked intervals, and on none since. 12 seeds in CI (about 17 s), all 150 with
   // TRAJAN_RANDOM_SCALE set.
@@ -395,9 +396,9 @@ TEST_CASE("min-time at extreme scale: a search ending on a blocked interval's ed
   const OptimisationResult r = optimise(p, options);
   const GridBound bound = grid_bound(p, kDefaultGridSteps, options);
   REQUIRE(bound.feasible);
-  INFO(r.solver.status << "; result " << r.trajectory.duration() << " s from " << r.start << ", bound "
-                       << bound.duration << " s");
-  CHECK_THAT(r.solver.status, Catch::Matchers::Contains("ended on a blocked interval's edge"));
+  INFO(r.edge_restart << "; result " << r.trajectory.duration() << " s from " << r.start << ", bound "
+                      << bound.duration << " s");
+  CHECK_THAT(r.edge_restart, Catch::Matchers::StartsWith("the 100-step grid about its result, by trajan's interior"));
   CHECK(r.start == "the 100-step grid about the search's result");
   CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
@@ -438,10 +439,11 @@ TEST_CASE("via-state polish: trust region and slopes in units of the holdable ac
 
 TEST_CASE("via-state polish: via states that can be reached as well as left, |v +- a|a| / (2J)| <= V",
           "[optimise][grid_bound]") {
-  // 6 joints, 3 via points (random_via_problem seed 864). The polish's NLP held only the velocity after a via point,
+  // 6 joints, 3 via points (random_via_problem seed 864). The polish's NLP holds the velocity after a via point,
   // v + a|a| / (2J), within the limit: its optimum, 0.019 % lower, put joint 3 at via point 2 where the segment
   // before could not reach it (the velocity it came from, v - a|a| / (2J), beyond -V), so it was discarded and the
-  // search ended 0.014 % above the 100-step bound. With both rows it ends below the bound.
+  // search ended 0.014 % above the 100-step bound. With that acceleration lowered onto |v| + a^2 / (2J) <= V it
+  // ends below the bound.
   const Problem p = random_via_problem(6, 3, 864);
   const NlpOptions options = solver_options("ipopt");
   const OptimisationResult r = optimise(p, options);

@@ -283,22 +283,20 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   // (jerk limits 1e-3 to 1e-2 of the accelerations): ended above their 100-step bounds 87 -> 4 (at most 0.126 % ->
   // 0.029 %) in 1.9 times the time; on 120 realistic ones 9 restarts, no result changed by more than 1e-5.
   std::optional<GridStart> edge_grid;
-  std::string edge_note;  // for the status
   if (ends_at_blocked_edge(problem, best->states)) {
     edge_grid = grid_start(problem, kDefaultGridSteps, jerk_limited_trajectory(problem, best->states),
                            options.tolerance, grid_options);
     std::ostringstream m;
     m.precision(4);
-    m << "; the search ended on a blocked interval's edge and searched again from " << grid_name(kDefaultGridSteps)
-      << " about its result (";
+    m << grid_name(kDefaultGridSteps) << " about its result, ";
     if (edge_grid) {
-      m << edge_grid->solved_by << ", " << edge_grid->grid.solver.iterations << " iterations, "
-        << 1e3 * edge_grid->grid.solver.seconds << " ms)";
+      m << "by " << edge_grid->solved_by << ", " << edge_grid->grid.solver.iterations << " iterations, "
+        << 1e3 * edge_grid->grid.solver.seconds << " ms";
       search_from(edge_grid->grid.states, grid_name(kDefaultGridSteps) + " about the search's result");
     } else {
-      m << "not solved)";
+      m << "not solved: the search's result stands";
     }
-    edge_note = m.str();
+    r.edge_restart = m.str();
   }
   // The result: the shortest of the search's trajectory, the NLP's and the grids' own (feasible at its exact
   // extrema; shorter where the exact motions cannot realise the grid's durations: on a random 2-joint problem a
@@ -309,7 +307,6 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   const bool grid_shortest = own && own->grid.duration < result.duration() &&
                              (!nlp_result || own->grid.duration < nlp_result->duration());
   if (!grid_shortest && nlp_result && nlp_result->duration() <= result.duration()) {
-    r.solver.status += edge_note;
     r.trajectory = std::move(*nlp_result);
     return;
   }
@@ -317,7 +314,6 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
     r.solver.status += " in the NLP; the result is the via-state search's, from " + r.start + "'s via states";
     r.solver.termination = Termination::kSuccess;
   }
-  r.solver.status += edge_note;
   if (grid_shortest) {
     std::ostringstream m;
     m.precision(9);
@@ -334,7 +330,7 @@ OptimisationResult optimise_min_time(const Problem& problem, const NlpOptions& o
   check_jerk_limited_problem(problem);
   Seed seed = make_seed(problem);
   OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile, seed.trajectory.duration(), {}, {}, 0, false,
-                       {}, {}, 0, 0.0};
+                       {}, {}, 0, 0.0, {}};
   if (problem.waypoints.size() == 2 && !problem.has_times()) {
     r.solver = analytic_min_time(problem, r.trajectory);
     r.solved_by = "the jerk-limited state-to-state solver";
@@ -454,7 +450,7 @@ OptimisationResult optimise_smooth(const Problem& problem, const NlpOptions& opt
       objective.duration ? seed.trajectory.time_scaled(*objective.duration / seed_duration) : seed.trajectory;
   OptimisationResult r{seed.trajectory, seed.trajectory, seed.profile,
                        smooth_objective_value(seed_at_duration, problem, objective), {}, backend_name(options), 0,
-                       false, {}, {}, 0, 0.0};
+                       false, {}, {}, 0, 0.0, {}};
   constexpr int kMaxRefinements = 8;
   for (;;) {
     const std::unique_ptr<Nlp> nlp = smooth_nlp(problem, objective, checkpoints, start);

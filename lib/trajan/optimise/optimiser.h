@@ -39,6 +39,9 @@ struct OptimisationResult {
   std::optional<double> start_duration;
   int search_evaluations = 0;
   double search_seconds = 0.0;
+  // Where the search ended on a blocked interval's edge (via_state_search.h, ends_at_blocked_edge) and searched again
+  // from the 100-step grid about its result: that grid, what solved it, its iterations and wall clock; else empty.
+  std::string edge_restart;
 };
 
 // The solver string "ipopt", "nlopt" or "nlopt:ALGORITHM" as options (throws InvalidInput for anything else).

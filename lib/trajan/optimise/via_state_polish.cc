@@ -40,9 +40,8 @@ double sum(const std::vector<double>& v) {
 }
 
 // x = pack_states: T_0 .. T_{K-1}, then (v, a) of every via point and joint. Constraint rows: one T*_ik - T_k <= 0
-// per constrained pair, then v + a |a| / (2 J) and v - a |a| / (2 J) in [-V, V] per via point and joint (a state that
-// can be left and reached within the limits: without the second, the polish of a random 6-joint, 3-via problem ended
-// on a via state the segment before could not reach, and was discarded).
+// per constrained pair, then one v + a |a| / (2 J) in [-V, V] per via point and joint (the velocity once the
+// acceleration has ramped to zero after it; the one it was reached from is hold_via_states').
 class EpigraphNlp final : public Nlp {
  public:
   EpigraphNlp(const Problem& p, const WaypointStates& start) : p_(p), x0_(pack_states(p, start)) {
@@ -58,7 +57,7 @@ class EpigraphNlp final : public Nlp {
   }
 
   int num_variables() const override { return static_cast<int>(x0_.size()); }
-  int num_constraints() const override { return static_cast<int>(pairs_.size()) + 2 * (segments_ - 1) * n_; }
+  int num_constraints() const override { return static_cast<int>(pairs_.size()) + (segments_ - 1) * n_; }
 
   void variable_bounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const override {
     lo.setConstant(num_variables(), 0.0);
@@ -78,9 +77,7 @@ class EpigraphNlp final : public Nlp {
     hi.setZero(num_constraints());
     int r = static_cast<int>(pairs_.size());
     for (int w = 1; w < segments_; ++w) {
-      for (int i = 0; i < n_; ++i) {
-        for (int side = 0; side < 2; ++side, ++r) lo[r] = -p_.limits.velocity[i], hi[r] = p_.limits.velocity[i];
-      }
+      for (int i = 0; i < n_; ++i, ++r) lo[r] = -p_.limits.velocity[i], hi[r] = p_.limits.velocity[i];
     }
   }
 
@@ -99,9 +96,8 @@ class EpigraphNlp final : public Nlp {
     for (const Pair& pr : pairs_) g[r++] = joint_least_duration(p_, s, pr.segment, pr.joint) - x[pr.segment];
     for (int w = 1; w < segments_; ++w) {
       for (int i = 0; i < n_; ++i) {
-        const double a = s.acceleration(w, i), added = a * std::abs(a) / (2.0 * p_.limits.jerk[i]);
-        g[r++] = s.velocity(w, i) + added;  // leaving: the velocity once the acceleration has ramped to zero
-        g[r++] = s.velocity(w, i) - added;  // arriving: the velocity it was reached from
+        const double a = s.acceleration(w, i);
+        g[r++] = s.velocity(w, i) + a * std::abs(a) / (2.0 * p_.limits.jerk[i]);
       }
     }
     return g;
@@ -116,12 +112,10 @@ class EpigraphNlp final : public Nlp {
       ++r;
     }
     for (int w = 1; w < segments_; ++w) {
-      for (int i = 0; i < n_; ++i) {
+      for (int i = 0; i < n_; ++i, ++r) {
         const int v = via_state_index(segments_, n_, w, i);
-        for (int side = 0; side < 2; ++side, ++r) {
-          nz.push_back({r, v});
-          nz.push_back({r, v + 1});
-        }
+        nz.push_back({r, v});
+        nz.push_back({r, v + 1});
       }
     }
     return nz;
@@ -136,8 +130,8 @@ class EpigraphNlp final : public Nlp {
     const WaypointStates s = unpack_states(p_, x);
     for (int w = 1; w < segments_; ++w) {
       for (int i = 0; i < n_; ++i) {
-        const double slope_of_added = std::abs(s.acceleration(w, i)) / p_.limits.jerk[i];
-        values.insert(values.end(), {1.0, slope_of_added, 1.0, -slope_of_added});
+        values.push_back(1.0);
+        values.push_back(std::abs(s.acceleration(w, i)) / p_.limits.jerk[i]);
       }
     }
     return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
@@ -193,6 +187,23 @@ class EpigraphNlp final : public Nlp {
   std::vector<Pair> pairs_;
 };
 
+// The NLP's rows hold the velocity after each via point, v + a|a| / (2J), within the limit; the state must also be
+// reachable, the velocity it came from, v - a|a| / (2J), within it: |v| + a^2 / (2J) <= V. Where the NLP's point
+// leaves that, its |a| is lowered onto it. Without this the polish of a random 6-joint, 3-via problem, 0.019 % lower,
+// was discarded (the segment before could not reach a via state); as two rows in the NLP, both active with one
+// gradient wherever a joint passes a via point at its velocity limit, SLSQP crept (the benchmark's 10-via problem:
+// windows of ten rounds at 500 evaluations each, 2.4 times the time), and so it did with the one smooth row
+// v^2 - (V - a^2 / (2J))^2 <= 0.
+void hold_via_states(const Problem& p, WaypointStates& s) {
+  for (int w = 1; w + 1 < static_cast<int>(p.waypoints.size()); ++w) {
+    for (int i = 0; i < p.num_joints(); ++i) {
+      double& a = s.acceleration(w, i);
+      const double room = std::max(0.0, p.limits.velocity[i] - std::abs(s.velocity(w, i)));
+      if (a * a / (2.0 * p.limits.jerk[i]) > room) a = std::copysign(std::sqrt(2.0 * p.limits.jerk[i] * room), a);
+    }
+  }
+}
+
 // Rounds of the epigraph NLP from `best` (durations and total exact), re-centred at each, while they gain.
 void polish_rounds(const Problem& problem, const NlpOptions& options, ViaStatePolish& best) {
   NlpOptions quiet = options;
@@ -210,6 +221,7 @@ void polish_rounds(const Problem& problem, const NlpOptions& options, ViaStatePo
     best.iterations += solved.iterations;
     ++best.rounds;
     WaypointStates polished = unpack_states(problem, solved.x);
+    hold_via_states(problem, polished);
     polished.durations = least_durations(problem, polished);
     const double after = sum(polished.durations);
     if (!(after < best.duration)) break;

@@ -8,7 +8,8 @@
 //
 //   minimise sum_k T_k  over T_k and the via states (v, a)
 //   subject to  T*_ik(states) <= T_k  for every joint i within 5 % of the slowest of segment k,
-//               |v +- a |a| / (2 J)| <= V  at every via point (a state that can be reached and left within the limits),
+//               |v + a |a| / (2 J)| <= V  at every via point (a state that can be left within the limits; the
+//                                          point's |a| then lowered onto |v| + a^2 / (2J) <= V, reachable too),
 //               the via states within a trust region around the start,
 //
 // with T*_ik the jerk-limited solver's time optimum (profiles/jerk_limited_motion.h) and its slopes by central
