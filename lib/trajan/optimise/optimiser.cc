@@ -280,8 +280,9 @@ void search_min_time(const Problem& problem, const NlpOptions& options, const Se
   }
   // A search ending on a blocked interval's edge (ends_at_blocked_edge) starts again from the fine grid about its
   // result, which moves along that edge as a smooth NLP. Measured on the 150 random problems of via_state_search.h
-  // (jerk limits 1e-3 to 1e-2 of the accelerations): ended above their 100-step bounds 87 -> 4 (at most 0.126 % ->
-  // 0.029 %) in 1.9 times the time; on 120 realistic ones 9 restarts, no result changed by more than 1e-5.
+  // (jerk limits 1e-3 to 1e-2 of the accelerations), with the polish's units and reachability (via_state_polish.cc):
+  // ended above their 100-step bounds 86 -> 2 (at most 0.163 % -> 0.0054 %) in 1.9 times the time; on 120 realistic
+  // ones 11 restarts, 1 above before and after (README, Known limits).
   std::optional<GridStart> edge_grid;
   if (ends_at_blocked_edge(problem, best->states)) {
     edge_grid = grid_start(problem, kDefaultGridSteps, jerk_limited_trajectory(problem, best->states),

@@ -29,7 +29,8 @@ constexpr double kTolerance = 1e-10;   // on each variable, relative to its limi
 constexpr int kMaxRestarts = 6;
 constexpr double kRestartGain = 1e-6;  // a restart that gains less (relative) ends the search from that start
 // How close below a blocked interval's start a segment's duration ends on its edge (ends_at_blocked_edge): with 1e-6
-// 104 of the 150 problems of the header's measurement were found (8 then above their bounds), with 1e-4 108 (6).
+// 104 of the 150 problems of the header's measurement were found, with 1e-4 108, and under a first form of the
+// restart (its grid to 1e-6) 8 and 6 of them then stayed above their bounds.
 constexpr double kBlockedEdge = 1e-4;
 
 // A via state must be reachable and leavable within the limits (the solver would brake a start beyond them).

@@ -51,8 +51,8 @@ Eigen::MatrixXd joint_least_durations(const Problem& problem, const WaypointStat
 // motion family ends (beyond it the next feasible duration is the interval's end: 8.1 -> 26.7 s for a 1e-6 change of
 // a via state on a random 4-joint problem with jerk limits a hundredth of the accelerations), and the feasible via
 // states around the optimum form a thin region along that edge, which a search comparing values cannot follow.
-// Measured on 150 random problems at that scale (random_moving_ends_problem): 77 of the 87 whose search ended above
-// their 100-step bound ended there, against 22 of the 63 below it and 9 of 120 realistic problems.
+// Measured on 150 random problems at that scale (random_moving_ends_problem), 87 of whose searches ended above their
+// 100-step bound: 108 ended on such an edge, against 9 of 120 realistic problems.
 bool ends_at_blocked_edge(const Problem& problem, const WaypointStates& states);
 
 // The search from each of `starts` (via states clamped into the limits), within options.max_seconds overall. The
