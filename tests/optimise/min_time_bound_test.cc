@@ -56,6 +56,21 @@ VerifiedOptimum optimise_and_verify(const Problem& p) {
   return {std::move(r), std::move(bound), search};
 }
 
+// The plain search's result (no --verify) and the 100-step bound, from the stopping seed or from that result.
+struct PlainOptimum {
+  OptimisationResult result;
+  GridBound bound;
+};
+
+PlainOptimum optimise_against_bound(const Problem& p, bool bound_from_result) {
+  const NlpOptions options = solver_options("ipopt");
+  OptimisationResult r = optimise(p, options);
+  GridBound bound = bound_from_result ? grid_bound(p, kDefaultGridSteps, options, r.trajectory)
+                                      : grid_bound(p, kDefaultGridSteps, options);
+  REQUIRE(bound.feasible);
+  return {std::move(r), std::move(bound)};
+}
+
 TEST_CASE("grid bound, one segment: never below the analytic time optimum, within 0.1 % of it at 100 steps",
           "[optimise][grid_bound]") {
   // Any state to any state (nonzero qd and qdd at both ends): the grid trajectory is feasible, so it cannot be
@@ -392,10 +407,7 @@ TEST_CASE("min-time at extreme scale: a search ending on a blocked interval's ed
   // segment by its interval, and the search stays 0.112 % above the 100-step bound (118.3252 s). From the 100-step
   // grid about it the search moves along that edge and ends below the bound.
   const Problem p = test::random_moving_ends_problem(100132);
-  const NlpOptions options = solver_options("ipopt");
-  const OptimisationResult r = optimise(p, options);
-  const GridBound bound = grid_bound(p, kDefaultGridSteps, options);
-  REQUIRE(bound.feasible);
+  const auto [r, bound] = optimise_against_bound(p, false);
   INFO(r.edge_restart << "; result " << r.trajectory.duration() << " s from " << r.start << ", bound "
                       << bound.duration << " s");
   CHECK_THAT(r.edge_restart, Catch::Matchers::StartsWith("the 100-step grid about its result, by trajan's interior"));
@@ -428,11 +440,7 @@ TEST_CASE("via-state polish: trust region and slopes in units of the holdable ac
   // accelerations 0.14 and 0.09 where A is 3.6 and 3.0. With the trust region and difference steps in units of A the
   // polish made no step from a state 0.0047 % above the 100-step bound, though the exact total falls all the way
   // along the line to the bound's via states; in units of the holdable acceleration the search ends below the bound.
-  const Problem extreme = test::random_moving_ends_problem(100140);
-  const NlpOptions options = solver_options("ipopt");
-  const OptimisationResult r = optimise(extreme, options);
-  const GridBound bound = grid_bound(extreme, kDefaultGridSteps, options);
-  REQUIRE(bound.feasible);
+  const auto [r, bound] = optimise_against_bound(test::random_moving_ends_problem(100140), false);
   INFO("result " << r.trajectory.duration() << " s, bound " << bound.duration << " s");
   CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
 }
@@ -445,10 +453,7 @@ TEST_CASE("via-state polish: via states that can be reached as well as left, |v 
   // search ended 0.014 % above the 100-step bound. With that acceleration lowered onto |v| + a^2 / (2J) <= V it
   // ends below the bound.
   const Problem p = random_via_problem(6, 3, 864);
-  const NlpOptions options = solver_options("ipopt");
-  const OptimisationResult r = optimise(p, options);
-  const GridBound bound = grid_bound(p, kDefaultGridSteps, options, r.trajectory);
-  REQUIRE(bound.feasible);
+  const auto [r, bound] = optimise_against_bound(p, true);
   INFO("result " << r.trajectory.duration() << " s, bound " << bound.duration << " s");
   CHECK(r.trajectory.duration() <= bound.duration * (1.0 + 1e-6));
   CHECK(limit_violation(r.trajectory, p) <= 1e-6);
